@@ -1,0 +1,76 @@
+// phongc check SCENE.json...: build both shaders, run the probe over the
+// built-in spread, compare with the reference. One line per scene.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/support.h"
+#include "compare/spread.h"
+
+namespace phongc::cli {
+namespace {
+
+struct CheckArguments {
+  std::vector<std::string> scenes;
+  std::string device;
+  BuildFlags flags;
+};
+
+// Returns the scene's status; prints its line.
+int check_one(const std::string& path, ProbeRunner& runner, const BuildOptions& options) {
+  auto scene = load_scene_or_report(path);
+  if (!scene) return kInvalidInput;
+  auto plan = analyse(*scene);
+  if (!plan) {
+    report(plan.errors());
+    return kInvalidInput;
+  }
+  // The fragment shader is not run (the probe runs the same function), but it
+  // must compile and validate like the probe.
+  if (auto fragment = build_shader(*plan, ShaderStage::Fragment, options); !fragment) {
+    report(fragment.errors());
+    return kInternalError;
+  }
+  auto result = verify(*scene, sample_spread(*scene), runner, options);
+  if (!result) {
+    report(result.errors());
+    return status_for(result.errors());
+  }
+  const Comparison& c = result->comparison;
+  fmt::print("{} {}: {} samples, max abs error {:.3g}, max rel error {:.3g}, worst at {:.3g} of tolerance{}\n",
+             c.passed() ? "PASS" : "FAIL", path, c.samples, c.max_abs_error, c.max_rel_error, c.worst_ratio,
+             c.passed() ? "" : fmt::format(" ({} failing, {} not finite, worst sample {})", c.failures,
+                                           c.non_finite, c.worst_sample));
+  return c.passed() ? kSuccess : kCheckFailed;
+}
+
+int check(const CheckArguments& args) {
+  auto runner = ProbeRunner::open(args.device);
+  if (!runner) {
+    report(runner.errors());
+    return kCheckFailed;
+  }
+  fmt::print("device: {}\n", (*runner)->device_name());
+  int worst = kSuccess, passed = 0;
+  for (const auto& path : args.scenes) {
+    const int status = check_one(path, **runner, args.flags.options());
+    if (status == kSuccess) ++passed;
+    worst = std::max(worst, status);
+  }
+  fmt::print("{} passed, {} failed\n", passed, args.scenes.size() - passed);
+  return worst;
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, int& status) {
+  auto args = std::make_shared<CheckArguments>();
+  CLI::App* command = app.add_subcommand("check", "Validate and run every scene on Vulkan against the reference");
+  command->add_option("scenes", args->scenes, "Scene files (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("--device", args->device, "Use the first Vulkan device whose name contains this");
+  args->flags.add_to(*command);
+  command->callback([args, &status] { status = check(*args); });
+}
+
+}  // namespace phongc::cli

@@ -1,0 +1,73 @@
+// phongc run SCENE.json --samples SAMPLES.json: runs the probe, prints JSON.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/support.h"
+#include "load/load.h"
+
+namespace phongc::cli {
+namespace {
+
+struct RunArguments {
+  std::string scene;
+  std::string samples;
+  std::string device;
+  BuildFlags flags;
+};
+
+template <class Color>
+nlohmann::json color_list(const std::vector<Color>& colors) {
+  nlohmann::json list = nlohmann::json::array();
+  // Floats are widened to double exactly; nlohmann prints the shortest text
+  // that reads back as the same double, hence as the same float.
+  for (const auto& c : colors) list.push_back({double(c[0]), double(c[1]), double(c[2])});
+  return list;
+}
+
+int run(const RunArguments& args) {
+  auto scene = load_scene_or_report(args.scene);
+  if (!scene) return kInvalidInput;
+  auto samples = load_samples_file(args.samples);
+  if (!samples) {
+    report(samples.errors());
+    return kInvalidInput;
+  }
+  if (samples->camera) scene->camera = *samples->camera;
+
+  auto runner = ProbeRunner::open(args.device);
+  if (!runner) {
+    report(runner.errors());
+    return kCheckFailed;
+  }
+  auto result = verify(*scene, samples->samples, **runner, args.flags.options());
+  if (!result) {
+    report(result.errors());
+    return status_for(result.errors());
+  }
+  nlohmann::json out;
+  out["device"] = (*runner)->device_name();
+  out["precision"] = "fp32";
+  out["colors"] = color_list(result->colors);
+  out["reference"] = color_list(result->reference);
+  out["max_abs_error"] = result->comparison.max_abs_error;
+  out["max_rel_error"] = result->comparison.max_rel_error;
+  std::puts(out.dump().c_str());
+  return kSuccess;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& status) {
+  auto args = std::make_shared<RunArguments>();
+  CLI::App* command = app.add_subcommand("run", "Run the scene's probe over samples on Vulkan; print JSON");
+  command->add_option("scene", args->scene, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("--samples", args->samples, "Samples file (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("--device", args->device, "Use the first Vulkan device whose name contains this");
+  args->flags.add_to(*command);
+  command->callback([args, &status] { status = run(*args); });
+}
+
+}  // namespace phongc::cli

@@ -1,0 +1,49 @@
+#include "cli/support.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "load/load.h"
+
+namespace phongc::cli {
+
+void report(const std::vector<Diagnostic>& diagnostics) { std::fputs(format(diagnostics).c_str(), stderr); }
+
+std::optional<Scene> load_scene_or_report(const std::string& path) {
+  auto scene = load_scene_file(path);
+  if (!scene) {
+    report(scene.errors());
+    return std::nullopt;
+  }
+  return std::move(*scene);
+}
+
+int status_for(const std::vector<Diagnostic>& diagnostics) {
+  const bool about_input = std::any_of(diagnostics.begin(), diagnostics.end(),
+                                       [](const Diagnostic& d) { return d.pointer.has_value(); });
+  return about_input ? kInvalidInput : kInternalError;
+}
+
+void BuildFlags::add_to(CLI::App& command) {
+  command.add_option("--target-env", target_env, "Vulkan version to compile and validate for")
+      ->check(CLI::IsMember({"vulkan1.0", "vulkan1.1", "vulkan1.2", "vulkan1.3"}))
+      ->capture_default_str();
+  command.add_option("-O", optimisation, "Optimisation: -O (performance, default), -Os (size), -O0 (none)")
+      ->expected(0, 1)
+      ->default_str("performance")
+      ->transform(CLI::Transformer({{"", "performance"}, {"s", "size"}, {"0", "none"}}, CLI::ignore_case))
+      ->check(CLI::IsMember({"performance", "size", "none"}));
+}
+
+BuildOptions BuildFlags::options() const {
+  BuildOptions options;
+  options.target_env = parse_target_env(target_env).value_or(kDefaultTargetEnv);
+  options.optimisation = optimisation == "none"   ? OptimisationLevel::None
+                         : optimisation == "size" ? OptimisationLevel::Size
+                                                  : OptimisationLevel::Performance;
+  return options;
+}
+
+}  // namespace phongc::cli

@@ -1,0 +1,74 @@
+#include "compare/spread.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace phongc {
+namespace {
+
+std::array<float, 3> to_float(const Vec3& v) {
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
+// A texel colour that varies smoothly over the samples.
+std::array<float, 3> texel(double t) {
+  return {static_cast<float>(0.5 + 0.5 * std::sin(6 * t)), static_cast<float>(0.5 + 0.5 * std::sin(6 * t + 2)),
+          static_cast<float>(0.5 + 0.5 * std::sin(6 * t + 4))};
+}
+
+void round_to_float(std::array<double, 3>& v) {
+  for (double& x : v) x = static_cast<float>(x);
+}
+
+}  // namespace
+
+std::vector<Sample> sample_spread(const Scene& scene) {
+  constexpr int kSphere = 2048;
+  constexpr int kFloorSide = 32;
+  std::vector<Sample> samples;
+  samples.reserve(kSphere + kFloorSide * kFloorSide + scene.point_lights.size() + 2);
+
+  const double golden_angle = std::numbers::pi * (3 - std::sqrt(5.0));
+  for (int i = 0; i < kSphere; ++i) {
+    const double y = 1 - 2 * (i + 0.5) / kSphere;
+    const double radius = std::sqrt(1 - y * y);
+    const double phi = golden_angle * i;
+    const Vec3 p{radius * std::cos(phi), y, radius * std::sin(phi)};
+    // Normals of length 0.25 to 4: the shader must normalise them itself.
+    const double length = std::exp2(-2 + 4 * ((i * 7) % 16) / 15.0);
+    samples.push_back({to_float(p), to_float({p[0] * length, p[1] * length, p[2] * length}),
+                       texel(static_cast<double>(i) / kSphere)});
+  }
+  for (int i = 0; i < kFloorSide; ++i) {
+    for (int j = 0; j < kFloorSide; ++j) {
+      const Vec3 p{-3 + 6.0 * i / (kFloorSide - 1), -1, -3 + 6.0 * j / (kFloorSide - 1)};
+      samples.push_back({to_float(p), {0, 1, 0}, texel((i + j) / (2.0 * kFloorSide))});
+    }
+  }
+  for (const auto& light : scene.point_lights) samples.push_back({to_float(light.position), {0, 1, 0}, {1, 1, 1}});
+  samples.push_back({to_float(scene.camera), {0, 0, 1}, {1, 1, 1}});
+  samples.push_back({{0.25f, 0.5f, 0.75f}, {0, 0, 0}, {1, 1, 1}});
+  return samples;
+}
+
+Scene rounded_to_float(const Scene& scene) {
+  Scene s = scene;
+  round_to_float(s.ambient);
+  round_to_float(s.camera);
+  round_to_float(s.material.ambient.value);
+  round_to_float(s.material.diffuse.value);
+  round_to_float(s.material.specular.value);
+  s.material.shininess = static_cast<float>(s.material.shininess);
+  if (auto* c = std::get_if<Rgb>(&s.material.color)) round_to_float(*c);
+  for (auto& l : s.directional_lights) {
+    round_to_float(l.direction);
+    for (auto* v : {&l.ambient, &l.diffuse, &l.specular}) round_to_float(*v);
+  }
+  for (auto& l : s.point_lights) {
+    round_to_float(l.position);
+    for (auto* v : {&l.ambient, &l.diffuse, &l.specular}) round_to_float(*v);
+  }
+  return s;
+}
+
+}  // namespace phongc

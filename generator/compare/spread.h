@@ -1,0 +1,21 @@
+#pragma once
+// The built-in samples `phongc check` shades: ordinary surfaces plus the
+// degenerate points whose behaviour README fixes.
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace phongc {
+
+// Deterministic (no RNG whose sequence could differ between standard
+// libraries): a Fibonacci sphere of radius 1 with outward normals of varied
+// length, a floor plane at y = -1, and one sample at every point light, one
+// at the camera, and one with a zero normal. Texel colours vary in [0, 1].
+std::vector<Sample> sample_spread(const Scene& scene);
+
+// The scene with every value rounded to float and back, i.e. the values a
+// fp32 shader holds, so a reference computed from it does not count input
+// rounding as shader error (a light "on" a sample stays exactly on it).
+Scene rounded_to_float(const Scene& scene);
+
+}  // namespace phongc

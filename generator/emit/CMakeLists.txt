@@ -1,0 +1,17 @@
+set(template_dir ${PROJECT_SOURCE_DIR}/templates)
+set(templates
+  ${template_dir}/lighting.glsl.mustache
+  ${template_dir}/fragment.glsl.mustache
+  ${template_dir}/probe.comp.mustache)
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp)
+add_custom_command(
+  OUTPUT ${embedded}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embedded} "-DTEMPLATES=${templates}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
+  DEPENDS ${templates} ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
+  COMMENT "Embedding GLSL templates"
+  VERBATIM)
+
+phongc_stage(emit SOURCES emit.cpp glsl_literal.cpp ${embedded}
+  DEPENDS phongc_common phongc_analyse fmt::fmt)
+target_include_directories(phongc_emit PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})

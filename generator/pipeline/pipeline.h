@@ -1,0 +1,47 @@
+#pragma once
+// The stages chained: what the CLI, the tests and the benchmarks call, so
+// none of them wires the stages differently.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "analyse/plan.h"
+#include "common/diagnostic.h"
+#include "common/shader_stage.h"
+#include "common/target_env.h"
+#include "compare/compare.h"
+#include "optimise/optimise.h"
+#include "run/run.h"
+#include "scene/scene.h"
+
+namespace phongc {
+
+struct BuildOptions {
+  TargetEnv target_env = kDefaultTargetEnv;
+  OptimisationLevel optimisation = OptimisationLevel::Performance;
+};
+
+struct BuiltShader {
+  ShaderStage stage = ShaderStage::Fragment;
+  std::string glsl;
+  std::vector<std::uint32_t> spirv;  // Validated.
+};
+
+// emit -> compile -> optimise and validate.
+Result<BuiltShader> build_shader(const Plan& plan, ShaderStage stage, const BuildOptions& options);
+
+// What running the probe on some samples gave, next to the reference.
+struct Verification {
+  std::vector<std::array<float, 3>> colors;
+  std::vector<std::array<double, 3>> reference;
+  Tolerance tolerance;
+  Comparison comparison;
+};
+
+// Builds the probe for `scene`, runs it over `samples` and compares it with
+// the double reference evaluated at the values the shader holds.
+Result<Verification> verify(const Scene& scene, const std::vector<Sample>& samples, ProbeRunner& runner,
+                            const BuildOptions& options);
+
+}  // namespace phongc

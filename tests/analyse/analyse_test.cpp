@@ -1,0 +1,103 @@
+#include "analyse/plan.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "support/scenes.h"
+
+namespace phongc {
+namespace {
+
+Plan plan_of(const Scene& scene) {
+  auto plan = analyse(scene);
+  EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format(plan.errors()));
+  return plan.ok() ? *plan : Plan{};
+}
+
+bool decided(const Plan& plan, const std::string& subject, const std::string& action) {
+  return std::any_of(plan.decisions.begin(), plan.decisions.end(),
+                     [&](const Decision& d) { return d.subject == subject && d.action == action; });
+}
+
+TEST(Analyse, FoldsAmbientOfSceneAndLightsIntoOneConstant) {
+  Scene s = test::one_directional_light();
+  s.directional_lights[0].ambient = {0.1, 0.2, 0.3};
+  s.point_lights.push_back({{0, 0, 1}, {0.1, 0.1, 0.1}, {1, 1, 1}, {0, 0, 0}});
+  s.material.color = Rgb{1, 0.5, 2};
+  const Plan plan = plan_of(s);
+  ASSERT_TRUE(plan.ambient);
+  EXPECT_DOUBLE_EQ((*plan.ambient)[0], 0.2 * 0.3 * 1);
+  EXPECT_DOUBLE_EQ((*plan.ambient)[1], 0.2 * 0.4 * 0.5);
+  EXPECT_DOUBLE_EQ((*plan.ambient)[2], 0.2 * 0.5 * 2);
+  EXPECT_EQ(plan.color_source, ColorSource::Folded);
+}
+
+TEST(Analyse, PrecomputesTheUnitVectorTowardsADirectionalLight) {
+  Scene s = test::one_directional_light();
+  s.directional_lights[0].direction = {0, -3, -4};
+  const Plan plan = plan_of(s);
+  ASSERT_EQ(plan.directional.size(), 1u);
+  EXPECT_DOUBLE_EQ(plan.directional[0].to_light[1], 0.6);
+  EXPECT_DOUBLE_EQ(plan.directional[0].to_light[2], 0.8);
+}
+
+TEST(Analyse, ZeroSpecularMaterialDropsEverySpecularTerm) {
+  Scene s = test::one_directional_light();
+  s.material.specular = test::scalar(0);
+  const Plan plan = plan_of(s);
+  EXPECT_FALSE(plan.directional[0].specular);
+  EXPECT_FALSE(plan.needs_view());
+  EXPECT_TRUE(decided(plan, "specular", "dropped"));
+}
+
+TEST(Analyse, LightWithoutDiffuseOrSpecularIsDroppedButKeepsItsAmbient) {
+  Scene s = test::one_directional_light();
+  s.point_lights.push_back({{0, 0, 1}, {0.5, 0.5, 0.5}, {0, 0, 0}, {0, 0, 0}});
+  const Plan plan = plan_of(s);
+  EXPECT_TRUE(plan.point.empty());
+  EXPECT_TRUE(decided(plan, "point light 0", "dropped"));
+  EXPECT_DOUBLE_EQ((*plan.ambient)[0], 0.2 * 0.6);
+}
+
+TEST(Analyse, RgbMaterialLeavesTheColourUnused) {
+  Scene s = test::one_directional_light();
+  s.material.diffuse = test::rgb(0.1, 0.2, 0.3);
+  s.material.color = Rgb{0, 0, 0};  // Would zero everything if it were used.
+  const Plan plan = plan_of(s);
+  EXPECT_EQ(plan.color_source, ColorSource::Unused);
+  EXPECT_DOUBLE_EQ((*plan.directional[0].diffuse)[2], 0.3);
+}
+
+TEST(Analyse, ShininessZeroNeedsNoViewVector) {
+  Scene s = test::one_directional_light();
+  s.material.shininess = 0;
+  const Plan plan = plan_of(s);
+  EXPECT_EQ(plan.specular_power, SpecularPower::One);
+  EXPECT_FALSE(plan.needs_view());
+  EXPECT_TRUE(plan.directional[0].specular);
+}
+
+TEST(Analyse, RefusesConstantsBeyondFp32WithTheirPointer) {
+  Scene s = test::one_directional_light();
+  s.file = "s.json";
+  s.locations["/directional_lights/0/diffuse"] = {7, 12};
+  s.directional_lights[0].diffuse = {1e39, 1, 1};
+  auto plan = analyse(s);
+  ASSERT_FALSE(plan.ok());
+  EXPECT_EQ(format(plan.errors()[0]),
+            "s.json:7:12: error: /directional_lights/0/diffuse: m_d * l_d = (5e+38, 0.5, 0.5) does not fit in a "
+            "32-bit float shader constant (at most 3.40282347e+38)");
+}
+
+TEST(Analyse, RefusesScenesWhoseSumCanOverflowFp32) {
+  Scene s = test::one_directional_light();
+  s.directional_lights.push_back(s.directional_lights[0]);
+  s.directional_lights[0].diffuse = s.directional_lights[1].diffuse = {6e38, 0, 0};
+  auto plan = analyse(s);
+  ASSERT_FALSE(plan.ok());
+  EXPECT_NE(format(plan.errors()).find("beyond fp32"), std::string::npos) << format(plan.errors());
+}
+
+}  // namespace
+}  // namespace phongc

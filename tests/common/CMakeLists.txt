@@ -1,0 +1,1 @@
+phongc_test(test_common SOURCES diagnostic_test.cpp atomic_output_test.cpp LIBS phongc_common)

@@ -1,0 +1,16 @@
+# Integration: real shaders on the Vulkan device (lavapipe in CI), through the
+# library and through the phongc executable.
+phongc_test(test_integration SOURCES examples_test.cpp cli_test.cpp
+  LIBS phongc_load phongc_pipeline nlohmann_json::nlohmann_json)
+target_include_directories(test_integration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(test_integration phongc)
+
+# generated/ is what the generator produces today, byte for byte.
+add_test(NAME golden_generated
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPHONGC=$<TARGET_FILE:phongc>
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/golden -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
+
+# The standalone validator accepts every checked-in module.
+find_program(SPIRV_VAL spirv-val REQUIRED)
+add_test(NAME spirv_val_generated
+  COMMAND sh -c "set -e; n=0; for f in '${PROJECT_SOURCE_DIR}'/generated/*.spv; do '${SPIRV_VAL}' --target-env vulkan1.1 \"$f\"; n=$((n+1)); done; echo \"spirv-val accepted $n modules\"; [ $n -gt 0 ]")

@@ -1,0 +1,157 @@
+// The phongc executable as a build step and a CI job would use it.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("phongc_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs phongc with `args` (already shell-quoted where needed).
+  Outcome phongc(const std::string& args) const {
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string command = std::string(PHONGC_BINARY) + " " + args + " 2>" + err.string();
+    Outcome o;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    char buffer[4096];
+    for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) o.out.append(buffer, n);
+    const int raw = ::pclose(pipe);
+    o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    o.err = read_file(err);
+    fs::remove(err);
+    return o;
+  }
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  static std::string example(const std::string& name) {
+    return (fs::path(PHONGC_SOURCE_DIR) / "examples" / (name + ".json")).string();
+  }
+  std::size_t files_in_dir() const {
+    return std::distance(fs::directory_iterator(dir_), fs::directory_iterator());
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, BuildWritesValidatedSpirvGlslAndDepfile) {
+  const fs::path spv = dir_ / "studio.spv";
+  auto o = phongc("build " + example("studio") + " -o " + spv.string() + " --glsl " + (dir_ / "s.frag").string() +
+                  " -MD");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const std::string bytes = read_file(spv);
+  ASSERT_GE(bytes.size(), 20u);
+  EXPECT_EQ(bytes.substr(0, 4), std::string("\x03\x02\x23\x07", 4));  // SPIR-V magic, little-endian.
+  EXPECT_NE(read_file(dir_ / "s.frag").find("void main()"), std::string::npos);
+  EXPECT_EQ(read_file(spv.string() + ".d"), spv.string() + ": " + example("studio") + "\n");
+}
+
+TEST_F(Cli, BuildIsDeterministic) {
+  for (const char* stage : {"frag", "comp"}) {
+    ASSERT_EQ(phongc("build " + example("textured") + " --stage " + stage + " -o " + (dir_ / "a").string()).status, 0);
+    ASSERT_EQ(phongc("build " + example("textured") + " --stage " + stage + " -o " + (dir_ / "b").string()).status, 0);
+    EXPECT_EQ(read_file(dir_ / "a"), read_file(dir_ / "b"));
+  }
+}
+
+TEST_F(Cli, BadSceneExitsTwoWithLocatedErrorAndWritesNothing) {
+  const fs::path scene = write("bad.json", "{\n  \"camera\": [0, 0, 1],\n  \"material\": {\"diffuse\": -1}\n}\n");
+  auto o = phongc("build " + scene.string() + " -o " + (dir_ / "out.spv").string() + " --glsl " +
+                  (dir_ / "out.frag").string() + " -MD");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find(scene.string() + ":3:28: error: /material/diffuse: "), std::string::npos) << o.err;
+  EXPECT_EQ(files_in_dir(), 1u);  // Only bad.json: no output, no temporary.
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(phongc("build").status, 2);
+  EXPECT_EQ(phongc("frobnicate").status, 2);
+  EXPECT_EQ(phongc("build " + example("studio") + " -o x --stage vert").status, 2);
+}
+
+TEST_F(Cli, RunPrintsColoursReferenceAndErrorsAsJson) {
+  const fs::path samples = write("samples.json", R"({"samples": [
+      {"position": [0, 0, 1], "normal": [0, 0, 1]},
+      {"position": [0.5, 0.5, 0], "normal": [0, 0, 2], "color": [0.5, 0.5, 0.5]}]})");
+  auto o = phongc("run " + example("studio") + " --samples " + samples.string());
+  ASSERT_EQ(o.status, 0) << o.err;
+  const auto json = nlohmann::json::parse(o.out);
+  EXPECT_EQ(json["precision"], "fp32");
+  EXPECT_FALSE(json["device"].get<std::string>().empty());
+  ASSERT_EQ(json["colors"].size(), 2u);
+  ASSERT_EQ(json["reference"].size(), 2u);
+  EXPECT_LT(json["max_rel_error"].get<double>(), 1e-4);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(json["colors"][0][c].get<double>(), json["reference"][0][c].get<double>(), 1e-5);
+}
+
+TEST_F(Cli, RunTakesTheCameraFromTheSamples) {
+  const std::string sample = R"("samples": [{"position": [0, 0, 0], "normal": [0, 0, 1]}])";
+  auto here = phongc("run " + example("studio") + " --samples " + write("a.json", "{" + sample + "}").string());
+  auto moved = phongc("run " + example("studio") + " --samples " +
+                      write("b.json", R"({"camera": [0, 0, 0], )" + sample + "}").string());
+  ASSERT_EQ(here.status, 0) << here.err;
+  ASSERT_EQ(moved.status, 0) << moved.err;
+  // The camera on the surface point: V = 0, no specular, so less light.
+  EXPECT_LT(nlohmann::json::parse(moved.out)["colors"][0][0].get<double>(),
+            nlohmann::json::parse(here.out)["colors"][0][0].get<double>());
+}
+
+TEST_F(Cli, CheckPassesEveryExampleAndSummarises) {
+  std::string scenes;
+  for (const auto& e : fs::directory_iterator(fs::path(PHONGC_SOURCE_DIR) / "examples")) scenes += " " + e.path().string();
+  auto o = phongc("check" + scenes);
+  EXPECT_EQ(o.status, 0) << o.out << o.err;
+  EXPECT_NE(o.out.find("device: "), std::string::npos);
+  EXPECT_NE(o.out.find(" passed, 0 failed"), std::string::npos) << o.out;
+  EXPECT_EQ(o.out.find("FAIL "), std::string::npos) << o.out;
+}
+
+TEST_F(Cli, CheckReportsABadSceneAndGoesOn) {
+  const fs::path bad = write("bad.json", "{\"camera\": [0, 0, 1]}");
+  auto o = phongc("check " + bad.string() + " " + example("studio"));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.out.find("PASS " + example("studio")), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("1 passed, 1 failed"), std::string::npos) << o.out;
+  EXPECT_NE(o.err.find("bad.json:1:1: error: (root): "), std::string::npos) << o.err;
+}
+
+TEST_F(Cli, ExplainListsDecisions) {
+  auto o = phongc("explain " + example("sun_diffuse"));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.out.find("specular dropped: material specular is 0"), std::string::npos) << o.out;
+  auto j = phongc("explain --json " + example("sun_diffuse"));
+  ASSERT_EQ(j.status, 0);
+  EXPECT_EQ(nlohmann::json::parse(j.out)["scene"], "sun_diffuse");
+}
+
+}  // namespace

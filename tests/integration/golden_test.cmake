@@ -1,0 +1,23 @@
+# Regenerates generated/ into WORK_DIR with scripts/generate.sh and fails on
+# any difference: a file added, missing, or one byte changed.
+file(REMOVE_RECURSE "${WORK_DIR}")
+execute_process(COMMAND bash "${SOURCE_DIR}/scripts/generate.sh" "${WORK_DIR}" "${PHONGC}" RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "scripts/generate.sh failed")
+endif()
+file(GLOB fresh RELATIVE "${WORK_DIR}" "${WORK_DIR}/*")
+file(GLOB golden RELATIVE "${SOURCE_DIR}/generated" "${SOURCE_DIR}/generated/*")
+list(SORT fresh)
+list(SORT golden)
+if(NOT fresh STREQUAL golden)
+  message(FATAL_ERROR "generated/ lists [${golden}] but the generator makes [${fresh}]; run scripts/generate.sh")
+endif()
+foreach(name IN LISTS fresh)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK_DIR}/${name}" "${SOURCE_DIR}/generated/${name}"
+                  RESULT_VARIABLE differs)
+  if(differs)
+    message(FATAL_ERROR "generated/${name} differs from what the generator makes now; run scripts/generate.sh and review the diff")
+  endif()
+endforeach()
+list(LENGTH fresh count)
+message(STATUS "generated/: ${count} files identical")
