@@ -75,8 +75,8 @@ void add_build_command(CLI::App& app, int& status) {
   command->add_option("--stage", args->stage, "Which shader: frag (default) or comp (the probe)")
       ->check(CLI::IsMember({"frag", "comp"}))
       ->capture_default_str();
-  command->add_flag("-MD", args->depfile, "Write a Make depfile to OUTPUT.d (or -MF)");
-  command->add_option("-MF", args->depfile_path, "Depfile path (implies -MD)");
+  command->add_flag("--MD", args->depfile, "Write a Make depfile to OUTPUT.d (or -MF)");
+  command->add_option("--MF", args->depfile_path, "Depfile path (implies -MD)");
   args->flags.add_to(*command);
   command->callback([args, &status] { status = build(*args); });
 }

@@ -88,7 +88,7 @@ TEST_F(Cli, BadSceneExitsTwoWithLocatedErrorAndWritesNothing) {
   auto o = phongc("build " + scene.string() + " -o " + (dir_ / "out.spv").string() + " --glsl " +
                   (dir_ / "out.frag").string() + " -MD");
   EXPECT_EQ(o.status, 2);
-  EXPECT_NE(o.err.find(scene.string() + ":3:28: error: /material/diffuse: "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find(scene.string() + ":3:27: error: /material/diffuse: "), std::string::npos) << o.err;
   EXPECT_EQ(files_in_dir(), 1u);  // Only bad.json: no output, no temporary.
 }
 
@@ -115,15 +115,18 @@ TEST_F(Cli, RunPrintsColoursReferenceAndErrorsAsJson) {
 }
 
 TEST_F(Cli, RunTakesTheCameraFromTheSamples) {
-  const std::string sample = R"("samples": [{"position": [0, 0, 0], "normal": [0, 0, 1]}])";
+  // The normal halfway between S = (1, 1, 1)/sqrt3 (studio's directional
+  // light) and V = +z puts R on V: a full highlight.
+  const std::string sample = R"("samples": [{"position": [0, 0, 0], "normal": [0.57735, 0.57735, 1.57735]}])";
   auto here = phongc("run " + example("studio") + " --samples " + write("a.json", "{" + sample + "}").string());
   auto moved = phongc("run " + example("studio") + " --samples " +
                       write("b.json", R"({"camera": [0, 0, 0], )" + sample + "}").string());
   ASSERT_EQ(here.status, 0) << here.err;
   ASSERT_EQ(moved.status, 0) << moved.err;
-  // The camera on the surface point: V = 0, no specular, so less light.
-  EXPECT_LT(nlohmann::json::parse(moved.out)["colors"][0][0].get<double>(),
-            nlohmann::json::parse(here.out)["colors"][0][0].get<double>());
+  // The camera on the surface point: V = 0, so the highlight (m_s l_s = 0.5) is gone.
+  EXPECT_GT(nlohmann::json::parse(here.out)["colors"][0][0].get<double>() -
+                nlohmann::json::parse(moved.out)["colors"][0][0].get<double>(),
+            0.45);
 }
 
 TEST_F(Cli, CheckPassesEveryExampleAndSummarises) {

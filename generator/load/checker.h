@@ -1,0 +1,60 @@
+#pragma once
+// Typed reads from a LocatedJson that collect every error instead of
+// throwing at the first, each located at the value (or key) at fault.
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/diagnostic.h"
+#include "load/line_index.h"
+#include "load/located_json.h"
+
+namespace phongc::load {
+
+enum class Bound { any, non_negative };
+
+class Checker {
+ public:
+  // With `float32`, every number must also survive the conversion to float
+  // that its consumer applies.
+  Checker(const LocatedJson& document, std::string_view text, std::string file_name, bool float32 = false);
+
+  void error(const std::string& pointer, std::string message);      // Located at the value.
+  void key_error(const std::string& pointer, std::string message);  // Located at the member's key.
+  bool ok() const { return document_.errors.empty() && errors_.empty(); }
+  // The document's own errors and the checker's, in document order.
+  std::vector<Diagnostic> diagnostics() const;
+  // Where every value stands, by pointer, for stages that refuse a value later.
+  std::map<std::string, SourceLocation> value_locations() const;
+
+  // Checks that `value` is an object with only `allowed` keys and all the
+  // `required` ones; `what` names it in the type error ("a light object").
+  bool object(const nlohmann::json& value, const std::string& pointer, std::string_view what,
+              std::vector<std::string_view> allowed, const std::vector<std::string_view>& required);
+  // `what` as in object(): "an array of point lights".
+  bool array(const nlohmann::json& value, const std::string& pointer, std::string_view what);
+
+  std::optional<double> number(const nlohmann::json& value, const std::string& pointer, Bound bound);
+  // `names` spells the components in messages: "[x, y, z]" or "[r, g, b]".
+  std::optional<std::array<double, 3>> triple(const nlohmann::json& value, const std::string& pointer, Bound bound,
+                                              std::string_view names);
+
+ private:
+  const LocatedJson& document_;
+  LineIndex lines_;
+  std::string file_name_;
+  bool float32_;
+  std::vector<LocatedError> errors_;
+};
+
+// What a value is, for "expected ..., got <kind>": "a string", "an array".
+std::string kind(const nlohmann::json& value);
+// A number as the diagnostic shows it: the shortest text that reads back as it.
+std::string show(const nlohmann::json& number);
+std::string triple_expectation(std::string_view names);  // "an array of 3 numbers [r, g, b]"
+const nlohmann::json* member(const nlohmann::json& object, std::string_view key);
+
+}  // namespace phongc::load

@@ -1,0 +1,218 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "load/checker.h"
+#include "load/load.h"
+#include "load/printable.h"
+#include "load/read_file.h"
+
+namespace phongc {
+namespace {
+
+using load::Bound;
+using load::Checker;
+using load::member;
+using load::pointer_child;
+using nlohmann::json;
+
+constexpr std::string_view kNameRule = "1 to 64 characters matching ^[A-Za-z0-9][A-Za-z0-9_.-]*$";
+
+// The name becomes part of output file names, so it is kept to characters
+// that are safe in a path component on every platform.
+bool valid_name(std::string_view name) {
+  auto alnum = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'); };
+  if (name.empty() || name.size() > 64 || !alnum(name[0])) return false;
+  return std::all_of(name.begin(), name.end(), [&](char c) { return alnum(c) || c == '_' || c == '.' || c == '-'; });
+}
+
+void read_name(Checker& c, const json& value, Scene& scene) {
+  const std::string pointer = "/name";
+  if (!value.is_string()) {
+    c.error(pointer, fmt::format("expected a string, got {}", load::kind(value)));
+    return;
+  }
+  const auto& name = value.get_ref<const std::string&>();
+  if (name.size() > 64)
+    c.error(pointer, fmt::format("the name has {} characters; allowed: {}", name.size(), kNameRule));
+  else if (!valid_name(name))
+    c.error(pointer, fmt::format("'{}' is not a valid name; allowed: {}", load::printable(name), kNameRule));
+  else
+    scene.name = name;
+}
+
+std::string default_name(const std::string& file_name) {
+  std::string stem = std::filesystem::path(file_name).stem().string();
+  return valid_name(stem) ? stem : "scene";
+}
+
+void read_coefficient(Checker& c, const json& value, const std::string& pointer, Coefficient& out) {
+  if (value.is_number()) {
+    if (auto x = c.number(value, pointer, Bound::non_negative)) out = {{*x, *x, *x}, false};
+  } else if (value.is_array()) {
+    if (auto rgb = c.triple(value, pointer, Bound::non_negative, "[r, g, b]")) out = {*rgb, true};
+  } else {
+    c.error(pointer, fmt::format("expected a number >= 0 or {}, got {}", load::triple_expectation("[r, g, b]"),
+                                 load::kind(value)));
+  }
+}
+
+void read_texture(Checker& c, const json& value, const std::string& pointer, Material& material) {
+  if (!c.object(value, pointer, "an object", {"texture"}, {"texture"})) return;
+  const json* binding = member(value, "texture");
+  if (binding == nullptr) return;
+  const std::string binding_pointer = pointer_child(pointer, "texture");
+  constexpr std::string_view kAllowed = "allowed: an integer 0..4294967295";
+  if (!binding->is_number()) {
+    c.error(binding_pointer, fmt::format("expected an integer 0..4294967295, got {}", load::kind(*binding)));
+    return;
+  }
+  // 2.0 is accepted as JSON Schema does: an integer is a value, not a spelling.
+  double x = binding->get<double>();
+  if (x != std::floor(x)) {
+    c.error(binding_pointer, fmt::format("{} is not an integer; {}", load::show(*binding), kAllowed));
+  } else if (x < 0 || x > 4294967295.0) {
+    c.error(binding_pointer, fmt::format("{} is out of range; {}", load::show(*binding), kAllowed));
+  } else {
+    material.color = TextureColor{static_cast<std::uint32_t>(x)};
+  }
+}
+
+void read_color(Checker& c, const json& value, const std::string& pointer, Material& material) {
+  if (value.is_array()) {
+    if (auto rgb = c.triple(value, pointer, Bound::non_negative, "[r, g, b]")) material.color = *rgb;
+  } else if (value.is_object()) {
+    read_texture(c, value, pointer, material);
+  } else {
+    c.error(pointer, fmt::format("expected {} or an object {{\"texture\": binding}}, got {}",
+                                 load::triple_expectation("[r, g, b]"), load::kind(value)));
+  }
+}
+
+// The texel stands in for one colour shared by all three terms; per-channel
+// constants would have to multiply it channel by channel, which the shading
+// model does not define.
+void check_texture_use(Checker& c, const json& material_json, const Material& material) {
+  const json* color = member(material_json, "color");
+  if (color == nullptr || !color->is_object()) return;
+  std::vector<std::string> rgb;
+  if (material.ambient.rgb) rgb.push_back("'ambient'");
+  if (material.diffuse.rgb) rgb.push_back("'diffuse'");
+  if (material.specular.rgb) rgb.push_back("'specular'");
+  if (rgb.empty()) return;
+  std::string list = rgb.back();
+  if (rgb.size() > 1) list = fmt::format("{} and {}", fmt::join(rgb.begin(), rgb.end() - 1, ", "), rgb.back());
+  c.error("/material/color",
+          fmt::format("a texture colour is only used with scalar ambient, diffuse and specular; here {} {} RGB", list,
+                      rgb.size() > 1 ? "are" : "is"));
+}
+
+void read_material(Checker& c, const json& value, Material& material) {
+  const std::string pointer = "/material";
+  if (!c.object(value, pointer, "a material object", {"ambient", "diffuse", "specular", "shininess", "color"}, {}))
+    return;
+  if (const json* v = member(value, "ambient")) read_coefficient(c, *v, pointer + "/ambient", material.ambient);
+  if (const json* v = member(value, "diffuse")) read_coefficient(c, *v, pointer + "/diffuse", material.diffuse);
+  if (const json* v = member(value, "specular")) read_coefficient(c, *v, pointer + "/specular", material.specular);
+  if (const json* v = member(value, "shininess")) {
+    if (auto x = c.number(*v, pointer + "/shininess", Bound::non_negative)) material.shininess = *x;
+  } else if (value.contains("specular")) {
+    c.error(pointer, "'shininess' is required when 'specular' is given");
+  }
+  if (const json* v = member(value, "color")) read_color(c, *v, pointer + "/color", material);
+  check_texture_use(c, value, material);
+}
+
+void read_rgb(Checker& c, const json& object, const std::string& pointer, std::string_view key, Rgb& out) {
+  if (const json* v = member(object, key))
+    if (auto rgb = c.triple(*v, pointer_child(pointer, key), Bound::non_negative, "[r, g, b]")) out = *rgb;
+}
+
+void read_vec3(Checker& c, const json& object, const std::string& pointer, std::string_view key, Vec3& out) {
+  if (const json* v = member(object, key))
+    if (auto xyz = c.triple(*v, pointer_child(pointer, key), Bound::any, "[x, y, z]")) out = *xyz;
+}
+
+template <class Light>
+void read_light_terms(Checker& c, const json& value, const std::string& pointer, Light& light) {
+  read_rgb(c, value, pointer, "ambient", light.ambient);
+  read_rgb(c, value, pointer, "diffuse", light.diffuse);
+  read_rgb(c, value, pointer, "specular", light.specular);
+}
+
+void read_directional_lights(Checker& c, const json& value, Scene& scene) {
+  const std::string pointer = "/directional_lights";
+  if (!c.array(value, pointer, "an array of directional lights")) return;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string light_pointer = pointer_child(pointer, i);
+    const json& light_json = value[i];
+    if (!c.object(light_json, light_pointer, "a directional light object",
+                  {"direction", "ambient", "diffuse", "specular"}, {"direction"}))
+      continue;
+    DirectionalLight light;
+    if (const json* v = member(light_json, "direction")) {
+      const std::string direction_pointer = light_pointer + "/direction";
+      if (auto direction = c.triple(*v, direction_pointer, Bound::any, "[x, y, z]")) {
+        // A zero direction has no normalisation; the shader would divide by zero.
+        if (*direction == Vec3{0, 0, 0})
+          c.error(direction_pointer, "the direction must not be the zero vector");
+        else
+          light.direction = *direction;
+      }
+    }
+    read_light_terms(c, light_json, light_pointer, light);
+    scene.directional_lights.push_back(light);
+  }
+}
+
+void read_point_lights(Checker& c, const json& value, Scene& scene) {
+  const std::string pointer = "/point_lights";
+  if (!c.array(value, pointer, "an array of point lights")) return;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string light_pointer = pointer_child(pointer, i);
+    const json& light_json = value[i];
+    if (!c.object(light_json, light_pointer, "a point light object", {"position", "ambient", "diffuse", "specular"},
+                  {"position"}))
+      continue;
+    PointLight light;
+    read_vec3(c, light_json, light_pointer, "position", light.position);
+    read_light_terms(c, light_json, light_pointer, light);
+    scene.point_lights.push_back(light);
+  }
+}
+
+}  // namespace
+
+Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
+  load::LocatedJson document = load::parse_located(text);
+  Checker c(document, text, file_name);
+  if (!document.complete) return c.diagnostics();
+
+  Scene scene;
+  scene.name = default_name(file_name);
+  const json& root = document.root;
+  if (c.object(root, "", "a scene object",
+               {"name", "ambient", "camera", "material", "directional_lights", "point_lights"},
+               {"camera", "material"})) {
+    if (const json* v = member(root, "name")) read_name(c, *v, scene);
+    read_rgb(c, root, "", "ambient", scene.ambient);
+    read_vec3(c, root, "", "camera", scene.camera);
+    if (const json* v = member(root, "material")) read_material(c, *v, scene.material);
+    if (const json* v = member(root, "directional_lights")) read_directional_lights(c, *v, scene);
+    if (const json* v = member(root, "point_lights")) read_point_lights(c, *v, scene);
+  }
+  if (!c.ok()) return c.diagnostics();
+  scene.file = file_name;
+  scene.locations = c.value_locations();
+  return scene;
+}
+
+Result<Scene> load_scene_file(const std::filesystem::path& path) {
+  Result<std::string> text = load::read_file(path);
+  if (!text) return text.errors();
+  return load_scene(*text, path.string());
+}
+
+}  // namespace phongc

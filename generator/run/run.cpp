@@ -1,0 +1,481 @@
+#include "run/run.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string_view>
+#include <utility>
+#include <vulkan/vulkan_raii.hpp>
+
+#include "common/probe_abi.h"
+#include "run/spirv_check.h"
+
+namespace phongc {
+namespace {
+
+using probe_abi::kWorkgroupSize;
+using probe_abi::PushConstants;
+using probe_abi::SampleRecord;
+
+// A probe is a few hundred ALU ops per sample; even millions of samples on
+// lavapipe finish in seconds. A wait this long means the shader never returns.
+constexpr std::uint64_t kFenceTimeoutNs = 120ull * 1000 * 1000 * 1000;
+
+// The colours buffer is filled with this before each dispatch, so a probe that
+// skips samples is reported instead of returning the previous run's colours.
+// A quiet NaN with a payload no arithmetic produces.
+constexpr std::uint32_t kUnwrittenBits = 0x7fc0dead;
+
+constexpr const char* kNoDevice = "no Vulkan device found; install mesa-vulkan-drivers for lavapipe";
+
+// A failed Vulkan call, already worded for the user ("vkCreateDevice failed:
+// ErrorInitializationFailed"). Thrown inside the runner, caught at the API
+// boundary and turned into a diagnostic.
+struct VulkanFailure : std::runtime_error {
+  VulkanFailure(std::string message, vk::Result result) : std::runtime_error(std::move(message)), result(result) {}
+  vk::Result result;
+};
+
+vk::Result result_of(const vk::SystemError& e) { return static_cast<vk::Result>(e.code().value()); }
+
+// Runs `f`, naming the Vulkan entry point if Vulkan-Hpp throws.
+template <class F>
+decltype(auto) vk_call(std::string_view name, F&& f) {
+  try {
+    return std::forward<F>(f)();
+  } catch (const vk::SystemError& e) {
+    throw VulkanFailure(fmt::format("{} failed: {}", name, vk::to_string(result_of(e))), result_of(e));
+  }
+}
+
+std::string version_text(std::uint32_t version) {
+  return fmt::format("{}.{}", VK_API_VERSION_MAJOR(version), VK_API_VERSION_MINOR(version));
+}
+
+bool has_extension(const std::vector<vk::ExtensionProperties>& extensions, const char* name) {
+  return std::any_of(extensions.begin(), extensions.end(),
+                     [name](const vk::ExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
+// A buffer in HOST_VISIBLE | HOST_COHERENT memory, mapped for its lifetime.
+// `memory` is declared first so the buffer is destroyed before its memory is
+// freed (freeing unmaps).
+struct HostBuffer {
+  vk::raii::DeviceMemory memory{nullptr};
+  vk::raii::Buffer buffer{nullptr};
+  void* mapped = nullptr;
+
+  HostBuffer() = default;
+  HostBuffer(HostBuffer&&) = default;
+  // Memberwise assignment would free the old memory while the old buffer is
+  // still bound to it; release the buffer first.
+  HostBuffer& operator=(HostBuffer&& other) noexcept {
+    buffer = std::move(other.buffer);
+    memory = std::move(other.memory);
+    mapped = std::exchange(other.mapped, nullptr);
+    return *this;
+  }
+};
+
+// `prefer` (e.g. HOST_CACHED for a buffer the host reads back) is taken when a
+// memory type has it, and skipped otherwise.
+HostBuffer create_host_buffer(const vk::raii::Device& device, const vk::PhysicalDeviceMemoryProperties& properties,
+                              vk::DeviceSize size, vk::MemoryPropertyFlags prefer = {}) {
+  HostBuffer result;
+  result.buffer = vk_call("vkCreateBuffer", [&] {
+    return vk::raii::Buffer(device, vk::BufferCreateInfo({}, size, vk::BufferUsageFlagBits::eStorageBuffer,
+                                                         vk::SharingMode::eExclusive));
+  });
+  const vk::MemoryRequirements requirements = result.buffer.getMemoryRequirements();
+  constexpr vk::MemoryPropertyFlags kRequired =
+      vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent;
+  const auto find_type = [&](vk::MemoryPropertyFlags wanted) -> std::optional<std::uint32_t> {
+    for (std::uint32_t i = 0; i < properties.memoryTypeCount; ++i) {
+      if ((requirements.memoryTypeBits & (1u << i)) && (properties.memoryTypes[i].propertyFlags & wanted) == wanted) {
+        return i;
+      }
+    }
+    return std::nullopt;
+  };
+  std::optional<std::uint32_t> type = find_type(kRequired | prefer);
+  if (!type) type = find_type(kRequired);
+  if (!type) {
+    throw std::runtime_error("the device has no HOST_VISIBLE | HOST_COHERENT memory type for storage buffers");
+  }
+  result.memory = vk_call("vkAllocateMemory", [&] {
+    return vk::raii::DeviceMemory(device, vk::MemoryAllocateInfo(requirements.size, *type));
+  });
+  vk_call("vkBindBufferMemory", [&] { result.buffer.bindMemory(*result.memory, 0); });
+  result.mapped = vk_call("vkMapMemory", [&] { return result.memory.mapMemory(0, VK_WHOLE_SIZE); });
+  return result;
+}
+
+}  // namespace
+
+// Members are declared in creation order; C++ destroys them in reverse, which
+// is the order Vulkan needs (buffers and sets before the device, the device
+// before the instance, the instance before the loader).
+struct ProbeRunner::Impl {
+  vk::raii::Context context;  // Loads libvulkan; throws if it is missing.
+  vk::raii::Instance instance{nullptr};
+  vk::raii::PhysicalDevice physical_device{nullptr};
+  std::string device_name;
+  vk::PhysicalDeviceLimits limits;
+  vk::PhysicalDeviceMemoryProperties memory_properties;
+  run_detail::ShaderSupport shader_support;
+  std::uint32_t queue_family = 0;
+
+  vk::raii::Device device{nullptr};
+  vk::raii::Queue queue{nullptr};
+  vk::raii::CommandPool command_pool{nullptr};
+  vk::raii::CommandBuffer command_buffer{nullptr};
+  vk::raii::Fence fence{nullptr};
+  vk::raii::DescriptorSetLayout set_layout{nullptr};
+  vk::raii::PipelineLayout pipeline_layout{nullptr};
+  vk::raii::DescriptorPool descriptor_pool{nullptr};
+  vk::raii::DescriptorSet descriptor_set{nullptr};
+
+  // Grown on demand; `capacity` samples fit in both.
+  HostBuffer samples_buffer;
+  HostBuffer colors_buffer;
+  std::uint32_t capacity = 0;
+
+  // Set when the device can no longer be trusted (lost, or a dispatch that
+  // never finished): later runs fail with this instead of touching it.
+  std::optional<std::string> broken;
+  // The pipeline of a dispatch that timed out: still in use by the device, so
+  // it lives until the device is idle (in the destructor).
+  std::vector<vk::raii::Pipeline> in_flight_pipelines;
+  std::vector<vk::raii::ShaderModule> in_flight_modules;
+
+  ~Impl() {
+    // Nothing may be destroyed while the device still uses it.
+    if (*device) {
+      try {
+        device.waitIdle();
+      } catch (...) {  // NOLINT: a lost device is idle enough.
+      }
+    }
+  }
+
+  void open(const std::string& filter);
+  void ensure_capacity(std::uint32_t count);
+  std::vector<std::array<float, 3>> run(const std::vector<std::uint32_t>& spirv, const run_detail::ProbeShader& shader,
+                                        const std::vector<Sample>& samples);
+};
+
+void ProbeRunner::Impl::open(const std::string& filter) {
+  // Instance: Vulkan 1.1 at least, up to what the loader and these headers know.
+  if (context.getDispatcher()->vkEnumerateInstanceVersion == nullptr) {
+    throw std::runtime_error("the Vulkan loader only supports Vulkan 1.0; phongc needs a 1.1 loader");
+  }
+  const std::uint32_t loader_version = vk_call("vkEnumerateInstanceVersion", [&] {
+    return context.enumerateInstanceVersion();
+  });
+  if (loader_version < VK_API_VERSION_1_1) {
+    throw std::runtime_error(fmt::format("the Vulkan loader supports Vulkan {}; phongc needs 1.1",
+                                         version_text(loader_version)));
+  }
+  const std::uint32_t api_version =
+      std::min(VK_MAKE_API_VERSION(0, VK_API_VERSION_MAJOR(loader_version), VK_API_VERSION_MINOR(loader_version), 0),
+               VK_API_VERSION_1_3);
+
+  // Portability drivers (MoltenVK) are only listed when asked for; nothing else is needed.
+  const auto instance_extensions = vk_call("vkEnumerateInstanceExtensionProperties", [&] {
+    return context.enumerateInstanceExtensionProperties();
+  });
+  std::vector<const char*> enabled_instance_extensions;
+  vk::InstanceCreateFlags instance_flags;
+  if (has_extension(instance_extensions, VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
+    enabled_instance_extensions.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
+    instance_flags |= vk::InstanceCreateFlagBits::eEnumeratePortabilityKHR;
+  }
+  const vk::ApplicationInfo app_info("phongc", VK_MAKE_API_VERSION(0, 0, 1, 0), "phongc",
+                                     VK_MAKE_API_VERSION(0, 0, 1, 0), api_version);
+  try {
+    instance = vk::raii::Instance(context, vk::InstanceCreateInfo(instance_flags, &app_info, {}, enabled_instance_extensions));
+  } catch (const vk::SystemError& e) {
+    // The loader's answer when it finds no driver at all.
+    if (result_of(e) == vk::Result::eErrorIncompatibleDriver) throw VulkanFailure(kNoDevice, result_of(e));
+    throw VulkanFailure(fmt::format("vkCreateInstance failed: {}", vk::to_string(result_of(e))), result_of(e));
+  }
+
+  vk::raii::PhysicalDevices devices = vk_call("vkEnumeratePhysicalDevices", [&] {
+    return vk::raii::PhysicalDevices(instance);
+  });
+  if (devices.empty()) throw std::runtime_error(kNoDevice);
+
+  // Device: the first whose name contains the filter (any, without one).
+  std::vector<std::string> names;
+  for (auto& candidate : devices) {
+    const std::string name = candidate.getProperties().deviceName;
+    names.push_back(name);
+    if (!*physical_device && name.find(filter) != std::string::npos) {  // "" matches all.
+      physical_device = std::move(candidate);
+    }
+  }
+  if (!*physical_device) {
+    std::string available;
+    for (const auto& name : names) available += fmt::format("{}\"{}\"", available.empty() ? "" : ", ", name);
+    throw std::runtime_error(
+        fmt::format("no Vulkan device name contains \"{}\"; available devices: {}", filter, available));
+  }
+  const vk::PhysicalDeviceProperties properties = physical_device.getProperties();
+  device_name = properties.deviceName.data();
+  limits = properties.limits;
+  memory_properties = physical_device.getMemoryProperties();
+
+  const auto families = physical_device.getQueueFamilyProperties();
+  const auto family = std::find_if(families.begin(), families.end(), [](const vk::QueueFamilyProperties& f) {
+    return f.queueCount > 0 && (f.queueFlags & vk::QueueFlagBits::eCompute);
+  });
+  if (family == families.end()) {
+    throw std::runtime_error(fmt::format("Vulkan device \"{}\" has no compute queue", device_name));
+  }
+  queue_family = static_cast<std::uint32_t>(family - families.begin());
+
+  // Logical device: one compute queue; the 64/16-bit shader features a probe
+  // may use, where the device has them.
+  const vk::PhysicalDeviceFeatures available = physical_device.getFeatures();
+  vk::PhysicalDeviceFeatures features;
+  features.shaderFloat64 = available.shaderFloat64;
+  features.shaderInt64 = available.shaderInt64;
+  features.shaderInt16 = available.shaderInt16;
+  shader_support.vulkan_version = std::min(api_version, properties.apiVersion);
+  shader_support.float64 = available.shaderFloat64;
+  shader_support.int64 = available.shaderInt64;
+  shader_support.int16 = available.shaderInt16;
+
+  const auto device_extensions = vk_call("vkEnumerateDeviceExtensionProperties", [&] {
+    return physical_device.enumerateDeviceExtensionProperties();
+  });
+  std::vector<const char*> enabled_device_extensions;
+  // Required wherever it is offered (portability implementations).
+  constexpr const char* kPortabilitySubset = "VK_KHR_portability_subset";
+  if (has_extension(device_extensions, kPortabilitySubset)) enabled_device_extensions.push_back(kPortabilitySubset);
+
+  // maintenance4 (core in 1.3, supported by every 1.3 device): SPIR-V 1.6 from
+  // glslang always states the workgroup size with LocalSizeId, which needs it.
+  vk::PhysicalDeviceMaintenance4Features maintenance4;
+  if (shader_support.vulkan_version >= VK_API_VERSION_1_3) {
+    const auto supported = physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan13Features>();
+    shader_support.maintenance4 = supported.get<vk::PhysicalDeviceVulkan13Features>().maintenance4;
+    maintenance4.maintenance4 = shader_support.maintenance4;
+  }
+
+  const float priority = 1.0f;
+  const vk::DeviceQueueCreateInfo queue_info({}, queue_family, 1, &priority);
+  vk::DeviceCreateInfo device_info({}, queue_info, {}, enabled_device_extensions, &features);
+  if (shader_support.maintenance4) device_info.pNext = &maintenance4;
+  device = vk_call("vkCreateDevice", [&] { return vk::raii::Device(physical_device, device_info); });
+  queue = vk::raii::Queue(device, queue_family, 0);
+
+  command_pool = vk_call("vkCreateCommandPool", [&] {
+    return vk::raii::CommandPool(
+        device, vk::CommandPoolCreateInfo(vk::CommandPoolCreateFlagBits::eResetCommandBuffer, queue_family));
+  });
+  command_buffer = vk_call("vkAllocateCommandBuffers", [&] {
+    vk::raii::CommandBuffers buffers(device,
+                                     vk::CommandBufferAllocateInfo(*command_pool, vk::CommandBufferLevel::ePrimary, 1));
+    return std::move(buffers.front());
+  });
+  fence = vk_call("vkCreateFence", [&] { return vk::raii::Fence(device, vk::FenceCreateInfo()); });
+
+  // The layouts are the ABI, so they do not depend on the shader.
+  const std::array<vk::DescriptorSetLayoutBinding, 2> bindings{{
+      {probe_abi::kSamplesBinding, vk::DescriptorType::eStorageBuffer, 1, vk::ShaderStageFlagBits::eCompute},
+      {probe_abi::kColorsBinding, vk::DescriptorType::eStorageBuffer, 1, vk::ShaderStageFlagBits::eCompute},
+  }};
+  set_layout = vk_call("vkCreateDescriptorSetLayout", [&] {
+    return vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+  });
+  const vk::PushConstantRange push_range(vk::ShaderStageFlagBits::eCompute, 0, sizeof(PushConstants));
+  pipeline_layout = vk_call("vkCreatePipelineLayout", [&] {
+    return vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *set_layout, push_range));
+  });
+  const vk::DescriptorPoolSize pool_size(vk::DescriptorType::eStorageBuffer, 2);
+  descriptor_pool = vk_call("vkCreateDescriptorPool", [&] {
+    // FreeDescriptorSet: the RAII set frees itself.
+    return vk::raii::DescriptorPool(
+        device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, pool_size));
+  });
+  descriptor_set = vk_call("vkAllocateDescriptorSets", [&] {
+    vk::raii::DescriptorSets sets(device, vk::DescriptorSetAllocateInfo(*descriptor_pool, *set_layout));
+    return std::move(sets.front());
+  });
+}
+
+// Called only when no dispatch is pending (the previous run waited on its
+// fence), so the old buffers and the descriptor set may be replaced.
+void ProbeRunner::Impl::ensure_capacity(std::uint32_t count) {
+  if (count <= capacity) return;
+  // Grow geometrically so a rising series of runs does not reallocate each time,
+  // but never past what one dispatch can address.
+  const std::uint64_t limit = std::min<std::uint64_t>(
+      {std::uint64_t{kWorkgroupSize} * limits.maxComputeWorkGroupCount[0],
+       limits.maxStorageBufferRange / sizeof(SampleRecord), std::numeric_limits<std::uint32_t>::max()});
+  const auto grown = static_cast<std::uint32_t>(
+      std::max<std::uint64_t>(count, std::min<std::uint64_t>(std::uint64_t{capacity} * 2, limit)));
+  const std::uint32_t new_capacity = std::max<std::uint32_t>(grown, 1024);
+
+  // Build both before replacing either, so a failed allocation leaves the old pair intact.
+  HostBuffer new_samples = create_host_buffer(device, memory_properties, vk::DeviceSize{new_capacity} * sizeof(SampleRecord));
+  HostBuffer new_colors = create_host_buffer(device, memory_properties, vk::DeviceSize{new_capacity} * 4 * sizeof(float),
+                                            vk::MemoryPropertyFlagBits::eHostCached);  // Read back by the host.
+
+  const vk::DescriptorBufferInfo samples_info(*new_samples.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo colors_info(*new_colors.buffer, 0, VK_WHOLE_SIZE);
+  const std::array<vk::WriteDescriptorSet, 2> writes{{
+      {*descriptor_set, probe_abi::kSamplesBinding, 0, vk::DescriptorType::eStorageBuffer, nullptr, samples_info},
+      {*descriptor_set, probe_abi::kColorsBinding, 0, vk::DescriptorType::eStorageBuffer, nullptr, colors_info},
+  }};
+  device.updateDescriptorSets(writes, nullptr);
+
+  samples_buffer = std::move(new_samples);
+  colors_buffer = std::move(new_colors);
+  capacity = new_capacity;
+}
+
+std::vector<std::array<float, 3>> ProbeRunner::Impl::run(const std::vector<std::uint32_t>& spirv,
+                                                         const run_detail::ProbeShader& shader,
+                                                         const std::vector<Sample>& samples) {
+  const auto count = static_cast<std::uint32_t>(samples.size());  // Range checked by the caller.
+  ensure_capacity(count);
+
+  // Upload: one SampleRecord per sample, w = 0; colours preset to "unwritten".
+  auto* records = static_cast<unsigned char*>(samples_buffer.mapped);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const Sample& s = samples[i];
+    const SampleRecord record{{s.position[0], s.position[1], s.position[2], 0.0f},
+                              {s.normal[0], s.normal[1], s.normal[2], 0.0f},
+                              {s.color[0], s.color[1], s.color[2], 0.0f}};
+    std::memcpy(records + std::size_t{i} * sizeof(SampleRecord), &record, sizeof record);
+  }
+  auto* colors = static_cast<std::uint32_t*>(colors_buffer.mapped);
+  std::fill(colors, colors + std::size_t{count} * 4, kUnwrittenBits);
+
+  // The pipeline is per shader; everything it binds to is cached.
+  vk::raii::ShaderModule module = vk_call("vkCreateShaderModule", [&] {
+    return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, spirv));
+  });
+  vk::raii::Pipeline pipeline = vk_call("vkCreateComputePipelines", [&] {
+    const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *module,
+                                                  shader.entry_point.c_str());
+    return vk::raii::Pipeline(device, nullptr, vk::ComputePipelineCreateInfo({}, stage, *pipeline_layout));
+  });
+
+  vk_call("vkResetCommandBuffer", [&] { command_buffer.reset(); });
+  vk_call("vkBeginCommandBuffer", [&] {
+    command_buffer.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+  });
+  command_buffer.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
+  command_buffer.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline_layout, 0, *descriptor_set, nullptr);
+  const PushConstants push{count};
+  command_buffer.pushConstants<PushConstants>(*pipeline_layout, vk::ShaderStageFlagBits::eCompute, 0, push);
+  command_buffer.dispatch((count + kWorkgroupSize - 1) / kWorkgroupSize, 1, 1);
+  // Shader writes must be visible to the host read below. (Host writes above
+  // are made visible to the device by the submission itself.)
+  const vk::MemoryBarrier to_host(vk::AccessFlagBits::eShaderWrite, vk::AccessFlagBits::eHostRead);
+  command_buffer.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader, vk::PipelineStageFlagBits::eHost, {},
+                                 to_host, nullptr, nullptr);
+  vk_call("vkEndCommandBuffer", [&] { command_buffer.end(); });
+
+  vk_call("vkResetFences", [&] { device.resetFences(*fence); });
+  const vk::CommandBuffer submitted = *command_buffer;
+  vk_call("vkQueueSubmit", [&] { queue.submit(vk::SubmitInfo({}, {}, submitted), *fence); });
+  const vk::Result waited = vk_call("vkWaitForFences", [&] {
+    return device.waitForFences(*fence, VK_TRUE, kFenceTimeoutNs);
+  });
+  if (waited != vk::Result::eSuccess) {
+    // Still running: keep what it uses alive and stop using this device.
+    in_flight_pipelines.push_back(std::move(pipeline));
+    in_flight_modules.push_back(std::move(module));
+    broken = fmt::format("a probe dispatch did not finish within {} s on \"{}\" ({})", kFenceTimeoutNs / 1000000000,
+                         device_name, vk::to_string(waited));
+    throw std::runtime_error(*broken);
+  }
+
+  // Read back rgb, in order.
+  std::vector<std::array<float, 3>> result(count);
+  std::uint32_t unwritten = 0;
+  std::uint32_t first_unwritten = 0;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    std::array<std::uint32_t, 4> bits{};
+    std::memcpy(bits.data(), colors + std::size_t{i} * 4, sizeof bits);
+    if (bits[0] == kUnwrittenBits && bits[1] == kUnwrittenBits && bits[2] == kUnwrittenBits &&
+        bits[3] == kUnwrittenBits) {
+      if (unwritten++ == 0) first_unwritten = i;
+    }
+    std::memcpy(result[i].data(), bits.data(), sizeof result[i]);
+  }
+  if (unwritten != 0) {
+    throw std::runtime_error(fmt::format(
+        "the probe wrote no colour for {} of {} samples (first: sample {}); it must write colors[i] for every i < count",
+        unwritten, count, first_unwritten));
+  }
+  return result;
+}
+
+ProbeRunner::ProbeRunner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ProbeRunner::~ProbeRunner() = default;
+
+const std::string& ProbeRunner::device_name() const { return impl_->device_name; }
+
+Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open(const std::string& device_filter) {
+  std::unique_ptr<Impl> impl;
+  try {
+    impl = std::make_unique<Impl>();
+  } catch (const std::exception& e) {
+    return internal_error(
+        fmt::format("cannot load the Vulkan loader ({}); install libvulkan1 and mesa-vulkan-drivers", e.what()));
+  } catch (...) {
+    return internal_error("cannot load the Vulkan loader; install libvulkan1 and mesa-vulkan-drivers");
+  }
+  try {
+    impl->open(device_filter);
+  } catch (const std::exception& e) {
+    return internal_error(e.what());
+  } catch (...) {
+    return internal_error("opening the Vulkan device failed with an unknown exception");
+  }
+  return std::unique_ptr<ProbeRunner>(new ProbeRunner(std::move(impl)));
+}
+
+Result<std::vector<std::array<float, 3>>> ProbeRunner::run(const std::vector<std::uint32_t>& spirv,
+                                                           const std::vector<Sample>& samples) {
+  Impl& impl = *impl_;
+  try {
+    if (impl.broken) return internal_error("the Vulkan runner is unusable after an earlier failure: " + *impl.broken);
+
+    auto shader = run_detail::check_probe_spirv(spirv, impl.shader_support);
+    if (!shader) return shader.errors();
+
+    if (samples.empty()) return std::vector<std::array<float, 3>>{};
+    const std::uint64_t max_groups = impl.limits.maxComputeWorkGroupCount[0];
+    const std::uint64_t max_samples = std::min<std::uint64_t>(
+        {max_groups * kWorkgroupSize, impl.limits.maxStorageBufferRange / sizeof(SampleRecord),
+         std::numeric_limits<std::uint32_t>::max()});
+    if (samples.size() > max_samples) {
+      return internal_error(fmt::format(
+          "{} samples do not fit one probe dispatch on \"{}\": it takes at most {} (maxComputeWorkGroupCount[0] = {} "
+          "workgroups of {}; maxStorageBufferRange = {} bytes of {}-byte SampleRecords); split the sample set",
+          samples.size(), impl.device_name, max_samples, max_groups, kWorkgroupSize, impl.limits.maxStorageBufferRange,
+          sizeof(SampleRecord)));
+    }
+    return impl.run(spirv, *shader, samples);
+  } catch (const VulkanFailure& e) {
+    if (e.result == vk::Result::eErrorDeviceLost) impl.broken = e.what();
+    return internal_error(e.what());
+  } catch (const std::exception& e) {
+    return internal_error(e.what());
+  } catch (...) {
+    return internal_error("running the probe failed with an unknown exception");
+  }
+}
+
+}  // namespace phongc

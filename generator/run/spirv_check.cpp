@@ -1,0 +1,214 @@
+#include "run/spirv_check.h"
+
+#include <fmt/format.h>
+#include <spirv-tools/libspirv.hpp>
+#include <vulkan/vulkan_core.h>
+
+#include <array>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <utility>
+
+#include "common/probe_abi.h"
+
+namespace phongc::run_detail {
+namespace {
+
+// The few SPIR-V enumerants the walk needs (SPIR-V 1.6 spec, section 3),
+// spelled out so the run stage does not depend on a compiler's headers.
+constexpr std::uint32_t kMagic = 0x07230203;
+constexpr std::uint32_t kHeaderWords = 5;
+constexpr std::uint32_t kOpCapability = 17;
+constexpr std::uint32_t kOpEntryPoint = 15;
+constexpr std::uint32_t kOpExecutionMode = 16;
+constexpr std::uint32_t kOpExecutionModeId = 331;
+constexpr std::uint32_t kOpDecorate = 71;
+constexpr std::uint32_t kOpConstant = 43;
+constexpr std::uint32_t kOpConstantComposite = 44;
+constexpr std::uint32_t kOpSpecConstant = 50;
+constexpr std::uint32_t kOpSpecConstantComposite = 51;
+constexpr std::uint32_t kExecutionModelGLCompute = 5;
+constexpr std::uint32_t kExecutionModeLocalSize = 17;
+constexpr std::uint32_t kExecutionModeLocalSizeId = 38;
+constexpr std::uint32_t kDecorationBuiltIn = 11;
+constexpr std::uint32_t kBuiltInWorkgroupSize = 25;
+constexpr std::uint32_t kCapabilityFloat64 = 10;
+constexpr std::uint32_t kCapabilityInt64 = 11;
+constexpr std::uint32_t kCapabilityInt16 = 22;
+
+Diagnostic invalid(const std::string& message) { return internal_error("invalid probe SPIR-V: " + message); }
+
+// A literal string starting at words[first], bounded by `end` (exclusive).
+std::optional<std::string> literal_string(const std::vector<std::uint32_t>& words, std::size_t first,
+                                          std::size_t end) {
+  std::string text;
+  for (std::size_t i = first; i < end; ++i) {
+    for (int byte = 0; byte < 4; ++byte) {
+      const char c = static_cast<char>((words[i] >> (8 * byte)) & 0xffu);
+      if (c == '\0') return text;
+      text.push_back(c);
+    }
+  }
+  return std::nullopt;  // Not terminated inside the instruction.
+}
+
+// Highest SPIR-V version (major << 16 | minor << 8) each Vulkan version accepts
+// without extensions, and the validator environment for it.
+std::pair<std::uint32_t, spv_target_env> spirv_for_vulkan(std::uint32_t vulkan_version) {
+  const std::uint32_t minor = VK_API_VERSION_MINOR(vulkan_version);
+  if (VK_API_VERSION_MAJOR(vulkan_version) > 1 || minor >= 3) return {0x00010600, SPV_ENV_VULKAN_1_3};
+  if (minor == 2) return {0x00010500, SPV_ENV_VULKAN_1_2};
+  if (minor == 1) return {0x00010300, SPV_ENV_VULKAN_1_1};
+  return {0x00010000, SPV_ENV_VULKAN_1_0};
+}
+
+std::string version_text(std::uint32_t spirv_version) {
+  return fmt::format("{}.{}", (spirv_version >> 16) & 0xffu, (spirv_version >> 8) & 0xffu);
+}
+
+struct EntryPoint {
+  std::uint32_t id = 0;
+  std::string name;
+};
+
+}  // namespace
+
+Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support) {
+  if (spirv.empty()) return invalid("the module is empty");
+  if (spirv[0] != kMagic) {
+    return invalid(fmt::format("word 0 is {:#010x}, not the SPIR-V magic number {:#010x}{}", spirv[0], kMagic,
+                               spirv[0] == 0x03022307 ? " (the module is byte-swapped)" : ""));
+  }
+  if (spirv.size() <= kHeaderWords) {
+    return invalid(fmt::format("{} words is too short: the header alone is {} words and a module needs instructions",
+                               spirv.size(), kHeaderWords));
+  }
+
+  // Walk the instruction stream once, collecting what the ABI checks need.
+  std::vector<EntryPoint> entry_points;
+  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> local_sizes;     // entry id -> size
+  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> local_size_ids;  // entry id -> ids
+  std::optional<std::uint32_t> workgroup_size_id;  // Decorated BuiltIn WorkgroupSize: overrides the modes.
+  std::map<std::uint32_t, std::uint32_t> scalar_constants;                 // id -> 32-bit value
+  std::map<std::uint32_t, std::vector<std::uint32_t>> composite_constants;  // id -> constituent ids
+  std::vector<std::uint32_t> capabilities;
+  for (std::size_t at = kHeaderWords; at < spirv.size();) {
+    const std::uint32_t opcode = spirv[at] & 0xffffu;
+    const std::uint32_t count = spirv[at] >> 16;
+    if (count == 0 || count > spirv.size() - at) {
+      return invalid(fmt::format("the instruction at word {} (opcode {}) has word count {}, but {} words remain", at,
+                                 opcode, count, spirv.size() - at));
+    }
+    const std::size_t end = at + count;
+    if (opcode == kOpCapability && count >= 2) {
+      capabilities.push_back(spirv[at + 1]);
+    } else if (opcode == kOpEntryPoint && count >= 4) {
+      if (spirv[at + 1] == kExecutionModelGLCompute) {
+        auto name = literal_string(spirv, at + 3, end);
+        if (!name) return invalid(fmt::format("the OpEntryPoint at word {} has an unterminated name", at));
+        entry_points.push_back({spirv[at + 2], std::move(*name)});
+      }
+    } else if ((opcode == kOpExecutionMode || opcode == kOpExecutionModeId) && count == 6) {
+      const std::array<std::uint32_t, 3> operands{spirv[at + 3], spirv[at + 4], spirv[at + 5]};
+      if (opcode == kOpExecutionMode && spirv[at + 2] == kExecutionModeLocalSize) {
+        local_sizes.push_back({spirv[at + 1], operands});
+      } else if (opcode == kOpExecutionModeId && spirv[at + 2] == kExecutionModeLocalSizeId) {
+        local_size_ids.push_back({spirv[at + 1], operands});
+      }
+    } else if (opcode == kOpDecorate && count >= 4 && spirv[at + 2] == kDecorationBuiltIn &&
+               spirv[at + 3] == kBuiltInWorkgroupSize) {
+      workgroup_size_id = spirv[at + 1];
+    } else if ((opcode == kOpConstant || opcode == kOpSpecConstant) && count == 4) {
+      scalar_constants[spirv[at + 2]] = spirv[at + 3];  // Spec constants: the runner specialises nothing.
+    } else if ((opcode == kOpConstantComposite || opcode == kOpSpecConstantComposite) && count >= 3) {
+      composite_constants[spirv[at + 2]].assign(spirv.begin() + static_cast<std::ptrdiff_t>(at + 3),
+                                                spirv.begin() + static_cast<std::ptrdiff_t>(end));
+    }
+    at = end;
+  }
+  // The value of a 32-bit integer constant, if `id` is one.
+  const auto constant = [&scalar_constants](std::uint32_t id) -> std::optional<std::uint32_t> {
+    const auto it = scalar_constants.find(id);
+    if (it == scalar_constants.end()) return std::nullopt;
+    return it->second;
+  };
+
+  // Version: the device must accept it (this is also the validator's environment).
+  const std::uint32_t version = spirv[1];
+  const auto [max_version, env] = spirv_for_vulkan(support.vulkan_version);
+  if ((version & 0xff0000ffu) != 0 || version < 0x00010000) {
+    return invalid(fmt::format("word 1 ({:#010x}) is not a SPIR-V version", version));
+  }
+  if (version > max_version) {
+    return invalid(fmt::format("SPIR-V {} needs a newer Vulkan than the device's {}.{}, which takes SPIR-V {} at most",
+                               version_text(version), VK_API_VERSION_MAJOR(support.vulkan_version),
+                               VK_API_VERSION_MINOR(support.vulkan_version), version_text(max_version)));
+  }
+
+  // Full validation, so nothing malformed reaches the driver's compiler.
+  std::vector<std::string> messages;
+  spvtools::SpirvTools tools(env);
+  tools.SetMessageConsumer([&messages](spv_message_level_t level, const char*, const spv_position_t& position,
+                                       const char* message) {
+    if (level <= SPV_MSG_ERROR && messages.size() < 5) {
+      messages.push_back(fmt::format("word {}: {}", position.index, message ? message : "(no message)"));
+    }
+  });
+  if (!tools.Validate(spirv)) {
+    std::string text = "SPIRV-Tools validation failed";
+    for (const auto& m : messages) text += "\n  " + m;
+    return invalid(text);
+  }
+
+  // The ABI: one GLCompute entry point ("main" when there are several) whose
+  // workgroup is kWorkgroupSize x 1 x 1.
+  if (entry_points.empty()) return invalid("no GLCompute entry point (is this a compute shader?)");
+  const EntryPoint* entry = &entry_points.front();
+  for (const auto& e : entry_points) {
+    if (e.name == "main") entry = &e;
+  }
+  for (const auto& [id, ids] : local_size_ids) {
+    if (id == entry->id && !support.maintenance4) {
+      return invalid("the LocalSizeId execution mode needs the maintenance4 feature, which the device lacks");
+    }
+  }
+
+  // The workgroup size in effect: the WorkgroupSize built-in wins over the
+  // execution modes; LocalSizeId names constants. Sizes that cannot be
+  // resolved here are left to the driver.
+  std::optional<std::array<std::uint32_t, 3>> size;
+  for (const auto& [id, literal] : local_sizes) {
+    if (id == entry->id) size = literal;
+  }
+  for (const auto& [id, ids] : local_size_ids) {
+    if (id != entry->id) continue;
+    const auto x = constant(ids[0]), y = constant(ids[1]), z = constant(ids[2]);
+    if (x && y && z) size = std::array<std::uint32_t, 3>{*x, *y, *z};
+  }
+  if (workgroup_size_id) {
+    const auto it = composite_constants.find(*workgroup_size_id);
+    if (it != composite_constants.end() && it->second.size() == 3) {
+      const auto x = constant(it->second[0]), y = constant(it->second[1]), z = constant(it->second[2]);
+      if (x && y && z) size = std::array<std::uint32_t, 3>{*x, *y, *z};
+    }
+  }
+  constexpr std::array<std::uint32_t, 3> kExpected{probe_abi::kWorkgroupSize, 1, 1};
+  if (size && *size != kExpected) {
+    return invalid(fmt::format("entry point \"{}\" has local size {}x{}x{}; probe_abi requires {}x1x1", entry->name,
+                               (*size)[0], (*size)[1], (*size)[2], probe_abi::kWorkgroupSize));
+  }
+
+  // Capabilities that need a device feature the runner could not enable.
+  for (const std::uint32_t capability : capabilities) {
+    const char* missing = nullptr;
+    if (capability == kCapabilityFloat64 && !support.float64) missing = "Float64 (shaderFloat64)";
+    if (capability == kCapabilityInt64 && !support.int64) missing = "Int64 (shaderInt64)";
+    if (capability == kCapabilityInt16 && !support.int16) missing = "Int16 (shaderInt16)";
+    if (missing) return invalid(fmt::format("the module declares capability {}, which the device does not support", missing));
+  }
+
+  return ProbeShader{entry->name};
+}
+
+}  // namespace phongc::run_detail

@@ -1,0 +1,1 @@
+phongc_test(test_compile SOURCES compile_test.cpp LIBS phongc_compile)

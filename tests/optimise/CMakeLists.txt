@@ -1,0 +1,1 @@
+phongc_test(test_optimise SOURCES optimise_test.cpp LIBS phongc_optimise phongc_compile)
