@@ -39,11 +39,8 @@ std::string make_escaped(const std::string& path) {
 int build(const BuildArguments& args) {
   auto scene = load_scene_or_report(args.scene);
   if (!scene) return kInvalidInput;
-  auto plan = analyse(*scene);
-  if (!plan) {
-    report(plan.errors());
-    return kInvalidInput;
-  }
+  auto plan = analyse_or_report(*scene);
+  if (!plan) return kInvalidInput;
   const ShaderStage stage = args.stage == "comp" ? ShaderStage::Compute : ShaderStage::Fragment;
   auto shader = build_shader(*plan, stage, args.flags.options());
   if (!shader) {
@@ -69,7 +66,7 @@ int build(const BuildArguments& args) {
 void add_build_command(CLI::App& app, int& status) {
   auto args = std::make_shared<BuildArguments>();
   CLI::App* command = app.add_subcommand("build", "Generate, compile, optimise and validate one shader");
-  command->add_option("scene", args->scene, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
+  add_scene_argument(*command, args->scene);
   command->add_option("-o,--output", args->output, "SPIR-V output file")->required();
   command->add_option("--glsl", args->glsl, "Also write the generated GLSL here");
   command->add_option("--stage", args->stage, "Which shader: frag (default) or comp (the probe)")

@@ -21,18 +21,15 @@ struct CheckArguments {
 int check_one(const std::string& path, ProbeRunner& runner, const BuildOptions& options) {
   auto scene = load_scene_or_report(path);
   if (!scene) return kInvalidInput;
-  auto plan = analyse(*scene);
-  if (!plan) {
-    report(plan.errors());
-    return kInvalidInput;
-  }
+  auto plan = analyse_or_report(*scene);
+  if (!plan) return kInvalidInput;
   // The fragment shader is not run (the probe runs the same function), but it
   // must compile and validate like the probe.
   if (auto fragment = build_shader(*plan, ShaderStage::Fragment, options); !fragment) {
     report(fragment.errors());
     return kInternalError;
   }
-  auto result = verify(*scene, sample_spread(*scene), runner, options);
+  auto result = verify(*scene, *plan, sample_spread(*scene), runner, options);
   if (!result) {
     report(result.errors());
     return status_for(result.errors());

@@ -19,11 +19,8 @@ struct ExplainArguments {
 int explain(const ExplainArguments& args) {
   auto scene = load_scene_or_report(args.scene);
   if (!scene) return kInvalidInput;
-  auto plan = analyse(*scene);
-  if (!plan) {
-    report(plan.errors());
-    return kInvalidInput;
-  }
+  auto plan = analyse_or_report(*scene);
+  if (!plan) return kInvalidInput;
   if (args.json) {
     nlohmann::json decisions = nlohmann::json::array();
     for (const auto& d : plan->decisions)
@@ -41,7 +38,7 @@ int explain(const ExplainArguments& args) {
 void add_explain_command(CLI::App& app, int& status) {
   auto args = std::make_shared<ExplainArguments>();
   CLI::App* command = app.add_subcommand("explain", "Print what the shader computes for a scene, and why");
-  command->add_option("scene", args->scene, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
+  add_scene_argument(*command, args->scene);
   command->add_flag("--json", args->json, "Print JSON");
   command->callback([args, &status] { status = explain(*args); });
 }

@@ -36,13 +36,15 @@ int run(const RunArguments& args) {
     return kInvalidInput;
   }
   if (samples->camera) scene->camera = *samples->camera;
+  auto plan = analyse_or_report(*scene);
+  if (!plan) return kInvalidInput;
 
   auto runner = ProbeRunner::open(args.device);
   if (!runner) {
     report(runner.errors());
     return kCheckFailed;
   }
-  auto result = verify(*scene, samples->samples, **runner, args.flags.options());
+  auto result = verify(*scene, *plan, samples->samples, **runner, args.flags.options());
   if (!result) {
     report(result.errors());
     return status_for(result.errors());
@@ -63,7 +65,7 @@ int run(const RunArguments& args) {
 void add_run_command(CLI::App& app, int& status) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* command = app.add_subcommand("run", "Run the scene's probe over samples on Vulkan; print JSON");
-  command->add_option("scene", args->scene, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
+  add_scene_argument(*command, args->scene);
   command->add_option("--samples", args->samples, "Samples file (JSON)")->required()->check(CLI::ExistingFile);
   command->add_option("--device", args->device, "Use the first Vulkan device whose name contains this");
   args->flags.add_to(*command);

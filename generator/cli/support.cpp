@@ -20,6 +20,19 @@ std::optional<Scene> load_scene_or_report(const std::string& path) {
   return std::move(*scene);
 }
 
+std::optional<Plan> analyse_or_report(const Scene& scene) {
+  auto plan = analyse(scene);
+  if (!plan) {
+    report(plan.errors());
+    return std::nullopt;
+  }
+  return std::move(*plan);
+}
+
+CLI::Option* add_scene_argument(CLI::App& command, std::string& path) {
+  return command.add_option("scene", path, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
+}
+
 int status_for(const std::vector<Diagnostic>& diagnostics) {
   const bool about_input = std::any_of(diagnostics.begin(), diagnostics.end(),
                                        [](const Diagnostic& d) { return d.pointer.has_value(); });

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "analyse/plan.h"
 #include "common/diagnostic.h"
 #include "pipeline/pipeline.h"
 #include "scene/scene.h"
@@ -25,6 +26,12 @@ void report(const std::vector<Diagnostic>& diagnostics);
 
 // Loads and checks a scene, reporting errors; nullopt when it is refused.
 std::optional<Scene> load_scene_or_report(const std::string& path);
+
+// The analysis, reporting errors; nullopt when it refuses the scene.
+std::optional<Plan> analyse_or_report(const Scene& scene);
+
+// The positional SCENE.json argument every subcommand takes.
+CLI::Option* add_scene_argument(CLI::App& command, std::string& path);
 
 // Status for a failure of a stage after loading: an internal error unless the
 // diagnostics are about the input (they then carry a pointer).

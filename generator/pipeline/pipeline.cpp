@@ -18,11 +18,9 @@ Result<BuiltShader> build_shader(const Plan& plan, ShaderStage stage, const Buil
   return BuiltShader{stage, std::move(*glsl), std::move(*optimised)};
 }
 
-Result<Verification> verify(const Scene& scene, const std::vector<Sample>& samples, ProbeRunner& runner,
-                            const BuildOptions& options) {
-  auto plan = analyse(scene);
-  if (!plan) return plan.errors();
-  auto probe = build_shader(*plan, ShaderStage::Compute, options);
+Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
+                            ProbeRunner& runner, const BuildOptions& options) {
+  auto probe = build_shader(plan, ShaderStage::Compute, options);
   if (!probe) return probe.errors();
   auto colors = runner.run(probe->spirv, samples);
   if (!colors) return colors.errors();

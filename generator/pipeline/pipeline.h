@@ -39,9 +39,10 @@ struct Verification {
   Comparison comparison;
 };
 
-// Builds the probe for `scene`, runs it over `samples` and compares it with
-// the double reference evaluated at the values the shader holds.
-Result<Verification> verify(const Scene& scene, const std::vector<Sample>& samples, ProbeRunner& runner,
-                            const BuildOptions& options);
+// Builds the probe for `plan`, runs it over `samples` and compares it with
+// the double reference of `scene` (the plan's source), evaluated at the
+// values the shader holds.
+Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
+                            ProbeRunner& runner, const BuildOptions& options);
 
 }  // namespace phongc

@@ -38,7 +38,9 @@ class Example : public ::testing::TestWithParam<std::string> {};
 TEST_P(Example, ProbeMatchesReferenceOnTheSpread) {
   auto scene = load_scene_file(fs::path(PHONGC_SOURCE_DIR) / "examples" / (GetParam() + ".json"));
   ASSERT_TRUE(scene.ok()) << format(scene.errors());
-  auto result = verify(*scene, sample_spread(*scene), runner(), BuildOptions{});
+  auto plan = analyse(*scene);
+  ASSERT_TRUE(plan.ok()) << format(plan.errors());
+  auto result = verify(*scene, *plan, sample_spread(*scene), runner(), BuildOptions{});
   ASSERT_TRUE(result.ok()) << format(result.errors());
   const Comparison& c = result->comparison;
   EXPECT_EQ(c.non_finite, 0u);
@@ -51,10 +53,12 @@ TEST_P(Example, ProbeMatchesReferenceOnTheSpread) {
 TEST_P(Example, EveryOptimisationLevelAndTargetAgrees) {
   auto scene = load_scene_file(fs::path(PHONGC_SOURCE_DIR) / "examples" / (GetParam() + ".json"));
   ASSERT_TRUE(scene.ok());
+  auto plan = analyse(*scene);
+  ASSERT_TRUE(plan.ok());
   const auto samples = sample_spread(*scene);
   for (auto level : {OptimisationLevel::None, OptimisationLevel::Size}) {
     for (auto env : {TargetEnv::Vulkan1_0, TargetEnv::Vulkan1_3}) {
-      auto result = verify(*scene, samples, runner(), BuildOptions{env, level});
+      auto result = verify(*scene, *plan, samples, runner(), BuildOptions{env, level});
       ASSERT_TRUE(result.ok()) << format(result.errors());
       EXPECT_TRUE(result->comparison.passed());
     }
