@@ -11,6 +11,10 @@ inline constexpr std::uint32_t kWorkgroupSize = 64;
 // Set 0. Both are std430 storage buffers.
 inline constexpr std::uint32_t kSamplesBinding = 0;  // readonly: SampleRecord[count]
 inline constexpr std::uint32_t kColorsBinding = 1;   // writeonly: vec4[count], rgb = FragColor, a = 1
+// Uniform buffer (std140) with the scene's run-time values, for shaders built
+// with values at run time (and the uber-shader); unused by fully baked ones.
+// The same set and binding in the fragment shader.
+inline constexpr std::uint32_t kValuesBinding = 2;
 
 // One sample as the probe reads it: three vec4 (w unused), so std430 and C++
 // agree without padding rules.
