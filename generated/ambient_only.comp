@@ -23,8 +23,8 @@ layout(push_constant) uniform Probe {
     uint count;
 };
 
-// The Phong model of phongc's README, specialised for one scene: every
-// constant is baked in, and terms the scene does not need are not here.
+// The Phong model of phongc's README, specialised for one scene: constants
+// are baked in, and terms the scene does not need are not here.
 
 // The unit vector along v, or the zero vector when v is zero. Dividing by the
 // largest component first keeps dot(u, u) in [1, 3]: no fp32 underflow or
@@ -38,8 +38,8 @@ vec3 phongc_normalize(vec3 v) {
     return u * inversesqrt(dot(u, u));
 }
 
-
-vec3 phongc_lighting(vec3 position, vec3 normal) {
+// I, the illumination, before the surface colour.
+vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.36, 0.315, 0.27);
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
@@ -47,11 +47,14 @@ vec3 phongc_lighting(vec3 position, vec3 normal) {
         return I;
     }
 
-
-
     return I;
 }
 
+vec3 phongc_lighting(vec3 position, vec3 normal) {
+    vec3 I = phongc_illumination(position, normal);
+
+    return I;
+}
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

@@ -23,8 +23,8 @@ layout(push_constant) uniform Probe {
     uint count;
 };
 
-// The Phong model of phongc's README, specialised for one scene: every
-// constant is baked in, and terms the scene does not need are not here.
+// The Phong model of phongc's README, specialised for one scene: constants
+// are baked in, and terms the scene does not need are not here.
 
 // The unit vector along v, or the zero vector when v is zero. Dividing by the
 // largest component first keeps dot(u, u) in [1, 3]: no fp32 underflow or
@@ -38,8 +38,8 @@ vec3 phongc_normalize(vec3 v) {
     return u * inversesqrt(dot(u, u));
 }
 
-
-vec3 phongc_lighting(vec3 position, vec3 normal) {
+// I, the illumination, before the surface colour.
+vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.007, 0.021, 0.0315);
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
@@ -59,8 +59,8 @@ vec3 phongc_lighting(vec3 position, vec3 normal) {
         const vec3 S = vec3(-1.0, -0.0, -0.0);
         float SN = dot(S, N);
         I += max(SN, 0.0) * vec3(0.03, 0.09, 0.135);
-
     }
+
     // point light 0
     {
         vec3 d = vec3(0.0, 3.0, 0.0) - position;
@@ -71,9 +71,15 @@ vec3 phongc_lighting(vec3 position, vec3 normal) {
         lit += vec3(0.01, 0.03, 0.045);
         I += lit / max(dot(d, d), 1.0);
     }
+
     return I;
 }
 
+vec3 phongc_lighting(vec3 position, vec3 normal) {
+    vec3 I = phongc_illumination(position, normal);
+
+    return I;
+}
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

@@ -5,11 +5,10 @@
 layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
 
-
 layout(location = 0) out vec4 FragColor;
 
-// The Phong model of phongc's README, specialised for one scene: every
-// constant is baked in, and terms the scene does not need are not here.
+// The Phong model of phongc's README, specialised for one scene: constants
+// are baked in, and terms the scene does not need are not here.
 
 // The unit vector along v, or the zero vector when v is zero. Dividing by the
 // largest component first keeps dot(u, u) in [1, 3]: no fp32 underflow or
@@ -26,10 +25,17 @@ vec3 phongc_normalize(vec3 v) {
 // max(R.V, 0)^shininess, R being S mirrored about N.
 float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
     vec3 R = 2.0 * SN * N - S;
-    return pow(max(dot(R, V), 0.0), 32.0);
+    float x = max(dot(R, V), 0.0);
+    float x2 = x * x;
+    float x4 = x2 * x2;
+    float x8 = x4 * x4;
+    float x16 = x8 * x8;
+    float x32 = x16 * x16;
+    return x32;
 }
 
-vec3 phongc_lighting(vec3 position, vec3 normal) {
+// I, the illumination, before the surface colour.
+vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.012);
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
@@ -44,6 +50,7 @@ vec3 phongc_lighting(vec3 position, vec3 normal) {
         I += max(SN, 0.0) * vec3(0.7, 0.6, 0.5);
         I += phongc_specular(S, N, SN, V) * vec3(0.5);
     }
+
     // point light 0
     {
         vec3 d = vec3(2.0) - position;
@@ -54,9 +61,15 @@ vec3 phongc_lighting(vec3 position, vec3 normal) {
         lit += phongc_specular(S, N, SN, V) * vec3(1.0);
         I += lit / max(dot(d, d), 1.0);
     }
+
     return I;
 }
 
+vec3 phongc_lighting(vec3 position, vec3 normal) {
+    vec3 I = phongc_illumination(position, normal);
+
+    return I;
+}
 
 void main() {
     FragColor = vec4(phongc_lighting(v_position, v_normal), 1.0);

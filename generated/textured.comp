@@ -23,8 +23,8 @@ layout(push_constant) uniform Probe {
     uint count;
 };
 
-// The Phong model of phongc's README, specialised for one scene: every
-// constant is baked in, and terms the scene does not need are not here.
+// The Phong model of phongc's README, specialised for one scene: constants
+// are baked in, and terms the scene does not need are not here.
 
 // The unit vector along v, or the zero vector when v is zero. Dividing by the
 // largest component first keeps dot(u, u) in [1, 3]: no fp32 underflow or
@@ -41,15 +41,21 @@ vec3 phongc_normalize(vec3 v) {
 // max(R.V, 0)^shininess, R being S mirrored about N.
 float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
     vec3 R = 2.0 * SN * N - S;
-    return pow(max(dot(R, V), 0.0), 16.0);
+    float x = max(dot(R, V), 0.0);
+    float x2 = x * x;
+    float x4 = x2 * x2;
+    float x8 = x4 * x4;
+    float x16 = x8 * x8;
+    return x16;
 }
 
-vec3 phongc_lighting(vec3 position, vec3 normal, vec3 texel) {
+// I, the illumination, before the surface colour.
+vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.03, 0.03, 0.036);
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
-        return I * texel;
+        return I;
     }
     vec3 V = phongc_normalize(vec3(0.0, 1.0, 4.0) - position);
     // directional light 0
@@ -59,6 +65,7 @@ vec3 phongc_lighting(vec3 position, vec3 normal, vec3 texel) {
         I += max(SN, 0.0) * vec3(0.72, 0.68, 0.64);
         I += phongc_specular(S, N, SN, V) * vec3(0.25);
     }
+
     // point light 0
     {
         vec3 d = vec3(-1.5, 0.5, 1.5) - position;
@@ -69,9 +76,14 @@ vec3 phongc_lighting(vec3 position, vec3 normal, vec3 texel) {
         lit += phongc_specular(S, N, SN, V) * vec3(0.25, 0.2, 0.125);
         I += lit / max(dot(d, d), 1.0);
     }
-    return I * texel;
+
+    return I;
 }
 
+vec3 phongc_lighting(vec3 position, vec3 normal, vec3 texel) {
+    vec3 I = phongc_illumination(position, normal);
+    return I * texel;
+}
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

@@ -12,26 +12,50 @@ namespace {
 Rgb times(const Rgb& a, const Rgb& b) { return {a[0] * b[0], a[1] * b[1], a[2] * b[2]}; }
 Rgb plus(const Rgb& a, const Rgb& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 bool is_zero(const Rgb& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
+bool is_grey(const Rgb& v) { return v[0] == v[1] && v[1] == v[2]; }
 double largest(const Rgb& v) { return std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])}); }
 
 std::string describe(const Rgb& v) { return fmt::format("({:.9g}, {:.9g}, {:.9g})", v[0], v[1], v[2]); }
 
+// Integer shininess up to this uses a multiplication chain: at most 2 log2(n)
+// multiplies, exact at 0 and more accurate than exp2(n log2 x).
+constexpr double kLargestChain = 65536;
+// Run-time light lists up to this many are unrolled; longer ones loop.
+constexpr std::size_t kLargestUnrolledList = 4;
+
+UniformBlock block_for(const Plan& plan);
+
 // Collects decisions and errors while the plan is built.
 class Analysis {
  public:
-  explicit Analysis(const Scene& scene) : scene_(scene) {}
+  explicit Analysis(const Scene& scene)
+      : scene_(scene),
+        material_at_run_time_(scene.runtime.scene),
+        directional_at_run_time_(scene.runtime.scene || scene.runtime.directional),
+        point_at_run_time_(scene.runtime.scene || scene.runtime.point) {}
 
   Result<Plan> run() {
     plan_.scene_name = scene_.name;
     plan_.camera = scene_.camera;
     plan_.shininess = scene_.material.shininess;
     choose_color();
-    fold_ambient();
     choose_specular_power();
-    for (std::size_t i = 0; i < scene_.directional_lights.size(); ++i) add_directional(i);
-    for (std::size_t i = 0; i < scene_.point_lights.size(); ++i) add_point(i);
-    check_vector_fits("/camera", scene_.camera);
-    check_total_fits();
+    fold_ambient();
+    if (directional_at_run_time_) {
+      plan_.runtime_directional = runtime_lights("directional lights", scene_.directional_lights.size());
+    } else {
+      for (std::size_t i = 0; i < scene_.directional_lights.size(); ++i) add_directional(i);
+    }
+    if (point_at_run_time_) {
+      plan_.runtime_point = runtime_lights("point lights", scene_.point_lights.size());
+    } else {
+      for (std::size_t i = 0; i < scene_.point_lights.size(); ++i) add_point(i);
+    }
+    if (!material_at_run_time_) check_vector_fits("/camera", scene_.camera);
+    plan_.camera_in_block = material_at_run_time_ && plan_.needs_view();
+    choose_scalar_arithmetic();
+    if (!scene_.runtime.any()) check_total_fits();
+    plan_.block = block_for(plan_);
     if (!errors_.empty()) return errors_;
     return std::move(plan_);
   }
@@ -48,6 +72,10 @@ class Analysis {
     return it == scene_.locations.end() ? SourceLocation{} : it->second;
   }
 
+  // Whether a material term exists: with baked values, when it is not zero;
+  // with run-time values, when the scene has the key (0 may change later).
+  bool has(const Coefficient& c) const { return material_at_run_time_ ? c.given : !is_zero(c.value); }
+
   void choose_color() {
     const Material& m = scene_.material;
     if (m.any_rgb()) {
@@ -57,20 +85,61 @@ class Analysis {
       plan_.color_source = ColorSource::Texture;
       plan_.texture_binding = texture->binding;
       decide("colour", "sampled", fmt::format("the colour is a texture at set 0, binding {}", texture->binding));
+    } else if (material_at_run_time_) {
+      plan_.color_source = ColorSource::Uniform;
+      decide("colour", "run time", "the colour is read from the block and multiplies I");
     } else {
       plan_.color_source = ColorSource::Folded;
-      decide("colour", "folded", fmt::format("the constant colour {} is multiplied into every constant",
-                                             describe(std::get<Rgb>(m.color))));
+      plan_.color = std::get<Rgb>(m.color);
+      decide("colour", "folded",
+             fmt::format("the constant colour {} is multiplied into every constant", describe(plan_.color)));
     }
   }
 
   // C when it is folded into the constants, else 1.
-  Rgb folded_color() const {
-    if (plan_.color_source != ColorSource::Folded) return {1, 1, 1};
-    return std::get<Rgb>(scene_.material.color);
+  Rgb folded_color() const { return plan_.color_source == ColorSource::Folded ? plan_.color : Rgb{1, 1, 1}; }
+
+  void choose_specular_power() {
+    const double alpha = plan_.shininess;
+    if (!has(scene_.material.specular)) {
+      decide("specular", "dropped",
+             material_at_run_time_ ? "the material has no specular key: no specular term, no pow"
+                                   : "material specular is 0: no specular term, no pow");
+    } else if (material_at_run_time_) {
+      plan_.specular_power = SpecularPower::Uniform;
+      decide("specular power", "pow at run time",
+             "shininess is read from the block; where it is 0 the factor is 1 (0^0 = 1), never pow(0, 0)");
+    } else if (alpha == 0) {
+      plan_.specular_power = SpecularPower::One;
+      decide("specular power", "constant 1", "shininess 0: max(R.V, 0)^0 = 1 (0^0 = 1), R and V are not computed");
+    } else if (alpha == 1) {
+      plan_.specular_power = SpecularPower::Linear;
+      decide("specular power", "no pow", "shininess 1: the factor is max(R.V, 0) itself");
+    } else if (alpha == std::floor(alpha) && alpha <= kLargestChain) {
+      plan_.specular_power = SpecularPower::Chain;
+      decide("specular power", "multiplication chain",
+             fmt::format("shininess {:.9g} is an integer: pow replaced by repeated squaring", alpha));
+    } else {
+      plan_.specular_power = SpecularPower::Pow;
+      decide("specular power", "pow", fmt::format("shininess {:.9g} is not an integer up to {:.9g}", alpha,
+                                                  kLargestChain));
+    }
   }
 
   void fold_ambient() {
+    const Coefficient& ma = scene_.material.ambient;
+    if (!has(ma)) {
+      decide("ambient", "dropped", material_at_run_time_ ? "the material has no ambient key" : "material ambient is 0");
+      return;
+    }
+    if (scene_.runtime.any()) {
+      // a sums the scene's and every light's ambient, some of them run-time values.
+      Term term{material_at_run_time_ ? Rgb{1, 1, 1} : times(ma.value, folded_color()), material_at_run_time_, true};
+      if (!material_at_run_time_) check_fits("/material/ambient", term.constant, "m_a (* C)");
+      plan_.ambient = term;
+      decide("ambient", "run time", "a = scene ambient + every light's ambient is read from the block");
+      return;
+    }
     Rgb total = scene_.ambient;
     std::size_t contributing = 0;
     auto add = [&](const Rgb& light_ambient) {
@@ -79,76 +148,102 @@ class Analysis {
     };
     for (const auto& light : scene_.directional_lights) add(light.ambient);
     for (const auto& light : scene_.point_lights) add(light.ambient);
-    Rgb term = times(times(scene_.material.ambient.value, total), folded_color());
-    if (is_zero(term)) {
-      decide("ambient", "dropped",
-             is_zero(scene_.material.ambient.value) ? "material ambient is 0" : "the total ambient light is 0");
+    Rgb constant = times(times(ma.value, total), folded_color());
+    if (is_zero(constant)) {
+      decide("ambient", "dropped", "the total ambient light is 0");
       return;
     }
-    check_fits("/material/ambient", term, "m_a * a");
-    plan_.ambient = term;
+    check_fits("/material/ambient", constant, "m_a * a");
+    plan_.ambient = Term{constant, false, false};
     decide("ambient", "folded",
-           fmt::format("m_a * a = {} with a = scene ambient + {} light ambient(s), one constant", describe(term),
+           fmt::format("m_a * a = {} with a = scene ambient + {} light ambient(s), one constant", describe(constant),
                        contributing));
   }
 
-  void choose_specular_power() {
-    if (is_zero(scene_.material.specular.value)) {
-      decide("specular", "dropped", "material specular is 0: no specular term, no pow");
-      return;
-    }
-    if (plan_.shininess == 0) {
-      plan_.specular_power = SpecularPower::One;
-      decide("specular power", "constant 1", "shininess 0: max(R.V, 0)^0 = 1 (0^0 = 1), R and V are not computed");
-    } else {
-      plan_.specular_power = SpecularPower::Pow;
-      decide("specular power", "pow", fmt::format("shininess {:.9g}", plan_.shininess));
-    }
+  bool has_specular_term() const { return has(scene_.material.specular); }
+
+  // A term of a light whose intensity is baked; absent when zero.
+  std::optional<Term> baked_term(const Coefficient& material, const Rgb& intensity, const std::string& pointer,
+                                 const char* what) {
+    Rgb constant = times(times(material.value, intensity), folded_color());
+    if (is_zero(constant)) return std::nullopt;
+    check_fits(pointer, constant, what);
+    return Term{constant, false, false};
   }
 
-  // Folds the material constant and C into a light's intensity; absent when zero.
-  std::optional<Rgb> fold_term(const Coefficient& material, const Rgb& intensity, const std::string& pointer,
-                               const char* what) {
-    Rgb term = times(times(material.value, intensity), folded_color());
-    if (is_zero(term)) return std::nullopt;
-    check_fits(pointer, term, what);
-    return term;
-  }
-
-  template <class Term>
-  void record_light(const std::string& label, Term term, std::vector<Term>& into) {
-    if (!term.diffuse && !term.specular) {
+  template <class Light>
+  void record_light(const std::string& label, Light light, std::vector<Light>& into) {
+    if (!light.diffuse && !light.specular) {
       decide(label, "dropped", "its diffuse and specular terms are 0 (its ambient is in the total ambient)");
       return;
     }
-    if (!term.diffuse) decide(label, "diffuse dropped", "m_d * l_d is 0");
-    if (!term.specular && !is_zero(scene_.material.specular.value))
-      decide(label, "specular dropped", "m_s * l_s is 0");
-    into.push_back(std::move(term));
+    if (!light.diffuse) decide(label, "diffuse dropped", "m_d * l_d is 0");
+    if (!light.specular && has_specular_term()) decide(label, "specular dropped", "m_s * l_s is 0");
+    into.push_back(std::move(light));
   }
 
   void add_directional(std::size_t i) {
     const auto& light = scene_.directional_lights[i];
     const std::string base = fmt::format("/directional_lights/{}", i);
-    DirectionalTerm term;
-    term.scene_index = i;
+    BakedDirectional baked;
+    baked.scene_index = i;
     const double length = std::hypot(light.direction[0], light.direction[1], light.direction[2]);
-    for (int c = 0; c < 3; ++c) term.to_light[c] = -light.direction[c] / length;
-    term.diffuse = fold_term(scene_.material.diffuse, light.diffuse, base + "/diffuse", "m_d * l_d");
-    term.specular = fold_term(scene_.material.specular, light.specular, base + "/specular", "m_s * l_s");
-    record_light(fmt::format("directional light {}", i), std::move(term), plan_.directional);
+    for (int c = 0; c < 3; ++c) baked.to_light[c] = -light.direction[c] / length;
+    baked.diffuse = baked_term(scene_.material.diffuse, light.diffuse, base + "/diffuse", "m_d * l_d");
+    if (has_specular_term())
+      baked.specular = baked_term(scene_.material.specular, light.specular, base + "/specular", "m_s * l_s");
+    record_light(fmt::format("directional light {}", i), std::move(baked), plan_.directional);
   }
 
   void add_point(std::size_t i) {
     const auto& light = scene_.point_lights[i];
     const std::string base = fmt::format("/point_lights/{}", i);
-    PointTerm term;
-    term.scene_index = i;
-    term.position = light.position;
+    BakedPoint baked;
+    baked.scene_index = i;
+    baked.position = light.position;
     check_vector_fits(base + "/position", light.position);
-    term.diffuse = fold_term(scene_.material.diffuse, light.diffuse, base + "/diffuse", "m_d * l_d");
-    term.specular = fold_term(scene_.material.specular, light.specular, base + "/specular", "m_s * l_s");
-    record_light(fmt::format("point light {}", i), std::move(term), plan_.point);
+    baked.diffuse = baked_term(scene_.material.diffuse, light.diffuse, base + "/diffuse", "m_d * l_d");
+    if (has_specular_term())
+      baked.specular = baked_term(scene_.material.specular, light.specular, base + "/specular", "m_s * l_s");
+    record_light(fmt::format("point light {}", i), std::move(baked), plan_.point);
+  }
+
+  // A run-time term: the material constant (baked, times C, or from the
+  // block) times the light's intensity from the block.
+  std::optional<Term> runtime_term(const Coefficient& material) const {
+    if (!has(material)) return std::nullopt;
+    if (material_at_run_time_) return Term{{1, 1, 1}, true, true};
+    return Term{times(material.value, folded_color()), false, true};
+  }
+
+  std::optional<RuntimeLights> runtime_lights(const std::string& label, std::size_t count) {
+    if (count == 0) return std::nullopt;
+    RuntimeLights lights;
+    lights.count = count;
+    lights.diffuse = runtime_term(scene_.material.diffuse);
+    lights.specular = runtime_term(scene_.material.specular);
+    if (!lights.diffuse && !lights.specular) {
+      decide(label, "dropped", "the material has no diffuse or specular term");
+      return std::nullopt;
+    }
+    lights.loop = count > kLargestUnrolledList;
+    decide(label, lights.loop ? "loop" : "unrolled",
+           fmt::format("{} light(s) with values read from the block; lists longer than {} loop", count,
+                       kLargestUnrolledList));
+    return lights;
+  }
+
+  // One float instead of a vec3 when every term is grey and nothing is
+  // per-channel at run time.
+  void choose_scalar_arithmetic() {
+    if (scene_.runtime.any()) return;
+    auto grey = [](const std::optional<Term>& t) { return !t || is_grey(t->constant); };
+    bool all_grey = grey(plan_.ambient);
+    for (const auto& l : plan_.directional) all_grey = all_grey && grey(l.diffuse) && grey(l.specular);
+    for (const auto& l : plan_.point) all_grey = all_grey && grey(l.diffuse) && grey(l.specular);
+    if (!all_grey) return;
+    plan_.scalar = true;
+    decide("arithmetic", "scalar", "every constant is grey: I is one float, widened to RGB once");
   }
 
   void check_fits(const std::string& pointer, const Rgb& value, const char* what) {
@@ -166,32 +261,106 @@ class Analysis {
   // Every factor the constants meet in the shader (S.N, the specular power,
   // the attenuation, a texel) is at most 1, so this sum bounds every output.
   void check_total_fits() {
-    Rgb bound = plan_.ambient.value_or(Rgb{0, 0, 0});
-    auto add = [&](const auto& term) {
-      if (term.diffuse) bound = plus(bound, *term.diffuse);
-      if (term.specular) bound = plus(bound, *term.specular);
+    Rgb bound = plan_.ambient ? plan_.ambient->constant : Rgb{0, 0, 0};
+    auto add = [&](const auto& light) {
+      if (light.diffuse) bound = plus(bound, light.diffuse->constant);
+      if (light.specular) bound = plus(bound, light.specular->constant);
     };
-    for (const auto& t : plan_.directional) add(t);
-    for (const auto& t : plan_.point) add(t);
+    std::for_each(plan_.directional.begin(), plan_.directional.end(), add);
+    std::for_each(plan_.point.begin(), plan_.point.end(), add);
     if (largest(bound) > FLT_MAX)
       fail("", fmt::format("the lighting can reach {} here, beyond fp32's {:.9g}: lower the intensities",
                            describe(bound), FLT_MAX));
   }
 
   const Scene& scene_;
+  const bool material_at_run_time_;
+  const bool directional_at_run_time_;
+  const bool point_at_run_time_;
   Plan plan_;
   std::vector<Diagnostic> errors_;
 };
+
+// The block holds exactly what the plan reads at run time, in a fixed order:
+// the 4-byte scalars first, so they share one 16-byte slot.
+UniformBlock block_for(const Plan& plan) {
+  UniformLayoutBuilder b;
+  const auto* dir = plan.runtime_directional ? &*plan.runtime_directional : nullptr;
+  const auto* point = plan.runtime_point ? &*plan.runtime_point : nullptr;
+  if (dir && dir->count_in_block) b.scalar(UniformValue::DirectionalCount, "directional_count", "uint");
+  if (point && point->count_in_block) b.scalar(UniformValue::PointCount, "point_count", "uint");
+  if (plan.specular_power == SpecularPower::Uniform) b.scalar(UniformValue::Shininess, "shininess", "float");
+  if (plan.color_source == ColorSource::Flagged) b.scalar(UniformValue::Flags, "flags", "uint");
+  if (plan.ambient && plan.ambient->times_light) b.vec4(UniformValue::Ambient, "ambient");
+  if (plan.camera_in_block) b.vec4(UniformValue::Camera, "camera");
+  if (plan.ambient && plan.ambient->times_material) b.vec4(UniformValue::MaterialAmbient, "material_ambient");
+  bool diffuse = false, specular = false;
+  for (const auto* lights : {dir, point}) {
+    if (lights && lights->diffuse && lights->diffuse->times_material) diffuse = true;
+    if (lights && lights->specular && lights->specular->times_material) specular = true;
+  }
+  if (diffuse) b.vec4(UniformValue::MaterialDiffuse, "material_diffuse");
+  if (specular) b.vec4(UniformValue::MaterialSpecular, "material_specular");
+  if (plan.color_source == ColorSource::Uniform || plan.color_source == ColorSource::Flagged)
+    b.vec4(UniformValue::MaterialColor, "material_color");
+  auto fields = [](const RuntimeLights& lights, UniformValue where, const char* where_name) {
+    std::vector<std::pair<UniformValue, std::string>> f{{where, where_name}};
+    if (lights.diffuse) f.emplace_back(UniformValue::LightDiffuse, "diffuse");
+    if (lights.specular) f.emplace_back(UniformValue::LightSpecular, "specular");
+    return f;
+  };
+  if (dir)
+    b.struct_array(UniformValue::DirectionalLights, "directional", "PhongcDirectionalLight",
+                   static_cast<std::uint32_t>(dir->count), fields(*dir, UniformValue::LightDirection, "direction"));
+  if (point)
+    b.struct_array(UniformValue::PointLights, "point", "PhongcPointLight", static_cast<std::uint32_t>(point->count),
+                   fields(*point, UniformValue::LightPosition, "position"));
+  return b.finish();
+}
 
 }  // namespace
 
 bool Plan::needs_view() const {
   if (specular_power == SpecularPower::One) return false;
-  auto has_specular = [](const auto& term) { return term.specular.has_value(); };
+  auto has_specular = [](const auto& light) { return light.specular.has_value(); };
   return std::any_of(directional.begin(), directional.end(), has_specular) ||
-         std::any_of(point.begin(), point.end(), has_specular);
+         std::any_of(point.begin(), point.end(), has_specular) ||
+         (runtime_directional && runtime_directional->specular) || (runtime_point && runtime_point->specular);
 }
 
 Result<Plan> analyse(const Scene& scene) { return Analysis(scene).run(); }
+
+Plan uber_plan(const UberLimits& limits) {
+  Plan plan;
+  plan.scene_name = "uber";
+  plan.color_source = ColorSource::Flagged;
+  plan.texture_binding = 1;
+  const Term from_block{{1, 1, 1}, true, true};
+  plan.ambient = from_block;
+  plan.specular_power = SpecularPower::Uniform;
+  plan.camera_in_block = true;
+  for (auto [lights, count] : {std::pair{&plan.runtime_directional, limits.directional},
+                               std::pair{&plan.runtime_point, limits.point}}) {
+    *lights = RuntimeLights{count, true, true, from_block, from_block};
+  }
+  plan.block = block_for(plan);
+  plan.decisions.push_back({"uber-shader", "general",
+                            fmt::format("every value from the block, up to {} directional and {} point lights, "
+                                        "loops and branches at run time",
+                                        limits.directional, limits.point)});
+  return plan;
+}
+
+std::optional<Diagnostic> uber_refuses(const Scene& scene, const UberLimits& limits) {
+  auto refuse = [&](const char* pointer, std::size_t count, std::size_t limit, const char* what) {
+    return Diagnostic{scene.file, {}, pointer,
+                      fmt::format("{} {} exceed the uber-shader's {}", count, what, limit)};
+  };
+  if (scene.directional_lights.size() > limits.directional)
+    return refuse("/directional_lights", scene.directional_lights.size(), limits.directional, "directional lights");
+  if (scene.point_lights.size() > limits.point)
+    return refuse("/point_lights", scene.point_lights.size(), limits.point, "point lights");
+  return std::nullopt;
+}
 
 }  // namespace phongc

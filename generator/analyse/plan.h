@@ -1,6 +1,7 @@
 #pragma once
 // Stage 2, analyse: Scene -> Plan. The plan says which terms the shader
-// computes and with which constants; the emitter follows it and decides
+// computes, in which form, with which constants, and which values it reads
+// from the uniform block at run time; the emitter follows it and decides
 // nothing about the scene itself.
 #include <cstddef>
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analyse/uniform_layout.h"
 #include "common/diagnostic.h"
 #include "scene/scene.h"
 
@@ -15,31 +17,51 @@ namespace phongc {
 
 // Where FragColor's factor C comes from.
 enum class ColorSource {
-  Unused,    // Some material constant is RGB: FragColor = I.
-  Folded,    // A constant colour, multiplied into every constant below.
-  Texture,   // Sampled; the shader multiplies I by the texel.
+  Unused,   // Some material constant is RGB: FragColor = I.
+  Folded,   // A baked constant colour, multiplied into every constant.
+  Uniform,  // A run-time constant colour: the shader multiplies I by it.
+  Texture,  // Sampled; the shader multiplies I by the texel.
+  Flagged,  // Uber-shader: the block's flags say which of the above applies.
 };
 
 // How max(R.V, 0)^alpha is computed.
 enum class SpecularPower {
-  One,  // alpha = 0: the factor is 1 everywhere (0^0 = 1), so R and V are not needed.
-  Pow,  // The builtin pow.
+  One,      // alpha = 0: the factor is 1 everywhere (0^0 = 1); R and V are not needed.
+  Linear,   // alpha = 1: max(R.V, 0) itself.
+  Chain,    // Integer alpha: multiplications by repeated squaring, exact at 0.
+  Pow,      // The builtin pow.
+  Uniform,  // alpha from the block: 1 where alpha = 0, else pow.
 };
 
-// One light as the shader computes it. Intensity products are folded in
-// double: m_d * l_d (* C), m_s * l_s (* C). An absent term is not computed.
-struct DirectionalTerm {
+// A colour term as the shader computes it: `constant` (folded at build time,
+// in double) times the run-time factors named by the flags.
+struct Term {
+  Rgb constant{1, 1, 1};
+  bool times_material = false;  // The material constant from the block.
+  bool times_light = false;     // This light's intensity from the block.
+};
+
+struct BakedDirectional {
   std::size_t scene_index = 0;
   Vec3 to_light{0, 0, 1};  // S = -normalize(direction), in double.
-  std::optional<Rgb> diffuse;
-  std::optional<Rgb> specular;
+  std::optional<Term> diffuse;
+  std::optional<Term> specular;
 };
 
-struct PointTerm {
+struct BakedPoint {
   std::size_t scene_index = 0;
   Vec3 position{0, 0, 0};
-  std::optional<Rgb> diffuse;
-  std::optional<Rgb> specular;
+  std::optional<Term> diffuse;
+  std::optional<Term> specular;
+};
+
+// Lights whose values are in the block: all share one form.
+struct RuntimeLights {
+  std::size_t count = 0;       // Lights in the block's array (the maximum, for the uber-shader).
+  bool count_in_block = false;  // Uber-shader: loop to the block's count, not to `count`.
+  bool loop = false;            // A loop rather than one block of code per light.
+  std::optional<Term> diffuse;
+  std::optional<Term> specular;
 };
 
 // One decision and why, in words a user reads (`phongc explain`).
@@ -52,20 +74,39 @@ struct Decision {
 struct Plan {
   std::string scene_name;
   ColorSource color_source = ColorSource::Unused;
+  Rgb color{1, 1, 1};                  // The constant colour when it is folded.
   std::uint32_t texture_binding = 0;
-  std::optional<Rgb> ambient;  // m_a * a (* C); absent when zero.
+  std::optional<Term> ambient;         // m_a * a (* C); `times_light` means a from the block.
+  bool camera_in_block = false;
   Vec3 camera{0, 0, 0};
   SpecularPower specular_power = SpecularPower::One;
   double shininess = 0;
-  std::vector<DirectionalTerm> directional;
-  std::vector<PointTerm> point;
+  bool scalar = false;                 // Every term is grey: I is computed as one float.
+  std::vector<BakedDirectional> directional;
+  std::vector<BakedPoint> point;
+  std::optional<RuntimeLights> runtime_directional;
+  std::optional<RuntimeLights> runtime_point;
+  UniformBlock block;                  // Empty when nothing is read at run time.
   std::vector<Decision> decisions;
 
-  bool needs_view() const;  // Some specular term needs V (alpha != 0).
+  bool needs_view() const;  // Some specular term needs V.
 };
 
 // Fails when a constant the fp32 shader needs is not representable, or when
 // the lighting could overflow fp32, with the pointer of the value at fault.
 Result<Plan> analyse(const Scene& scene);
+
+// The most lights the uber-shader handles.
+struct UberLimits {
+  std::size_t directional = 8;
+  std::size_t point = 32;
+};
+
+// The baseline a user would otherwise write: one shader for any scene up to
+// `limits`, every value in the block, loops and branches at run time.
+Plan uber_plan(const UberLimits& limits);
+
+// Whether `scene` fits the uber-shader of `limits`; the reason if not.
+std::optional<Diagnostic> uber_refuses(const Scene& scene, const UberLimits& limits);
 
 }  // namespace phongc

@@ -50,9 +50,9 @@ std::string default_name(const std::string& file_name) {
 
 void read_coefficient(Checker& c, const json& value, const std::string& pointer, Coefficient& out) {
   if (value.is_number()) {
-    if (auto x = c.number(value, pointer, Bound::non_negative)) out = {{*x, *x, *x}, false};
+    if (auto x = c.number(value, pointer, Bound::non_negative)) out = {{*x, *x, *x}, false, true};
   } else if (value.is_array()) {
-    if (auto rgb = c.triple(value, pointer, Bound::non_negative, "[r, g, b]")) out = {*rgb, true};
+    if (auto rgb = c.triple(value, pointer, Bound::non_negative, "[r, g, b]")) out = {*rgb, true, true};
   } else {
     c.error(pointer, fmt::format("expected a number >= 0 or {}, got {}", load::triple_expectation("[r, g, b]"),
                                  load::kind(value)));
@@ -142,8 +142,7 @@ void read_light_terms(Checker& c, const json& value, const std::string& pointer,
   read_rgb(c, value, pointer, "specular", light.specular);
 }
 
-void read_directional_lights(Checker& c, const json& value, Scene& scene) {
-  const std::string pointer = "/directional_lights";
+void read_directional_lights(Checker& c, const json& value, const std::string& pointer, Scene& scene) {
   if (!c.array(value, pointer, "an array of directional lights")) return;
   for (std::size_t i = 0; i < value.size(); ++i) {
     const std::string light_pointer = pointer_child(pointer, i);
@@ -167,8 +166,7 @@ void read_directional_lights(Checker& c, const json& value, Scene& scene) {
   }
 }
 
-void read_point_lights(Checker& c, const json& value, Scene& scene) {
-  const std::string pointer = "/point_lights";
+void read_point_lights(Checker& c, const json& value, const std::string& pointer, Scene& scene) {
   if (!c.array(value, pointer, "an array of point lights")) return;
   for (std::size_t i = 0; i < value.size(); ++i) {
     const std::string light_pointer = pointer_child(pointer, i);
@@ -183,6 +181,42 @@ void read_point_lights(Checker& c, const json& value, Scene& scene) {
   }
 }
 
+constexpr std::size_t kMaxRuntimeLights = 256;
+
+// A light list given as an object has its values at run time:
+// {"count": N} (values supplied when running) or {"values": [...]} (these
+// are the values a run uses unless given others), or both if they agree.
+template <class Light, class ReadList>
+void read_light_list(Checker& c, const json& value, const std::string& pointer, std::vector<Light>& lights,
+                     bool& runtime, Scene& scene, ReadList read_list) {
+  if (!value.is_object()) {
+    read_list(c, value, pointer, scene);
+    return;
+  }
+  if (!c.object(value, pointer, "a light list object", {"count", "values"}, {})) return;
+  runtime = true;
+  const json* count = member(value, "count");
+  const json* values = member(value, "values");
+  if (count == nullptr && values == nullptr) {
+    c.error(pointer, "a light list object needs 'count', 'values' or both");
+    return;
+  }
+  if (values != nullptr) read_list(c, *values, pointer_child(pointer, "values"), scene);
+  if (count == nullptr) return;
+  const std::string count_pointer = pointer_child(pointer, "count");
+  const auto n = c.number(*count, count_pointer, Bound::non_negative);
+  if (!n) return;
+  if (*n != std::floor(*n) || *n > kMaxRuntimeLights) {
+    c.error(count_pointer, fmt::format("{} is not allowed; allowed: an integer 0..{}", load::show(*count),
+                                       kMaxRuntimeLights));
+  } else if (values != nullptr && values->is_array() && values->size() != static_cast<std::size_t>(*n)) {
+    c.error(count_pointer, fmt::format("count {} does not match the {} light(s) in 'values'", *n, values->size()));
+  } else if (values == nullptr) {
+    lights.assign(static_cast<std::size_t>(*n), Light{});
+    scene.runtime.values_given = false;
+  }
+}
+
 }  // namespace
 
 Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
@@ -194,14 +228,23 @@ Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
   scene.name = default_name(file_name);
   const json& root = document.root;
   if (c.object(root, "", "a scene object",
-               {"name", "ambient", "camera", "material", "directional_lights", "point_lights"},
+               {"name", "ambient", "camera", "material", "directional_lights", "point_lights", "runtime"},
                {"camera", "material"})) {
     if (const json* v = member(root, "name")) read_name(c, *v, scene);
     read_rgb(c, root, "", "ambient", scene.ambient);
     read_vec3(c, root, "", "camera", scene.camera);
     if (const json* v = member(root, "material")) read_material(c, *v, scene.material);
-    if (const json* v = member(root, "directional_lights")) read_directional_lights(c, *v, scene);
-    if (const json* v = member(root, "point_lights")) read_point_lights(c, *v, scene);
+    if (const json* v = member(root, "runtime")) {
+      if (v->is_boolean())
+        scene.runtime.scene = v->get<bool>();
+      else
+        c.error("/runtime", fmt::format("expected true or false, got {}", load::kind(*v)));
+    }
+    if (const json* v = member(root, "directional_lights"))
+      read_light_list(c, *v, "/directional_lights", scene.directional_lights, scene.runtime.directional, scene,
+                      read_directional_lights);
+    if (const json* v = member(root, "point_lights"))
+      read_light_list(c, *v, "/point_lights", scene.point_lights, scene.runtime.point, scene, read_point_lights);
   }
   if (!c.ok()) return c.diagnostics();
   scene.file = file_name;

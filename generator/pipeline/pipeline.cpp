@@ -5,6 +5,7 @@
 #include "compile/compile.h"
 #include "emit/emit.h"
 #include "reference/reference.h"
+#include "values/values.h"
 
 namespace phongc {
 
@@ -22,7 +23,13 @@ Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vec
                             ProbeRunner& runner, const BuildOptions& options) {
   auto probe = build_shader(plan, ShaderStage::Compute, options);
   if (!probe) return probe.errors();
-  auto colors = runner.run(probe->spirv, samples);
+  std::vector<std::byte> values;
+  if (!plan.block.empty()) {
+    auto packed = pack_values(plan.block, scene);
+    if (!packed) return packed.errors();
+    values = std::move(*packed);
+  }
+  auto colors = runner.run(probe->spirv, samples, values);
   if (!colors) return colors.errors();
 
   Verification v;

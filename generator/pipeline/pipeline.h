@@ -40,8 +40,9 @@ struct Verification {
 };
 
 // Builds the probe for `plan`, runs it over `samples` and compares it with
-// the double reference of `scene` (the plan's source), evaluated at the
-// values the shader holds.
+// the double reference of `scene`, evaluated at the values the shader holds.
+// `scene` is the plan's source, or for run-time values the effective scene
+// (values/values.h) that also fills the block.
 Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
                             ProbeRunner& runner, const BuildOptions& options);
 

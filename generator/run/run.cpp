@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <exception>
 #include <limits>
@@ -30,6 +31,10 @@ constexpr std::uint64_t kFenceTimeoutNs = 120ull * 1000 * 1000 * 1000;
 // skips samples is reported instead of returning the previous run's colours.
 // A quiet NaN with a payload no arithmetic produces.
 constexpr std::uint32_t kUnwrittenBits = 0x7fc0dead;
+
+// Bytes of the zero-filled uniform buffer bound at kValuesBinding before any
+// values are uploaded (every device takes at least 16384).
+constexpr vk::DeviceSize kMinValuesBytes = 256;
 
 constexpr const char* kNoDevice = "no Vulkan device found; install mesa-vulkan-drivers for lavapipe";
 
@@ -85,11 +90,10 @@ struct HostBuffer {
 // `prefer` (e.g. HOST_CACHED for a buffer the host reads back) is taken when a
 // memory type has it, and skipped otherwise.
 HostBuffer create_host_buffer(const vk::raii::Device& device, const vk::PhysicalDeviceMemoryProperties& properties,
-                              vk::DeviceSize size, vk::MemoryPropertyFlags prefer = {}) {
+                              vk::DeviceSize size, vk::BufferUsageFlags usage, vk::MemoryPropertyFlags prefer = {}) {
   HostBuffer result;
   result.buffer = vk_call("vkCreateBuffer", [&] {
-    return vk::raii::Buffer(device, vk::BufferCreateInfo({}, size, vk::BufferUsageFlagBits::eStorageBuffer,
-                                                         vk::SharingMode::eExclusive));
+    return vk::raii::Buffer(device, vk::BufferCreateInfo({}, size, usage, vk::SharingMode::eExclusive));
   });
   const vk::MemoryRequirements requirements = result.buffer.getMemoryRequirements();
   constexpr vk::MemoryPropertyFlags kRequired =
@@ -105,7 +109,8 @@ HostBuffer create_host_buffer(const vk::raii::Device& device, const vk::Physical
   std::optional<std::uint32_t> type = find_type(kRequired | prefer);
   if (!type) type = find_type(kRequired);
   if (!type) {
-    throw std::runtime_error("the device has no HOST_VISIBLE | HOST_COHERENT memory type for storage buffers");
+    throw std::runtime_error(fmt::format("the device has no HOST_VISIBLE | HOST_COHERENT memory type for {} buffers",
+                                         vk::to_string(usage)));
   }
   result.memory = vk_call("vkAllocateMemory", [&] {
     return vk::raii::DeviceMemory(device, vk::MemoryAllocateInfo(requirements.size, *type));
@@ -114,6 +119,14 @@ HostBuffer create_host_buffer(const vk::raii::Device& device, const vk::Physical
   result.mapped = vk_call("vkMapMemory", [&] { return result.memory.mapMemory(0, VK_WHOLE_SIZE); });
   return result;
 }
+
+// A pipeline built for one probe, with its inputs uploaded: what one or more
+// dispatches need. Declared in creation order, so the pipeline goes first.
+struct PreparedProbe {
+  vk::raii::ShaderModule module{nullptr};
+  vk::raii::Pipeline pipeline{nullptr};
+  std::uint32_t count = 0;
+};
 
 }  // namespace
 
@@ -135,6 +148,10 @@ struct ProbeRunner::Impl {
   vk::raii::CommandPool command_pool{nullptr};
   vk::raii::CommandBuffer command_buffer{nullptr};
   vk::raii::Fence fence{nullptr};
+  // Two timestamps around the dispatch; null where the queue has none.
+  vk::raii::QueryPool timestamps{nullptr};
+  std::uint64_t timestamp_mask = 0;  // timestampValidBits low bits set.
+  double timestamp_period_ns = 0;
   vk::raii::DescriptorSetLayout set_layout{nullptr};
   vk::raii::PipelineLayout pipeline_layout{nullptr};
   vk::raii::DescriptorPool descriptor_pool{nullptr};
@@ -144,6 +161,10 @@ struct ProbeRunner::Impl {
   HostBuffer samples_buffer;
   HostBuffer colors_buffer;
   std::uint32_t capacity = 0;
+  // The std140 run-time values at kValuesBinding, `values_capacity` bytes;
+  // always bound, zero past the values last uploaded.
+  HostBuffer values_buffer;
+  vk::DeviceSize values_capacity = 0;
 
   // Set when the device can no longer be trusted (lost, or a dispatch that
   // never finished): later runs fail with this instead of touching it.
@@ -165,8 +186,19 @@ struct ProbeRunner::Impl {
 
   void open(const std::string& filter);
   void ensure_capacity(std::uint32_t count);
-  std::vector<std::array<float, 3>> run(const std::vector<std::uint32_t>& spirv, const run_detail::ProbeShader& shader,
-                                        const std::vector<Sample>& samples);
+  void upload_values(const std::vector<std::byte>& values);
+  // Checks what a dispatch of `spirv` over `samples` with `values` needs.
+  Result<run_detail::ProbeShader> check(const std::vector<std::uint32_t>& spirv, const std::vector<Sample>& samples,
+                                        const std::vector<std::byte>& values) const;
+  // Uploads samples and values and builds the pipeline; with `preset_colors`
+  // the colours are set to "unwritten" first, for a read-back to check.
+  PreparedProbe prepare(const std::vector<std::uint32_t>& spirv, const run_detail::ProbeShader& shader,
+                        const std::vector<Sample>& samples, const std::vector<std::byte>& values, bool preset_colors);
+  // Records, submits and waits for one dispatch of all of `probe`'s samples.
+  // With `timed`, returns how long it took: from timestamps where the queue
+  // has them, otherwise host time around submit and wait.
+  std::optional<double> dispatch(PreparedProbe& probe, bool timed);
+  std::vector<std::array<float, 3>> read_colors(std::uint32_t count) const;
 };
 
 void ProbeRunner::Impl::open(const std::string& filter) {
@@ -238,6 +270,7 @@ void ProbeRunner::Impl::open(const std::string& filter) {
     throw std::runtime_error(fmt::format("Vulkan device \"{}\" has no compute queue", device_name));
   }
   queue_family = static_cast<std::uint32_t>(family - families.begin());
+  const std::uint32_t timestamp_bits = family->timestampValidBits;
 
   // Logical device: one compute queue; the 64/16-bit shader features a probe
   // may use, where the device has them.
@@ -285,11 +318,19 @@ void ProbeRunner::Impl::open(const std::string& filter) {
     return std::move(buffers.front());
   });
   fence = vk_call("vkCreateFence", [&] { return vk::raii::Fence(device, vk::FenceCreateInfo()); });
+  if (timestamp_bits > 0) {
+    timestamps = vk_call("vkCreateQueryPool", [&] {
+      return vk::raii::QueryPool(device, vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, 2));
+    });
+    timestamp_mask = timestamp_bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << timestamp_bits) - 1;
+    timestamp_period_ns = properties.limits.timestampPeriod;
+  }
 
   // The layouts are the ABI, so they do not depend on the shader.
-  const std::array<vk::DescriptorSetLayoutBinding, 2> bindings{{
+  const std::array<vk::DescriptorSetLayoutBinding, 3> bindings{{
       {probe_abi::kSamplesBinding, vk::DescriptorType::eStorageBuffer, 1, vk::ShaderStageFlagBits::eCompute},
       {probe_abi::kColorsBinding, vk::DescriptorType::eStorageBuffer, 1, vk::ShaderStageFlagBits::eCompute},
+      {probe_abi::kValuesBinding, vk::DescriptorType::eUniformBuffer, 1, vk::ShaderStageFlagBits::eCompute},
   }};
   set_layout = vk_call("vkCreateDescriptorSetLayout", [&] {
     return vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
@@ -298,16 +339,20 @@ void ProbeRunner::Impl::open(const std::string& filter) {
   pipeline_layout = vk_call("vkCreatePipelineLayout", [&] {
     return vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *set_layout, push_range));
   });
-  const vk::DescriptorPoolSize pool_size(vk::DescriptorType::eStorageBuffer, 2);
+  const std::array<vk::DescriptorPoolSize, 2> pool_sizes{{
+      {vk::DescriptorType::eStorageBuffer, 2},
+      {vk::DescriptorType::eUniformBuffer, 1},
+  }};
   descriptor_pool = vk_call("vkCreateDescriptorPool", [&] {
     // FreeDescriptorSet: the RAII set frees itself.
     return vk::raii::DescriptorPool(
-        device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, pool_size));
+        device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, pool_sizes));
   });
   descriptor_set = vk_call("vkAllocateDescriptorSets", [&] {
     vk::raii::DescriptorSets sets(device, vk::DescriptorSetAllocateInfo(*descriptor_pool, *set_layout));
     return std::move(sets.front());
   });
+  upload_values({});  // Binding 2 is valid from the start.
 }
 
 // Called only when no dispatch is pending (the previous run waited on its
@@ -324,9 +369,12 @@ void ProbeRunner::Impl::ensure_capacity(std::uint32_t count) {
   const std::uint32_t new_capacity = std::max<std::uint32_t>(grown, 1024);
 
   // Build both before replacing either, so a failed allocation leaves the old pair intact.
-  HostBuffer new_samples = create_host_buffer(device, memory_properties, vk::DeviceSize{new_capacity} * sizeof(SampleRecord));
-  HostBuffer new_colors = create_host_buffer(device, memory_properties, vk::DeviceSize{new_capacity} * 4 * sizeof(float),
-                                            vk::MemoryPropertyFlagBits::eHostCached);  // Read back by the host.
+  constexpr auto kStorage = vk::BufferUsageFlagBits::eStorageBuffer;
+  HostBuffer new_samples =
+      create_host_buffer(device, memory_properties, vk::DeviceSize{new_capacity} * sizeof(SampleRecord), kStorage);
+  HostBuffer new_colors =
+      create_host_buffer(device, memory_properties, vk::DeviceSize{new_capacity} * 4 * sizeof(float), kStorage,
+                         vk::MemoryPropertyFlagBits::eHostCached);  // Read back by the host.
 
   const vk::DescriptorBufferInfo samples_info(*new_samples.buffer, 0, VK_WHOLE_SIZE);
   const vk::DescriptorBufferInfo colors_info(*new_colors.buffer, 0, VK_WHOLE_SIZE);
@@ -341,13 +389,64 @@ void ProbeRunner::Impl::ensure_capacity(std::uint32_t count) {
   capacity = new_capacity;
 }
 
-std::vector<std::array<float, 3>> ProbeRunner::Impl::run(const std::vector<std::uint32_t>& spirv,
-                                                         const run_detail::ProbeShader& shader,
-                                                         const std::vector<Sample>& samples) {
-  const auto count = static_cast<std::uint32_t>(samples.size());  // Range checked by the caller.
-  ensure_capacity(count);
+// Called only when no dispatch is pending. Binds `values` at kValuesBinding
+// with a range of its size rounded up to 16 (std140 blocks are); empty values
+// bind the whole zero-filled buffer. Everything past the values is zeroed, so
+// a block larger than its values reads zeros, never an earlier scene's values.
+void ProbeRunner::Impl::upload_values(const std::vector<std::byte>& values) {
+  const vk::DeviceSize max_range = limits.maxUniformBufferRange;  // Checked against values.size() by the caller.
+  const vk::DeviceSize range = std::min<vk::DeviceSize>((values.size() + 15) / 16 * 16, max_range);
+  if (range > values_capacity || !*values_buffer.buffer) {
+    const vk::DeviceSize grown = std::max({range, kMinValuesBytes, std::min(values_capacity * 2, max_range)});
+    values_buffer = create_host_buffer(device, memory_properties, grown, vk::BufferUsageFlagBits::eUniformBuffer);
+    values_capacity = grown;
+  }
+  auto* bytes = static_cast<std::byte*>(values_buffer.mapped);
+  if (!values.empty()) std::memcpy(bytes, values.data(), values.size());
+  std::fill(bytes + values.size(), bytes + values_capacity, std::byte{0});
 
-  // Upload: one SampleRecord per sample, w = 0; colours preset to "unwritten".
+  const vk::DescriptorBufferInfo values_info(*values_buffer.buffer, 0, values.empty() ? values_capacity : range);
+  const vk::WriteDescriptorSet write(*descriptor_set, probe_abi::kValuesBinding, 0, vk::DescriptorType::eUniformBuffer,
+                                     nullptr, values_info);
+  device.updateDescriptorSets(write, nullptr);
+}
+
+Result<run_detail::ProbeShader> ProbeRunner::Impl::check(const std::vector<std::uint32_t>& spirv,
+                                                         const std::vector<Sample>& samples,
+                                                         const std::vector<std::byte>& values) const {
+  if (broken) return internal_error("the Vulkan runner is unusable after an earlier failure: " + *broken);
+
+  auto shader = run_detail::check_probe_spirv(spirv, shader_support);
+  if (!shader) return shader.errors();
+
+  if (values.size() > limits.maxUniformBufferRange) {
+    return internal_error(fmt::format(
+        "{} bytes of run-time values do not fit the uniform buffer at binding {} on \"{}\": maxUniformBufferRange is "
+        "{} bytes",
+        values.size(), probe_abi::kValuesBinding, device_name, limits.maxUniformBufferRange));
+  }
+  const std::uint64_t max_groups = limits.maxComputeWorkGroupCount[0];
+  const std::uint64_t max_samples = std::min<std::uint64_t>({max_groups * kWorkgroupSize,
+                                                             limits.maxStorageBufferRange / sizeof(SampleRecord),
+                                                             std::numeric_limits<std::uint32_t>::max()});
+  if (samples.size() > max_samples) {
+    return internal_error(fmt::format(
+        "{} samples do not fit one probe dispatch on \"{}\": it takes at most {} (maxComputeWorkGroupCount[0] = {} "
+        "workgroups of {}; maxStorageBufferRange = {} bytes of {}-byte SampleRecords); split the sample set",
+        samples.size(), device_name, max_samples, max_groups, kWorkgroupSize, limits.maxStorageBufferRange,
+        sizeof(SampleRecord)));
+  }
+  return shader;
+}
+
+PreparedProbe ProbeRunner::Impl::prepare(const std::vector<std::uint32_t>& spirv, const run_detail::ProbeShader& shader,
+                                         const std::vector<Sample>& samples, const std::vector<std::byte>& values,
+                                         bool preset_colors) {
+  const auto count = static_cast<std::uint32_t>(samples.size());  // Range checked by check().
+  ensure_capacity(count);
+  upload_values(values);
+
+  // Upload: one SampleRecord per sample, w = 0.
   auto* records = static_cast<unsigned char*>(samples_buffer.mapped);
   for (std::uint32_t i = 0; i < count; ++i) {
     const Sample& s = samples[i];
@@ -356,30 +455,43 @@ std::vector<std::array<float, 3>> ProbeRunner::Impl::run(const std::vector<std::
                               {s.color[0], s.color[1], s.color[2], 0.0f}};
     std::memcpy(records + std::size_t{i} * sizeof(SampleRecord), &record, sizeof record);
   }
-  auto* colors = static_cast<std::uint32_t*>(colors_buffer.mapped);
-  std::fill(colors, colors + std::size_t{count} * 4, kUnwrittenBits);
+  if (preset_colors) {
+    auto* colors = static_cast<std::uint32_t*>(colors_buffer.mapped);
+    std::fill(colors, colors + std::size_t{count} * 4, kUnwrittenBits);
+  }
 
   // The pipeline is per shader; everything it binds to is cached.
-  vk::raii::ShaderModule module = vk_call("vkCreateShaderModule", [&] {
+  PreparedProbe probe;
+  probe.count = count;
+  probe.module = vk_call("vkCreateShaderModule", [&] {
     return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, spirv));
   });
-  vk::raii::Pipeline pipeline = vk_call("vkCreateComputePipelines", [&] {
-    const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *module,
+  probe.pipeline = vk_call("vkCreateComputePipelines", [&] {
+    const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *probe.module,
                                                   shader.entry_point.c_str());
     return vk::raii::Pipeline(device, nullptr, vk::ComputePipelineCreateInfo({}, stage, *pipeline_layout));
   });
+  return probe;
+}
 
+std::optional<double> ProbeRunner::Impl::dispatch(PreparedProbe& probe, bool timed) {
+  const bool gpu_timed = timed && *timestamps;
   vk_call("vkResetCommandBuffer", [&] { command_buffer.reset(); });
   vk_call("vkBeginCommandBuffer", [&] {
     command_buffer.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
   });
-  command_buffer.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
+  if (gpu_timed) {
+    command_buffer.resetQueryPool(*timestamps, 0, 2);
+    command_buffer.writeTimestamp(vk::PipelineStageFlagBits::eTopOfPipe, *timestamps, 0);
+  }
+  command_buffer.bindPipeline(vk::PipelineBindPoint::eCompute, *probe.pipeline);
   command_buffer.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline_layout, 0, *descriptor_set, nullptr);
-  const PushConstants push{count};
+  const PushConstants push{probe.count};
   command_buffer.pushConstants<PushConstants>(*pipeline_layout, vk::ShaderStageFlagBits::eCompute, 0, push);
-  command_buffer.dispatch((count + kWorkgroupSize - 1) / kWorkgroupSize, 1, 1);
-  // Shader writes must be visible to the host read below. (Host writes above
-  // are made visible to the device by the submission itself.)
+  command_buffer.dispatch((probe.count + kWorkgroupSize - 1) / kWorkgroupSize, 1, 1);
+  if (gpu_timed) command_buffer.writeTimestamp(vk::PipelineStageFlagBits::eBottomOfPipe, *timestamps, 1);
+  // Shader writes must be visible to the host read that may follow. (Host
+  // writes before the submission are made visible to the device by it.)
   const vk::MemoryBarrier to_host(vk::AccessFlagBits::eShaderWrite, vk::AccessFlagBits::eHostRead);
   command_buffer.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader, vk::PipelineStageFlagBits::eHost, {},
                                  to_host, nullptr, nullptr);
@@ -387,20 +499,38 @@ std::vector<std::array<float, 3>> ProbeRunner::Impl::run(const std::vector<std::
 
   vk_call("vkResetFences", [&] { device.resetFences(*fence); });
   const vk::CommandBuffer submitted = *command_buffer;
+  const auto host_start = std::chrono::steady_clock::now();
   vk_call("vkQueueSubmit", [&] { queue.submit(vk::SubmitInfo({}, {}, submitted), *fence); });
   const vk::Result waited = vk_call("vkWaitForFences", [&] {
     return device.waitForFences(*fence, VK_TRUE, kFenceTimeoutNs);
   });
+  const auto host_end = std::chrono::steady_clock::now();
   if (waited != vk::Result::eSuccess) {
     // Still running: keep what it uses alive and stop using this device.
-    in_flight_pipelines.push_back(std::move(pipeline));
-    in_flight_modules.push_back(std::move(module));
+    in_flight_pipelines.push_back(std::move(probe.pipeline));
+    in_flight_modules.push_back(std::move(probe.module));
     broken = fmt::format("a probe dispatch did not finish within {} s on \"{}\" ({})", kFenceTimeoutNs / 1000000000,
                          device_name, vk::to_string(waited));
     throw std::runtime_error(*broken);
   }
 
-  // Read back rgb, in order.
+  if (!timed) return std::nullopt;
+  if (!gpu_timed) return std::chrono::duration<double>(host_end - host_start).count();
+  const auto [result, ticks] = vk_call("vkGetQueryPoolResults", [&] {
+    return timestamps.getResults<std::uint64_t>(0, 2, 2 * sizeof(std::uint64_t), sizeof(std::uint64_t),
+                                                vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+  });
+  if (result != vk::Result::eSuccess) {
+    throw std::runtime_error(fmt::format("vkGetQueryPoolResults returned {} after the dispatch finished",
+                                         vk::to_string(result)));
+  }
+  // Modular difference: the counter may wrap within its valid bits.
+  const std::uint64_t elapsed = ((ticks[1] & timestamp_mask) - (ticks[0] & timestamp_mask)) & timestamp_mask;
+  return static_cast<double>(elapsed) * timestamp_period_ns * 1e-9;
+}
+
+std::vector<std::array<float, 3>> ProbeRunner::Impl::read_colors(std::uint32_t count) const {
+  const auto* colors = static_cast<const std::uint32_t*>(colors_buffer.mapped);
   std::vector<std::array<float, 3>> result(count);
   std::uint32_t unwritten = 0;
   std::uint32_t first_unwritten = 0;
@@ -446,36 +576,63 @@ Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open(const std::string& device
   return std::unique_ptr<ProbeRunner>(new ProbeRunner(std::move(impl)));
 }
 
-Result<std::vector<std::array<float, 3>>> ProbeRunner::run(const std::vector<std::uint32_t>& spirv,
-                                                           const std::vector<Sample>& samples) {
-  Impl& impl = *impl_;
+namespace {
+
+// Runs `f` on a usable runner, turning every failure into a diagnostic; a lost
+// device makes the runner unusable from then on.
+template <class T, class Impl, class F>
+Result<T> guarded(Impl& impl, const char* what, F&& f) {
   try {
-    if (impl.broken) return internal_error("the Vulkan runner is unusable after an earlier failure: " + *impl.broken);
-
-    auto shader = run_detail::check_probe_spirv(spirv, impl.shader_support);
-    if (!shader) return shader.errors();
-
-    if (samples.empty()) return std::vector<std::array<float, 3>>{};
-    const std::uint64_t max_groups = impl.limits.maxComputeWorkGroupCount[0];
-    const std::uint64_t max_samples = std::min<std::uint64_t>(
-        {max_groups * kWorkgroupSize, impl.limits.maxStorageBufferRange / sizeof(SampleRecord),
-         std::numeric_limits<std::uint32_t>::max()});
-    if (samples.size() > max_samples) {
-      return internal_error(fmt::format(
-          "{} samples do not fit one probe dispatch on \"{}\": it takes at most {} (maxComputeWorkGroupCount[0] = {} "
-          "workgroups of {}; maxStorageBufferRange = {} bytes of {}-byte SampleRecords); split the sample set",
-          samples.size(), impl.device_name, max_samples, max_groups, kWorkgroupSize, impl.limits.maxStorageBufferRange,
-          sizeof(SampleRecord)));
-    }
-    return impl.run(spirv, *shader, samples);
+    return std::forward<F>(f)();
   } catch (const VulkanFailure& e) {
     if (e.result == vk::Result::eErrorDeviceLost) impl.broken = e.what();
     return internal_error(e.what());
   } catch (const std::exception& e) {
     return internal_error(e.what());
   } catch (...) {
-    return internal_error("running the probe failed with an unknown exception");
+    return internal_error(fmt::format("{} failed with an unknown exception", what));
   }
+}
+
+}  // namespace
+
+Result<std::vector<std::array<float, 3>>> ProbeRunner::run(const std::vector<std::uint32_t>& spirv,
+                                                           const std::vector<Sample>& samples,
+                                                           const std::vector<std::byte>& values) {
+  using Colors = std::vector<std::array<float, 3>>;
+  Impl& impl = *impl_;
+  return guarded<Colors>(impl, "running the probe", [&]() -> Result<Colors> {
+    auto shader = impl.check(spirv, samples, values);
+    if (!shader) return shader.errors();
+    if (samples.empty()) return Colors{};
+    PreparedProbe probe = impl.prepare(spirv, *shader, samples, values, /*preset_colors=*/true);
+    impl.dispatch(probe, /*timed=*/false);
+    return impl.read_colors(probe.count);
+  });
+}
+
+Result<ProbeRunner::DispatchTiming> ProbeRunner::time_dispatches(const std::vector<std::uint32_t>& spirv,
+                                                                 const std::vector<Sample>& samples,
+                                                                 const std::vector<std::byte>& values, int warmup,
+                                                                 int repetitions) {
+  Impl& impl = *impl_;
+  return guarded<DispatchTiming>(impl, "timing the probe", [&]() -> Result<DispatchTiming> {
+    if (repetitions <= 0) {
+      return internal_error(fmt::format("time_dispatches needs at least one timed repetition, got {}", repetitions));
+    }
+    if (warmup < 0) return internal_error(fmt::format("time_dispatches needs warmup >= 0, got {}", warmup));
+    if (samples.empty()) return internal_error("time_dispatches needs at least one sample to dispatch");
+    auto shader = impl.check(spirv, samples, values);
+    if (!shader) return shader.errors();
+
+    PreparedProbe probe = impl.prepare(spirv, *shader, samples, values, /*preset_colors=*/false);
+    for (int i = 0; i < warmup; ++i) impl.dispatch(probe, /*timed=*/false);
+    DispatchTiming timing;
+    timing.clock = *impl.timestamps ? "gpu timestamps" : "host wall clock";
+    timing.seconds.reserve(static_cast<std::size_t>(repetitions));
+    for (int i = 0; i < repetitions; ++i) timing.seconds.push_back(*impl.dispatch(probe, /*timed=*/true));
+    return timing;
+  });
 }
 
 }  // namespace phongc

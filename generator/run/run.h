@@ -2,6 +2,7 @@
 // Stage 6, run: executes a compute probe (see common/probe_abi.h) on a Vulkan
 // device and reads back the colours it wrote.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -27,9 +28,27 @@ class ProbeRunner {
   const std::string& device_name() const;
 
   // Runs `spirv` (a compute shader following probe_abi) over `samples`;
-  // returns one rgb colour per sample, in order.
+  // returns one rgb colour per sample, in order. `values` is the std140 block
+  // of run-time values bound at probe_abi::kValuesBinding (at most the device's
+  // maxUniformBufferRange bytes); empty for fully baked probes, which then see
+  // a zero-filled buffer there.
   Result<std::vector<std::array<float, 3>>> run(const std::vector<std::uint32_t>& spirv,
-                                                const std::vector<Sample>& samples);
+                                                const std::vector<Sample>& samples,
+                                                const std::vector<std::byte>& values = {});
+
+  struct DispatchTiming {
+    std::vector<double> seconds;  // One per timed repetition, in order.
+    std::string clock;            // "gpu timestamps" or "host wall clock".
+  };
+  // For benchmarks: builds the pipeline and uploads `samples` and `values`
+  // once, then runs `warmup` untimed dispatches and `repetitions` timed ones
+  // (each records and submits one dispatch of all samples and waits on its
+  // fence). Timed with timestamp queries around the dispatch where the compute
+  // queue has them, otherwise with the host's steady clock around submit and
+  // wait. The colours are not read back. Needs at least one sample,
+  // warmup >= 0 and repetitions >= 1.
+  Result<DispatchTiming> time_dispatches(const std::vector<std::uint32_t>& spirv, const std::vector<Sample>& samples,
+                                         const std::vector<std::byte>& values, int warmup, int repetitions);
 
  private:
   struct Impl;

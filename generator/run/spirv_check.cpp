@@ -4,10 +4,12 @@
 #include <spirv-tools/libspirv.hpp>
 #include <vulkan/vulkan_core.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <map>
 #include <optional>
+#include <string_view>
 #include <utility>
 
 #include "common/probe_abi.h"
@@ -28,11 +30,20 @@ constexpr std::uint32_t kOpConstant = 43;
 constexpr std::uint32_t kOpConstantComposite = 44;
 constexpr std::uint32_t kOpSpecConstant = 50;
 constexpr std::uint32_t kOpSpecConstantComposite = 51;
+constexpr std::uint32_t kOpTypeStruct = 30;
+constexpr std::uint32_t kOpTypePointer = 32;
+constexpr std::uint32_t kOpVariable = 59;
 constexpr std::uint32_t kExecutionModelGLCompute = 5;
 constexpr std::uint32_t kExecutionModeLocalSize = 17;
 constexpr std::uint32_t kExecutionModeLocalSizeId = 38;
 constexpr std::uint32_t kDecorationBuiltIn = 11;
 constexpr std::uint32_t kBuiltInWorkgroupSize = 25;
+constexpr std::uint32_t kDecorationBufferBlock = 3;
+constexpr std::uint32_t kDecorationBinding = 33;
+constexpr std::uint32_t kDecorationDescriptorSet = 34;
+constexpr std::uint32_t kStorageClassUniformConstant = 0;
+constexpr std::uint32_t kStorageClassUniform = 2;
+constexpr std::uint32_t kStorageClassStorageBuffer = 12;
 constexpr std::uint32_t kCapabilityFloat64 = 10;
 constexpr std::uint32_t kCapabilityInt64 = 11;
 constexpr std::uint32_t kCapabilityInt16 = 22;
@@ -72,6 +83,20 @@ struct EntryPoint {
   std::string name;
 };
 
+// A module-scope variable in a storage class that descriptors back.
+struct ResourceVariable {
+  std::uint32_t id = 0;
+  std::uint32_t storage_class = 0;
+  std::uint32_t pointer_type = 0;
+};
+
+// What the runner's descriptor set layout has at each binding of set 0.
+const char* abi_descriptor(std::uint32_t binding) {
+  if (binding == probe_abi::kSamplesBinding || binding == probe_abi::kColorsBinding) return "a storage buffer";
+  if (binding == probe_abi::kValuesBinding) return "a uniform buffer";
+  return nullptr;
+}
+
 }  // namespace
 
 Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support) {
@@ -93,6 +118,11 @@ Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, c
   std::map<std::uint32_t, std::uint32_t> scalar_constants;                 // id -> 32-bit value
   std::map<std::uint32_t, std::vector<std::uint32_t>> composite_constants;  // id -> constituent ids
   std::vector<std::uint32_t> capabilities;
+  std::map<std::uint32_t, std::uint32_t> descriptor_sets, bindings;  // variable id -> decoration value
+  std::map<std::uint32_t, std::vector<std::uint32_t>> decorations;   // id -> decorations without operands
+  std::map<std::uint32_t, std::uint32_t> pointee;                    // pointer type id -> pointee type id
+  std::vector<std::uint32_t> structs;
+  std::vector<ResourceVariable> resources;
   for (std::size_t at = kHeaderWords; at < spirv.size();) {
     const std::uint32_t opcode = spirv[at] & 0xffffu;
     const std::uint32_t count = spirv[at] >> 16;
@@ -119,6 +149,21 @@ Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, c
     } else if (opcode == kOpDecorate && count >= 4 && spirv[at + 2] == kDecorationBuiltIn &&
                spirv[at + 3] == kBuiltInWorkgroupSize) {
       workgroup_size_id = spirv[at + 1];
+    } else if (opcode == kOpDecorate && count >= 3) {
+      const std::uint32_t target = spirv[at + 1], decoration = spirv[at + 2];
+      if (decoration == kDecorationDescriptorSet && count >= 4) descriptor_sets[target] = spirv[at + 3];
+      if (decoration == kDecorationBinding && count >= 4) bindings[target] = spirv[at + 3];
+      if (count == 3) decorations[target].push_back(decoration);
+    } else if (opcode == kOpTypeStruct && count >= 2) {
+      structs.push_back(spirv[at + 1]);
+    } else if (opcode == kOpTypePointer && count == 4) {
+      pointee[spirv[at + 1]] = spirv[at + 3];
+    } else if (opcode == kOpVariable && count >= 4) {
+      const std::uint32_t storage_class = spirv[at + 3];
+      if (storage_class == kStorageClassUniformConstant || storage_class == kStorageClassUniform ||
+          storage_class == kStorageClassStorageBuffer) {
+        resources.push_back({spirv[at + 2], storage_class, spirv[at + 1]});
+      }
     } else if ((opcode == kOpConstant || opcode == kOpSpecConstant) && count == 4) {
       scalar_constants[spirv[at + 2]] = spirv[at + 3];  // Spec constants: the runner specialises nothing.
     } else if ((opcode == kOpConstantComposite || opcode == kOpSpecConstantComposite) && count >= 3) {
@@ -206,6 +251,47 @@ Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, c
     if (capability == kCapabilityInt64 && !support.int64) missing = "Int64 (shaderInt64)";
     if (capability == kCapabilityInt16 && !support.int16) missing = "Int16 (shaderInt16)";
     if (missing) return invalid(fmt::format("the module declares capability {}, which the device does not support", missing));
+  }
+
+  // Descriptors: each must be one the runner's layout has (probe_abi: set 0,
+  // storage buffers at 0 and 1, the values' uniform buffer at 2), one
+  // descriptor each; a pipeline that uses others is invalid, and drivers need
+  // not survive it.
+  const auto has_decoration = [&decorations](std::uint32_t id, std::uint32_t decoration) {
+    const auto it = decorations.find(id);
+    return it != decorations.end() &&
+           std::find(it->second.begin(), it->second.end(), decoration) != it->second.end();
+  };
+  for (const ResourceVariable& variable : resources) {
+    const auto set = descriptor_sets.find(variable.id);
+    const auto binding = bindings.find(variable.id);
+    // Descriptors have both (the validator sees to that); anything else is not one.
+    if (set == descriptor_sets.end() || binding == bindings.end()) continue;
+    const auto where = fmt::format("the descriptor at set {}, binding {}", set->second, binding->second);
+    const char* expected = abi_descriptor(binding->second);
+    if (set->second != 0 || expected == nullptr) {
+      return invalid(fmt::format("{} is not in probe_abi, which has set 0 with storage buffers at bindings {} and {} "
+                                 "and a uniform buffer at binding {}",
+                                 where, probe_abi::kSamplesBinding, probe_abi::kColorsBinding,
+                                 probe_abi::kValuesBinding));
+    }
+    // The block is the pointee itself; an array of blocks is several descriptors.
+    const auto type = pointee.find(variable.pointer_type);
+    const bool block = type != pointee.end() &&
+                       std::find(structs.begin(), structs.end(), type->second) != structs.end();
+    const char* actual = "an image, sampler or other non-buffer descriptor";
+    if (variable.storage_class == kStorageClassStorageBuffer) {
+      actual = "a storage buffer";
+    } else if (variable.storage_class == kStorageClassUniform) {
+      actual = type != pointee.end() && has_decoration(type->second, kDecorationBufferBlock) ? "a storage buffer"
+                                                                                             : "a uniform buffer";
+    }
+    if (variable.storage_class != kStorageClassUniformConstant && !block) {
+      return invalid(fmt::format("{} is an array of descriptors; probe_abi has one {} there", where, expected));
+    }
+    if (std::string_view(actual) != expected) {
+      return invalid(fmt::format("{} is {}; probe_abi has {} there", where, actual, expected));
+    }
   }
 
   return ProbeShader{entry->name};

@@ -26,7 +26,8 @@ struct ProbeShader {
 
 // Structural walk (header, instruction stream, entry point, local size,
 // capabilities the device lacks), then SPIRV-Tools validation for the Vulkan
-// version in `support`.
+// version in `support`, then the descriptors: only those of the ABI's set 0
+// layout (storage buffers at bindings 0 and 1, the values' uniform buffer at 2).
 Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support);
 
 }  // namespace phongc::run_detail

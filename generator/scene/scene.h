@@ -23,6 +23,7 @@ using Rgb = std::array<double, 3>;
 struct Coefficient {
   Rgb value{0, 0, 0};
   bool rgb = false;
+  bool given = false;  // The scene has the key: with run-time values, the term exists even at 0.
 };
 
 struct TextureColor {
@@ -54,6 +55,18 @@ struct PointLight {
   Rgb specular{0, 0, 0};
 };
 
+// Which values the shaders read from a uniform block at run time instead of
+// baking them. The structure (counts, scalar or RGB, which terms exist) is
+// specialised either way.
+struct RuntimeValues {
+  bool scene = false;        // "runtime": true: every value.
+  bool directional = false;  // "directional_lights": {"count": N} or {"values": [...]}.
+  bool point = false;        // "point_lights": likewise.
+  bool values_given = true;  // False when a list gave only its count: a run needs values from elsewhere.
+
+  bool any() const { return scene || directional || point; }
+};
+
 struct Scene {
   std::string name;  // Used for file names and reports, never pasted into GLSL.
   std::string file;  // The file it was loaded from, for diagnostics of later stages.
@@ -65,6 +78,7 @@ struct Scene {
   Material material;
   std::vector<DirectionalLight> directional_lights;
   std::vector<PointLight> point_lights;
+  RuntimeValues runtime;
 };
 
 // One shading sample: a surface point as the shader receives it. Stored in

@@ -27,9 +27,9 @@ TEST(Analyse, FoldsAmbientOfSceneAndLightsIntoOneConstant) {
   s.material.color = Rgb{1, 0.5, 2};
   const Plan plan = plan_of(s);
   ASSERT_TRUE(plan.ambient);
-  EXPECT_DOUBLE_EQ((*plan.ambient)[0], 0.2 * 0.3 * 1);
-  EXPECT_DOUBLE_EQ((*plan.ambient)[1], 0.2 * 0.4 * 0.5);
-  EXPECT_DOUBLE_EQ((*plan.ambient)[2], 0.2 * 0.5 * 2);
+  EXPECT_DOUBLE_EQ(plan.ambient->constant[0], 0.2 * 0.3 * 1);
+  EXPECT_DOUBLE_EQ(plan.ambient->constant[1], 0.2 * 0.4 * 0.5);
+  EXPECT_DOUBLE_EQ(plan.ambient->constant[2], 0.2 * 0.5 * 2);
   EXPECT_EQ(plan.color_source, ColorSource::Folded);
 }
 
@@ -57,7 +57,7 @@ TEST(Analyse, LightWithoutDiffuseOrSpecularIsDroppedButKeepsItsAmbient) {
   const Plan plan = plan_of(s);
   EXPECT_TRUE(plan.point.empty());
   EXPECT_TRUE(decided(plan, "point light 0", "dropped"));
-  EXPECT_DOUBLE_EQ((*plan.ambient)[0], 0.2 * 0.6);
+  EXPECT_DOUBLE_EQ(plan.ambient->constant[0], 0.2 * 0.6);
 }
 
 TEST(Analyse, RgbMaterialLeavesTheColourUnused) {
@@ -66,7 +66,7 @@ TEST(Analyse, RgbMaterialLeavesTheColourUnused) {
   s.material.color = Rgb{0, 0, 0};  // Would zero everything if it were used.
   const Plan plan = plan_of(s);
   EXPECT_EQ(plan.color_source, ColorSource::Unused);
-  EXPECT_DOUBLE_EQ((*plan.directional[0].diffuse)[2], 0.3);
+  EXPECT_DOUBLE_EQ(plan.directional[0].diffuse->constant[2], 0.3);
 }
 
 TEST(Analyse, ShininessZeroNeedsNoViewVector) {

@@ -47,7 +47,7 @@ TEST(Emit, ConstantsAreBakedAsShortestFloatLiterals) {
   // ambient: m_a * (a + l_a) = 0.2 * (0.11, 0.12, 0.13), rounded once to float.
   EXPECT_NE(glsl.find("vec3 I = vec3(0.022, 0.024, 0.026);"), std::string::npos) << glsl;
   EXPECT_NE(glsl.find("const vec3 S = vec3(-0.0, -0.0, 1.0);"), std::string::npos) << glsl;
-  EXPECT_NE(glsl.find("pow(max(dot(R, V), 0.0), 12.5)"), std::string::npos) << glsl;
+  EXPECT_NE(glsl.find("return pow(x, 12.5);"), std::string::npos) << glsl;
   EXPECT_NE(glsl.find("vec3(1.0, 2.0, 3.0) - position"), std::string::npos) << glsl;
 }
 

@@ -37,7 +37,7 @@ TEST(SceneInvalid, UnknownKeySuggestsTheClosest) {
             "allowed keys: ambient, color, diffuse, shininess, specular\n");
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {}, "pointlights": []})"),
             "s.json:1:39: error: /pointlights: unknown key 'pointlights'; did you mean 'point_lights'? "
-            "allowed keys: ambient, camera, directional_lights, material, name, point_lights\n");
+            "allowed keys: ambient, camera, directional_lights, material, name, point_lights, runtime\n");
   // A swap of two letters is one edit.
   EXPECT_EQ(errors(with_material(R"({"ambeint": 1})")),
             "s.json:2:16: error: /material/ambeint: unknown key 'ambeint'; did you mean 'ambient'? "
@@ -47,7 +47,7 @@ TEST(SceneInvalid, UnknownKeySuggestsTheClosest) {
 TEST(SceneInvalid, UnknownKeyWithoutSuggestion) {
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {}, "lights": []})"),
             "s.json:1:39: error: /lights: unknown key 'lights'; "
-            "allowed keys: ambient, camera, directional_lights, material, name, point_lights\n");
+            "allowed keys: ambient, camera, directional_lights, material, name, point_lights, runtime\n");
 }
 
 TEST(SceneInvalid, UnknownKeyPointerIsEscapedAndPrintable) {
@@ -182,7 +182,7 @@ TEST(SceneInvalid, TextureNeedsScalarConstants) {
 
 TEST(SceneInvalid, DirectionalLights) {
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {}, "directional_lights": {}})"),
-            "s.json:1:61: error: /directional_lights: expected an array of directional lights, got an object\n");
+            "s.json:1:61: error: /directional_lights: a light list object needs 'count', 'values' or both\n");
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {}, "directional_lights": [1]})"),
             "s.json:1:62: error: /directional_lights/0: expected a directional light object, got a number\n");
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {}, "directional_lights": [{"diffuse": [1, 1, 1]}]})"),

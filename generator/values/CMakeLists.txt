@@ -1,0 +1,1 @@
+phongc_stage(values SOURCES values.cpp DEPENDS phongc_analyse phongc_scene fmt::fmt)
