@@ -27,3 +27,6 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# Benchmarks: programs that print measurements (not tests).
+add_subdirectory(bench)

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/support.h"
 #include "common/atomic_output.h"
+#include "emit/values_header.h"
 
 namespace phongc::cli {
 namespace {
@@ -15,6 +16,8 @@ struct BuildArguments {
   std::string scene;
   std::string output;
   std::string glsl;
+  std::string header;
+  std::string reflection;
   std::string stage = "frag";
   bool depfile = false;
   std::string depfile_path;
@@ -39,7 +42,7 @@ std::string make_escaped(const std::string& path) {
 int build(const BuildArguments& args) {
   auto scene = load_scene_or_report(args.scene);
   if (!scene) return kInvalidInput;
-  auto plan = analyse_or_report(*scene);
+  auto plan = plan_or_report(*scene, args.flags);
   if (!plan) return kInvalidInput;
   const ShaderStage stage = args.stage == "comp" ? ShaderStage::Compute : ShaderStage::Fragment;
   auto shader = build_shader(*plan, stage, args.flags.options());
@@ -49,6 +52,8 @@ int build(const BuildArguments& args) {
   }
   std::vector<OutputFile> outputs{{args.output, bytes_of(shader->spirv)}};
   if (!args.glsl.empty()) outputs.push_back({args.glsl, shader->glsl});
+  if (!args.header.empty()) outputs.push_back({args.header, emit_values_header(*plan)});
+  if (!args.reflection.empty()) outputs.push_back({args.reflection, emit_values_reflection(*plan)});
   if (args.depfile || !args.depfile_path.empty()) {
     // The shader depends on the scene alone: templates are compiled into phongc.
     const std::string path = args.depfile_path.empty() ? args.output + ".d" : args.depfile_path;
@@ -72,6 +77,8 @@ void add_build_command(CLI::App& app, int& status) {
   command->add_option("--stage", args->stage, "Which shader: frag (default) or comp (the probe)")
       ->check(CLI::IsMember({"frag", "comp"}))
       ->capture_default_str();
+  command->add_option("--header", args->header, "Also write the C++ header of the run-time values block");
+  command->add_option("--reflection", args->reflection, "Also write the run-time values block's layout as JSON");
   command->add_flag("--MD", args->depfile, "Write a Make depfile to OUTPUT.d (or -MF)");
   command->add_option("--MF", args->depfile_path, "Depfile path (implies -MD)");
   args->flags.add_to(*command);

@@ -18,10 +18,11 @@ struct CheckArguments {
 };
 
 // Returns the scene's status; prints its line.
-int check_one(const std::string& path, ProbeRunner& runner, const BuildOptions& options) {
+int check_one(const std::string& path, ProbeRunner& runner, const BuildFlags& flags) {
+  const BuildOptions options = flags.options();
   auto scene = load_scene_or_report(path);
   if (!scene) return kInvalidInput;
-  auto plan = analyse_or_report(*scene);
+  auto plan = plan_or_report(*scene, flags);
   if (!plan) return kInvalidInput;
   // The fragment shader is not run (the probe runs the same function), but it
   // must compile and validate like the probe.
@@ -51,7 +52,7 @@ int check(const CheckArguments& args) {
   fmt::print("device: {}\n", (*runner)->device_name());
   int worst = kSuccess, passed = 0;
   for (const auto& path : args.scenes) {
-    const int status = check_one(path, **runner, args.flags.options());
+    const int status = check_one(path, **runner, args.flags);
     if (status == kSuccess) ++passed;
     worst = std::max(worst, status);
   }

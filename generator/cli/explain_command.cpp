@@ -19,13 +19,17 @@ struct ExplainArguments {
 int explain(const ExplainArguments& args) {
   auto scene = load_scene_or_report(args.scene);
   if (!scene) return kInvalidInput;
-  auto plan = analyse_or_report(*scene);
+  auto plan = plan_or_report(*scene, BuildFlags{});
   if (!plan) return kInvalidInput;
   if (args.json) {
     nlohmann::json decisions = nlohmann::json::array();
     for (const auto& d : plan->decisions)
       decisions.push_back({{"subject", d.subject}, {"action", d.action}, {"reason", d.reason}});
-    std::puts(nlohmann::json{{"scene", plan->scene_name}, {"decisions", decisions}}.dump(2).c_str());
+    std::puts(nlohmann::json{{"scene", plan->scene_name},
+                             {"run_time_values", !plan->block.empty()},
+                             {"decisions", decisions}}
+                  .dump(2)
+                  .c_str());
     return kSuccess;
   }
   fmt::print("{}:\n", plan->scene_name);

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/support.h"
 #include "load/load.h"
+#include "values/values.h"
 
 namespace phongc::cli {
 namespace {
@@ -14,6 +15,7 @@ namespace {
 struct RunArguments {
   std::string scene;
   std::string samples;
+  std::string values;
   std::string device;
   BuildFlags flags;
 };
@@ -35,8 +37,20 @@ int run(const RunArguments& args) {
     report(samples.errors());
     return kInvalidInput;
   }
+  if (!args.values.empty()) {
+    auto values = load_scene_or_report(args.values);
+    if (!values) return kInvalidInput;
+    // The uber-shader takes any scene's values; a specialised shader only
+    // values that fit the structure it was built for.
+    auto effective = args.flags.uber ? Result<Scene>(std::move(*values)) : apply_values(*scene, *values);
+    if (!effective) {
+      report(effective.errors());
+      return kInvalidInput;
+    }
+    scene = std::move(*effective);
+  }
   if (samples->camera) scene->camera = *samples->camera;
-  auto plan = analyse_or_report(*scene);
+  auto plan = plan_or_report(*scene, args.flags);
   if (!plan) return kInvalidInput;
 
   auto runner = ProbeRunner::open(args.device);
@@ -67,6 +81,9 @@ void add_run_command(CLI::App& app, int& status) {
   CLI::App* command = app.add_subcommand("run", "Run the scene's probe over samples on Vulkan; print JSON");
   add_scene_argument(*command, args->scene);
   command->add_option("--samples", args->samples, "Samples file (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("--values", args->values,
+                      "Run-time values: a scene file whose values fill the block (the scene's own by default)")
+      ->check(CLI::ExistingFile);
   command->add_option("--device", args->device, "Use the first Vulkan device whose name contains this");
   args->flags.add_to(*command);
   command->callback([args, &status] { status = run(*args); });

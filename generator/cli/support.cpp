@@ -20,7 +20,14 @@ std::optional<Scene> load_scene_or_report(const std::string& path) {
   return std::move(*scene);
 }
 
-std::optional<Plan> analyse_or_report(const Scene& scene) {
+std::optional<Plan> plan_or_report(const Scene& scene, const BuildFlags& flags) {
+  if (flags.uber) {
+    if (auto refusal = uber_refuses(scene, flags.uber_limits)) {
+      report({*refusal});
+      return std::nullopt;
+    }
+    return uber_plan(flags.uber_limits);
+  }
   auto plan = analyse(scene);
   if (!plan) {
     report(plan.errors());
@@ -48,6 +55,13 @@ void BuildFlags::add_to(CLI::App& command) {
       ->default_str("performance")
       ->transform(CLI::Transformer({{"", "performance"}, {"s", "size"}, {"0", "none"}}, CLI::ignore_case))
       ->check(CLI::IsMember({"performance", "size", "none"}));
+  command.add_flag("--uber", uber,
+                   "The general uber-shader instead of the scene's own: every value from the block, loops and "
+                   "branches at run time");
+  command.add_option("--uber-directional", uber_limits.directional, "Directional lights the uber-shader handles")
+      ->capture_default_str();
+  command.add_option("--uber-point", uber_limits.point, "Point lights the uber-shader handles")
+      ->capture_default_str();
 }
 
 BuildOptions BuildFlags::options() const {

@@ -27,8 +27,10 @@ void report(const std::vector<Diagnostic>& diagnostics);
 // Loads and checks a scene, reporting errors; nullopt when it is refused.
 std::optional<Scene> load_scene_or_report(const std::string& path);
 
-// The analysis, reporting errors; nullopt when it refuses the scene.
-std::optional<Plan> analyse_or_report(const Scene& scene);
+struct BuildFlags;
+// The plan to build for `scene`: its own (the analysis), or with --uber the
+// uber-shader's, if the scene fits it. Reports errors; nullopt on refusal.
+std::optional<Plan> plan_or_report(const Scene& scene, const BuildFlags& flags);
 
 // The positional SCENE.json argument every subcommand takes.
 CLI::Option* add_scene_argument(CLI::App& command, std::string& path);
@@ -37,10 +39,12 @@ CLI::Option* add_scene_argument(CLI::App& command, std::string& path);
 // diagnostics are about the input (they then carry a pointer).
 int status_for(const std::vector<Diagnostic>& diagnostics);
 
-// --target-env and -O, shared by build, run and check.
+// --target-env, -O and --uber, shared by build, run and check.
 struct BuildFlags {
   std::string target_env = "vulkan1.1";
   std::string optimisation = "performance";
+  bool uber = false;
+  UberLimits uber_limits;
   void add_to(CLI::App& command);
   BuildOptions options() const;  // Validated by the CLI11 checks in add_to.
 };
