@@ -8,6 +8,7 @@
 #include "compare/spread.h"
 #include "load/load.h"
 #include "pipeline/pipeline.h"
+#include "support/runner.h"
 
 namespace phongc {
 namespace {
@@ -22,14 +23,7 @@ std::vector<std::string> example_scenes() {
   return names;
 }
 
-ProbeRunner& runner() {
-  static auto opened = ProbeRunner::open();
-  if (!opened) {
-    ADD_FAILURE() << format(opened.errors());
-    std::abort();
-  }
-  return **opened;
-}
+using test::runner;
 
 class Example : public ::testing::TestWithParam<std::string> {};
 

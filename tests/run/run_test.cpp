@@ -469,21 +469,6 @@ TEST_F(RunTest, TimingArgumentsAreChecked) {
   ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
 }
 
-// Not run by default: prints the median dispatch time for a million samples
-// (--gtest_also_run_disabled_tests).
-TEST_F(RunTest, DISABLED_MillionSampleTiming) {
-  const auto spirv = compile(probe(kScaleOffsetBody, "local_size_x = 64", kScaleOffsetBlock));
-  const std::vector<Sample> samples = grid_samples(1u << 20);
-  const auto start = std::chrono::steady_clock::now();
-  auto timing = runner_->time_dispatches(spirv, samples, bytes_of({2, 2, 2, 0, 1, 1, 1, 0}), 2, 9);
-  const std::chrono::duration<double> whole = std::chrono::steady_clock::now() - start;
-  ASSERT_TRUE(timing.ok()) << phongc::format(timing.errors());
-  std::vector<double> sorted = timing->seconds;
-  std::sort(sorted.begin(), sorted.end());
-  std::printf("%zu samples, %s: median %.3f ms (min %.3f, max %.3f); whole call, with upload and 2 warm-ups: %.1f ms\n",
-              samples.size(), timing->clock.c_str(), sorted[sorted.size() / 2] * 1e3, sorted.front() * 1e3,
-              sorted.back() * 1e3, whole.count() * 1e3);
-}
 
 TEST(RunOpenTest, FilterMatchingNothingListsDevices) {
   auto opened = ProbeRunner::open("no-such-device-xyz");

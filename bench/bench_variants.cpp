@@ -1,0 +1,398 @@
+// bench_variants: what specialisation buys. For a ladder of scenes from sparse
+// to dense, builds three compute probes of the same lighting and times them on
+// the Vulkan device:
+//   baked    the scene's own plan, every value folded into the shader;
+//   runtime  the same structure with every value read from the uniform block
+//            (runtime.scene = true);
+//   uber     the general uber-shader (uber_plan(UberLimits{})), every value and
+//            the light counts from the block, loops and branches at run time.
+// Each probe is first checked against the double reference; a row whose
+// shader disagrees is not timed.
+//
+// bench_variants [--samples N] [--warmup W] [--repetitions R] [--csv FILE] [--device NAME] [--glsl-dir DIR]
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "analyse/plan.h"
+#include "compare/compare.h"
+#include "compare/spread.h"
+#include "compare/tolerance.h"
+#include "pipeline/pipeline.h"
+#include "reference/reference.h"
+#include "run/run.h"
+#include "scene/scene.h"
+#include "values/values.h"
+
+namespace phongc::bench {
+namespace {
+
+// ---------------------------------------------------------------------------
+// Scenes, built in code from formulas of the index (no RNG).
+
+Coefficient scalar(double v) { return {{v, v, v}, /*rgb=*/false, /*given=*/true}; }
+Coefficient rgb(double r, double g, double b) { return {{r, g, b}, /*rgb=*/true, /*given=*/true}; }
+
+Vec3 directional_direction(std::size_t k, std::size_t count) {
+  const double theta = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(count) + 0.3;
+  return {std::cos(theta), -1.0 - 0.25 * static_cast<double>(k % 3), std::sin(theta) - 0.5};
+}
+
+// 1. One directional light, diffuse only, scalar material, constant colour.
+Scene sparse_diffuse() {
+  Scene s;
+  s.name = "sparse_diffuse";
+  s.camera = {0, 0, 5};
+  s.material.diffuse = scalar(0.8);
+  s.material.color = Rgb{0.9, 0.7, 0.5};
+  s.directional_lights.push_back({{1, -2, -1}, {0, 0, 0}, {1, 1, 1}, {0, 0, 0}});
+  return s;
+}
+
+// 2. One directional light, diffuse and specular, integer shininess, scalar material.
+Scene sparse_specular() {
+  Scene s;
+  s.name = "sparse_specular";
+  s.camera = {0, 0, 5};
+  s.material.diffuse = scalar(0.7);
+  s.material.specular = scalar(0.4);
+  s.material.shininess = 16;
+  s.material.color = Rgb{0.8, 0.8, 0.9};
+  s.directional_lights.push_back({{1, -2, -1}, {0, 0, 0}, {0.9, 0.9, 0.9}, {1, 1, 1}});
+  return s;
+}
+
+// 3.-5.: `directional` and `point` lights, RGB material with ambient, diffuse
+// and specular, point lights on a ring around the unit sphere of samples.
+Scene lit(std::string name, std::size_t directional, std::size_t point, double shininess) {
+  Scene s;
+  s.name = std::move(name);
+  s.ambient = {0.03, 0.03, 0.04};
+  s.camera = {0, 1.5, 5};
+  s.material.ambient = rgb(0.2, 0.2, 0.3);
+  s.material.diffuse = rgb(0.7, 0.6, 0.5);
+  s.material.specular = rgb(0.5, 0.5, 0.4);
+  s.material.shininess = shininess;
+  for (std::size_t k = 0; k < directional; ++k) {
+    const double scale = 1.0 / static_cast<double>(directional);
+    const double t = static_cast<double>(k % 4);
+    DirectionalLight l;
+    l.direction = directional_direction(k, directional);
+    l.ambient = k % 2 == 0 ? Rgb{0.01, 0.01, 0.01} : Rgb{0, 0, 0};
+    l.diffuse = {(0.8 + 0.1 * t) * scale, (0.9 - 0.1 * t) * scale, 0.85 * scale};
+    l.specular = {0.6 * scale, 0.6 * scale, (0.5 + 0.1 * t) * scale};
+    s.directional_lights.push_back(l);
+  }
+  for (std::size_t j = 0; j < point; ++j) {
+    const double phi = 2 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(point) + 0.1;
+    const double scale = 4.0 / static_cast<double>(point);
+    const double t = static_cast<double>(j % 3);
+    PointLight l;
+    l.position = {2.5 * std::cos(phi), 0.5 * (static_cast<double>(j % 4) - 1.5), 2.5 * std::sin(phi)};
+    l.ambient = j % 3 == 0 ? Rgb{0.005, 0.004, 0.003} : Rgb{0, 0, 0};
+    l.diffuse = {(1.0 + 0.5 * t) * scale, (2.0 - 0.5 * t) * scale, 1.5 * scale};
+    l.specular = {0.8 * scale, (0.5 + 0.2 * t) * scale, 0.6 * scale};
+    s.point_lights.push_back(l);
+  }
+  return s;
+}
+
+std::vector<Scene> ladder() {
+  return {sparse_diffuse(), sparse_specular(), lit("mixed_6", 2, 4, 32), lit("mixed_20", 4, 16, 20.5),
+          lit("dense_40", 8, 32, 37.3)};
+}
+
+// ---------------------------------------------------------------------------
+// Samples: a Fibonacci sphere of `count` points around radius 1 (the radius
+// jittered by a formula of the index), normals outward of varied length, so
+// the shader normalises them itself. Every point light is outside it.
+std::vector<Sample> benchmark_samples(std::size_t count) {
+  std::vector<Sample> samples;
+  samples.reserve(count);
+  const double golden_angle = std::numbers::pi * (3 - std::sqrt(5.0));
+  const double n = static_cast<double>(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double y = 1 - 2 * (static_cast<double>(i) + 0.5) / n;
+    const double ring = std::sqrt(std::max(0.0, 1 - y * y));
+    const double phi = golden_angle * static_cast<double>(i);
+    const Vec3 u{ring * std::cos(phi), y, ring * std::sin(phi)};
+    const double radius = 1 + 0.1 * (static_cast<double>((i * 37) % 11) / 10.0 - 0.5);
+    const double length = std::exp2(-1 + 2 * static_cast<double>((i * 7) % 16) / 15.0);
+    Sample s;
+    for (int c = 0; c < 3; ++c) {
+      s.position[c] = static_cast<float>(radius * u[c]);
+      s.normal[c] = static_cast<float>(length * u[c]);
+    }
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+// ---------------------------------------------------------------------------
+
+std::size_t instruction_count(const std::vector<std::uint32_t>& words) {
+  std::size_t count = 0;
+  for (std::size_t i = 5; i < words.size();) {
+    const std::uint32_t word_count = words[i] >> 16;
+    if (word_count == 0) break;  // Malformed; cannot happen after validation.
+    ++count;
+    i += word_count;
+  }
+  return count;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : (v[m - 1] + v[m]) / 2;
+}
+
+std::string first_line(const std::vector<Diagnostic>& errors) {
+  std::string text = format(errors);
+  if (auto nl = text.find('\n'); nl != std::string::npos) text.resize(nl);
+  return text;
+}
+
+struct Row {
+  std::string scene;
+  std::size_t directional = 0;
+  std::size_t point = 0;
+  std::string variant;
+  std::optional<std::string> failure;  // Set when the row was not timed.
+  std::size_t instructions = 0;
+  double median_s = 0;
+  double min_s = 0;
+  double max_s = 0;
+  double samples_per_s = 0;
+  std::optional<double> vs_uber;  // uber's median / this median: > 1 is faster than uber.
+  double worst_ratio = 0;         // Of the verification: error / tolerance.
+};
+
+struct Options {
+  std::size_t samples = 1u << 20;
+  int warmup = 2;
+  int repetitions = 7;
+  std::string csv;
+  std::string device;
+  std::string glsl_dir;
+};
+
+// Builds, verifies and times one variant.
+Row measure(const Scene& scene, const std::string& variant, const Plan& plan, const Scene& values_scene,
+            const std::vector<Sample>& bench_samples, ProbeRunner& runner, const Options& options,
+            std::set<std::string>& clocks) {
+  Row row;
+  row.scene = scene.name;
+  row.directional = scene.directional_lights.size();
+  row.point = scene.point_lights.size();
+  row.variant = variant;
+  auto fail = [&](std::string why) {
+    fmt::print(stderr, "  {} {}: FAILED: {}\n", scene.name, variant, why);
+    row.failure = std::move(why);
+    return row;
+  };
+
+  auto shader = build_shader(plan, ShaderStage::Compute, BuildOptions{});
+  if (!shader) return fail("build: " + first_line(shader.errors()));
+  row.instructions = instruction_count(shader->spirv);
+  if (!options.glsl_dir.empty()) {
+    std::ofstream(std::filesystem::path(options.glsl_dir) / fmt::format("{}.{}.comp", scene.name, variant))
+        << shader->glsl;
+  }
+
+  std::vector<std::byte> values;
+  if (!plan.block.empty()) {
+    auto packed = pack_values(plan.block, values_scene);
+    if (!packed) return fail("pack_values: " + first_line(packed.errors()));
+    values = std::move(*packed);
+  }
+
+  // Check against the reference: the built-in spread (degenerate points
+  // included) plus a strided subset of the samples that are timed.
+  std::vector<Sample> check = sample_spread(scene);
+  const std::size_t stride = std::max<std::size_t>(1, bench_samples.size() / 4096);
+  for (std::size_t i = 0; i < bench_samples.size(); i += stride) check.push_back(bench_samples[i]);
+  auto colors = runner.run(shader->spirv, check, values);
+  if (!colors) return fail("run: " + first_line(colors.errors()));
+  const auto expected = reference::shade_all<double>(rounded_to_float(scene), check);
+  const Comparison comparison = compare(*colors, expected, fp32_tolerance(scene));
+  row.worst_ratio = comparison.worst_ratio;
+  if (!comparison.passed()) {
+    return fail(fmt::format("disagrees with the reference on {} of {} samples (worst: sample {}, {:.3g}x its "
+                            "tolerance, max abs error {:.3g})",
+                            comparison.failures, comparison.samples, comparison.worst_sample,
+                            comparison.worst_ratio, comparison.max_abs_error));
+  }
+
+  auto timing = runner.time_dispatches(shader->spirv, bench_samples, values, options.warmup, options.repetitions);
+  if (!timing) return fail("timing: " + first_line(timing.errors()));
+  clocks.insert(timing->clock);
+  row.median_s = median(timing->seconds);
+  row.min_s = *std::min_element(timing->seconds.begin(), timing->seconds.end());
+  row.max_s = *std::max_element(timing->seconds.begin(), timing->seconds.end());
+  row.samples_per_s = static_cast<double>(bench_samples.size()) / row.median_s;
+  fmt::print(stderr, "  {} {}: {} instructions, median {:.3f} ms (min {:.3f}, max {:.3f}), check {:.2g}x tol\n",
+             scene.name, variant, row.instructions, row.median_s * 1e3, row.min_s * 1e3, row.max_s * 1e3,
+             row.worst_ratio);
+  return row;
+}
+
+std::string lights_of(const Row& r) { return fmt::format("{}D + {}P", r.directional, r.point); }
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+int run(const Options& options) {
+  const auto started = std::chrono::steady_clock::now();
+  auto runner = ProbeRunner::open(options.device);
+  if (!runner) {
+    fmt::print(stderr, "bench_variants: no Vulkan device: {}\n", format(runner.errors()));
+    return 1;
+  }
+  if (!options.glsl_dir.empty()) std::filesystem::create_directories(options.glsl_dir);
+  fmt::print(stderr, "device: {}; generating {} samples\n", (*runner)->device_name(), options.samples);
+  const std::vector<Sample> samples = benchmark_samples(options.samples);
+  const UberLimits limits{};
+  const Plan uber = uber_plan(limits);
+
+  std::vector<Row> rows;
+  std::set<std::string> clocks;
+  for (const Scene& scene : ladder()) {
+    fmt::print(stderr, "{} ({} directional, {} point)\n", scene.name, scene.directional_lights.size(),
+               scene.point_lights.size());
+    std::vector<Row> scene_rows;
+    auto failed = [&](const std::string& variant, std::string why) {
+      fmt::print(stderr, "  {} {}: FAILED: {}\n", scene.name, variant, why);
+      Row r;
+      r.scene = scene.name;
+      r.directional = scene.directional_lights.size();
+      r.point = scene.point_lights.size();
+      r.variant = variant;
+      r.failure = std::move(why);
+      scene_rows.push_back(std::move(r));
+    };
+
+    if (auto plan = analyse(scene)) {
+      scene_rows.push_back(measure(scene, "baked", *plan, scene, samples, **runner, options, clocks));
+    } else {
+      failed("baked", "analyse: " + first_line(plan.errors()));
+    }
+
+    Scene runtime_scene = scene;
+    runtime_scene.runtime.scene = true;
+    if (auto plan = analyse(runtime_scene)) {
+      scene_rows.push_back(measure(scene, "runtime", *plan, runtime_scene, samples, **runner, options, clocks));
+    } else {
+      failed("runtime", "analyse: " + first_line(plan.errors()));
+    }
+
+    if (auto refusal = uber_refuses(scene, limits)) {
+      failed("uber", "uber_refuses: " + format(*refusal));
+    } else {
+      scene_rows.push_back(measure(scene, "uber", uber, scene, samples, **runner, options, clocks));
+    }
+
+    const Row& uber_row = scene_rows.back();
+    for (Row& r : scene_rows) {
+      if (!r.failure && !uber_row.failure && uber_row.variant == "uber") r.vs_uber = uber_row.median_s / r.median_s;
+    }
+    rows.insert(rows.end(), scene_rows.begin(), scene_rows.end());
+  }
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  std::string clock;
+  for (const auto& c : clocks) clock += (clock.empty() ? "" : " / ") + c;
+  if (clock.empty()) clock = "none (nothing timed)";
+  fmt::print("Device: {}; clock: {}; N = {} samples; warm-up {} dispatches; median of {} timed dispatches\n\n",
+             (*runner)->device_name(), clock, options.samples, options.warmup, options.repetitions);
+  fmt::print("| scene | lights | variant | SPIR-V instructions | median ms | samples/s | vs uber |\n");
+  fmt::print("|---|---|---|--:|--:|--:|--:|\n");
+  bool any_failed = false;
+  for (const Row& r : rows) {
+    if (r.failure) {
+      any_failed = true;
+      fmt::print("| {} | {} | {} | {} | failed: {} | | |\n", r.scene, lights_of(r), r.variant,
+                 r.instructions ? fmt::format("{}", r.instructions) : std::string(), r.failure->c_str());
+      continue;
+    }
+    fmt::print("| {} | {} | {} | {} | {:.3f} | {:.3e} | {} |\n", r.scene, lights_of(r), r.variant, r.instructions,
+               r.median_s * 1e3, r.samples_per_s, r.vs_uber ? fmt::format("{:.2f}x", *r.vs_uber) : "n/a");
+  }
+  fmt::print("\nSpeed-up over the uber-shader (uber median / variant median):\n");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i > 0 && rows[i].scene == rows[i - 1].scene) continue;
+    std::string line = fmt::format("  {}:", rows[i].scene);
+    for (std::size_t j = i; j < rows.size() && rows[j].scene == rows[i].scene; ++j) {
+      if (rows[j].variant == "uber") continue;
+      line += fmt::format(" {}/uber = {}", rows[j].variant,
+                          rows[j].vs_uber ? fmt::format("{:.2f}x", *rows[j].vs_uber) : "n/a");
+    }
+    fmt::print("{}\n", line);
+  }
+  fmt::print("\nTotal run time: {:.1f} s\n", total_s);
+
+  if (!options.csv.empty()) {
+    std::ofstream csv(options.csv);
+    csv << "scene,directional,point,variant,spirv_instructions,median_ms,min_ms,max_ms,samples_per_s,vs_uber,"
+           "status\n";
+    for (const Row& r : rows) {
+      if (r.failure) {
+        csv << fmt::format("{},{},{},{},{},,,,,,{}\n", csv_field(r.scene), r.directional, r.point, r.variant,
+                           r.instructions ? fmt::format("{}", r.instructions) : std::string(),
+                           csv_field("failed: " + *r.failure));
+        continue;
+      }
+      csv << fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6e},{},ok\n", csv_field(r.scene), r.directional,
+                         r.point, r.variant, r.instructions, r.median_s * 1e3, r.min_s * 1e3, r.max_s * 1e3,
+                         r.samples_per_s, r.vs_uber ? fmt::format("{:.4f}", *r.vs_uber) : std::string());
+    }
+    if (!csv) {
+      fmt::print(stderr, "bench_variants: could not write {}\n", options.csv);
+      return 1;
+    }
+  }
+  return any_failed ? 1 : 0;
+}
+
+}  // namespace
+}  // namespace phongc::bench
+
+int main(int argc, char** argv) {
+  phongc::bench::Options options;
+  CLI::App app{"Times baked, runtime-value and uber-shader probes over a ladder of scenes"};
+  app.add_option("--samples", options.samples, "Samples per dispatch")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 26))
+      ->capture_default_str();
+  app.add_option("--warmup", options.warmup, "Untimed dispatches before the timed ones")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  app.add_option("--repetitions", options.repetitions, "Timed dispatches; the median is reported")
+      ->check(CLI::Range(5, 1000))
+      ->capture_default_str();
+  app.add_option("--csv", options.csv, "Also write the table as CSV to this file");
+  app.add_option("--device", options.device, "Use the first Vulkan device whose name contains this");
+  app.add_option("--glsl-dir", options.glsl_dir, "Write each variant's generated GLSL probe into this folder");
+  CLI11_PARSE(app, argc, argv);
+  return phongc::bench::run(options);
+}

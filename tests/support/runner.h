@@ -1,0 +1,20 @@
+#pragma once
+// One Vulkan device for a whole test binary: opening it is the slow part.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "run/run.h"
+
+namespace phongc::test {
+
+inline ProbeRunner& runner() {
+  static auto opened = ProbeRunner::open();
+  if (!opened) {
+    ADD_FAILURE() << format(opened.errors());
+    std::abort();
+  }
+  return **opened;
+}
+
+}  // namespace phongc::test
