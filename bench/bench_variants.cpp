@@ -10,6 +10,9 @@
 // shader disagrees is not timed.
 //
 // bench_variants [--samples N] [--warmup W] [--repetitions R] [--csv FILE] [--device NAME] [--glsl-dir DIR]
+//                [--scene FILE]...
+// With --scene, the scenes of those files replace the built-in ladder (their
+// own run-time settings are ignored: baked means fully baked).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -32,6 +35,7 @@
 #include "compare/compare.h"
 #include "compare/spread.h"
 #include "compare/tolerance.h"
+#include "load/load.h"
 #include "pipeline/pipeline.h"
 #include "reference/reference.h"
 #include "run/run.h"
@@ -189,6 +193,7 @@ struct Options {
   std::string csv;
   std::string device;
   std::string glsl_dir;
+  std::vector<std::string> scene_files;
 };
 
 // Builds, verifies and times one variant.
@@ -272,13 +277,32 @@ int run(const Options& options) {
   }
   if (!options.glsl_dir.empty()) std::filesystem::create_directories(options.glsl_dir);
   fmt::print(stderr, "device: {}; generating {} samples\n", (*runner)->device_name(), options.samples);
+  std::vector<Scene> scenes;
+  if (options.scene_files.empty()) {
+    scenes = ladder();
+  } else {
+    for (const auto& file : options.scene_files) {
+      auto scene = load_scene_file(file);
+      if (!scene) {
+        fmt::print(stderr, "{}\n", format(scene.errors()));
+        return 2;
+      }
+      if (!scene->runtime.values_given) {
+        fmt::print(stderr, "bench_variants: {}: a light list gives only its count; the benchmark needs values\n",
+                   file);
+        return 2;
+      }
+      scene->runtime = RuntimeValues{};
+      scenes.push_back(std::move(*scene));
+    }
+  }
   const std::vector<Sample> samples = benchmark_samples(options.samples);
   const UberLimits limits{};
   const Plan uber = uber_plan(limits);
 
   std::vector<Row> rows;
   std::set<std::string> clocks;
-  for (const Scene& scene : ladder()) {
+  for (const Scene& scene : scenes) {
     fmt::print(stderr, "{} ({} directional, {} point)\n", scene.name, scene.directional_lights.size(),
                scene.point_lights.size());
     std::vector<Row> scene_rows;
@@ -393,6 +417,9 @@ int main(int argc, char** argv) {
   app.add_option("--csv", options.csv, "Also write the table as CSV to this file");
   app.add_option("--device", options.device, "Use the first Vulkan device whose name contains this");
   app.add_option("--glsl-dir", options.glsl_dir, "Write each variant's generated GLSL probe into this folder");
+  app.add_option("--scene", options.scene_files, "Benchmark the scene of this JSON file instead of the built-in ladder "
+                 "(repeatable)")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   return phongc::bench::run(options);
 }

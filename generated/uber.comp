@@ -88,7 +88,7 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 S = -phongc_normalize(values.directional[i].direction.xyz);
         float SN = dot(S, N);
         I += max(SN, 0.0) * values.material_diffuse.rgb * values.directional[i].diffuse.rgb;
-        I += phongc_specular(S, N, SN, V) * values.material_specular.rgb * values.directional[i].specular.rgb;
+        if ((values.flags & 4u) != 0u) I += phongc_specular(S, N, SN, V) * values.material_specular.rgb * values.directional[i].specular.rgb;
     }
 
     // point lights, values from the block
@@ -98,7 +98,7 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * values.material_diffuse.rgb * values.point[i].diffuse.rgb;
-        lit += phongc_specular(S, N, SN, V) * values.material_specular.rgb * values.point[i].specular.rgb;
+        if ((values.flags & 4u) != 0u) lit += phongc_specular(S, N, SN, V) * values.material_specular.rgb * values.point[i].specular.rgb;
         I += lit / max(dot(d, d), 1.0);
     }
     return I;

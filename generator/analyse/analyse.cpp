@@ -20,16 +20,15 @@ std::string describe(const Rgb& v) { return fmt::format("({:.9g}, {:.9g}, {:.9g}
 // Integer shininess up to this uses a multiplication chain: at most 2 log2(n)
 // multiplies, exact at 0 and more accurate than exp2(n log2 x).
 constexpr double kLargestChain = 65536;
-// Run-time light lists up to this many are unrolled; longer ones loop.
-constexpr std::size_t kLargestUnrolledList = 4;
 
 UniformBlock block_for(const Plan& plan);
 
 // Collects decisions and errors while the plan is built.
 class Analysis {
  public:
-  explicit Analysis(const Scene& scene)
+  Analysis(const Scene& scene, const AnalysisOptions& options)
       : scene_(scene),
+        options_(options),
         material_at_run_time_(scene.runtime.scene),
         directional_at_run_time_(scene.runtime.scene || scene.runtime.directional),
         point_at_run_time_(scene.runtime.scene || scene.runtime.point) {}
@@ -226,10 +225,14 @@ class Analysis {
       decide(label, "dropped", "the material has no diffuse or specular term");
       return std::nullopt;
     }
-    lights.loop = count > kLargestUnrolledList;
+    using Form = AnalysisOptions::ListForm;
+    lights.loop = options_.list_form == Form::Automatic ? count > kLargestUnrolledList
+                                                        : options_.list_form == Form::Loop;
     decide(label, lights.loop ? "loop" : "unrolled",
-           fmt::format("{} light(s) with values read from the block; lists longer than {} loop", count,
-                       kLargestUnrolledList));
+           options_.list_form == Form::Automatic
+               ? fmt::format("{} light(s) with values read from the block; lists longer than {} loop", count,
+                             kLargestUnrolledList)
+               : fmt::format("{} light(s) with values read from the block; the form was asked for", count));
     return lights;
   }
 
@@ -274,6 +277,7 @@ class Analysis {
   }
 
   const Scene& scene_;
+  const AnalysisOptions options_;
   const bool material_at_run_time_;
   const bool directional_at_run_time_;
   const bool point_at_run_time_;
@@ -328,7 +332,7 @@ bool Plan::needs_view() const {
          (runtime_directional && runtime_directional->specular) || (runtime_point && runtime_point->specular);
 }
 
-Result<Plan> analyse(const Scene& scene) { return Analysis(scene).run(); }
+Result<Plan> analyse(const Scene& scene, const AnalysisOptions& options) { return Analysis(scene, options).run(); }
 
 Plan uber_plan(const UberLimits& limits) {
   Plan plan;
@@ -339,6 +343,7 @@ Plan uber_plan(const UberLimits& limits) {
   plan.ambient = from_block;
   plan.specular_power = SpecularPower::Uniform;
   plan.camera_in_block = true;
+  plan.specular_flagged = true;
   for (auto [lights, count] : {std::pair{&plan.runtime_directional, limits.directional},
                                std::pair{&plan.runtime_point, limits.point}}) {
     *lights = RuntimeLights{count, true, true, from_block, from_block};

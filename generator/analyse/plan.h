@@ -82,6 +82,7 @@ struct Plan {
   SpecularPower specular_power = SpecularPower::One;
   double shininess = 0;
   bool scalar = false;                 // Every term is grey: I is computed as one float.
+  bool specular_flagged = false;       // Uber-shader: specular terms only where the flags say so.
   std::vector<BakedDirectional> directional;
   std::vector<BakedPoint> point;
   std::optional<RuntimeLights> runtime_directional;
@@ -92,9 +93,19 @@ struct Plan {
   bool needs_view() const;  // Some specular term needs V.
 };
 
+// Choices a user (or a benchmark) may force; the defaults are the analysis's.
+struct AnalysisOptions {
+  // Run-time light lists: unrolled up to kLargestUnrolledList lights, a loop beyond.
+  enum class ListForm { Automatic, Unrolled, Loop } list_form = ListForm::Automatic;
+};
+
+// Run-time light lists up to this many lights are unrolled by default; longer
+// ones loop (README "Loops or unrolling" has the measurements).
+inline constexpr std::size_t kLargestUnrolledList = 4;
+
 // Fails when a constant the fp32 shader needs is not representable, or when
 // the lighting could overflow fp32, with the pointer of the value at fault.
-Result<Plan> analyse(const Scene& scene);
+Result<Plan> analyse(const Scene& scene, const AnalysisOptions& options = {});
 
 // The most lights the uber-shader handles.
 struct UberLimits {

@@ -31,6 +31,7 @@ enum class UniformValue {
 // Flags bits, for the uber-shader.
 inline constexpr std::uint32_t kFlagMultiplyByColor = 1;  // FragColor = I * C, C from MaterialColor.
 inline constexpr std::uint32_t kFlagMultiplyByTexel = 2;  // FragColor = I * texel.
+inline constexpr std::uint32_t kFlagSpecular = 4;         // m_s is not 0: compute the specular terms.
 
 struct UniformMember {
   UniformValue value = UniformValue::Ambient;

@@ -40,6 +40,9 @@ class Emitter {
              plan_.color_source == ColorSource::Folded || plan_.color_source == ColorSource::Unused);
     root.set("texel_flag", std::to_string(kFlagMultiplyByTexel));
     root.set("color_flag", std::to_string(kFlagMultiplyByColor));
+    root.set("specular_guard", plan_.specular_flagged
+                                   ? fmt::format("if ((values.flags & {}u) != 0u) ", kFlagSpecular)
+                                   : std::string());
     root.set("block", block());
     set_lights(root);
 
