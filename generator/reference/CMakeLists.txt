@@ -1,3 +1,4 @@
-add_library(phongc_reference INTERFACE)
-target_include_directories(phongc_reference INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(phongc_reference INTERFACE phongc_scene)
+# reference.h is header-only and templated on the scalar; the library holds
+# the 113-bit oracle (Boost.Multiprecision, header-only) and the fp16 rounding.
+find_package(Boost 1.74 REQUIRED)
+phongc_stage(reference SOURCES oracle.cpp half.cpp DEPENDS phongc_scene Boost::headers)

@@ -1,0 +1,61 @@
+#include "reference/half.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace phongc {
+namespace {
+
+constexpr int kHalfDigits = 11;       // Significand bits, the leading one included.
+constexpr int kHalfMinExponent = -14; // The smallest normal is 2^-14.
+constexpr double kHalfOverflow = 65520;  // 65504 + half its spacing of 32.
+
+void round_each_to_half(std::array<double, 3>& v) {
+  for (double& x : v) x = round_to_half(x);
+}
+
+}  // namespace
+
+double round_to_half(double x) {
+  if (std::isnan(x)) return x;
+  const double a = std::fabs(x);
+  if (a >= kHalfOverflow) return std::copysign(std::numeric_limits<double>::infinity(), x);
+  if (a == 0) return x;
+  // a = f 2^e with f in [0.5, 1): a lies in the binade [2^(e-1), 2^e), where
+  // binary16 numbers are spaced 2^(e-1 - (kHalfDigits-1)); below 2^-14 the
+  // spacing stays that of the subnormals, 2^-24.
+  int e = 0;
+  (void)std::frexp(a, &e);
+  const int spacing_exponent = std::max(e - 1, kHalfMinExponent) - (kHalfDigits - 1);
+  // Scaling by a power of two is exact (the result is at most 2^11, far from
+  // the range's ends), and so is the fractional part below.
+  const double scaled = std::ldexp(a, -spacing_exponent);
+  double whole = std::floor(scaled);
+  const double fraction = scaled - whole;
+  if (fraction > 0.5 || (fraction == 0.5 && std::fmod(whole, 2) != 0)) whole += 1;
+  // whole <= 2^11: a carry into the next binade gives its power of two, still exact.
+  return std::copysign(std::ldexp(whole, spacing_exponent), x);
+}
+
+Scene rounded_to_half(const Scene& scene) {
+  Scene s = scene;
+  round_each_to_half(s.ambient);
+  round_each_to_half(s.camera);
+  round_each_to_half(s.material.ambient.value);
+  round_each_to_half(s.material.diffuse.value);
+  round_each_to_half(s.material.specular.value);
+  s.material.shininess = round_to_half(s.material.shininess);
+  if (auto* c = std::get_if<Rgb>(&s.material.color)) round_each_to_half(*c);
+  for (auto& l : s.directional_lights) {
+    round_each_to_half(l.direction);
+    for (auto* v : {&l.ambient, &l.diffuse, &l.specular}) round_each_to_half(*v);
+  }
+  for (auto& l : s.point_lights) {
+    round_each_to_half(l.position);
+    for (auto* v : {&l.ambient, &l.diffuse, &l.specular}) round_each_to_half(*v);
+  }
+  return s;
+}
+
+}  // namespace phongc
