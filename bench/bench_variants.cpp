@@ -3,7 +3,8 @@
 // the Vulkan device:
 //   baked    the scene's own plan, every value folded into the shader;
 //   runtime  the same structure with every value read from the uniform block
-//            (runtime.scene = true);
+//            (runtime.scene = true), light lists in the form the analysis
+//            picks; then runtime-loop or runtime-unrolled, the other form;
 //   uber     the general uber-shader (uber_plan(UberLimits{})), every value and
 //            the light counts from the block, loops and branches at run time.
 // Each probe is first checked against the double reference; a row whose
@@ -29,7 +30,12 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#define PHONGC_BENCH_HAS_MXCSR 1
+#endif
 
 #include "analyse/plan.h"
 #include "compare/compare.h"
@@ -194,6 +200,8 @@ struct Options {
   std::string device;
   std::string glsl_dir;
   std::vector<std::string> scene_files;
+  bool denormals_zero = false;
+  bool verbose = false;
 };
 
 // Builds, verifies and times one variant.
@@ -253,6 +261,11 @@ Row measure(const Scene& scene, const std::string& variant, const Plan& plan, co
   fmt::print(stderr, "  {} {}: {} instructions, median {:.3f} ms (min {:.3f}, max {:.3f}), check {:.2g}x tol\n",
              scene.name, variant, row.instructions, row.median_s * 1e3, row.min_s * 1e3, row.max_s * 1e3,
              row.worst_ratio);
+  if (options.verbose) {
+    std::string all;
+    for (double t : timing->seconds) all += fmt::format(" {:.3f}", t * 1e3);
+    fmt::print(stderr, "    every repetition, ms:{}\n", all);
+  }
   return row;
 }
 
@@ -268,9 +281,34 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
+// The 1-minute load average, where the system says (Linux); timings on a
+// shared CPU driver are only as quiet as the machine.
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one;
+  if (!(in >> one)) return "unknown";
+  return one;
+}
+
 int run(const Options& options) {
   const auto started = std::chrono::steady_clock::now();
+  const std::string load_at_start = load_average();
+#ifdef PHONGC_BENCH_HAS_MXCSR
+  const unsigned mxcsr = _mm_getcsr();
+  // Threads inherit the floating-point environment of their creator (POSIX),
+  // so the worker threads a CPU driver starts when the device opens flush
+  // denormals too; this thread goes back to IEEE behaviour for the reference.
+  if (options.denormals_zero) _mm_setcsr(mxcsr | 0x8040u);  // FTZ (bit 15) and DAZ (bit 6).
+#else
+  if (options.denormals_zero) {
+    fmt::print(stderr, "bench_variants: --denormals-zero is only supported on x86\n");
+    return 2;
+  }
+#endif
   auto runner = ProbeRunner::open(options.device);
+#ifdef PHONGC_BENCH_HAS_MXCSR
+  _mm_setcsr(mxcsr);
+#endif
   if (!runner) {
     fmt::print(stderr, "bench_variants: no Vulkan device: {}\n", format(runner.errors()));
     return 1;
@@ -323,12 +361,20 @@ int run(const Options& options) {
       failed("baked", "analyse: " + first_line(plan.errors()));
     }
 
+    // Run-time values in the form the analysis picks ("runtime"), then in the
+    // other one, so loops and unrolling are measured side by side.
     Scene runtime_scene = scene;
     runtime_scene.runtime.scene = true;
-    if (auto plan = analyse(runtime_scene)) {
-      scene_rows.push_back(measure(scene, "runtime", *plan, runtime_scene, samples, **runner, options, clocks));
-    } else {
-      failed("runtime", "analyse: " + first_line(plan.errors()));
+    using Form = AnalysisOptions::ListForm;
+    const bool loops = std::max(scene.directional_lights.size(), scene.point_lights.size()) > kLargestUnrolledList;
+    for (auto [label, form] : {std::pair{"runtime", Form::Automatic},
+                               std::pair{loops ? "runtime-unrolled" : "runtime-loop",
+                                         loops ? Form::Unrolled : Form::Loop}}) {
+      if (auto plan = analyse(runtime_scene, AnalysisOptions{form})) {
+        scene_rows.push_back(measure(scene, label, *plan, runtime_scene, samples, **runner, options, clocks));
+      } else {
+        failed(label, "analyse: " + first_line(plan.errors()));
+      }
     }
 
     if (auto refusal = uber_refuses(scene, limits)) {
@@ -348,8 +394,11 @@ int run(const Options& options) {
   std::string clock;
   for (const auto& c : clocks) clock += (clock.empty() ? "" : " / ") + c;
   if (clock.empty()) clock = "none (nothing timed)";
-  fmt::print("Device: {}; clock: {}; N = {} samples; warm-up {} dispatches; median of {} timed dispatches\n\n",
-             (*runner)->device_name(), clock, options.samples, options.warmup, options.repetitions);
+  fmt::print("Device: {}; clock: {}; N = {} samples; warm-up {} dispatches; median of {} timed dispatches{}\n",
+             (*runner)->device_name(), clock, options.samples, options.warmup, options.repetitions,
+             options.denormals_zero ? "; denormals flushed (FTZ/DAZ)" : "");
+  fmt::print("Host: {} hardware threads; 1-minute load average {} at start, {} at end\n\n",
+             std::thread::hardware_concurrency(), load_at_start, load_average());
   fmt::print("| scene | lights | variant | SPIR-V instructions | median ms | samples/s | vs uber |\n");
   fmt::print("|---|---|---|--:|--:|--:|--:|\n");
   bool any_failed = false;
@@ -420,6 +469,10 @@ int main(int argc, char** argv) {
   app.add_option("--scene", options.scene_files, "Benchmark the scene of this JSON file instead of the built-in ladder "
                  "(repeatable)")
       ->check(CLI::ExistingFile);
+  app.add_flag("--denormals-zero", options.denormals_zero,
+               "Diagnostic: set FTZ/DAZ before opening the device, so a CPU driver's threads (lavapipe) flush "
+               "denormals");
+  app.add_flag("-v,--verbose", options.verbose, "Print every timed repetition to stderr");
   CLI11_PARSE(app, argc, argv);
   return phongc::bench::run(options);
 }

@@ -54,6 +54,9 @@ vec3 phongc_normalize(vec3 v) {
 float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
     vec3 R = 2.0 * SN * N - S;
     float x = max(dot(R, V), 0.0);
+    if (x < 0.05568117) {
+        return 0.0;
+    }
     float x2 = x * x;
     float x4 = x2 * x2;
     float x8 = x4 * x4;
@@ -77,16 +80,67 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         I += max(SN, 0.0) * vec3(0.144, 0.12, 0.12);
     }
 
-    // point lights, values from the block
-    for (uint i = 0u; i < 6u; ++i) {
-        vec3 d = values.point[i].position.xyz - position;
+    // point light 0
+    {
+        vec3 d = values.point[0].position.xyz - position;
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
-        lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[i].diffuse.rgb;
-        lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[i].specular.rgb;
+        lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[0].diffuse.rgb;
+        lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[0].specular.rgb;
         I += lit / max(dot(d, d), 1.0);
     }
+    // point light 1
+    {
+        vec3 d = values.point[1].position.xyz - position;
+        vec3 S = phongc_normalize(d);
+        float SN = dot(S, N);
+        vec3 lit = vec3(0.0);
+        lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[1].diffuse.rgb;
+        lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[1].specular.rgb;
+        I += lit / max(dot(d, d), 1.0);
+    }
+    // point light 2
+    {
+        vec3 d = values.point[2].position.xyz - position;
+        vec3 S = phongc_normalize(d);
+        float SN = dot(S, N);
+        vec3 lit = vec3(0.0);
+        lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[2].diffuse.rgb;
+        lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[2].specular.rgb;
+        I += lit / max(dot(d, d), 1.0);
+    }
+    // point light 3
+    {
+        vec3 d = values.point[3].position.xyz - position;
+        vec3 S = phongc_normalize(d);
+        float SN = dot(S, N);
+        vec3 lit = vec3(0.0);
+        lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[3].diffuse.rgb;
+        lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[3].specular.rgb;
+        I += lit / max(dot(d, d), 1.0);
+    }
+    // point light 4
+    {
+        vec3 d = values.point[4].position.xyz - position;
+        vec3 S = phongc_normalize(d);
+        float SN = dot(S, N);
+        vec3 lit = vec3(0.0);
+        lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[4].diffuse.rgb;
+        lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[4].specular.rgb;
+        I += lit / max(dot(d, d), 1.0);
+    }
+    // point light 5
+    {
+        vec3 d = values.point[5].position.xyz - position;
+        vec3 S = phongc_normalize(d);
+        float SN = dot(S, N);
+        vec3 lit = vec3(0.0);
+        lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[5].diffuse.rgb;
+        lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[5].specular.rgb;
+        I += lit / max(dot(d, d), 1.0);
+    }
+
     return I;
 }
 

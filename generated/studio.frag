@@ -26,6 +26,9 @@ vec3 phongc_normalize(vec3 v) {
 float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
     vec3 R = 2.0 * SN * N - S;
     float x = max(dot(R, V), 0.0);
+    if (x < 0.114625506) {
+        return 0.0;
+    }
     float x2 = x * x;
     float x4 = x2 * x2;
     float x8 = x4 * x4;

@@ -101,7 +101,7 @@ struct AnalysisOptions {
 
 // Run-time light lists up to this many lights are unrolled by default; longer
 // ones loop (README "Loops or unrolling" has the measurements).
-inline constexpr std::size_t kLargestUnrolledList = 4;
+inline constexpr std::size_t kLargestUnrolledList = 32;
 
 // Fails when a constant the fp32 shader needs is not representable, or when
 // the lighting could overflow fp32, with the pointer of the value at fault.

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <kainjow/mustache.hpp>
 
 #include "common/probe_abi.h"
@@ -97,9 +99,13 @@ class Emitter {
   }
 
   // x^n by repeated squaring: x2 = x*x, x4 = x2*x2, ..., then the product of
-  // the powers whose bits are set in n.
+  // the powers whose bits are set in n. Below x = 2^(-100/n) the result is
+  // under 2^-100, far below any tolerance, and returned as 0: the chain would
+  // otherwise run through subnormals, which cost a microcode assist each on
+  // x86 where flush-to-zero is off (lavapipe's compute threads measured 2x slower).
   static std::string chain(unsigned long n) {
-    std::string body;
+    std::string body = fmt::format("    if (x < {}) {{\n        return 0.0;\n    }}\n",
+                                   glsl_float(std::exp2(-100.0 / static_cast<double>(n))));
     std::vector<std::string> factors;
     std::string power = "x";
     for (unsigned long bit = 1; bit <= n; bit <<= 1) {

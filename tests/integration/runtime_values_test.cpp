@@ -73,13 +73,8 @@ TEST(RuntimeValues, OnePipelineManyValueSets) {
   expect_every_value_set_matches(structure, probe->spirv, *plan, {studio_values(0), studio_values(1), studio_values(2)});
 }
 
-TEST(RuntimeValues, RunTimeLightListInALoop) {
+TEST(RuntimeValues, RunTimeLightListUnrolledOrInALoop) {
   const Scene structure = example("moving_lanterns");
-  auto plan = analyse(structure);
-  ASSERT_TRUE(plan.ok());
-  ASSERT_TRUE(plan->runtime_point && plan->runtime_point->loop);
-  auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{});
-  ASSERT_TRUE(probe.ok());
   std::vector<Scene> sets;
   for (int k = 0; k < 3; ++k) {
     Scene v = structure;
@@ -89,7 +84,16 @@ TEST(RuntimeValues, RunTimeLightListInALoop) {
     }
     sets.push_back(v);
   }
-  expect_every_value_set_matches(structure, probe->spirv, *plan, sets);
+  using Form = AnalysisOptions::ListForm;
+  for (auto form : {Form::Automatic, Form::Loop, Form::Unrolled}) {
+    auto plan = analyse(structure, AnalysisOptions{form});
+    ASSERT_TRUE(plan.ok());
+    ASSERT_TRUE(plan->runtime_point);
+    EXPECT_EQ(plan->runtime_point->loop, form == Form::Loop);  // 6 lights: unrolled unless asked.
+    auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{});
+    ASSERT_TRUE(probe.ok());
+    expect_every_value_set_matches(structure, probe->spirv, *plan, sets);
+  }
 }
 
 TEST(RuntimeValues, UberShaderTakesAnySceneUpToItsLimits) {

@@ -1,0 +1,17 @@
+#pragma once
+// The arithmetic a shader computes in (`--precision`, the scene's "precision").
+#include <optional>
+#include <string_view>
+
+namespace phongc {
+
+enum class Precision {
+  Fp16,  // Directions, dot products and the specular power in float16; sums and constants in fp32.
+  Fp32,
+  Fp64,  // Everything in double, constants baked from the scene's doubles.
+};
+
+std::string_view name(Precision precision);  // "fp16", "fp32", "fp64"
+std::optional<Precision> parse_precision(std::string_view text);
+
+}  // namespace phongc
