@@ -337,6 +337,17 @@ int run(const Options& options) {
   const std::vector<Sample> samples = benchmark_samples(options.samples);
   const UberLimits limits{};
   const Plan uber = uber_plan(limits);
+  // The first dispatches after the device opens run up to 1.6x slower (buffers
+  // first touched, thread pool and clocks ramping up): measured as a slow
+  // first third of the first variant's repetitions. Half a second of untimed
+  // uber dispatches before anything is measured removes that.
+  if (auto probe = build_shader(uber, ShaderStage::Compute, BuildOptions{})) {
+    if (auto values = pack_values(uber.block, scenes.front())) {
+      const auto start = std::chrono::steady_clock::now();
+      while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500))
+        if (!(*runner)->time_dispatches(probe->spirv, samples, *values, 0, 1)) break;
+    }
+  }
 
   std::vector<Row> rows;
   std::set<std::string> clocks;
