@@ -148,6 +148,42 @@ TEST_F(Cli, CheckReportsABadSceneAndGoesOn) {
   EXPECT_NE(o.err.find("bad.json:1:1: error: (root): "), std::string::npos) << o.err;
 }
 
+TEST_F(Cli, RunFillsTheBlockFromValuesOrRunsTheUberShader) {
+  const fs::path samples = write("samples.json", R"({"samples": [{"position": [0, 0, 0], "normal": [0, 0, 1]}]})");
+  auto own = phongc("run " + example("runtime_studio") + " --samples " + samples.string());
+  ASSERT_EQ(own.status, 0) << own.err;
+  // The same structure with brighter lights: the same shader, other values.
+  std::ifstream in(example("runtime_studio"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "\"diffuse\": [4, 4, 4]";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "\"diffuse\": [8, 8, 8]");
+  auto other = phongc("run " + example("runtime_studio") + " --samples " + samples.string() + " --values " +
+                      write("values.json", text).string());
+  ASSERT_EQ(other.status, 0) << other.err;
+  const auto a = nlohmann::json::parse(own.out), b = nlohmann::json::parse(other.out);
+  EXPECT_GT(b["colors"][0][1].get<double>(), a["colors"][0][1].get<double>());
+  EXPECT_LT(b["max_rel_error"].get<double>(), 1e-4);
+  auto uber = phongc("run " + example("studio") + " --samples " + samples.string() + " --uber");
+  ASSERT_EQ(uber.status, 0) << uber.err;
+  EXPECT_LT(nlohmann::json::parse(uber.out)["max_rel_error"].get<double>(), 1e-4);
+  // Values that do not fit the structure are refused with their location.
+  auto bad = phongc("run " + example("runtime_studio") + " --samples " + samples.string() + " --values " +
+                    example("sun_diffuse"));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find(example("sun_diffuse") + ":4:27: error: /material/diffuse: the shader was built for an RGB 'diffuse'"),
+            std::string::npos)
+      << bad.err;
+}
+
+TEST_F(Cli, BakedSceneHasNoValuesBlock) {
+  ASSERT_EQ(phongc("build " + example("studio") + " -o " + (dir_ / "s.spv").string() + " --reflection " +
+                   (dir_ / "s.json").string())
+                .status,
+            0);
+  EXPECT_EQ(nlohmann::json::parse(read_file(dir_ / "s.json"))["block"], nullptr);
+}
+
 TEST_F(Cli, ExplainListsDecisions) {
   auto o = phongc("explain " + example("sun_diffuse"));
   ASSERT_EQ(o.status, 0) << o.err;
