@@ -1,5 +1,7 @@
 #include "compare/spread.h"
 
+#include "scene/each_value.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -16,9 +18,6 @@ std::array<float, 3> texel(double t) {
           static_cast<float>(0.5 + 0.5 * std::sin(6 * t + 4))};
 }
 
-void round_to_float(std::array<double, 3>& v) {
-  for (double& x : v) x = static_cast<float>(x);
-}
 
 }  // namespace
 
@@ -52,23 +51,7 @@ std::vector<Sample> sample_spread(const Scene& scene) {
 }
 
 Scene rounded_to_float(const Scene& scene) {
-  Scene s = scene;
-  round_to_float(s.ambient);
-  round_to_float(s.camera);
-  round_to_float(s.material.ambient.value);
-  round_to_float(s.material.diffuse.value);
-  round_to_float(s.material.specular.value);
-  s.material.shininess = static_cast<float>(s.material.shininess);
-  if (auto* c = std::get_if<Rgb>(&s.material.color)) round_to_float(*c);
-  for (auto& l : s.directional_lights) {
-    round_to_float(l.direction);
-    for (auto* v : {&l.ambient, &l.diffuse, &l.specular}) round_to_float(*v);
-  }
-  for (auto& l : s.point_lights) {
-    round_to_float(l.position);
-    for (auto* v : {&l.ambient, &l.diffuse, &l.specular}) round_to_float(*v);
-  }
-  return s;
+  return with_each_value(scene, [](double x) { return static_cast<double>(static_cast<float>(x)); });
 }
 
 }  // namespace phongc

@@ -4,16 +4,14 @@
 #include <cmath>
 #include <limits>
 
+#include "scene/each_value.h"
+
 namespace phongc {
 namespace {
 
 constexpr int kHalfDigits = 11;       // Significand bits, the leading one included.
 constexpr int kHalfMinExponent = -14; // The smallest normal is 2^-14.
 constexpr double kHalfOverflow = 65520;  // 65504 + half its spacing of 32.
-
-void round_each_to_half(std::array<double, 3>& v) {
-  for (double& x : v) x = round_to_half(x);
-}
 
 }  // namespace
 
@@ -38,24 +36,6 @@ double round_to_half(double x) {
   return std::copysign(std::ldexp(whole, spacing_exponent), x);
 }
 
-Scene rounded_to_half(const Scene& scene) {
-  Scene s = scene;
-  round_each_to_half(s.ambient);
-  round_each_to_half(s.camera);
-  round_each_to_half(s.material.ambient.value);
-  round_each_to_half(s.material.diffuse.value);
-  round_each_to_half(s.material.specular.value);
-  s.material.shininess = round_to_half(s.material.shininess);
-  if (auto* c = std::get_if<Rgb>(&s.material.color)) round_each_to_half(*c);
-  for (auto& l : s.directional_lights) {
-    round_each_to_half(l.direction);
-    for (auto* v : {&l.ambient, &l.diffuse, &l.specular}) round_each_to_half(*v);
-  }
-  for (auto& l : s.point_lights) {
-    round_each_to_half(l.position);
-    for (auto* v : {&l.ambient, &l.diffuse, &l.specular}) round_each_to_half(*v);
-  }
-  return s;
-}
+Scene rounded_to_half(const Scene& scene) { return with_each_value(scene, round_to_half); }
 
 }  // namespace phongc
