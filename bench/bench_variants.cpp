@@ -381,7 +381,7 @@ int run(const Options& options) {
     for (auto [label, form] : {std::pair{"runtime", Form::Automatic},
                                std::pair{loops ? "runtime-unrolled" : "runtime-loop",
                                          loops ? Form::Unrolled : Form::Loop}}) {
-      if (auto plan = analyse(runtime_scene, AnalysisOptions{form})) {
+      if (auto plan = analyse(runtime_scene, AnalysisOptions{.list_form = form})) {
         scene_rows.push_back(measure(scene, label, *plan, runtime_scene, samples, **runner, options, clocks));
       } else {
         failed(label, "analyse: " + first_line(plan.errors()));

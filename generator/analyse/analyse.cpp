@@ -35,8 +35,14 @@ class Analysis {
 
   Result<Plan> run() {
     plan_.scene_name = scene_.name;
+    plan_.precision = options_.precision;
     plan_.camera = scene_.camera;
     plan_.shininess = scene_.material.shininess;
+    decide("precision", std::string(name(plan_.precision)),
+           plan_.precision == Precision::Fp16
+               ? "directions, dot products and the specular power in float16; positions, constants and sums in fp32"
+           : plan_.precision == Precision::Fp64 ? "every operation and constant in double"
+                                                : "every operation and constant in fp32");
     choose_color();
     choose_specular_power();
     fold_ambient();
@@ -100,6 +106,11 @@ class Analysis {
 
   void choose_specular_power() {
     const double alpha = plan_.shininess;
+    // fp16 computes the power in half: the exponent itself must be a half.
+    constexpr double kLargestHalf = 65504;
+    if (plan_.precision == Precision::Fp16 && has(scene_.material.specular) && alpha > kLargestHalf)
+      fail("/material/shininess", fmt::format("shininess {:.9g} does not fit in fp16 (at most {}); use fp32 or fp64",
+                                              alpha, kLargestHalf));
     if (!has(scene_.material.specular)) {
       decide("specular", "dropped",
              material_at_run_time_ ? "the material has no specular key: no specular term, no pow"
@@ -249,14 +260,18 @@ class Analysis {
     decide("arithmetic", "scalar", "every constant is grey: I is one float, widened to RGB once");
   }
 
+  // fp16 keeps its constants and sums in fp32 (README "Precision tiers"), so
+  // fp32's limit applies to both; fp64 holds any scene value.
+  bool constants_in_fp32() const { return plan_.precision != Precision::Fp64; }
+
   void check_fits(const std::string& pointer, const Rgb& value, const char* what) {
-    if (largest(value) > FLT_MAX)
+    if (constants_in_fp32() && largest(value) > FLT_MAX)
       fail(pointer, fmt::format("{} = {} does not fit in a 32-bit float shader constant (at most {:.9g})", what,
                                 describe(value), FLT_MAX));
   }
 
   void check_vector_fits(const std::string& pointer, const Vec3& value) {
-    if (largest(value) > FLT_MAX)
+    if (constants_in_fp32() && largest(value) > FLT_MAX)
       fail(pointer, fmt::format("{} does not fit in a 32-bit float (at most {:.9g} in magnitude)", describe(value),
                                 FLT_MAX));
   }
@@ -271,7 +286,7 @@ class Analysis {
     };
     std::for_each(plan_.directional.begin(), plan_.directional.end(), add);
     std::for_each(plan_.point.begin(), plan_.point.end(), add);
-    if (largest(bound) > FLT_MAX)
+    if (constants_in_fp32() && largest(bound) > FLT_MAX)
       fail("", fmt::format("the lighting can reach {} here, beyond fp32's {:.9g}: lower the intensities",
                            describe(bound), FLT_MAX));
   }
@@ -334,9 +349,10 @@ bool Plan::needs_view() const {
 
 Result<Plan> analyse(const Scene& scene, const AnalysisOptions& options) { return Analysis(scene, options).run(); }
 
-Plan uber_plan(const UberLimits& limits) {
+Plan uber_plan(const UberLimits& limits, Precision precision) {
   Plan plan;
   plan.scene_name = "uber";
+  plan.precision = precision;
   plan.color_source = ColorSource::Flagged;
   plan.texture_binding = 1;
   const Term from_block{{1, 1, 1}, true, true};
@@ -349,6 +365,7 @@ Plan uber_plan(const UberLimits& limits) {
     *lights = RuntimeLights{count, true, true, from_block, from_block};
   }
   plan.block = block_for(plan);
+  plan.decisions.push_back({"precision", std::string(name(precision)), "asked for"});
   plan.decisions.push_back({"uber-shader", "general",
                             fmt::format("every value from the block, up to {} directional and {} point lights, "
                                         "loops and branches at run time",

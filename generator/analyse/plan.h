@@ -11,6 +11,7 @@
 
 #include "analyse/uniform_layout.h"
 #include "common/diagnostic.h"
+#include "common/precision.h"
 #include "scene/scene.h"
 
 namespace phongc {
@@ -73,6 +74,7 @@ struct Decision {
 
 struct Plan {
   std::string scene_name;
+  Precision precision = Precision::Fp32;
   ColorSource color_source = ColorSource::Unused;
   Rgb color{1, 1, 1};                  // The constant colour when it is folded.
   std::uint32_t texture_binding = 0;
@@ -95,6 +97,7 @@ struct Plan {
 
 // Choices a user (or a benchmark) may force; the defaults are the analysis's.
 struct AnalysisOptions {
+  Precision precision = Precision::Fp32;
   // Run-time light lists: unrolled up to kLargestUnrolledList lights, a loop beyond.
   enum class ListForm { Automatic, Unrolled, Loop } list_form = ListForm::Automatic;
 };
@@ -115,7 +118,7 @@ struct UberLimits {
 
 // The baseline a user would otherwise write: one shader for any scene up to
 // `limits`, every value in the block, loops and branches at run time.
-Plan uber_plan(const UberLimits& limits);
+Plan uber_plan(const UberLimits& limits, Precision precision = Precision::Fp32);
 
 // Whether `scene` fits the uber-shader of `limits`; the reason if not.
 std::optional<Diagnostic> uber_refuses(const Scene& scene, const UberLimits& limits);

@@ -65,7 +65,7 @@ int run(const RunArguments& args) {
   }
   nlohmann::json out;
   out["device"] = (*runner)->device_name();
-  out["precision"] = "fp32";
+  out["precision"] = std::string(name(plan->precision));
   out["colors"] = color_list(result->colors);
   out["reference"] = color_list(result->reference);
   out["max_abs_error"] = result->comparison.max_abs_error;

@@ -21,14 +21,18 @@ std::optional<Scene> load_scene_or_report(const std::string& path) {
 }
 
 std::optional<Plan> plan_or_report(const Scene& scene, const BuildFlags& flags) {
+  const Precision precision =
+      parse_precision(flags.precision).value_or(scene.precision.value_or(Precision::Fp32));
   if (flags.uber) {
     if (auto refusal = uber_refuses(scene, flags.uber_limits)) {
       report({*refusal});
       return std::nullopt;
     }
-    return uber_plan(flags.uber_limits);
+    return uber_plan(flags.uber_limits, precision);
   }
-  auto plan = analyse(scene);
+  AnalysisOptions options;
+  options.precision = precision;
+  auto plan = analyse(scene, options);
   if (!plan) {
     report(plan.errors());
     return std::nullopt;
@@ -55,6 +59,10 @@ void BuildFlags::add_to(CLI::App& command) {
       ->default_str("performance")
       ->transform(CLI::Transformer({{"", "performance"}, {"s", "size"}, {"0", "none"}}, CLI::ignore_case))
       ->check(CLI::IsMember({"performance", "size", "none"}));
+  command.add_option("--precision", precision,
+                     "Arithmetic: fp32, fp16 (directions, dots and the specular power in half; sums in fp32) or "
+                     "fp64; default: the scene's \"precision\", else fp32")
+      ->check(CLI::IsMember({"fp16", "fp32", "fp64"}));
   command.add_flag("--uber", uber,
                    "The general uber-shader instead of the scene's own: every value from the block, loops and "
                    "branches at run time");

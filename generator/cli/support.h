@@ -45,6 +45,7 @@ struct BuildFlags {
   std::string optimisation = "performance";
   bool uber = false;
   UberLimits uber_limits;
+  std::string precision;  // Empty: the scene's "precision", else fp32.
   void add_to(CLI::App& command);
   BuildOptions options() const;  // Validated by the CLI11 checks in add_to.
 };

@@ -1,6 +1,7 @@
 #pragma once
 // The contract between the emitted compute probe and the Vulkan runner:
 // both include this header, so neither restates the other's layout.
+#include <cstddef>
 #include <cstdint>
 
 namespace phongc::probe_abi {
@@ -10,11 +11,27 @@ inline constexpr std::uint32_t kWorkgroupSize = 64;
 
 // Set 0. Both are std430 storage buffers.
 inline constexpr std::uint32_t kSamplesBinding = 0;  // readonly: SampleRecord[count]
-inline constexpr std::uint32_t kColorsBinding = 1;   // writeonly: vec4[count], rgb = FragColor, a = 1
+inline constexpr std::uint32_t kColorsBinding = 1;   // writeonly: colours[count], see ColorFormat
 // Uniform buffer (std140) with the scene's run-time values, for shaders built
 // with values at run time (and the uber-shader); unused by fully baked ones.
 // The same set and binding in the fragment shader.
 inline constexpr std::uint32_t kValuesBinding = 2;
+
+// What the probe writes at kColorsBinding, one element per sample, in sample
+// order: rgb = FragColor, a = 1 (the runner reads rgb only).
+//   Float32: `vec4 colors[]`, 16 bytes per sample. The fp32 and fp16 tiers:
+//            an fp16 probe computes in float16_t but still writes vec4, since
+//            buffers and stage interfaces stay 32-bit.
+//   Float64: `dvec4 colors[]`, 32 bytes per sample (std430 aligns dvec4 to
+//            32). The fp64 tier; needs the device's shaderFloat64.
+// The samples are SampleRecords (float vec4s) in every format.
+enum class ColorFormat { Float32, Float64 };
+
+// Bytes of one colours element in `format`: 16 for Float32, 32 for Float64.
+inline constexpr std::size_t color_element_bytes(ColorFormat format) {
+  return format == ColorFormat::Float64 ? 4 * sizeof(double) : 4 * sizeof(float);
+}
+static_assert(color_element_bytes(ColorFormat::Float32) == 16 && color_element_bytes(ColorFormat::Float64) == 32);
 
 // One sample as the probe reads it: three vec4 (w unused), so std430 and C++
 // agree without padding rules.

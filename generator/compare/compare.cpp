@@ -6,7 +6,7 @@
 
 namespace phongc {
 
-Comparison compare(const std::vector<std::array<float, 3>>& actual,
+Comparison compare(const std::vector<std::array<double, 3>>& actual,
                    const std::vector<std::array<double, 3>>& expected, const Tolerance& tolerance) {
   Comparison result;
   result.samples = std::min(actual.size(), expected.size());

@@ -28,7 +28,9 @@ struct Comparison {
   bool passed() const { return failures == 0; }
 };
 
-Comparison compare(const std::vector<std::array<float, 3>>& actual,
+// `actual` is the shader's output as doubles: fp32 (and fp16) probes' floats
+// widened exactly, fp64 probes' doubles as written.
+Comparison compare(const std::vector<std::array<double, 3>>& actual,
                    const std::vector<std::array<double, 3>>& expected, const Tolerance& tolerance);
 
 }  // namespace phongc

@@ -1,10 +1,24 @@
 #include "compare/tolerance.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "compare/spread.h"
+#include "reference/half.h"
 
 namespace phongc {
+namespace {
 
-Tolerance fp32_tolerance(const Scene& scene) {
+// Machine epsilon of the arithmetic the geometry (dot products, the power)
+// is done in, and of the constants and sums.
+double geometry_epsilon(Precision p) {
+  return p == Precision::Fp16 ? 0x1p-10 : p == Precision::Fp64 ? 0x1p-52 : 0x1p-23;
+}
+double sums_epsilon(Precision p) { return p == Precision::Fp64 ? 0x1p-52 : 0x1p-23; }
+
+}  // namespace
+
+Tolerance tolerance_for(const Scene& scene, Precision precision) {
   // B[c]: the sum of every term's constant (m_a a, m_d l_d, m_s l_s, times C),
   // an upper bound of the output since every geometric factor is in [0, 1]
   // and texels of the spread are too.
@@ -23,16 +37,24 @@ Tolerance fp32_tolerance(const Scene& scene) {
     bound[c] = (m.ambient.value[c] * ambient + direct) * (folds_color ? std::get<Rgb>(m.color)[c] : 1.0);
   }
   // Unit vectors carry a few ulp of error, so S.N and R.V are off by at most
-  // ~2^-19 absolute; x^alpha multiplies that by alpha, and pow adds
-  // ~alpha * 2^-21 (log2) plus ~50 ulp (exp2). Hence an absolute part of
-  // (8 + 4 alpha) * 2^-20 of B; the relative part covers the rounding of the
-  // constants and of the sums (~2^-20 for a few dozen terms).
+  // ~8 epsilon absolute; x^alpha multiplies that by alpha, and pow adds about
+  // alpha times log2's error plus the few dozen ulp of exp2 the Vulkan
+  // specification allows. Hence an absolute part of (8 + 4 alpha) 8 epsilon
+  // of B, epsilon being the geometry's; the relative part, 128 epsilon of the
+  // sums, covers the rounding of the folded constants and of the sums.
   const double alpha = m.shininess;
-  const double absolute = (8 + 4 * alpha) * 0x1p-20;
+  const double absolute = (8 + 4 * alpha) * 8 * geometry_epsilon(precision);
   Tolerance t;
-  t.relative = 0x1p-16;
+  t.relative = 128 * sums_epsilon(precision);
   for (int c = 0; c < 3; ++c) t.absolute[c] = absolute * bound[c];
   return t;
+}
+
+Scene as_held_by(const Scene& scene, Precision precision) {
+  if (precision == Precision::Fp64) return scene;
+  Scene held = rounded_to_float(scene);
+  if (precision == Precision::Fp16) held.material.shininess = round_to_half(held.material.shininess);
+  return held;
 }
 
 }  // namespace phongc

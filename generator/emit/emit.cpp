@@ -20,19 +20,41 @@ using kainjow::mustache::mustache;
 // (Filament's CodeGenerator style); the templates arrange them.
 class Emitter {
  public:
-  explicit Emitter(const Plan& plan) : plan_(plan) {}
+  explicit Emitter(const Plan& plan)
+      : plan_(plan),
+        geometry_(plan.precision == Precision::Fp16   ? LiteralType::Half
+                  : plan.precision == Precision::Fp64 ? LiteralType::Double
+                                                      : LiteralType::Float),
+        position_(plan.precision == Precision::Fp64 ? LiteralType::Double : LiteralType::Float),
+        sums_(position_) {}
 
   data root() const {
     data root;
     const bool texel = plan_.color_source == ColorSource::Texture || plan_.color_source == ColorSource::Flagged;
     root.set("takes_texel", texel);
     root.set("texture_binding", std::to_string(plan_.texture_binding));
+    root.set("fp16", plan_.precision == Precision::Fp16);
+    root.set("fp64_pow", plan_.precision == Precision::Fp64 && (plan_.specular_power == SpecularPower::Pow ||
+                                                                  plan_.specular_power == SpecularPower::Uniform));
+    // Types: geometry (directions, dot products, the specular power),
+    // positions (and distances), and sums (I and the constants).
+    root.set("real", std::string(scalar_type(geometry_)));
+    root.set("vec", std::string(vector_type(geometry_)));
+    root.set("pos", std::string(scalar_type(position_)));
+    root.set("pvec", std::string(vector_type(position_)));
+    root.set("r0", glsl_literal(0, geometry_));
+    root.set("r2", glsl_literal(2, geometry_));
+    root.set("p0", glsl_literal(0, position_));
+    root.set("p1", glsl_literal(1, position_));
     root.set("scalar", plan_.scalar);
-    root.set("type", plan_.scalar ? "float" : "vec3");
-    root.set("zero", plan_.scalar ? "0.0" : "vec3(0.0)");
-    root.set("ambient", plan_.ambient ? term(*plan_.ambient, "values", "ambient") : (plan_.scalar ? "0.0" : "vec3(0.0)"));
+    root.set("type", std::string(plan_.scalar ? scalar_type(sums_) : vector_type(sums_)));
+    root.set("out", std::string(vector_type(sums_)));
+    root.set("out4", sums_ == LiteralType::Double ? "dvec4" : "vec4");
+    root.set("zero", plan_.scalar ? glsl_literal(0, sums_) : glsl_vector({0, 0, 0}, sums_));
+    root.set("ambient", plan_.ambient ? term(*plan_.ambient, "values", "ambient") : glsl_literal(0, sums_));
+    if (!plan_.scalar && !plan_.ambient) root.set("ambient", glsl_vector({0, 0, 0}, sums_));
     root.set("needs_view", plan_.needs_view());
-    root.set("camera", plan_.camera_in_block ? "values.camera.xyz" : glsl_vec3(plan_.camera));
+    root.set("camera", plan_.camera_in_block ? "values.camera.xyz" : glsl_vector(plan_.camera, position_));
     root.set("specular_factor", plan_.specular_power != SpecularPower::One);
     root.set("power", power());
     root.set("color_texture", plan_.color_source == ColorSource::Texture);
@@ -63,7 +85,7 @@ class Emitter {
   }
 
   std::string constant(const Rgb& value) const {
-    return plan_.scalar ? glsl_float(value[0]) : glsl_vec3(value);
+    return plan_.scalar ? glsl_literal(value[0], sums_) : glsl_vector(value, sums_);
   }
 
   // The term's baked constant times its run-time factors; `light` names the
@@ -72,8 +94,12 @@ class Emitter {
     std::vector<std::string> factors;
     const bool unit = t.constant == Rgb{1, 1, 1};
     if (!unit || (!t.times_material && !t.times_light)) factors.push_back(constant(t.constant));
-    if (t.times_material) factors.push_back("values.material_" + field + ".rgb");
-    if (t.times_light) factors.push_back(light + "." + field + ".rgb");
+    // The block holds fp32; fp64 widens each value before multiplying, so no
+    // product is rounded to fp32.
+    const bool widen = sums_ == LiteralType::Double;
+    auto from_block = [&](const std::string& member) { return widen ? "dvec3(" + member + ")" : member; };
+    if (t.times_material) factors.push_back(from_block("values.material_" + field + ".rgb"));
+    if (t.times_light) factors.push_back(from_block(light + "." + field + ".rgb"));
     return fmt::format("{}", fmt::join(factors, " * "));
   }
 
@@ -84,34 +110,42 @@ class Emitter {
     return section;
   }
 
-  // The specular power's statements, after `float x = max(dot(R, V), 0.0);`.
+  // The specular power's statements, after `x = max(dot(R, V), 0)`.
   std::string power() const {
+    const bool fp64 = plan_.precision == Precision::Fp64;
     switch (plan_.specular_power) {
       case SpecularPower::One: return {};
       case SpecularPower::Linear: return "    return x;";
-      case SpecularPower::Pow: return fmt::format("    return pow(x, {});", glsl_float(plan_.shininess));
+      case SpecularPower::Pow:
+        return fp64 ? fmt::format("    return phongc_pow64(x, {});", glsl_literal(plan_.shininess, geometry_))
+                    : fmt::format("    return pow(x, {});", glsl_literal(plan_.shininess, geometry_));
       case SpecularPower::Uniform:
         // pow(0, 0) is undefined in Vulkan (lavapipe returns 0); the model says 1.
-        return "    return values.shininess == 0.0 ? 1.0 : pow(x, values.shininess);";
+        return fmt::format("    return values.shininess == 0.0 ? {} : {}(x, {}(values.shininess));",
+                           glsl_literal(1, geometry_), fp64 ? "phongc_pow64" : "pow", scalar_type(geometry_));
       case SpecularPower::Chain: return chain(static_cast<unsigned long>(plan_.shininess));
     }
     return {};
   }
 
   // x^n by repeated squaring: x2 = x*x, x4 = x2*x2, ..., then the product of
-  // the powers whose bits are set in n. Below x = 2^(-100/n) the result is
-  // under 2^-100, far below any tolerance, and returned as 0: the chain would
-  // otherwise run through subnormals, which cost a microcode assist each on
-  // x86 where flush-to-zero is off (lavapipe's compute threads measured 2x slower).
-  static std::string chain(unsigned long n) {
-    std::string body = fmt::format("    if (x < {}) {{\n        return 0.0;\n    }}\n",
-                                   glsl_float(std::exp2(-100.0 / static_cast<double>(n))));
+  // the powers whose bits are set in n. Below x = 2^(-E/n) the result is
+  // under 2^-E, far below the tier's resolution, and returned as 0: the chain
+  // would otherwise run through subnormals, which cost a microcode assist each
+  // on x86 where flush-to-zero is off (lavapipe's compute threads: measured 2x
+  // slower). E = 100 for fp32, 1000 for fp64, 14 (the smallest normal) for fp16.
+  std::string chain(unsigned long n) const {
+    const double e = plan_.precision == Precision::Fp16 ? 14 : plan_.precision == Precision::Fp64 ? 1000 : 100;
+    const std::string real(scalar_type(geometry_));
+    std::string body = fmt::format("    if (x < {}) {{\n        return {};\n    }}\n",
+                                   glsl_literal(std::exp2(-e / static_cast<double>(n)), geometry_),
+                                   glsl_literal(0, geometry_));
     std::vector<std::string> factors;
     std::string power = "x";
     for (unsigned long bit = 1; bit <= n; bit <<= 1) {
       if (bit > 1) {
         const std::string next = fmt::format("x{}", bit);
-        body += fmt::format("    float {} = {} * {};\n", next, power, power);
+        body += fmt::format("    {} {} = {} * {};\n", real, next, power, power);
         power = next;
       }
       if (n & bit) factors.push_back(power);
@@ -178,10 +212,11 @@ class Emitter {
     data directional_list{data::type::list};
     data point_list{data::type::list};
     for (const auto& l : plan_.directional)
-      directional_list.push_back(directional(std::to_string(l.scene_index), glsl_vec3(l.to_light), true, l.diffuse,
-                                             l.specular, {}));
+      directional_list.push_back(directional(std::to_string(l.scene_index), glsl_vector(l.to_light, geometry_), true,
+                                             l.diffuse, l.specular, {}));
     for (const auto& l : plan_.point)
-      point_list.push_back(point(std::to_string(l.scene_index), glsl_vec3(l.position), l.diffuse, l.specular, {}));
+      point_list.push_back(
+          point(std::to_string(l.scene_index), glsl_vector(l.position, position_), l.diffuse, l.specular, {}));
 
     data directional_loop(false), point_loop(false);
     if (const auto& r = plan_.runtime_directional) {
@@ -215,6 +250,9 @@ class Emitter {
   }
 
   const Plan& plan_;
+  const LiteralType geometry_;  // Directions, dot products, the specular power.
+  const LiteralType position_;  // Positions and distances.
+  const LiteralType sums_;      // I and the constants it sums: fp32 even for fp16.
 };
 
 // Mustache leaves a blank line where a section tag stood on its own line

@@ -228,12 +228,22 @@ Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
   scene.name = default_name(file_name);
   const json& root = document.root;
   if (c.object(root, "", "a scene object",
-               {"name", "ambient", "camera", "material", "directional_lights", "point_lights", "runtime"},
+               {"name", "ambient", "camera", "material", "directional_lights", "point_lights", "runtime",
+                "precision"},
                {"camera", "material"})) {
     if (const json* v = member(root, "name")) read_name(c, *v, scene);
     read_rgb(c, root, "", "ambient", scene.ambient);
     read_vec3(c, root, "", "camera", scene.camera);
     if (const json* v = member(root, "material")) read_material(c, *v, scene.material);
+    if (const json* v = member(root, "precision")) {
+      auto precision = v->is_string() ? parse_precision(v->get_ref<const std::string&>()) : std::nullopt;
+      if (precision)
+        scene.precision = precision;
+      else
+        c.error("/precision", fmt::format("expected \"fp16\", \"fp32\" or \"fp64\", got {}",
+                                          v->is_string() ? "'" + load::printable(v->get_ref<const std::string&>()) + "'"
+                                                         : load::kind(*v)));
+    }
     if (const json* v = member(root, "runtime")) {
       if (v->is_boolean())
         scene.runtime.scene = v->get<bool>();

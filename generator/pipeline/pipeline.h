@@ -8,6 +8,7 @@
 
 #include "analyse/plan.h"
 #include "common/diagnostic.h"
+#include "common/probe_abi.h"
 #include "common/shader_stage.h"
 #include "common/target_env.h"
 #include "compare/compare.h"
@@ -33,16 +34,17 @@ Result<BuiltShader> build_shader(const Plan& plan, ShaderStage stage, const Buil
 
 // What running the probe on some samples gave, next to the reference.
 struct Verification {
-  std::vector<std::array<float, 3>> colors;
+  std::vector<std::array<double, 3>> colors;  // As run() returns them: fp32 widened exactly.
   std::vector<std::array<double, 3>> reference;
   Tolerance tolerance;
   Comparison comparison;
 };
 
 // Builds the probe for `plan`, runs it over `samples` and compares it with
-// the double reference of `scene`, evaluated at the values the shader holds.
-// `scene` is the plan's source, or for run-time values the effective scene
-// (values/values.h) that also fills the block.
+// the 113-bit oracle of `scene` evaluated at the values a shader of the
+// plan's precision holds (compare/tolerance.h as_held_by), with that
+// precision's tolerance. `scene` is the plan's source, or for run-time values
+// the effective scene (values/values.h) that also fills the block.
 Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
                             ProbeRunner& runner, const BuildOptions& options);
 

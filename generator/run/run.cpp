@@ -19,6 +19,7 @@
 namespace phongc {
 namespace {
 
+using probe_abi::ColorFormat;
 using probe_abi::kWorkgroupSize;
 using probe_abi::PushConstants;
 using probe_abi::SampleRecord;
@@ -29,8 +30,14 @@ constexpr std::uint64_t kFenceTimeoutNs = 120ull * 1000 * 1000 * 1000;
 
 // The colours buffer is filled with this before each dispatch, so a probe that
 // skips samples is reported instead of returning the previous run's colours.
-// A quiet NaN with a payload no arithmetic produces.
+// A quiet NaN with a payload no arithmetic produces: one per component, of the
+// format's width (ColorFormat::Float32, ColorFormat::Float64).
 constexpr std::uint32_t kUnwrittenBits = 0x7fc0dead;
+constexpr std::uint64_t kUnwrittenBits64 = 0x7ff800000000deadull;
+
+// The buffer limits that bound the samples of one dispatch are those of the
+// samples buffer: a colours element is never larger than a SampleRecord.
+static_assert(sizeof(SampleRecord) >= probe_abi::color_element_bytes(ColorFormat::Float64));
 
 // Bytes of the zero-filled uniform buffer bound at kValuesBinding before any
 // values are uploaded (every device takes at least 16384).
@@ -157,10 +164,12 @@ struct ProbeRunner::Impl {
   vk::raii::DescriptorPool descriptor_pool{nullptr};
   vk::raii::DescriptorSet descriptor_set{nullptr};
 
-  // Grown on demand; `capacity` samples fit in both.
+  // Grown on demand: `capacity` samples fit in both, the colours at
+  // `color_element` bytes each (the widest ColorFormat run so far).
   HostBuffer samples_buffer;
   HostBuffer colors_buffer;
   std::uint32_t capacity = 0;
+  vk::DeviceSize color_element = 0;
   // The std140 run-time values at kValuesBinding, `values_capacity` bytes;
   // always bound, zero past the values last uploaded.
   HostBuffer values_buffer;
@@ -185,20 +194,21 @@ struct ProbeRunner::Impl {
   }
 
   void open(const std::string& filter);
-  void ensure_capacity(std::uint32_t count);
+  void ensure_capacity(std::uint32_t count, ColorFormat format);
   void upload_values(const std::vector<std::byte>& values);
   // Checks what a dispatch of `spirv` over `samples` with `values` needs.
   Result<run_detail::ProbeShader> check(const std::vector<std::uint32_t>& spirv, const std::vector<Sample>& samples,
-                                        const std::vector<std::byte>& values) const;
+                                        const std::vector<std::byte>& values, ColorFormat format) const;
   // Uploads samples and values and builds the pipeline; with `preset_colors`
   // the colours are set to "unwritten" first, for a read-back to check.
   PreparedProbe prepare(const std::vector<std::uint32_t>& spirv, const run_detail::ProbeShader& shader,
-                        const std::vector<Sample>& samples, const std::vector<std::byte>& values, bool preset_colors);
+                        const std::vector<Sample>& samples, const std::vector<std::byte>& values, ColorFormat format,
+                        bool preset_colors);
   // Records, submits and waits for one dispatch of all of `probe`'s samples.
   // With `timed`, returns how long it took: from timestamps where the queue
   // has them, otherwise host time around submit and wait.
   std::optional<double> dispatch(PreparedProbe& probe, bool timed);
-  std::vector<std::array<float, 3>> read_colors(std::uint32_t count) const;
+  std::vector<std::array<double, 3>> read_colors(std::uint32_t count, ColorFormat format) const;
 };
 
 void ProbeRunner::Impl::open(const std::string& filter) {
@@ -272,17 +282,17 @@ void ProbeRunner::Impl::open(const std::string& filter) {
   queue_family = static_cast<std::uint32_t>(family - families.begin());
   const std::uint32_t timestamp_bits = family->timestampValidBits;
 
-  // Logical device: one compute queue; the 64/16-bit shader features a probe
-  // may use, where the device has them.
-  const vk::PhysicalDeviceFeatures available = physical_device.getFeatures();
-  vk::PhysicalDeviceFeatures features;
-  features.shaderFloat64 = available.shaderFloat64;
-  features.shaderInt64 = available.shaderInt64;
-  features.shaderInt16 = available.shaderInt16;
-  shader_support.vulkan_version = std::min(api_version, properties.apiVersion);
-  shader_support.float64 = available.shaderFloat64;
-  shader_support.int64 = available.shaderInt64;
-  shader_support.int16 = available.shaderInt16;
+  // Logical device: one compute queue, with every feature a probe's SPIR-V
+  // capabilities may need (run_detail::Feature) that the device offers.
+  using run_detail::Feature;
+  run_detail::ShaderSupport& support = shader_support;
+  support.device_name = device_name;
+  support.vulkan_version = std::min(api_version, properties.apiVersion);
+  // Records one feature's `offered` or `enabled` flag.
+  using Flag = bool run_detail::FeatureState::*;
+  constexpr Flag kOffered = &run_detail::FeatureState::offered;
+  constexpr Flag kEnabled = &run_detail::FeatureState::enabled;
+  const auto note = [&support](Flag flag, Feature feature, vk::Bool32 value) { support[feature].*flag = value == VK_TRUE; };
 
   const auto device_extensions = vk_call("vkEnumerateDeviceExtensionProperties", [&] {
     return physical_device.enumerateDeviceExtensionProperties();
@@ -292,19 +302,125 @@ void ProbeRunner::Impl::open(const std::string& filter) {
   constexpr const char* kPortabilitySubset = "VK_KHR_portability_subset";
   if (has_extension(device_extensions, kPortabilitySubset)) enabled_device_extensions.push_back(kPortabilitySubset);
 
-  // maintenance4 (core in 1.3, supported by every 1.3 device): SPIR-V 1.6 from
-  // glslang always states the workgroup size with LocalSizeId, which needs it.
-  vk::PhysicalDeviceMaintenance4Features maintenance4;
-  if (shader_support.vulkan_version >= VK_API_VERSION_1_3) {
-    const auto supported = physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan13Features>();
-    shader_support.maintenance4 = supported.get<vk::PhysicalDeviceVulkan13Features>().maintenance4;
-    maintenance4.maintenance4 = shader_support.maintenance4;
+  const vk::PhysicalDeviceFeatures available = physical_device.getFeatures();
+  const auto note_core = [&](Flag flag, const vk::PhysicalDeviceFeatures& f) {
+    note(flag, Feature::ShaderFloat64, f.shaderFloat64);
+    note(flag, Feature::ShaderInt64, f.shaderInt64);
+    note(flag, Feature::ShaderInt16, f.shaderInt16);
+  };
+  note_core(kOffered, available);
+
+  // The rest live in feature structures: Vulkan11/12Features from 1.2 on
+  // (which the per-feature structures must then not duplicate); before that,
+  // 16-bit storage is core in 1.1 and float16/int8 and 8-bit storage come
+  // from extensions. maintenance4 (core in 1.3, supported by every 1.3
+  // device): SPIR-V 1.6 from glslang always states the workgroup size with
+  // LocalSizeId, which needs it.
+  vk::PhysicalDeviceVulkan11Features vulkan11;
+  vk::PhysicalDeviceVulkan12Features vulkan12;
+  vk::PhysicalDeviceVulkan13Features vulkan13;
+  vk::PhysicalDevice16BitStorageFeatures storage16;
+  vk::PhysicalDeviceShaderFloat16Int8Features float16_int8;
+  vk::PhysicalDevice8BitStorageFeatures storage8;
+  void* chain = nullptr;  // The device create info's pNext, built front first.
+  const auto link = [&chain](auto& structure) {
+    structure.pNext = chain;
+    chain = &structure;
+  };
+  // Each takes the feature structure of any Vulkan version that has the members.
+  const auto note_16bit_storage = [&](Flag flag, const auto& f) {
+    note(flag, Feature::StorageBuffer16BitAccess, f.storageBuffer16BitAccess);
+    note(flag, Feature::UniformAndStorageBuffer16BitAccess, f.uniformAndStorageBuffer16BitAccess);
+    note(flag, Feature::StoragePushConstant16, f.storagePushConstant16);
+    note(flag, Feature::StorageInputOutput16, f.storageInputOutput16);
+  };
+  const auto note_float16_int8 = [&](Flag flag, const auto& f) {
+    note(flag, Feature::ShaderFloat16, f.shaderFloat16);
+    note(flag, Feature::ShaderInt8, f.shaderInt8);
+  };
+  const auto note_8bit_storage = [&](Flag flag, const auto& f) {
+    note(flag, Feature::StorageBuffer8BitAccess, f.storageBuffer8BitAccess);
+    note(flag, Feature::UniformAndStorageBuffer8BitAccess, f.uniformAndStorageBuffer8BitAccess);
+    note(flag, Feature::StoragePushConstant8, f.storagePushConstant8);
+  };
+  // The structures passed to vkCreateDevice start all-false; only the members
+  // copied here from the queried ones are turned on.
+  if (support.vulkan_version >= VK_API_VERSION_1_2) {
+    const auto supported = physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan11Features,
+                                                        vk::PhysicalDeviceVulkan12Features>();
+    const auto& v11 = supported.get<vk::PhysicalDeviceVulkan11Features>();
+    const auto& v12 = supported.get<vk::PhysicalDeviceVulkan12Features>();
+    note_16bit_storage(kOffered, v11);
+    note_float16_int8(kOffered, v12);
+    note_8bit_storage(kOffered, v12);
+    vulkan11.storageBuffer16BitAccess = v11.storageBuffer16BitAccess;
+    vulkan11.uniformAndStorageBuffer16BitAccess = v11.uniformAndStorageBuffer16BitAccess;
+    vulkan11.storagePushConstant16 = v11.storagePushConstant16;
+    vulkan11.storageInputOutput16 = v11.storageInputOutput16;
+    vulkan12.shaderFloat16 = v12.shaderFloat16;
+    vulkan12.shaderInt8 = v12.shaderInt8;
+    vulkan12.storageBuffer8BitAccess = v12.storageBuffer8BitAccess;
+    vulkan12.uniformAndStorageBuffer8BitAccess = v12.uniformAndStorageBuffer8BitAccess;
+    vulkan12.storagePushConstant8 = v12.storagePushConstant8;
+    link(vulkan11);
+    link(vulkan12);
+    if (support.vulkan_version >= VK_API_VERSION_1_3) {
+      const auto v13 = physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan13Features>();
+      support.maintenance4 = v13.get<vk::PhysicalDeviceVulkan13Features>().maintenance4 == VK_TRUE;
+      vulkan13.maintenance4 = support.maintenance4;
+      link(vulkan13);
+    }
+  } else if (support.vulkan_version >= VK_API_VERSION_1_1) {
+    const auto supported = physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDevice16BitStorageFeatures>();
+    const auto& f16 = supported.get<vk::PhysicalDevice16BitStorageFeatures>();
+    note_16bit_storage(kOffered, f16);
+    storage16.storageBuffer16BitAccess = f16.storageBuffer16BitAccess;
+    storage16.uniformAndStorageBuffer16BitAccess = f16.uniformAndStorageBuffer16BitAccess;
+    storage16.storagePushConstant16 = f16.storagePushConstant16;
+    storage16.storageInputOutput16 = f16.storageInputOutput16;
+    link(storage16);
+    if (has_extension(device_extensions, VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME)) {
+      const auto ext = physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceShaderFloat16Int8Features>();
+      const auto& f = ext.get<vk::PhysicalDeviceShaderFloat16Int8Features>();
+      note_float16_int8(kOffered, f);
+      float16_int8.shaderFloat16 = f.shaderFloat16;
+      float16_int8.shaderInt8 = f.shaderInt8;
+      enabled_device_extensions.push_back(VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME);
+      link(float16_int8);
+    }
+    if (has_extension(device_extensions, VK_KHR_8BIT_STORAGE_EXTENSION_NAME)) {
+      const auto ext = physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDevice8BitStorageFeatures>();
+      const auto& f = ext.get<vk::PhysicalDevice8BitStorageFeatures>();
+      note_8bit_storage(kOffered, f);
+      storage8.storageBuffer8BitAccess = f.storageBuffer8BitAccess;
+      storage8.uniformAndStorageBuffer8BitAccess = f.uniformAndStorageBuffer8BitAccess;
+      storage8.storagePushConstant8 = f.storagePushConstant8;
+      enabled_device_extensions.push_back(VK_KHR_8BIT_STORAGE_EXTENSION_NAME);
+      link(storage8);
+    }
+  }
+  vk::PhysicalDeviceFeatures features;
+  features.shaderFloat64 = available.shaderFloat64;
+  features.shaderInt64 = available.shaderInt64;
+  features.shaderInt16 = available.shaderInt16;
+
+  // What goes to vkCreateDevice is what the shader check calls enabled (the
+  // structures that are not in the chain are all-false).
+  note_core(kEnabled, features);
+  if (support.vulkan_version >= VK_API_VERSION_1_2) {
+    note_16bit_storage(kEnabled, vulkan11);
+    note_float16_int8(kEnabled, vulkan12);
+    note_8bit_storage(kEnabled, vulkan12);
+  } else {
+    note_16bit_storage(kEnabled, storage16);
+    note_float16_int8(kEnabled, float16_int8);
+    note_8bit_storage(kEnabled, storage8);
   }
 
   const float priority = 1.0f;
   const vk::DeviceQueueCreateInfo queue_info({}, queue_family, 1, &priority);
   vk::DeviceCreateInfo device_info({}, queue_info, {}, enabled_device_extensions, &features);
-  if (shader_support.maintenance4) device_info.pNext = &maintenance4;
+  device_info.pNext = chain;
   device = vk_call("vkCreateDevice", [&] { return vk::raii::Device(physical_device, device_info); });
   queue = vk::raii::Queue(device, queue_family, 0);
 
@@ -357,26 +473,36 @@ void ProbeRunner::Impl::open(const std::string& filter) {
 
 // Called only when no dispatch is pending (the previous run waited on its
 // fence), so the old buffers and the descriptor set may be replaced.
-void ProbeRunner::Impl::ensure_capacity(std::uint32_t count) {
-  if (count <= capacity) return;
-  // Grow geometrically so a rising series of runs does not reallocate each time,
-  // but never past what one dispatch can address.
-  const std::uint64_t limit = std::min<std::uint64_t>(
-      {std::uint64_t{kWorkgroupSize} * limits.maxComputeWorkGroupCount[0],
-       limits.maxStorageBufferRange / sizeof(SampleRecord), std::numeric_limits<std::uint32_t>::max()});
-  const auto grown = static_cast<std::uint32_t>(
-      std::max<std::uint64_t>(count, std::min<std::uint64_t>(std::uint64_t{capacity} * 2, limit)));
-  const std::uint32_t new_capacity = std::max<std::uint32_t>(grown, 1024);
+void ProbeRunner::Impl::ensure_capacity(std::uint32_t count, ColorFormat format) {
+  // Colours stay as wide as the widest format so far, so alternating formats
+  // do not reallocate back and forth.
+  const vk::DeviceSize element = std::max<vk::DeviceSize>(color_element, probe_abi::color_element_bytes(format));
+  const bool grow_samples = count > capacity;
+  if (!grow_samples && element == color_element) return;
+  std::uint32_t new_capacity = capacity;
+  if (grow_samples) {
+    // Grow geometrically so a rising series of runs does not reallocate each
+    // time, but never past what one dispatch can address.
+    const std::uint64_t limit = std::min<std::uint64_t>(
+        {std::uint64_t{kWorkgroupSize} * limits.maxComputeWorkGroupCount[0],
+         limits.maxStorageBufferRange / sizeof(SampleRecord), std::numeric_limits<std::uint32_t>::max()});
+    const auto grown = static_cast<std::uint32_t>(
+        std::max<std::uint64_t>(count, std::min<std::uint64_t>(std::uint64_t{capacity} * 2, limit)));
+    new_capacity = std::max<std::uint32_t>(grown, 1024);
+  }
 
   // Build both before replacing either, so a failed allocation leaves the old pair intact.
   constexpr auto kStorage = vk::BufferUsageFlagBits::eStorageBuffer;
-  HostBuffer new_samples =
-      create_host_buffer(device, memory_properties, vk::DeviceSize{new_capacity} * sizeof(SampleRecord), kStorage);
-  HostBuffer new_colors =
-      create_host_buffer(device, memory_properties, vk::DeviceSize{new_capacity} * 4 * sizeof(float), kStorage,
-                         vk::MemoryPropertyFlagBits::eHostCached);  // Read back by the host.
+  HostBuffer new_samples;
+  if (grow_samples) {
+    new_samples =
+        create_host_buffer(device, memory_properties, vk::DeviceSize{new_capacity} * sizeof(SampleRecord), kStorage);
+  }
+  HostBuffer new_colors = create_host_buffer(device, memory_properties, vk::DeviceSize{new_capacity} * element,
+                                             kStorage, vk::MemoryPropertyFlagBits::eHostCached);  // Read back by the host.
 
-  const vk::DescriptorBufferInfo samples_info(*new_samples.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo samples_info(grow_samples ? *new_samples.buffer : *samples_buffer.buffer, 0,
+                                              VK_WHOLE_SIZE);
   const vk::DescriptorBufferInfo colors_info(*new_colors.buffer, 0, VK_WHOLE_SIZE);
   const std::array<vk::WriteDescriptorSet, 2> writes{{
       {*descriptor_set, probe_abi::kSamplesBinding, 0, vk::DescriptorType::eStorageBuffer, nullptr, samples_info},
@@ -384,9 +510,10 @@ void ProbeRunner::Impl::ensure_capacity(std::uint32_t count) {
   }};
   device.updateDescriptorSets(writes, nullptr);
 
-  samples_buffer = std::move(new_samples);
+  if (grow_samples) samples_buffer = std::move(new_samples);
   colors_buffer = std::move(new_colors);
   capacity = new_capacity;
+  color_element = element;
 }
 
 // Called only when no dispatch is pending. Binds `values` at kValuesBinding
@@ -413,10 +540,11 @@ void ProbeRunner::Impl::upload_values(const std::vector<std::byte>& values) {
 
 Result<run_detail::ProbeShader> ProbeRunner::Impl::check(const std::vector<std::uint32_t>& spirv,
                                                          const std::vector<Sample>& samples,
-                                                         const std::vector<std::byte>& values) const {
+                                                         const std::vector<std::byte>& values,
+                                                         ColorFormat format) const {
   if (broken) return internal_error("the Vulkan runner is unusable after an earlier failure: " + *broken);
 
-  auto shader = run_detail::check_probe_spirv(spirv, shader_support);
+  auto shader = run_detail::check_probe_spirv(spirv, shader_support, format);
   if (!shader) return shader.errors();
 
   if (values.size() > limits.maxUniformBufferRange) {
@@ -441,9 +569,9 @@ Result<run_detail::ProbeShader> ProbeRunner::Impl::check(const std::vector<std::
 
 PreparedProbe ProbeRunner::Impl::prepare(const std::vector<std::uint32_t>& spirv, const run_detail::ProbeShader& shader,
                                          const std::vector<Sample>& samples, const std::vector<std::byte>& values,
-                                         bool preset_colors) {
+                                         ColorFormat format, bool preset_colors) {
   const auto count = static_cast<std::uint32_t>(samples.size());  // Range checked by check().
-  ensure_capacity(count);
+  ensure_capacity(count, format);
   upload_values(values);
 
   // Upload: one SampleRecord per sample, w = 0.
@@ -455,7 +583,10 @@ PreparedProbe ProbeRunner::Impl::prepare(const std::vector<std::uint32_t>& spirv
                               {s.color[0], s.color[1], s.color[2], 0.0f}};
     std::memcpy(records + std::size_t{i} * sizeof(SampleRecord), &record, sizeof record);
   }
-  if (preset_colors) {
+  if (preset_colors && format == ColorFormat::Float64) {
+    auto* colors = static_cast<std::uint64_t*>(colors_buffer.mapped);
+    std::fill(colors, colors + std::size_t{count} * 4, kUnwrittenBits64);
+  } else if (preset_colors) {
     auto* colors = static_cast<std::uint32_t*>(colors_buffer.mapped);
     std::fill(colors, colors + std::size_t{count} * 4, kUnwrittenBits);
   }
@@ -529,20 +660,40 @@ std::optional<double> ProbeRunner::Impl::dispatch(PreparedProbe& probe, bool tim
   return static_cast<double>(elapsed) * timestamp_period_ns * 1e-9;
 }
 
-std::vector<std::array<float, 3>> ProbeRunner::Impl::read_colors(std::uint32_t count) const {
-  const auto* colors = static_cast<const std::uint32_t*>(colors_buffer.mapped);
-  std::vector<std::array<float, 3>> result(count);
-  std::uint32_t unwritten = 0;
-  std::uint32_t first_unwritten = 0;
-  for (std::uint32_t i = 0; i < count; ++i) {
-    std::array<std::uint32_t, 4> bits{};
-    std::memcpy(bits.data(), colors + std::size_t{i} * 4, sizeof bits);
-    if (bits[0] == kUnwrittenBits && bits[1] == kUnwrittenBits && bits[2] == kUnwrittenBits &&
-        bits[3] == kUnwrittenBits) {
-      if (unwritten++ == 0) first_unwritten = i;
+namespace {
+
+// Reads `count` colours of `Word` components (uint32_t for Float32, uint64_t
+// for Float64; `Value` the matching float type) and widens them to double,
+// exactly. Returns how many were still all `unwritten`, and the first.
+template <class Word, class Value>
+std::pair<std::uint32_t, std::uint32_t> widen_colors(const void* mapped, Word unwritten,
+                                                     std::vector<std::array<double, 3>>& result) {
+  static_assert(sizeof(Word) == sizeof(Value));
+  const auto* words = static_cast<const Word*>(mapped);
+  std::uint32_t skipped = 0;
+  std::uint32_t first = 0;
+  for (std::size_t i = 0; i < result.size(); ++i) {
+    std::array<Word, 4> bits{};
+    std::memcpy(bits.data(), words + i * 4, sizeof bits);
+    if (std::all_of(bits.begin(), bits.end(), [unwritten](Word w) { return w == unwritten; })) {
+      if (skipped++ == 0) first = static_cast<std::uint32_t>(i);
     }
-    std::memcpy(result[i].data(), bits.data(), sizeof result[i]);
+    for (int c = 0; c < 3; ++c) {
+      Value value;
+      std::memcpy(&value, &bits[c], sizeof value);
+      result[i][c] = static_cast<double>(value);
+    }
   }
+  return {skipped, first};
+}
+
+}  // namespace
+
+std::vector<std::array<double, 3>> ProbeRunner::Impl::read_colors(std::uint32_t count, ColorFormat format) const {
+  std::vector<std::array<double, 3>> result(count);
+  const auto [unwritten, first_unwritten] =
+      format == ColorFormat::Float64 ? widen_colors<std::uint64_t, double>(colors_buffer.mapped, kUnwrittenBits64, result)
+                                     : widen_colors<std::uint32_t, float>(colors_buffer.mapped, kUnwrittenBits, result);
   if (unwritten != 0) {
     throw std::runtime_error(fmt::format(
         "the probe wrote no colour for {} of {} samples (first: sample {}); it must write colors[i] for every i < count",
@@ -596,25 +747,25 @@ Result<T> guarded(Impl& impl, const char* what, F&& f) {
 
 }  // namespace
 
-Result<std::vector<std::array<float, 3>>> ProbeRunner::run(const std::vector<std::uint32_t>& spirv,
-                                                           const std::vector<Sample>& samples,
-                                                           const std::vector<std::byte>& values) {
-  using Colors = std::vector<std::array<float, 3>>;
+Result<std::vector<std::array<double, 3>>> ProbeRunner::run(const std::vector<std::uint32_t>& spirv,
+                                                            const std::vector<Sample>& samples,
+                                                            const std::vector<std::byte>& values, ColorFormat format) {
+  using Colors = std::vector<std::array<double, 3>>;
   Impl& impl = *impl_;
   return guarded<Colors>(impl, "running the probe", [&]() -> Result<Colors> {
-    auto shader = impl.check(spirv, samples, values);
+    auto shader = impl.check(spirv, samples, values, format);
     if (!shader) return shader.errors();
     if (samples.empty()) return Colors{};
-    PreparedProbe probe = impl.prepare(spirv, *shader, samples, values, /*preset_colors=*/true);
+    PreparedProbe probe = impl.prepare(spirv, *shader, samples, values, format, /*preset_colors=*/true);
     impl.dispatch(probe, /*timed=*/false);
-    return impl.read_colors(probe.count);
+    return impl.read_colors(probe.count, format);
   });
 }
 
 Result<ProbeRunner::DispatchTiming> ProbeRunner::time_dispatches(const std::vector<std::uint32_t>& spirv,
                                                                  const std::vector<Sample>& samples,
                                                                  const std::vector<std::byte>& values, int warmup,
-                                                                 int repetitions) {
+                                                                 int repetitions, ColorFormat format) {
   Impl& impl = *impl_;
   return guarded<DispatchTiming>(impl, "timing the probe", [&]() -> Result<DispatchTiming> {
     if (repetitions <= 0) {
@@ -622,10 +773,10 @@ Result<ProbeRunner::DispatchTiming> ProbeRunner::time_dispatches(const std::vect
     }
     if (warmup < 0) return internal_error(fmt::format("time_dispatches needs warmup >= 0, got {}", warmup));
     if (samples.empty()) return internal_error("time_dispatches needs at least one sample to dispatch");
-    auto shader = impl.check(spirv, samples, values);
+    auto shader = impl.check(spirv, samples, values, format);
     if (!shader) return shader.errors();
 
-    PreparedProbe probe = impl.prepare(spirv, *shader, samples, values, /*preset_colors=*/false);
+    PreparedProbe probe = impl.prepare(spirv, *shader, samples, values, format, /*preset_colors=*/false);
     for (int i = 0; i < warmup; ++i) impl.dispatch(probe, /*timed=*/false);
     DispatchTiming timing;
     timing.clock = *impl.timestamps ? "gpu timestamps" : "host wall clock";

@@ -9,16 +9,19 @@
 #include <vector>
 
 #include "common/diagnostic.h"
+#include "common/probe_abi.h"
 #include "scene/scene.h"
 
 namespace phongc {
 
 class ProbeRunner {
  public:
-  // Creates a Vulkan instance and a logical device with one compute queue.
-  // An empty `device_filter` picks the first physical device; otherwise the
-  // first whose name contains `device_filter`. Kept open for many runs: device
-  // creation is the expensive part.
+  // Creates a Vulkan instance and a logical device with one compute queue,
+  // enabling every device feature a probe's SPIR-V capabilities may need
+  // (Float64, Int64, Int16, Float16, Int8 arithmetic; 16- and 8-bit storage)
+  // that the device offers. An empty `device_filter` picks the first physical
+  // device; otherwise the first whose name contains `device_filter`. Kept open
+  // for many runs: device creation is the expensive part.
   static Result<std::unique_ptr<ProbeRunner>> open(const std::string& device_filter = {});
   ~ProbeRunner();
   ProbeRunner(const ProbeRunner&) = delete;
@@ -31,10 +34,16 @@ class ProbeRunner {
   // returns one rgb colour per sample, in order. `values` is the std140 block
   // of run-time values bound at probe_abi::kValuesBinding (at most the device's
   // maxUniformBufferRange bytes); empty for fully baked probes, which then see
-  // a zero-filled buffer there.
-  Result<std::vector<std::array<float, 3>>> run(const std::vector<std::uint32_t>& spirv,
-                                                const std::vector<Sample>& samples,
-                                                const std::vector<std::byte>& values = {});
+  // a zero-filled buffer there. `format` is how the probe writes its colours
+  // (vec4 or dvec4 colors[]); either way they come back as doubles, Float32
+  // ones widened exactly. A probe whose colours block plainly has the other
+  // element type is refused, and so is one declaring a SPIR-V capability
+  // whose device feature the device does not offer (the error names the
+  // feature, the capability and the device).
+  Result<std::vector<std::array<double, 3>>> run(const std::vector<std::uint32_t>& spirv,
+                                                 const std::vector<Sample>& samples,
+                                                 const std::vector<std::byte>& values = {},
+                                                 probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
 
   struct DispatchTiming {
     std::vector<double> seconds;  // One per timed repetition, in order.
@@ -45,10 +54,12 @@ class ProbeRunner {
   // (each records and submits one dispatch of all samples and waits on its
   // fence). Timed with timestamp queries around the dispatch where the compute
   // queue has them, otherwise with the host's steady clock around submit and
-  // wait. The colours are not read back. Needs at least one sample,
-  // warmup >= 0 and repetitions >= 1.
+  // wait. The colours are not read back, but `format` sizes their buffer
+  // (and is checked as for run()). Needs at least one sample, warmup >= 0 and
+  // repetitions >= 1.
   Result<DispatchTiming> time_dispatches(const std::vector<std::uint32_t>& spirv, const std::vector<Sample>& samples,
-                                         const std::vector<std::byte>& values, int warmup, int repetitions);
+                                         const std::vector<std::byte>& values, int warmup, int repetitions,
+                                         probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
 
  private:
   struct Impl;

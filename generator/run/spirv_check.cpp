@@ -30,6 +30,9 @@ constexpr std::uint32_t kOpConstant = 43;
 constexpr std::uint32_t kOpConstantComposite = 44;
 constexpr std::uint32_t kOpSpecConstant = 50;
 constexpr std::uint32_t kOpSpecConstantComposite = 51;
+constexpr std::uint32_t kOpTypeFloat = 22;
+constexpr std::uint32_t kOpTypeVector = 23;
+constexpr std::uint32_t kOpTypeRuntimeArray = 29;
 constexpr std::uint32_t kOpTypeStruct = 30;
 constexpr std::uint32_t kOpTypePointer = 32;
 constexpr std::uint32_t kOpVariable = 59;
@@ -44,9 +47,32 @@ constexpr std::uint32_t kDecorationDescriptorSet = 34;
 constexpr std::uint32_t kStorageClassUniformConstant = 0;
 constexpr std::uint32_t kStorageClassUniform = 2;
 constexpr std::uint32_t kStorageClassStorageBuffer = 12;
-constexpr std::uint32_t kCapabilityFloat64 = 10;
-constexpr std::uint32_t kCapabilityInt64 = 11;
-constexpr std::uint32_t kCapabilityInt16 = 22;
+
+// Capabilities that need a device feature (SPIR-V spec 3.31 for the numbers,
+// the Vulkan spec's SPIR-V environment appendix for the features).
+constexpr std::array<CapabilityFeature, kFeatureCount> kCapabilityFeatures{{
+    {9, "Float16", Feature::ShaderFloat16},
+    {10, "Float64", Feature::ShaderFloat64},
+    {11, "Int64", Feature::ShaderInt64},
+    {22, "Int16", Feature::ShaderInt16},
+    {39, "Int8", Feature::ShaderInt8},
+    {4433, "StorageBuffer16BitAccess", Feature::StorageBuffer16BitAccess},
+    {4434, "UniformAndStorageBuffer16BitAccess", Feature::UniformAndStorageBuffer16BitAccess},
+    {4435, "StoragePushConstant16", Feature::StoragePushConstant16},
+    {4436, "StorageInputOutput16", Feature::StorageInputOutput16},
+    {4448, "StorageBuffer8BitAccess", Feature::StorageBuffer8BitAccess},
+    {4449, "UniformAndStorageBuffer8BitAccess", Feature::UniformAndStorageBuffer8BitAccess},
+    {4450, "StoragePushConstant8", Feature::StoragePushConstant8},
+}};
+// Each feature once, so every one is reachable from a capability.
+static_assert([] {
+  std::array<int, kFeatureCount> seen{};
+  for (const auto& c : kCapabilityFeatures) ++seen[static_cast<std::size_t>(c.feature)];
+  for (const int n : seen) {
+    if (n != 1) return false;
+  }
+  return true;
+}());
 
 Diagnostic invalid(const std::string& message) { return internal_error("invalid probe SPIR-V: " + message); }
 
@@ -97,9 +123,48 @@ const char* abi_descriptor(std::uint32_t binding) {
   return nullptr;
 }
 
+// How probe_abi names a colours element type, for messages.
+const char* format_text(probe_abi::ColorFormat format) {
+  return format == probe_abi::ColorFormat::Float64 ? "ColorFormat::Float64 (dvec4 colors[], 32 bytes per sample)"
+                                                   : "ColorFormat::Float32 (vec4 colors[], 16 bytes per sample)";
+}
+
 }  // namespace
 
-Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support) {
+const char* feature_name(Feature feature) {
+  switch (feature) {
+    case Feature::ShaderFloat64: return "shaderFloat64";
+    case Feature::ShaderInt64: return "shaderInt64";
+    case Feature::ShaderInt16: return "shaderInt16";
+    case Feature::ShaderFloat16: return "shaderFloat16";
+    case Feature::ShaderInt8: return "shaderInt8";
+    case Feature::StorageBuffer16BitAccess: return "storageBuffer16BitAccess";
+    case Feature::UniformAndStorageBuffer16BitAccess: return "uniformAndStorageBuffer16BitAccess";
+    case Feature::StoragePushConstant16: return "storagePushConstant16";
+    case Feature::StorageInputOutput16: return "storageInputOutput16";
+    case Feature::StorageBuffer8BitAccess: return "storageBuffer8BitAccess";
+    case Feature::UniformAndStorageBuffer8BitAccess: return "uniformAndStorageBuffer8BitAccess";
+    case Feature::StoragePushConstant8: return "storagePushConstant8";
+  }
+  return "(unknown feature)";
+}
+
+const std::array<CapabilityFeature, kFeatureCount>& capability_features() { return kCapabilityFeatures; }
+
+std::optional<std::vector<std::uint32_t>> declared_capabilities(const std::vector<std::uint32_t>& spirv) {
+  if (spirv.size() < kHeaderWords || spirv[0] != kMagic) return std::nullopt;
+  std::vector<std::uint32_t> capabilities;
+  for (std::size_t at = kHeaderWords; at < spirv.size();) {
+    const std::uint32_t count = spirv[at] >> 16;
+    if (count == 0 || count > spirv.size() - at) return std::nullopt;
+    if ((spirv[at] & 0xffffu) == kOpCapability && count >= 2) capabilities.push_back(spirv[at + 1]);
+    at += count;
+  }
+  return capabilities;
+}
+
+Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support,
+                                      probe_abi::ColorFormat format) {
   if (spirv.empty()) return invalid("the module is empty");
   if (spirv[0] != kMagic) {
     return invalid(fmt::format("word 0 is {:#010x}, not the SPIR-V magic number {:#010x}{}", spirv[0], kMagic,
@@ -121,7 +186,10 @@ Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, c
   std::map<std::uint32_t, std::uint32_t> descriptor_sets, bindings;  // variable id -> decoration value
   std::map<std::uint32_t, std::vector<std::uint32_t>> decorations;   // id -> decorations without operands
   std::map<std::uint32_t, std::uint32_t> pointee;                    // pointer type id -> pointee type id
-  std::vector<std::uint32_t> structs;
+  std::map<std::uint32_t, std::vector<std::uint32_t>> structs;            // struct type id -> member type ids
+  std::map<std::uint32_t, std::uint32_t> runtime_arrays;                   // type id -> element type id
+  std::map<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>> vectors;  // type id -> (component, count)
+  std::map<std::uint32_t, std::uint32_t> float_widths;                     // type id -> width in bits
   std::vector<ResourceVariable> resources;
   for (std::size_t at = kHeaderWords; at < spirv.size();) {
     const std::uint32_t opcode = spirv[at] & 0xffffu;
@@ -155,7 +223,14 @@ Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, c
       if (decoration == kDecorationBinding && count >= 4) bindings[target] = spirv[at + 3];
       if (count == 3) decorations[target].push_back(decoration);
     } else if (opcode == kOpTypeStruct && count >= 2) {
-      structs.push_back(spirv[at + 1]);
+      structs[spirv[at + 1]].assign(spirv.begin() + static_cast<std::ptrdiff_t>(at + 2),
+                                    spirv.begin() + static_cast<std::ptrdiff_t>(end));
+    } else if (opcode == kOpTypeRuntimeArray && count == 3) {
+      runtime_arrays[spirv[at + 1]] = spirv[at + 2];
+    } else if (opcode == kOpTypeVector && count == 4) {
+      vectors[spirv[at + 1]] = {spirv[at + 2], spirv[at + 3]};
+    } else if (opcode == kOpTypeFloat && count >= 3) {
+      float_widths[spirv[at + 1]] = spirv[at + 2];
     } else if (opcode == kOpTypePointer && count == 4) {
       pointee[spirv[at + 1]] = spirv[at + 3];
     } else if (opcode == kOpVariable && count >= 4) {
@@ -244,13 +319,22 @@ Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, c
                                (*size)[0], (*size)[1], (*size)[2], probe_abi::kWorkgroupSize));
   }
 
-  // Capabilities that need a device feature the runner could not enable.
+  // Capabilities that need a device feature: the device must offer it and the
+  // runner must have enabled it, or creating the module is invalid usage.
   for (const std::uint32_t capability : capabilities) {
-    const char* missing = nullptr;
-    if (capability == kCapabilityFloat64 && !support.float64) missing = "Float64 (shaderFloat64)";
-    if (capability == kCapabilityInt64 && !support.int64) missing = "Int64 (shaderInt64)";
-    if (capability == kCapabilityInt16 && !support.int16) missing = "Int16 (shaderInt16)";
-    if (missing) return invalid(fmt::format("the module declares capability {}, which the device does not support", missing));
+    const auto known = std::find_if(kCapabilityFeatures.begin(), kCapabilityFeatures.end(),
+                                    [capability](const CapabilityFeature& c) { return c.capability == capability; });
+    if (known == kCapabilityFeatures.end()) continue;
+    const FeatureState state = support[known->feature];
+    if (!state.offered) {
+      return internal_error(fmt::format("the shader needs {} (SPIR-V capability {}), which \"{}\" does not offer",
+                                        feature_name(known->feature), known->name, support.device_name));
+    }
+    if (!state.enabled) {
+      return internal_error(fmt::format(
+          "the shader needs {} (SPIR-V capability {}), which \"{}\" offers but the runner did not enable",
+          feature_name(known->feature), known->name, support.device_name));
+    }
   }
 
   // Descriptors: each must be one the runner's layout has (probe_abi: set 0,
@@ -277,8 +361,7 @@ Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, c
     }
     // The block is the pointee itself; an array of blocks is several descriptors.
     const auto type = pointee.find(variable.pointer_type);
-    const bool block = type != pointee.end() &&
-                       std::find(structs.begin(), structs.end(), type->second) != structs.end();
+    const bool block = type != pointee.end() && structs.count(type->second) != 0;
     const char* actual = "an image, sampler or other non-buffer descriptor";
     if (variable.storage_class == kStorageClassStorageBuffer) {
       actual = "a storage buffer";
@@ -292,9 +375,27 @@ Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, c
     if (std::string_view(actual) != expected) {
       return invalid(fmt::format("{} is {}; probe_abi has {} there", where, actual, expected));
     }
+
+    // The colours: a block ending in a runtime array of 4-component float
+    // vectors, whose width must be the format's (other shapes are left alone).
+    if (binding->second != probe_abi::kColorsBinding) continue;
+    const auto block_type = structs.find(type->second);  // Exists: `block` holds here.
+    if (block_type == structs.end() || block_type->second.empty()) continue;
+    const auto& members = block_type->second;
+    const auto array = runtime_arrays.find(members.back());
+    if (array == runtime_arrays.end()) continue;
+    const auto vector = vectors.find(array->second);
+    if (vector == vectors.end() || vector->second.second != 4) continue;
+    const auto width = float_widths.find(vector->second.first);
+    if (width == float_widths.end() || (width->second != 32 && width->second != 64)) continue;
+    const auto written = width->second == 64 ? probe_abi::ColorFormat::Float64 : probe_abi::ColorFormat::Float32;
+    if (written != format) {
+      return internal_error(fmt::format("the probe writes its colours (binding {}) as {}, but was run for {}",
+                                        probe_abi::kColorsBinding, format_text(written), format_text(format)));
+    }
   }
 
-  return ProbeShader{entry->name};
+  return ProbeShader{entry->name, std::move(capabilities)};
 }
 
 }  // namespace phongc::run_detail

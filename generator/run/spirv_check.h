@@ -3,31 +3,84 @@
 // can dispatch (probe_abi.h) before any of it reaches the driver. Drivers are
 // not required to survive malformed SPIR-V, so this is what turns "invalid
 // SPIR-V" into a diagnostic rather than a crash.
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/diagnostic.h"
+#include "common/probe_abi.h"
 
 namespace phongc::run_detail {
 
+// The device features that SPIR-V capabilities a probe may declare depend on
+// (Vulkan spec, "SPIR-V Environment": the capabilities table).
+enum class Feature {
+  ShaderFloat64,                       // VkPhysicalDeviceFeatures
+  ShaderInt64,                         // VkPhysicalDeviceFeatures
+  ShaderInt16,                         // VkPhysicalDeviceFeatures
+  ShaderFloat16,                       // VkPhysicalDeviceShaderFloat16Int8Features / Vulkan12Features
+  ShaderInt8,                          // VkPhysicalDeviceShaderFloat16Int8Features / Vulkan12Features
+  StorageBuffer16BitAccess,            // VkPhysicalDevice16BitStorageFeatures / Vulkan11Features
+  UniformAndStorageBuffer16BitAccess,  // ditto
+  StoragePushConstant16,               // ditto
+  StorageInputOutput16,                // ditto
+  StorageBuffer8BitAccess,             // VkPhysicalDevice8BitStorageFeatures / Vulkan12Features
+  UniformAndStorageBuffer8BitAccess,   // ditto
+  StoragePushConstant8,                // ditto
+};
+inline constexpr std::size_t kFeatureCount = 12;
+static_assert(static_cast<std::size_t>(Feature::StoragePushConstant8) + 1 == kFeatureCount);
+
+// The Vulkan member name, e.g. "shaderFloat64".
+const char* feature_name(Feature feature);
+
+// A SPIR-V capability that needs a device feature.
+struct CapabilityFeature {
+  std::uint32_t capability;  // SPIR-V enumerant, e.g. 10.
+  const char* name;          // e.g. "Float64".
+  Feature feature;
+};
+// Every capability the check knows to need a feature; the others need none
+// that the runner can enable (Shader, ...) or are left to the validator.
+const std::array<CapabilityFeature, kFeatureCount>& capability_features();
+
+// Whether the device has a feature, and whether the runner turned it on when
+// it created the logical device (it turns on every one the device has).
+struct FeatureState {
+  bool offered = false;
+  bool enabled = false;
+};
+
 // What the chosen device accepts, as far as the check needs to know.
 struct ShaderSupport {
+  std::string device_name;           // For messages, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   std::uint32_t vulkan_version = 0;  // VK_MAKE_API_VERSION(0, major, minor, 0) the runner may use.
-  bool float64 = false;              // Features enabled on the logical device.
-  bool int64 = false;
-  bool int16 = false;
+  std::array<FeatureState, kFeatureCount> features{};  // Indexed by Feature.
   bool maintenance4 = false;         // Needed for the LocalSizeId execution mode.
+
+  FeatureState& operator[](Feature f) { return features[static_cast<std::size_t>(f)]; }
+  const FeatureState& operator[](Feature f) const { return features[static_cast<std::size_t>(f)]; }
 };
 
 struct ProbeShader {
   std::string entry_point;  // Name of the GLCompute entry point to build the pipeline from.
+  std::vector<std::uint32_t> capabilities;  // Every OpCapability operand, in module order.
 };
 
-// Structural walk (header, instruction stream, entry point, local size,
-// capabilities the device lacks), then SPIRV-Tools validation for the Vulkan
-// version in `support`, then the descriptors: only those of the ABI's set 0
-// layout (storage buffers at bindings 0 and 1, the values' uniform buffer at 2).
-Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support);
+// The operands of the module's OpCapability instructions, in order; nullopt
+// when the instruction stream is malformed (check_probe_spirv says how).
+std::optional<std::vector<std::uint32_t>> declared_capabilities(const std::vector<std::uint32_t>& spirv);
+
+// Structural walk (header, instruction stream, entry point, local size),
+// SPIRV-Tools validation for the Vulkan version in `support`, the device
+// features the declared capabilities need (offered and enabled), then the
+// descriptors: only those of the ABI's set 0 layout (storage buffers at
+// bindings 0 and 1, the values' uniform buffer at 2), with the colours' element
+// type matching `format` where the module makes it plain (vec4 vs dvec4).
+Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support,
+                                      probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
 
 }  // namespace phongc::run_detail

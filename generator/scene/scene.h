@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/diagnostic.h"
+#include "common/precision.h"
 
 namespace phongc {
 
@@ -79,6 +80,7 @@ struct Scene {
   std::vector<DirectionalLight> directional_lights;
   std::vector<PointLight> point_lights;
   RuntimeValues runtime;
+  std::optional<Precision> precision;  // "precision"; the command line's --precision overrides it.
 };
 
 // One shading sample: a surface point as the shader receives it. Stored in

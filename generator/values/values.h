@@ -17,6 +17,9 @@ namespace phongc {
 // built for a scalar, a term the shader does not have).
 Result<Scene> apply_values(const Scene& structure, const Scene& values);
 
+// a: the scene's ambient plus every light's ambient, as the block holds it.
+Rgb total_ambient(const Scene& scene);
+
 // The std140 bytes of `block` for `scene` (an effective scene, as above, or
 // any scene for the uber-shader). Arrays longer than the scene's lists are
 // zero-filled; lights beyond an array are refused.

@@ -44,6 +44,18 @@ TEST(Compare, NonFiniteOutputAlwaysFails) {
   EXPECT_EQ(c.non_finite, 2u);
 }
 
+TEST(Compare, DoubleOutputIsJudgedAtDoublePrecision) {
+  // fp64 probes' colours come back as doubles: errors far below fp32's
+  // resolution still count.
+  Tolerance t;
+  t.absolute = {1e-13, 1e-13, 1e-13};
+  auto c = compare({{1.0 + 1e-12, 0.5, 0.25}}, {{1.0, 0.5, 0.25}}, t);
+  EXPECT_FALSE(c.passed());
+  EXPECT_NEAR(c.max_abs_error, 1e-12, 1e-15);
+  t.absolute = {1e-11, 1e-11, 1e-11};
+  EXPECT_TRUE(compare({{1.0 + 1e-12, 0.5, 0.25}}, {{1.0, 0.5, 0.25}}, t).passed());
+}
+
 TEST(Compare, LengthMismatchFails) {
   EXPECT_EQ(compare({}, {{0, 0, 0}}, Tolerance{}).failures, 1u);
 }

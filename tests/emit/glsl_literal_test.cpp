@@ -38,3 +38,23 @@ TEST(GlslVec3, CollapsesEqualComponents) {
 
 }  // namespace
 }  // namespace phongc
+
+namespace phongc {
+namespace {
+
+TEST(GlslLiteral, DoublesKeepEveryDigitAndTheirSuffix) {
+  EXPECT_EQ(glsl_literal(0.1, LiteralType::Double), "0.1LF");
+  EXPECT_EQ(glsl_literal(1, LiteralType::Double), "1.0LF");
+  EXPECT_EQ(glsl_literal(1.0 / 3.0, LiteralType::Double), "0.3333333333333333LF");
+  EXPECT_EQ(glsl_literal(1e300, LiteralType::Double), "1e+300LF");
+  EXPECT_EQ(glsl_vector({0.5, 0.5, 0.5}, LiteralType::Double), "dvec3(0.5LF)");
+}
+
+TEST(GlslLiteral, HalvesAreWrittenAsTheFloatWithTheHalfSuffix) {
+  EXPECT_EQ(glsl_literal(0.5, LiteralType::Half), "0.5HF");
+  EXPECT_EQ(glsl_literal(2, LiteralType::Half), "2.0HF");
+  EXPECT_EQ(glsl_vector({1, 0, 0}, LiteralType::Half), "f16vec3(1.0HF, 0.0HF, 0.0HF)");
+}
+
+}  // namespace
+}  // namespace phongc

@@ -59,6 +59,35 @@ TEST_P(Example, EveryOptimisationLevelAndTargetAgrees) {
   }
 }
 
+// Every tier on every example, each within its own tolerance (tolerance_for).
+TEST_P(Example, EveryPrecisionTierMatchesTheOracle) {
+  auto scene = load_scene_file(fs::path(PHONGC_SOURCE_DIR) / "examples" / (GetParam() + ".json"));
+  ASSERT_TRUE(scene.ok());
+  const auto samples = sample_spread(*scene);
+  for (auto precision : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
+    AnalysisOptions options;
+    options.precision = precision;
+    auto plan = analyse(*scene, options);
+    ASSERT_TRUE(plan.ok()) << format(plan.errors());
+    auto result = verify(*scene, *plan, samples, runner(), BuildOptions{});
+    ASSERT_TRUE(result.ok()) << format(result.errors());
+    const Comparison& c = result->comparison;
+    EXPECT_TRUE(c.passed()) << name(precision) << ": " << c.failures << " failures, worst " << c.worst_ratio;
+    EXPECT_EQ(c.non_finite, 0u) << name(precision);
+    if (precision == Precision::Fp64) {
+      // An ordinary scene in double agrees with the 113-bit oracle to 1e-9
+      // relative wherever the value is not tiny (1e-6 of the largest).
+      double largest = 0;
+      for (const auto& r : result->reference) largest = std::max({largest, r[0], r[1], r[2]});
+      for (std::size_t i = 0; i < samples.size(); ++i)
+        for (int k = 0; k < 3; ++k) {
+          const double ref = result->reference[i][k];
+          if (ref > 1e-6 * largest) EXPECT_LE(std::abs(result->colors[i][k] - ref), 1e-9 * ref) << i;
+        }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenes, Example, ::testing::ValuesIn(example_scenes()),
                          [](const auto& info) { return info.param; });
 

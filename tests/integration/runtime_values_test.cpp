@@ -86,7 +86,7 @@ TEST(RuntimeValues, RunTimeLightListUnrolledOrInALoop) {
   }
   using Form = AnalysisOptions::ListForm;
   for (auto form : {Form::Automatic, Form::Loop, Form::Unrolled}) {
-    auto plan = analyse(structure, AnalysisOptions{form});
+    auto plan = analyse(structure, AnalysisOptions{.list_form = form});
     ASSERT_TRUE(plan.ok());
     ASSERT_TRUE(plan->runtime_point);
     EXPECT_EQ(plan->runtime_point->loop, form == Form::Loop);  // 6 lights: unrolled unless asked.

@@ -18,8 +18,10 @@
 #include <utility>
 #include <vector>
 
+#include "common/probe_abi.h"
 #include "compile/compile.h"
 #include "run/run.h"
+#include "run/spirv_check.h"
 
 namespace phongc {
 namespace {
@@ -48,6 +50,21 @@ std::string probe(const std::string& body, const std::string& layout = "local_si
          "}\n";
 }
 
+// The same probe writing `dvec4 colors[]` (probe_abi::ColorFormat::Float64):
+// `body` computes `dvec3 c`.
+std::string probe64(const std::string& body, const std::string& declarations = "") {
+  std::string glsl = probe(body, "local_size_x = 64", declarations);
+  const auto replace = [&glsl](const std::string& from, const std::string& to) {
+    const auto at = glsl.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) glsl.replace(at, from.size(), to);
+  };
+  replace("{ vec4 colors[]; }", "{ dvec4 colors[]; }");
+  replace("  vec3 c;\n", "  dvec3 c;\n");
+  replace("colors[i] = vec4(c, 1.0);", "colors[i] = dvec4(c, 1.0lf);");
+  return glsl;
+}
+
 std::vector<std::uint32_t> compile(const std::string& glsl) {
   auto spirv = compile_glsl(glsl, ShaderStage::Compute);
   EXPECT_TRUE(spirv.ok()) << (spirv.ok() ? "" : phongc::format(spirv.errors()));
@@ -56,14 +73,20 @@ std::vector<std::uint32_t> compile(const std::string& glsl) {
 
 const std::string kLinearBody = "  c = s.position.xyz + 2.0 * s.normal.xyz + 3.0 * s.color.xyz;";
 
-std::array<float, 3> linear(const Sample& s) {
+// A colour as ProbeRunner::run returns it.
+using Rgb = std::array<double, 3>;
+
+// The double values of fp32 results, as run() widens them.
+Rgb widen(const std::array<float, 3>& c) { return {c[0], c[1], c[2]}; }
+
+Rgb linear(const Sample& s) {
   std::array<float, 3> c{};
   for (int k = 0; k < 3; ++k) {
     const double exact = double{s.position[k]} + 2.0 * s.normal[k] + 3.0 * s.color[k];
     c[k] = static_cast<float>(exact);
     EXPECT_EQ(double{c[k]}, exact) << "test input is not exact in fp32";
   }
-  return c;
+  return widen(c);
 }
 
 std::string errors_of(const auto& result) { return result.ok() ? std::string("(no error)") : phongc::format(result.errors()); }
@@ -81,14 +104,14 @@ std::vector<std::byte> bytes_of(const std::vector<float>& floats) {
 }
 
 // position * scale + offset, exact in fp32 for the inputs the tests use.
-std::array<float, 3> scaled(const Sample& s, const std::array<float, 3>& scale, const std::array<float, 3>& offset) {
+Rgb scaled(const Sample& s, const std::array<float, 3>& scale, const std::array<float, 3>& offset) {
   std::array<float, 3> c{};
   for (int k = 0; k < 3; ++k) {
     const double exact = double{s.position[k]} * scale[k] + offset[k];
     c[k] = static_cast<float>(exact);
     EXPECT_EQ(double{c[k]}, exact) << "test input is not exact in fp32";
   }
-  return c;
+  return widen(c);
 }
 
 // `count` samples whose positions are small integers and halves: exact under
@@ -174,13 +197,13 @@ TEST_F(RunTest, UploadsIndexOrderAndZeroW) {
   ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
   ASSERT_EQ(colors->size(), samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    EXPECT_EQ((*colors)[i], (std::array<float, 3>{static_cast<float>(i), 0, -1})) << "sample " << i;
+    EXPECT_EQ((*colors)[i], (Rgb{static_cast<float>(i), 0, -1})) << "sample " << i;
   }
 }
 
 TEST_F(RunTest, SeveralShadersOnOneRunner) {
   const std::vector<Sample> samples{{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}, {{-1, -2, -3}, {0.5f, 0.25f, 0}, {2, 0, 1}}};
-  const std::vector<std::pair<std::string, std::array<std::array<float, 3>, 2>>> cases{
+  const std::vector<std::pair<std::string, std::array<Rgb, 2>>> cases{
       {"  c = s.position.xyz;", {{{1, 2, 3}, {-1, -2, -3}}}},
       {"  c = s.normal.zyx;", {{{6, 5, 4}, {0, 0.25f, 0.5f}}}},
       {"  c = s.color.xyz * 2.0 - s.position.xyz;", {{{13, 14, 15}, {5, 2, 5}}}},
@@ -220,7 +243,7 @@ TEST_F(RunTest, DoublePrecisionProbe) {
   const std::vector<Sample> samples{{{1, -2, 1024}, {0, 0, 1}, {1, 1, 1}}};
   auto colors = runner_->run(spirv, samples);
   ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
-  EXPECT_EQ((*colors)[0], (std::array<float, 3>{1, -2, 1024}));
+  EXPECT_EQ((*colors)[0], (Rgb{1, -2, 1024}));
 }
 
 TEST_F(RunTest, InvalidSpirvIsAnErrorAndTheRunnerStaysUsable) {
@@ -318,7 +341,7 @@ TEST_F(RunTest, ValuesNotAMultipleOf16AreRoundedUp) {
   for (const float k : {3.0f, -0.25f}) {
     auto colors = runner_->run(spirv, samples, bytes_of({k}));
     ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
-    EXPECT_EQ((*colors)[0], (std::array<float, 3>{k, -2 * k, 0.5f * k}));
+    EXPECT_EQ((*colors)[0], (Rgb{k, -2 * k, 0.5f * k}));
   }
 }
 
@@ -336,11 +359,11 @@ TEST_F(RunTest, BakedProbesIgnoreValuesAndValuesProbesSeeZerosWithoutThem) {
   ASSERT_TRUE(runner_->run(spirv, samples, bytes_of({1, 1, 1, 0, 5, 5, 5, 0})).ok());
   auto colors = runner_->run(spirv, samples);
   ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
-  EXPECT_EQ((*colors)[0], (std::array<float, 3>{0, 0, 0}));
+  EXPECT_EQ((*colors)[0], (Rgb{0, 0, 0}));
   // Fewer values than the block: the rest reads zero (offset here).
   colors = runner_->run(spirv, samples, bytes_of({2, 2, 2, 0}));
   ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
-  EXPECT_EQ((*colors)[0], (std::array<float, 3>{2, 4, 6}));
+  EXPECT_EQ((*colors)[0], (Rgb{2, 4, 6}));
 }
 
 TEST_F(RunTest, OversizedValuesAreAnError) {
@@ -352,7 +375,7 @@ TEST_F(RunTest, OversizedValuesAreAnError) {
   std::copy(ones.begin(), ones.end(), values.begin());
   auto fits = runner_->run(spirv, samples, values);
   ASSERT_TRUE(fits.ok()) << phongc::format(fits.errors());
-  EXPECT_EQ((*fits)[0], (std::array<float, 3>{1.5f, 2.5f, 3.5f}));
+  EXPECT_EQ((*fits)[0], (Rgb{1.5f, 2.5f, 3.5f}));
 
   for (const std::size_t size : {std::size_t{65537}, std::size_t{1} << 24}) {
     values.resize(size);
@@ -412,7 +435,7 @@ TEST_F(RunTest, RejectsDescriptorsOutsideTheAbi) {
   ASSERT_TRUE(spirv_1_0.ok()) << phongc::format(spirv_1_0.errors());
   auto colors = runner_->run(*spirv_1_0, {{{1, 2, 3}, {}, {}}}, bytes_of({2, 2, 2, 0, 1, 1, 1, 0}));
   ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
-  EXPECT_EQ((*colors)[0], (std::array<float, 3>{3, 5, 7}));
+  EXPECT_EQ((*colors)[0], (Rgb{3, 5, 7}));
 }
 
 TEST_F(RunTest, TimesDispatches) {
@@ -470,6 +493,255 @@ TEST_F(RunTest, TimingArgumentsAreChecked) {
 }
 
 
+// Positions of many magnitudes with long mantissas: about two thirds of their
+// thirds are not exact in fp32 (nor in fp64), so fp32 and fp64 results differ.
+std::vector<Sample> thirds_samples() {
+  std::vector<Sample> samples(1000);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto f = static_cast<float>(i);
+    samples[i].position = {f * 0.37f + 0.1f, -f / 7.0f - 1.0f, std::ldexp(1.0f + f * 0.001f, static_cast<int>(i % 60) - 30)};
+  }
+  return samples;
+}
+
+TEST_F(RunTest, Float64ProbeReturnsTheExactDoubles) {
+  // Division is correctly rounded in IEEE double, and lavapipe's fp64 division
+  // is: the results are compared bit for bit.
+  const auto spirv = compile(probe64("  c = dvec3(s.position.xyz) / 3.0lf;"));
+  const std::vector<Sample> samples = thirds_samples();
+  auto colors = runner_->run(spirv, samples, {}, probe_abi::ColorFormat::Float64);
+  ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
+  ASSERT_EQ(colors->size(), samples.size());
+  std::uint32_t wrong = 0, unlike_fp32 = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const double expected = double{samples[i].position[k]} / 3.0;
+      if ((*colors)[i][k] != expected && ++wrong <= 5) {
+        ADD_FAILURE() << "sample " << i << "[" << k << "]: " << (*colors)[i][k] << " != " << expected;
+      }
+      if ((*colors)[i][k] != double{samples[i].position[k] / 3.0f}) ++unlike_fp32;
+    }
+  }
+  EXPECT_EQ(wrong, 0u);
+  // Really fp64: most results are not the fp32 quotient (the rest are exact in both).
+  EXPECT_GT(unlike_fp32, 3 * samples.size() / 2);
+}
+
+TEST_F(RunTest, Float32ProbeReturnsTheFloatResultWidened) {
+  // fp32 division on lavapipe is correctly rounded too (Vulkan allows 2.5 ulp).
+  const auto spirv = compile(probe("  c = s.position.xyz / 3.0;"));
+  const std::vector<Sample> samples = thirds_samples();
+  auto colors = runner_->run(spirv, samples);
+  ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
+  ASSERT_EQ(colors->size(), samples.size());
+  std::uint32_t wrong = 0, unlike_fp64 = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto& p = samples[i].position;
+    const Rgb expected = widen({p[0] / 3.0f, p[1] / 3.0f, p[2] / 3.0f});
+    if ((*colors)[i] != expected && ++wrong <= 5) ADD_FAILURE() << "sample " << i;
+    for (int k = 0; k < 3; ++k) unlike_fp64 += (*colors)[i][k] != double{p[k]} / 3.0;
+  }
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_GT(unlike_fp64, 3 * samples.size() / 2);  // Widened floats, not doubles.
+}
+
+TEST_F(RunTest, FormatsAlternateOnOneRunner) {
+  // The colours buffer is reused and regrown across formats and sizes; the
+  // "unwritten" check holds for each.
+  const auto spirv64 = compile(probe64("  c = dvec3(s.position.xyz) * 0.5lf + double(i);"));
+  for (const std::uint32_t count : {100u, 5000u, 3000u, 20000u}) {
+    const std::vector<Sample> samples = grid_samples(count);
+    auto wide = runner_->run(spirv64, samples, {}, probe_abi::ColorFormat::Float64);
+    ASSERT_TRUE(wide.ok()) << phongc::format(wide.errors());
+    auto narrow = runner_->run(*linear_, samples);
+    ASSERT_TRUE(narrow.ok()) << phongc::format(narrow.errors());
+    ASSERT_EQ(wide->size(), count);
+    ASSERT_EQ(narrow->size(), count);
+    std::uint32_t wrong = 0;
+    for (std::uint32_t i = 0; i < count; ++i) {
+      Rgb expected{};
+      for (int k = 0; k < 3; ++k) expected[k] = double{samples[i].position[k]} * 0.5 + i;
+      if ((*wide)[i] != expected && ++wrong <= 5) ADD_FAILURE() << "fp64, " << count << " samples: sample " << i;
+      if ((*narrow)[i] != linear(samples[i]) && ++wrong <= 5) ADD_FAILURE() << "fp32, " << count << ": sample " << i;
+    }
+    EXPECT_EQ(wrong, 0u) << count;
+  }
+}
+
+TEST_F(RunTest, Float64ProbeThatSkipsSamplesIsReported) {
+  const std::string glsl =
+      "#version 450\n"
+      "layout(local_size_x = 64) in;\n"
+      "layout(std430, set = 0, binding = 1) writeonly buffer Colors { dvec4 colors[]; };\n"
+      "layout(push_constant) uniform Push { uint count; } pc;\n"
+      "void main() {\n"
+      "  uint i = gl_GlobalInvocationID.x;\n"
+      "  if (i >= pc.count || i % 3u == 1u) return;\n"
+      "  colors[i] = dvec4(1.0lf);\n"
+      "}\n";
+  auto colors = runner_->run(compile(glsl), std::vector<Sample>(90), {}, probe_abi::ColorFormat::Float64);
+  ASSERT_FALSE(colors.ok());
+  EXPECT_NE(errors_of(colors).find("30 of 90"), std::string::npos) << errors_of(colors);
+  EXPECT_NE(errors_of(colors).find("sample 1)"), std::string::npos) << errors_of(colors);
+  // The fp32 sentinel left by an earlier run is not mistaken for colours either.
+  ASSERT_TRUE(runner_->run(*linear_, std::vector<Sample>(90)).ok());
+  colors = runner_->run(compile(glsl), std::vector<Sample>(90), {}, probe_abi::ColorFormat::Float64);
+  ASSERT_FALSE(colors.ok());
+  EXPECT_NE(errors_of(colors).find("30 of 90"), std::string::npos) << errors_of(colors);
+}
+
+TEST_F(RunTest, ColourFormatMustMatchTheProbe) {
+  const std::vector<Sample> samples(4);
+  auto as_64 = runner_->run(*linear_, samples, {}, probe_abi::ColorFormat::Float64);
+  ASSERT_FALSE(as_64.ok());
+  EXPECT_NE(errors_of(as_64).find("writes its colours (binding 1) as ColorFormat::Float32 (vec4 colors[], 16 bytes "
+                                  "per sample), but was run for ColorFormat::Float64"),
+            std::string::npos)
+      << errors_of(as_64);
+  const auto spirv64 = compile(probe64("  c = dvec3(s.position.xyz);"));
+  auto as_32 = runner_->run(spirv64, samples);
+  ASSERT_FALSE(as_32.ok());
+  EXPECT_NE(errors_of(as_32).find("as ColorFormat::Float64 (dvec4 colors[], 32 bytes per sample), but was run for "
+                                  "ColorFormat::Float32"),
+            std::string::npos)
+      << errors_of(as_32);
+  auto timed = runner_->time_dispatches(spirv64, samples, {}, 0, 1);
+  ASSERT_FALSE(timed.ok());
+  EXPECT_NE(errors_of(timed).find("but was run for ColorFormat::Float32"), std::string::npos) << errors_of(timed);
+  auto timed64 = runner_->time_dispatches(spirv64, grid_samples(100000), {}, 1, 2, probe_abi::ColorFormat::Float64);
+  ASSERT_TRUE(timed64.ok()) << errors_of(timed64);
+  EXPECT_EQ(timed64->seconds.size(), 2u);
+}
+
+TEST_F(RunTest, Float16ArithmeticProbeWritesVec4) {
+  // fp16 probes compute in float16_t and write vec4 (ColorFormat::Float32).
+  // Each result below is the same under either rounding Vulkan allows for fp16
+  // (RTE or RTZ), and differs from the fp32 one.
+  const std::string glsl = "#version 450\n"
+                           "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n" +
+                           probe("  f16vec3 h = f16vec3(s.position.xyz);\n"
+                                 "  c = vec3(h * float16_t(0.5) - float16_t(1.0) + f16vec3(s.normal.xyz));")
+                               .substr(std::string("#version 450\n").size());
+  const auto spirv = compile(glsl);
+  const auto capabilities = run_detail::declared_capabilities(spirv);
+  ASSERT_TRUE(capabilities.has_value());
+  EXPECT_NE(std::find(capabilities->begin(), capabilities->end(), 9u), capabilities->end()) << "no Float16";
+  const std::vector<Sample> samples{
+      {{1, -2.5f, 2049}, {0, 0, 0}, {}},                     // 2049 is 2048 in fp16.
+      {{4, 4, 4}, {0.0004f, 0.0004f, 0.0004f}, {}},          // 1 + 0.0004 is 1 in fp16.
+      {{-6, 0.125f, 100}, {0.25f, -0.5f, 0}, {}},
+  };
+  auto colors = runner_->run(spirv, samples);
+  ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
+  ASSERT_EQ(colors->size(), samples.size());
+  EXPECT_EQ((*colors)[0], (Rgb{-0.5, -2.25, 1023}));
+  EXPECT_EQ((*colors)[1], (Rgb{1, 1, 1}));
+  EXPECT_EQ((*colors)[2], (Rgb{-3.75, -1.4375, 49}));
+}
+
+// Inserts `OpCapability capability` after the module's first instruction
+// (OpCapability Shader in glslang's output).
+std::vector<std::uint32_t> with_capability(std::vector<std::uint32_t> spirv, std::uint32_t capability) {
+  EXPECT_EQ(spirv.at(5), (2u << 16) | 17u) << "the first instruction is not an OpCapability";
+  spirv.insert(spirv.begin() + 7, {(2u << 16) | 17u, capability});
+  return spirv;
+}
+
+TEST_F(RunTest, CapabilityTheDeviceLacksIsAClearError) {
+  // lavapipe offers every feature of run_detail::Feature but storageInputOutput16
+  // (capability 4436, core SPIR-V from 1.3), so a compute probe declaring it
+  // (and using nothing of it: still valid SPIR-V) cannot run.
+  auto compiled = compile_glsl(probe(kLinearBody), ShaderStage::Compute, TargetEnv::Vulkan1_1);
+  ASSERT_TRUE(compiled.ok()) << phongc::format(compiled.errors());
+  const auto spirv = with_capability(*compiled, 4436);
+  const std::string expected = "the shader needs storageInputOutput16 (SPIR-V capability StorageInputOutput16), which \"" +
+                               runner_->device_name() + "\" does not offer";
+  const std::vector<Sample> samples{{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}};
+  auto colors = runner_->run(spirv, samples);
+  ASSERT_FALSE(colors.ok());
+  EXPECT_EQ(errors_of(colors).find("invalid probe SPIR-V"), std::string::npos) << errors_of(colors);
+  EXPECT_NE(errors_of(colors).find(expected), std::string::npos) << errors_of(colors);
+  auto timed = runner_->time_dispatches(spirv, samples, {}, 0, 1);
+  ASSERT_FALSE(timed.ok());
+  EXPECT_NE(errors_of(timed).find(expected), std::string::npos) << errors_of(timed);
+
+  // The same module with a capability lavapipe has (StorageBuffer16BitAccess) runs.
+  auto fine = runner_->run(with_capability(*compiled, 4433), samples);
+  ASSERT_TRUE(fine.ok()) << phongc::format(fine.errors());
+  EXPECT_EQ((*fine)[0], linear(samples[0]));
+}
+
+TEST_F(RunTest, ProbesUsingEachOfferedFeatureRun) {
+  // One probe per feature the runner enables, each using it for real; lavapipe
+  // offers all of these. The storage cases alias the samples buffer (binding 0)
+  // or read the zero-filled values block (binding 2) with narrow types.
+  const std::string extensions =
+      "#extension GL_EXT_shader_explicit_arithmetic_types : require\n"
+      "#extension GL_EXT_shader_16bit_storage : require\n"
+      "#extension GL_EXT_shader_8bit_storage : require\n";
+  const auto with_extensions = [&](std::string glsl) {
+    return glsl.insert(std::string("#version 450\n").size(), extensions);
+  };
+  const std::vector<Sample> samples{{{3, -2, 100}, {}, {}}};  // 3.0f is 0x40400000.
+  struct Case {
+    std::uint32_t capability;  // One the probe must declare.
+    std::string declarations, body;
+    Rgb expected;
+  };
+  const std::vector<Case> cases{
+      {11, "", "  i64vec3 v = i64vec3(s.position.xyz) * 4294967296l; c = vec3(v >> 32);", {3, -2, 100}},
+      {22, "", "  i16vec3 v = i16vec3(s.position.xyz) * int16_t(300); c = vec3(v);", {900, -600, 30000}},
+      {39, "", "  i8vec3 v = i8vec3(s.position.xyz) + int8_t(20); c = vec3(v);", {23, 18, 120}},
+      {10, "", "  dvec3 v = dvec3(s.position.xyz) / 3.0lf; c = vec3(v * 3.0lf);", {3, -2, 100}},
+      {9, "", "  f16vec3 v = f16vec3(s.position.xyz) * float16_t(0.25); c = vec3(v);", {0.75, -0.5, 25}},
+      {4433, "layout(std430, set = 0, binding = 0) readonly buffer S16 { uint16_t halves[]; };\n",
+       "  c = vec3(float(halves[1]), float(halves[0]), 0.0);", {0x4040, 0, 0}},
+      {4448, "layout(std430, set = 0, binding = 0) readonly buffer S8 { uint8_t bytes[]; };\n",
+       "  c = vec3(float(bytes[3]), float(bytes[2]), float(bytes[1]));", {0x40, 0x40, 0}},
+      {4434, "layout(std140, set = 0, binding = 2) uniform V16 { f16vec4 h; };\n",
+       "  c = s.position.xyz + vec3(h.xyz);", {3, -2, 100}},
+      {4449, "layout(std140, set = 0, binding = 2) uniform V8 { i8vec4 b; };\n",
+       "  c = s.position.xyz + vec3(b.xyz);", {3, -2, 100}},
+  };
+  for (const Case& test : cases) {
+    const auto spirv = compile(with_extensions(probe(test.body, "local_size_x = 64", test.declarations)));
+    const auto capabilities = run_detail::declared_capabilities(spirv);
+    ASSERT_TRUE(capabilities.has_value()) << test.body;
+    EXPECT_NE(std::find(capabilities->begin(), capabilities->end(), test.capability), capabilities->end())
+        << test.body << " does not declare capability " << test.capability;
+    auto colors = runner_->run(spirv, samples);
+    ASSERT_TRUE(colors.ok()) << test.body << ": " << phongc::format(colors.errors());
+    EXPECT_EQ((*colors)[0], test.expected) << test.body;
+  }
+}
+
+TEST(SpirvCheckTest, FeatureNotOfferedOrNotEnabledIsNamed) {
+  auto spirv = compile_glsl(probe("  c = vec3(dvec3(s.position.xyz) * 2.0lf);"), ShaderStage::Compute,
+                            TargetEnv::Vulkan1_1);
+  ASSERT_TRUE(spirv.ok()) << phongc::format(spirv.errors());
+  run_detail::ShaderSupport support;
+  support.device_name = "Test Device";
+  support.vulkan_version = (1u << 22) | (1u << 12);  // VK_API_VERSION_1_1.
+  auto missing = run_detail::check_probe_spirv(*spirv, support);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(errors_of(missing).find(
+                "the shader needs shaderFloat64 (SPIR-V capability Float64), which \"Test Device\" does not offer"),
+            std::string::npos)
+      << errors_of(missing);
+  support[run_detail::Feature::ShaderFloat64].offered = true;
+  auto not_enabled = run_detail::check_probe_spirv(*spirv, support);
+  ASSERT_FALSE(not_enabled.ok());
+  EXPECT_NE(errors_of(not_enabled).find("which \"Test Device\" offers but the runner did not enable"),
+            std::string::npos)
+      << errors_of(not_enabled);
+  support[run_detail::Feature::ShaderFloat64].enabled = true;
+  auto fine = run_detail::check_probe_spirv(*spirv, support);
+  ASSERT_TRUE(fine.ok()) << errors_of(fine);
+  EXPECT_NE(std::find(fine->capabilities.begin(), fine->capabilities.end(), 10u), fine->capabilities.end());
+  // Every feature has one capability, and a name.
+  for (const auto& c : run_detail::capability_features()) EXPECT_STRNE(run_detail::feature_name(c.feature), "");
+}
+
 TEST(RunOpenTest, FilterMatchingNothingListsDevices) {
   auto opened = ProbeRunner::open("no-such-device-xyz");
   ASSERT_FALSE(opened.ok());
@@ -511,7 +783,7 @@ TEST(RunOpenTest, RunnersCanBeOpenedAndClosedRepeatedly) {
     ASSERT_TRUE(opened.ok()) << phongc::format(opened.errors());
     auto colors = (*opened)->run(spirv, samples);
     ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
-    EXPECT_EQ((*colors)[0], (std::array<float, 3>{30, 36, 42}));
+    EXPECT_EQ((*colors)[0], (Rgb{30, 36, 42}));
   }
 }
 
