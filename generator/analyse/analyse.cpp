@@ -36,6 +36,12 @@ class Analysis {
   Result<Plan> run() {
     plan_.scene_name = scene_.name;
     plan_.precision = options_.precision;
+    plan_.normalize = options_.normalize;
+    plan_.sum = options_.sum;
+    if (plan_.normalize == NormalizeForm::Plain)
+      decide("normalisation", "plain", "v * inversesqrt(dot(v, v)), as asked: extreme lengths over- or underflow");
+    if (plan_.sum == SumForm::Compensated)
+      decide("summation", "compensated", "Kahan summation with precise, as asked");
     plan_.camera = scene_.camera;
     plan_.shininess = scene_.material.shininess;
     decide("precision", std::string(name(plan_.precision)),
@@ -122,7 +128,14 @@ class Analysis {
     } else if (alpha == 0) {
       plan_.specular_power = SpecularPower::One;
       decide("specular power", "constant 1", "shininess 0: max(R.V, 0)^0 = 1 (0^0 = 1), R and V are not computed");
-    } else if (alpha == 1) {
+    } else if (options_.power == AnalysisOptions::PowerForm::Builtin) {
+      plan_.specular_power = SpecularPower::Pow;
+      decide("specular power", "pow", fmt::format("shininess {:.9g}: the builtin pow was asked for", alpha));
+    } else if (options_.power == AnalysisOptions::PowerForm::Stable) {
+      plan_.specular_power = SpecularPower::Stable;
+      decide("specular power", "exp/log1p",
+             fmt::format("shininess {:.9g}: exp(alpha log1p(-h)) with 1 - R.V = |R - V|^2 / 2, as asked", alpha));
+    } else if (alpha == 1 && options_.power == AnalysisOptions::PowerForm::Automatic) {
       plan_.specular_power = SpecularPower::Linear;
       decide("specular power", "no pow", "shininess 1: the factor is max(R.V, 0) itself");
     } else if (alpha == std::floor(alpha) && alpha <= kLargestChain) {

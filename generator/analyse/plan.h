@@ -31,7 +31,20 @@ enum class SpecularPower {
   Linear,   // alpha = 1: max(R.V, 0) itself.
   Chain,    // Integer alpha: multiplications by repeated squaring, exact at 0.
   Pow,      // The builtin pow.
+  Stable,   // exp(alpha log1p(-h)) with h = 1 - R.V = |R - V|^2 / 2: no cancellation near the highlight.
   Uniform,  // alpha from the block: 1 where alpha = 0, else pow.
+};
+
+// How vectors are normalised.
+enum class NormalizeForm {
+  Scaled,  // Divided by the largest component first: no underflow or overflow.
+  Plain,   // v * inversesqrt(dot(v, v)): dot(v, v) over- or underflows for extreme lengths.
+};
+
+// How I sums the terms.
+enum class SumForm {
+  Plain,        // I += term.
+  Compensated,  // Kahan summation with `precise`, so no compiler may reassociate it away.
 };
 
 // A colour term as the shader computes it: `constant` (folded at build time,
@@ -85,6 +98,8 @@ struct Plan {
   double shininess = 0;
   bool scalar = false;                 // Every term is grey: I is computed as one float.
   bool specular_flagged = false;       // Uber-shader: specular terms only where the flags say so.
+  NormalizeForm normalize = NormalizeForm::Scaled;
+  SumForm sum = SumForm::Plain;
   std::vector<BakedDirectional> directional;
   std::vector<BakedPoint> point;
   std::optional<RuntimeLights> runtime_directional;
@@ -98,6 +113,12 @@ struct Plan {
 // Choices a user (or a benchmark) may force; the defaults are the analysis's.
 struct AnalysisOptions {
   Precision precision = Precision::Fp32;
+  // The specular power: Automatic picks (0: 1; 1: linear; integer: chain;
+  // else pow); Builtin always pow; Chain where shininess is an integer;
+  // Stable the exp/log1p form. Shininess 0 is the constant 1 in every form.
+  enum class PowerForm { Automatic, Builtin, Chain, Stable } power = PowerForm::Automatic;
+  NormalizeForm normalize = NormalizeForm::Scaled;
+  SumForm sum = SumForm::Plain;
   // Run-time light lists: unrolled up to kLargestUnrolledList lights, a loop beyond.
   enum class ListForm { Automatic, Unrolled, Loop } list_form = ListForm::Automatic;
 };

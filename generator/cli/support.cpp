@@ -30,8 +30,15 @@ std::optional<Plan> plan_or_report(const Scene& scene, const BuildFlags& flags) 
     }
     return uber_plan(flags.uber_limits, precision);
   }
+  using Power = AnalysisOptions::PowerForm;
   AnalysisOptions options;
   options.precision = precision;
+  options.power = flags.power == "builtin" ? Power::Builtin
+                  : flags.power == "chain" ? Power::Chain
+                  : flags.power == "stable" ? Power::Stable
+                                            : Power::Automatic;
+  options.normalize = flags.normalize == "plain" ? NormalizeForm::Plain : NormalizeForm::Scaled;
+  options.sum = flags.sum == "compensated" ? SumForm::Compensated : SumForm::Plain;
   auto plan = analyse(scene, options);
   if (!plan) {
     report(plan.errors());
@@ -63,6 +70,17 @@ void BuildFlags::add_to(CLI::App& command) {
                      "Arithmetic: fp32, fp16 (directions, dots and the specular power in half; sums in fp32) or "
                      "fp64; default: the scene's \"precision\", else fp32")
       ->check(CLI::IsMember({"fp16", "fp32", "fp64"}));
+  command.add_option("--power", power,
+                     "Specular power: automatic (0: 1, 1: linear, integer: chain, else pow), builtin (pow), chain, "
+                     "stable (exp/log1p of |R - V|^2 / 2)")
+      ->check(CLI::IsMember({"automatic", "builtin", "chain", "stable"}))
+      ->capture_default_str();
+  command.add_option("--normalize", normalize, "Normalisation: scaled (by the largest component first) or plain")
+      ->check(CLI::IsMember({"scaled", "plain"}))
+      ->capture_default_str();
+  command.add_option("--sum", sum, "Summation over lights: plain or compensated (Kahan, precise)")
+      ->check(CLI::IsMember({"plain", "compensated"}))
+      ->capture_default_str();
   command.add_flag("--uber", uber,
                    "The general uber-shader instead of the scene's own: every value from the block, loops and "
                    "branches at run time");

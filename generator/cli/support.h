@@ -46,6 +46,9 @@ struct BuildFlags {
   bool uber = false;
   UberLimits uber_limits;
   std::string precision;  // Empty: the scene's "precision", else fp32.
+  std::string power = "automatic";
+  std::string normalize = "scaled";
+  std::string sum = "plain";
   void add_to(CLI::App& command);
   BuildOptions options() const;  // Validated by the CLI11 checks in add_to.
 };

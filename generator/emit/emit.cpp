@@ -34,8 +34,18 @@ class Emitter {
     root.set("takes_texel", texel);
     root.set("texture_binding", std::to_string(plan_.texture_binding));
     root.set("fp16", plan_.precision == Precision::Fp16);
-    root.set("fp64_pow", plan_.precision == Precision::Fp64 && (plan_.specular_power == SpecularPower::Pow ||
-                                                                  plan_.specular_power == SpecularPower::Uniform));
+    const auto form = plan_.specular_power;
+    const bool fp64 = plan_.precision == Precision::Fp64;
+    root.set("fp64_pow", fp64 && (form == SpecularPower::Pow || form == SpecularPower::Uniform ||
+                                  form == SpecularPower::Stable));
+    root.set("stable_power", form == SpecularPower::Stable);
+    root.set("log", fp64 ? "phongc_log64" : "log");
+    root.set("r1", glsl_literal(1, geometry_));
+    root.set("plain_normalize", plan_.normalize == NormalizeForm::Plain);
+    const bool compensated = plan_.sum == SumForm::Compensated;
+    root.set("compensated", compensated);
+    root.set("add_open", compensated ? "phongc_add(I, Ic, " : "I += ");
+    root.set("add_close", compensated ? ")" : "");
     // Types: geometry (directions, dot products, the specular power),
     // positions (and distances), and sums (I and the constants).
     root.set("real", std::string(scalar_type(geometry_)));
@@ -124,6 +134,16 @@ class Emitter {
         return fmt::format("    return values.shininess == 0.0 ? {} : {}(x, {}(values.shininess));",
                            glsl_literal(1, geometry_), fp64 ? "phongc_pow64" : "pow", scalar_type(geometry_));
       case SpecularPower::Chain: return chain(static_cast<unsigned long>(plan_.shininess));
+      case SpecularPower::Stable:
+        // 1 - R.V = |R - V|^2 / 2 for unit R and V: exact where R.V is near 1,
+        // where 1 - x itself would cancel. x = 0 also covers a zero R (the
+        // light on the point) or V (the camera on it), where h would lie.
+        return fmt::format("    {} D = R - V;\n    {} h = {} * dot(D, D);\n"
+                           "    if (x == {} || h >= {}) {{\n        return {};\n    }}\n"
+                           "    return {}({} * phongc_log1p(-h));",
+                           vector_type(geometry_), scalar_type(geometry_), glsl_literal(0.5, geometry_),
+                           glsl_literal(0, geometry_), glsl_literal(1, geometry_), glsl_literal(0, geometry_),
+                           fp64 ? "phongc_exp64" : "exp", glsl_literal(plan_.shininess, geometry_));
     }
     return {};
   }

@@ -88,6 +88,28 @@ TEST_P(Example, EveryPrecisionTierMatchesTheOracle) {
   }
 }
 
+// Every algorithm variant in every tier stays within the tier's tolerance.
+TEST_P(Example, EveryVariantInEveryTierMatchesTheOracle) {
+  auto scene = load_scene_file(fs::path(PHONGC_SOURCE_DIR) / "examples" / (GetParam() + ".json"));
+  ASSERT_TRUE(scene.ok());
+  const auto samples = sample_spread(*scene);
+  using Power = AnalysisOptions::PowerForm;
+  for (auto precision : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
+    for (AnalysisOptions options : {AnalysisOptions{.power = Power::Builtin}, AnalysisOptions{.power = Power::Stable},
+                                    AnalysisOptions{.normalize = NormalizeForm::Plain},
+                                    AnalysisOptions{.sum = SumForm::Compensated}}) {
+      options.precision = precision;
+      auto plan = analyse(*scene, options);
+      ASSERT_TRUE(plan.ok()) << format(plan.errors());
+      auto result = verify(*scene, *plan, samples, runner(), BuildOptions{});
+      ASSERT_TRUE(result.ok()) << format(result.errors());
+      EXPECT_TRUE(result->comparison.passed())
+          << name(precision) << " variant " << static_cast<int>(options.power) << static_cast<int>(options.normalize)
+          << static_cast<int>(options.sum) << ": worst " << result->comparison.worst_ratio;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenes, Example, ::testing::ValuesIn(example_scenes()),
                          [](const auto& info) { return info.param; });
 
