@@ -36,11 +36,15 @@ int check_one(const std::string& path, ProbeRunner& runner, const BuildFlags& fl
     return status_for(result.errors());
   }
   const Comparison& c = result->comparison;
-  fmt::print("{} {}: {} samples, max abs error {:.3g}, max rel error {:.3g}, worst at {:.3g} of tolerance{}\n",
-             c.passed() ? "PASS" : "FAIL", path, c.samples, c.max_abs_error, c.max_rel_error, c.worst_ratio,
-             c.passed() ? "" : fmt::format(" ({} failing, {} not finite, worst sample {})", c.failures,
-                                           c.non_finite, c.worst_sample));
-  return c.passed() ? kSuccess : kCheckFailed;
+  // A sample passes within the stated tolerance and within its propagated bound.
+  const bool passed = c.passed() && result->outside_bound == 0;
+  fmt::print("{} {}: {} samples, max abs error {:.3g}, max rel error {:.3g}, worst at {:.3g} of tolerance, "
+             "{:.3g} of bound{}\n",
+             passed ? "PASS" : "FAIL", path, c.samples, c.max_abs_error, c.max_rel_error, c.worst_ratio,
+             result->worst_bound_ratio,
+             passed ? "" : fmt::format(" ({} out of tolerance, {} out of bound, {} not finite, worst sample {})",
+                                       c.failures, result->outside_bound, c.non_finite, c.worst_sample));
+  return passed ? kSuccess : kCheckFailed;
 }
 
 int check(const CheckArguments& args) {

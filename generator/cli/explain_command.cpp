@@ -7,6 +7,7 @@
 #include "analyse/plan.h"
 #include "cli/commands.h"
 #include "cli/support.h"
+#include "compare/spread.h"
 
 namespace phongc::cli {
 namespace {
@@ -14,19 +15,25 @@ namespace {
 struct ExplainArguments {
   std::string scene;
   bool json = false;
+  BuildFlags flags;
 };
 
 int explain(const ExplainArguments& args) {
   auto scene = load_scene_or_report(args.scene);
   if (!scene) return kInvalidInput;
-  auto plan = plan_or_report(*scene, BuildFlags{});
+  auto plan = plan_or_report(*scene, args.flags);
   if (!plan) return kInvalidInput;
+  const BoundSummary bound = summarise_bound(*scene, *plan, sample_spread(*scene));
   if (args.json) {
     nlohmann::json decisions = nlohmann::json::array();
     for (const auto& d : plan->decisions)
       decisions.push_back({{"subject", d.subject}, {"action", d.action}, {"reason", d.reason}});
     std::puts(nlohmann::json{{"scene", plan->scene_name},
                              {"run_time_values", !plan->block.empty()},
+                             {"precision", std::string(name(plan->precision))},
+                             {"error_bound", {{"max_absolute", bound.max_absolute},
+                                              {"max_relative", bound.max_relative},
+                                              {"max_lsb8", bound.max_lsb8}}},
                              {"decisions", decisions}}
                   .dump(2)
                   .c_str());
@@ -34,6 +41,9 @@ int explain(const ExplainArguments& args) {
   }
   fmt::print("{}:\n", plan->scene_name);
   for (const auto& d : plan->decisions) fmt::print("  {} {}: {}\n", d.subject, d.action, d.reason);
+  fmt::print("  error bound ({} over the built-in spread, propagated from Vulkan's operation precision): "
+             "absolute {:.3g}, relative {:.3g}, 8-bit display {:.3g} LSB\n",
+             name(plan->precision), bound.max_absolute, bound.max_relative, bound.max_lsb8);
   return kSuccess;
 }
 
@@ -44,6 +54,7 @@ void add_explain_command(CLI::App& app, int& status) {
   CLI::App* command = app.add_subcommand("explain", "Print what the shader computes for a scene, and why");
   add_scene_argument(*command, args->scene);
   command->add_flag("--json", args->json, "Print JSON");
+  args->flags.add_to(*command);
   command->callback([args, &status] { status = explain(*args); });
 }
 

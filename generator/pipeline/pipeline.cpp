@@ -1,5 +1,9 @@
 #include "pipeline/pipeline.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "bound/bound.h"
 #include "compare/spread.h"
 #include "compare/tolerance.h"
 #include "compile/compile.h"
@@ -44,6 +48,25 @@ Scene held_by(const Scene& scene, const Plan& plan) {
 
 }  // namespace
 
+BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples) {
+  const Scene held = held_by(scene, plan);
+  const auto values = reference::shade_all<double>(held, samples);
+  const auto bounds = error_bounds(plan, held, samples);
+  double largest = 0;
+  for (const auto& v : values) largest = std::max({largest, std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+  BoundSummary summary;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      summary.max_absolute = std::max(summary.max_absolute, bounds[i][c]);
+      if (std::abs(values[i][c]) > 1e-3 * largest)
+        summary.max_relative = std::max(summary.max_relative, bounds[i][c] / std::abs(values[i][c]));
+      // Clamping to [0, 1] cannot widen a difference: at most bound * 255.
+      summary.max_lsb8 = std::max(summary.max_lsb8, std::min(bounds[i][c], 1.0) * 255);
+    }
+  }
+  return summary;
+}
+
 Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
                             ProbeRunner& runner, const BuildOptions& options) {
   const auto format =
@@ -61,7 +84,20 @@ Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vec
 
   Verification v;
   v.colors = std::move(*colors);
-  v.reference = reference::oracle_colors(held_by(scene, plan), samples);
+  const Scene held = held_by(scene, plan);
+  v.reference = reference::oracle_colors(held, samples);
+  v.bounds = error_bounds(plan, held, samples);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    bool outside = false;
+    for (int c = 0; c < 3; ++c) {
+      const double error = std::abs(v.colors[i][c] - v.reference[i][c]);
+      const double bound = v.bounds[i][c];
+      v.largest_bound = std::max(v.largest_bound, bound);
+      if (!(error <= bound)) outside = true;
+      if (bound > 0) v.worst_bound_ratio = std::max(v.worst_bound_ratio, error / bound);
+    }
+    if (outside) ++v.outside_bound;
+  }
   v.tolerance = tolerance_for(scene, plan.precision);
   v.comparison = compare(v.colors, v.reference, v.tolerance);
   return v;

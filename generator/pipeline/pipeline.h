@@ -38,7 +38,23 @@ struct Verification {
   std::vector<std::array<double, 3>> reference;
   Tolerance tolerance;
   Comparison comparison;
+  // The propagated error bound of each sample and channel (bound/bound.h).
+  std::vector<std::array<double, 3>> bounds;
+  std::size_t outside_bound = 0;  // Samples with a channel whose error exceeds its bound.
+  double worst_bound_ratio = 0;   // The largest error / bound over all samples and channels.
+  double largest_bound = 0;       // The scene's bound over the samples: the largest per-sample bound.
 };
+
+// The propagated error bound of `plan` over `samples`, without running
+// anything: the largest absolute bound, the largest relative one (over
+// channels whose value is above 1e-3 of the largest value, below which a
+// relative figure says nothing), and the 8-bit display error it allows.
+struct BoundSummary {
+  double max_absolute = 0;
+  double max_relative = 0;
+  double max_lsb8 = 0;
+};
+BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples);
 
 // Builds the probe for `plan`, runs it over `samples` and compares it with
 // the 113-bit oracle of `scene` evaluated at the values a shader of the

@@ -74,6 +74,7 @@ TEST_P(Example, EveryPrecisionTierMatchesTheOracle) {
     const Comparison& c = result->comparison;
     EXPECT_TRUE(c.passed()) << name(precision) << ": " << c.failures << " failures, worst " << c.worst_ratio;
     EXPECT_EQ(c.non_finite, 0u) << name(precision);
+    EXPECT_EQ(result->outside_bound, 0u) << name(precision) << ": worst " << result->worst_bound_ratio << " of bound";
     if (precision == Precision::Fp64) {
       // An ordinary scene in double agrees with the 113-bit oracle to 1e-9
       // relative wherever the value is not tiny (1e-6 of the largest).
@@ -106,6 +107,7 @@ TEST_P(Example, EveryVariantInEveryTierMatchesTheOracle) {
       EXPECT_TRUE(result->comparison.passed())
           << name(precision) << " variant " << static_cast<int>(options.power) << static_cast<int>(options.normalize)
           << static_cast<int>(options.sum) << ": worst " << result->comparison.worst_ratio;
+      EXPECT_EQ(result->outside_bound, 0u) << name(precision) << ": worst " << result->worst_bound_ratio;
     }
   }
 }

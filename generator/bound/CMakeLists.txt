@@ -1,0 +1,1 @@
+phongc_stage(bound SOURCES bound.cpp DEPENDS phongc_analyse phongc_scene)
