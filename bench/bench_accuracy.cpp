@@ -274,10 +274,11 @@ report::ScatterPlot make_plot(const std::vector<Row>& rows, const std::vector<st
   plot.width = 1100;
   plot.height = 700;
   const bool aggregate = scenes.size() > 1;
-  plot.title = aggregate ? fmt::format("Cost vs accuracy over {} scenes: x = median, y = worst", scenes.size())
-                         : fmt::format("Cost vs accuracy: {}", scenes.front());
-  plot.x_label = fmt::format("ms per 1M samples (N = {}, median of dispatches)", samples);
-  plot.y_label = "max relative error vs 113-bit oracle";
+  plot.title = aggregate ? fmt::format("Cost vs accuracy per tier x variant, {} scenes: x median, y max over scenes",
+                                       scenes.size())
+                         : fmt::format("Cost vs accuracy per tier x variant: {}", scenes.front());
+  plot.x_label = fmt::format("ms per 1M samples{} (N = {})", aggregate ? ", median over scenes" : "", samples);
+  plot.y_label = aggregate ? "max relative error, worst scene" : "max relative error";
   for (Precision tier : kTiers) {
     report::Series series{.name = std::string(name(tier)), .points = {}};
     for (const Variant& v : variants()) {

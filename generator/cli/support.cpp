@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "load/load.h"
+#include "pipeline/choose.h"
 
 namespace phongc::cli {
 
@@ -29,6 +30,15 @@ std::optional<Plan> plan_or_report(const Scene& scene, const BuildFlags& flags) 
       return std::nullopt;
     }
     return uber_plan(flags.uber_limits, precision);
+  }
+  if (scene.accuracy_goal && flags.precision.empty() && flags.power == "automatic" &&
+      flags.normalize == "scaled" && flags.sum == "plain") {
+    auto chosen = choose_plan(scene, *scene.accuracy_goal);
+    if (!chosen) {
+      report(chosen.errors());
+      return std::nullopt;
+    }
+    return std::move(*chosen);
   }
   using Power = AnalysisOptions::PowerForm;
   AnalysisOptions options;

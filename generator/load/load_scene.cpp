@@ -181,6 +181,41 @@ void read_point_lights(Checker& c, const json& value, const std::string& pointer
   }
 }
 
+// "precision": "fp16" | "fp32" | "fp64" | "auto"; "auto" needs "tolerance":
+// {"lsb8": x} (8-bit display codes) or {"relative": x}, x > 0.
+void read_precision(Checker& c, const json& value, const json* tolerance, Scene& scene) {
+  const std::string text = value.is_string() ? value.get<std::string>() : std::string();
+  if (text == "auto") {
+    if (tolerance == nullptr) {
+      c.error("/precision", "\"auto\" needs a \"tolerance\": {\"lsb8\": x} or {\"relative\": x}");
+      return;
+    }
+    if (!c.object(*tolerance, "/tolerance", "a tolerance object", {"lsb8", "relative"}, {})) return;
+    if (tolerance->size() != 1) {
+      c.error("/tolerance", "give exactly one of 'lsb8' and 'relative'");
+      return;
+    }
+    const auto& [key, x] = *tolerance->items().begin();
+    const std::string pointer = pointer_child("/tolerance", key);
+    if (auto v = c.number(x, pointer, Bound::non_negative)) {
+      if (*v == 0) {
+        c.error(pointer, "0 is not allowed; allowed: a number > 0");
+        return;
+      }
+      using Measure = Scene::AccuracyGoal::Measure;
+      scene.accuracy_goal = Scene::AccuracyGoal{key == "lsb8" ? Measure::Lsb8 : Measure::Relative, *v};
+    }
+    return;
+  }
+  if (tolerance != nullptr) c.key_error("/tolerance", "'tolerance' is only used with \"precision\": \"auto\"");
+  if (auto precision = parse_precision(text)) {
+    scene.precision = precision;
+  } else {
+    c.error("/precision", fmt::format("expected \"fp16\", \"fp32\", \"fp64\" or \"auto\", got {}",
+                                      value.is_string() ? "'" + load::printable(text) + "'" : load::kind(value)));
+  }
+}
+
 constexpr std::size_t kMaxRuntimeLights = 256;
 
 // A light list given as an object has its values at run time:
@@ -229,21 +264,14 @@ Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
   const json& root = document.root;
   if (c.object(root, "", "a scene object",
                {"name", "ambient", "camera", "material", "directional_lights", "point_lights", "runtime",
-                "precision"},
+                "precision", "tolerance"},
                {"camera", "material"})) {
     if (const json* v = member(root, "name")) read_name(c, *v, scene);
     read_rgb(c, root, "", "ambient", scene.ambient);
     read_vec3(c, root, "", "camera", scene.camera);
     if (const json* v = member(root, "material")) read_material(c, *v, scene.material);
-    if (const json* v = member(root, "precision")) {
-      auto precision = v->is_string() ? parse_precision(v->get_ref<const std::string&>()) : std::nullopt;
-      if (precision)
-        scene.precision = precision;
-      else
-        c.error("/precision", fmt::format("expected \"fp16\", \"fp32\" or \"fp64\", got {}",
-                                          v->is_string() ? "'" + load::printable(v->get_ref<const std::string&>()) + "'"
-                                                         : load::kind(*v)));
-    }
+    if (const json* v = member(root, "precision")) read_precision(c, *v, member(root, "tolerance"), scene);
+    else if (member(root, "tolerance")) c.key_error("/tolerance", "'tolerance' is only used with \"precision\": \"auto\"");
     if (const json* v = member(root, "runtime")) {
       if (v->is_boolean())
         scene.runtime.scene = v->get<bool>();

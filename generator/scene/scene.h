@@ -81,6 +81,13 @@ struct Scene {
   std::vector<PointLight> point_lights;
   RuntimeValues runtime;
   std::optional<Precision> precision;  // "precision"; the command line's --precision overrides it.
+  // "precision": "auto" with "tolerance": the cheapest tier and variant whose
+  // error bound meets it is chosen (pipeline/choose.h).
+  struct AccuracyGoal {
+    enum class Measure { Lsb8, Relative } measure = Measure::Lsb8;
+    double value = 0.5;
+  };
+  std::optional<AccuracyGoal> accuracy_goal;
 };
 
 // One shading sample: a surface point as the shader receives it. Stored in

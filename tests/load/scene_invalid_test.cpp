@@ -37,7 +37,7 @@ TEST(SceneInvalid, UnknownKeySuggestsTheClosest) {
             "allowed keys: ambient, color, diffuse, shininess, specular\n");
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {}, "pointlights": []})"),
             "s.json:1:39: error: /pointlights: unknown key 'pointlights'; did you mean 'point_lights'? "
-            "allowed keys: ambient, camera, directional_lights, material, name, point_lights, precision, runtime\n");
+            "allowed keys: ambient, camera, directional_lights, material, name, point_lights, precision, runtime, tolerance\n");
   // A swap of two letters is one edit.
   EXPECT_EQ(errors(with_material(R"({"ambeint": 1})")),
             "s.json:2:16: error: /material/ambeint: unknown key 'ambeint'; did you mean 'ambient'? "
@@ -47,7 +47,7 @@ TEST(SceneInvalid, UnknownKeySuggestsTheClosest) {
 TEST(SceneInvalid, UnknownKeyWithoutSuggestion) {
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {}, "lights": []})"),
             "s.json:1:39: error: /lights: unknown key 'lights'; "
-            "allowed keys: ambient, camera, directional_lights, material, name, point_lights, precision, runtime\n");
+            "allowed keys: ambient, camera, directional_lights, material, name, point_lights, precision, runtime, tolerance\n");
 }
 
 TEST(SceneInvalid, UnknownKeyPointerIsEscapedAndPrintable) {

@@ -1,0 +1,16 @@
+#pragma once
+// "precision": "auto": the cheapest tier and variant whose propagated error
+// bound over the built-in spread meets the scene's tolerance.
+#include "analyse/plan.h"
+#include "common/diagnostic.h"
+#include "scene/scene.h"
+
+namespace phongc {
+
+// Candidates are tried from the cheapest on lavapipe, as bench_accuracy
+// measured it (README "What accuracy costs"): fp32, then fp32 with the stable
+// power, then fp64, then fp16 (software half on lavapipe, ~7x fp32). The
+// plan's decisions say which was chosen and why the cheaper ones were not.
+Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal);
+
+}  // namespace phongc
