@@ -446,7 +446,7 @@ int run(const Options& options) {
   if (!options.csv.empty()) {
     std::string csv =
         "scene,tier,variant,power,max_rel,p999_rel,median_rel,max_ulp,max_lsb8,off_by_one_code,non_finite,"
-        "spread_samples,tolerance_failures,worst_ratio,median_ms,min_ms,max_ms,ms_per_1M,samples_per_s,pass_medians_ms,"
+        "spread_samples,tolerance_failures,worst_ratio,best_pass_median_ms,min_ms,max_ms,ms_per_1M,samples_per_s,pass_medians_ms,"
         "status\n";
     for (const Row& r : rows) {
       const std::string head = fmt::format("{},{},{},{}", csv_field(r.scene), r.tier, r.variant, r.power);
