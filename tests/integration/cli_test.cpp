@@ -184,6 +184,23 @@ TEST_F(Cli, BakedSceneHasNoValuesBlock) {
   EXPECT_EQ(nlohmann::json::parse(read_file(dir_ / "s.json"))["block"], nullptr);
 }
 
+TEST_F(Cli, PrecisionTiersFromTheCommandLine) {
+  const fs::path samples = write("samples.json", R"({"samples": [{"position": [0, 0, 0], "normal": [0, 0, 1]}]})");
+  for (const char* tier : {"fp16", "fp32", "fp64"}) {
+    auto o = phongc("run " + example("lantern_row") + " --samples " + samples.string() + " --precision " + tier);
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_EQ(nlohmann::json::parse(o.out)["precision"], tier);
+  }
+  auto fp64 = phongc("run " + example("lantern_row") + " --samples " + samples.string() + " --precision fp64");
+  EXPECT_LT(nlohmann::json::parse(fp64.out)["max_rel_error"].get<double>(), 1e-13);
+  auto explained = phongc("explain --json --precision fp16 " + example("studio"));
+  ASSERT_EQ(explained.status, 0) << explained.err;
+  const auto j = nlohmann::json::parse(explained.out);
+  EXPECT_EQ(j["precision"], "fp16");
+  EXPECT_GT(j["error_bound"]["max_lsb8"].get<double>(), 1.0);  // fp16 cannot promise 8-bit accuracy here.
+  EXPECT_EQ(phongc("build " + example("studio") + " -o x.spv --precision fp8").status, 2);
+}
+
 TEST_F(Cli, ExplainListsDecisions) {
   auto o = phongc("explain " + example("sun_diffuse"));
   ASSERT_EQ(o.status, 0) << o.err;
