@@ -37,6 +37,7 @@
 #define PHONGC_BENCH_HAS_MXCSR 1
 #endif
 
+#include "bench_support.h"
 #include "analyse/plan.h"
 #include "compare/compare.h"
 #include "compare/spread.h"
@@ -50,6 +51,10 @@
 
 namespace phongc::bench {
 namespace {
+
+using bench::first_line;
+using bench::median;
+using bench::timing_samples;
 
 // ---------------------------------------------------------------------------
 // Scenes, built in code from formulas of the index (no RNG).
@@ -126,31 +131,6 @@ std::vector<Scene> ladder() {
           lit("dense_40", 8, 32, 37.3)};
 }
 
-// ---------------------------------------------------------------------------
-// Samples: a Fibonacci sphere of `count` points around radius 1 (the radius
-// jittered by a formula of the index), normals outward of varied length, so
-// the shader normalises them itself. Every point light is outside it.
-std::vector<Sample> benchmark_samples(std::size_t count) {
-  std::vector<Sample> samples;
-  samples.reserve(count);
-  const double golden_angle = std::numbers::pi * (3 - std::sqrt(5.0));
-  const double n = static_cast<double>(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    const double y = 1 - 2 * (static_cast<double>(i) + 0.5) / n;
-    const double ring = std::sqrt(std::max(0.0, 1 - y * y));
-    const double phi = golden_angle * static_cast<double>(i);
-    const Vec3 u{ring * std::cos(phi), y, ring * std::sin(phi)};
-    const double radius = 1 + 0.1 * (static_cast<double>((i * 37) % 11) / 10.0 - 0.5);
-    const double length = std::exp2(-1 + 2 * static_cast<double>((i * 7) % 16) / 15.0);
-    Sample s;
-    for (int c = 0; c < 3; ++c) {
-      s.position[c] = static_cast<float>(radius * u[c]);
-      s.normal[c] = static_cast<float>(length * u[c]);
-    }
-    samples.push_back(s);
-  }
-  return samples;
-}
 
 // ---------------------------------------------------------------------------
 
@@ -165,17 +145,7 @@ std::size_t instruction_count(const std::vector<std::uint32_t>& words) {
   return count;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 == 1 ? v[m] : (v[m - 1] + v[m]) / 2;
-}
 
-std::string first_line(const std::vector<Diagnostic>& errors) {
-  std::string text = format(errors);
-  if (auto nl = text.find('\n'); nl != std::string::npos) text.resize(nl);
-  return text;
-}
 
 struct Row {
   std::string scene;
@@ -334,7 +304,7 @@ int run(const Options& options) {
       scenes.push_back(std::move(*scene));
     }
   }
-  const std::vector<Sample> samples = benchmark_samples(options.samples);
+  const std::vector<Sample> samples = timing_samples(options.samples);
   const UberLimits limits{};
   const Plan uber = uber_plan(limits);
   // The first dispatches after the device opens run up to 1.6x slower (buffers
