@@ -1,6 +1,6 @@
 # Integration: real shaders on the Vulkan device (lavapipe in CI), through the
 # library and through the phongc executable.
-phongc_test(test_integration SOURCES examples_test.cpp cli_test.cpp specialisation_test.cpp runtime_values_test.cpp choose_test.cpp
+phongc_test(test_integration SOURCES examples_test.cpp cli_test.cpp specialisation_test.cpp runtime_values_test.cpp choose_test.cpp random_scenes_test.cpp
   LIBS phongc_load phongc_pipeline nlohmann_json::nlohmann_json)
 target_include_directories(test_integration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_integration phongc)

@@ -1,0 +1,86 @@
+// fuzz_scenes: randomised differential testing of the whole pipeline. Random
+// scenes (0-64 lights of each kind, scalar and RGB materials, run-time
+// values, values across wide exponent ranges) and samples; for each scene and
+// tier, the properties: the shaders build and validate, the output is
+// finite, and every error lies inside the propagated bound.
+//
+// fuzz_scenes [--seed S] [--count N] [--samples M] [--precision fp16|fp32|fp64|all]
+// Prints the seed of every failing scene, so `--seed S --count 1` reproduces it.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "bench_support.h"
+#include "support/random_scenes.h"
+#include "pipeline/pipeline.h"
+
+namespace phongc::bench {
+
+using test::Random;
+using test::random_samples;
+using test::random_scene;
+
+int fuzz(std::uint64_t first_seed, int count, std::size_t sample_count, int max_lights,
+         const std::string& precision_name) {
+  auto runner = ProbeRunner::open();
+  if (!runner) {
+    fmt::print(stderr, "{}", format(runner.errors()));
+    return 1;
+  }
+  std::vector<Precision> tiers;
+  for (auto p : {Precision::Fp16, Precision::Fp32, Precision::Fp64})
+    if (precision_name == "all" || precision_name == name(p)) tiers.push_back(p);
+  int failures = 0, runs = 0, refused = 0;
+  for (int k = 0; k < count; ++k) {
+    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
+    Random r(seed);
+    const Scene scene = random_scene(r, seed, max_lights);
+    const auto samples = random_samples(r, sample_count);
+    for (Precision tier : tiers) {
+      AnalysisOptions options;
+      options.precision = tier;
+      auto plan = analyse(scene, options);
+      if (!plan) {  // A refusal is a located diagnostic, not a failure.
+        ++refused;
+        continue;
+      }
+      ++runs;
+      auto v = verify(scene, *plan, samples, **runner, BuildOptions{});
+      std::string why;
+      if (!v) why = first_line(v.errors());
+      else if (v->comparison.non_finite) why = fmt::format("{} samples not finite", v->comparison.non_finite);
+      else if (v->outside_bound) why = fmt::format("{} samples outside their bound (worst {:.3g} of it)", v->outside_bound,
+                                                   v->worst_bound_ratio);
+      if (!why.empty()) {
+        ++failures;
+        fmt::print("FAIL seed {} {}: {}\n", seed, name(tier), why);
+      }
+    }
+  }
+  fmt::print("{} scenes from seed {}: {} runs, {} refused by the analysis, {} failed\n", count, first_seed, runs,
+             refused, failures);
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace phongc::bench
+
+int main(int argc, char** argv) {
+  std::uint64_t seed = 1;
+  int count = 100;
+  std::size_t samples = 256;
+  std::string precision = "all";
+  int max_lights = 64;
+  CLI::App app{"Randomised differential testing: random scenes against the oracle and the bound"};
+  app.add_option("--seed", seed, "First seed")->capture_default_str();
+  app.add_option("--count", count, "Scenes")->capture_default_str();
+  app.add_option("--samples", samples, "Samples per scene")->capture_default_str();
+  app.add_option("--max-lights", max_lights, "Most lights of each kind")->check(CLI::Range(0, 256))->capture_default_str();
+  app.add_option("--precision", precision, "fp16, fp32, fp64 or all")
+      ->check(CLI::IsMember({"fp16", "fp32", "fp64", "all"}))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  return phongc::bench::fuzz(seed, count, samples, max_lights, precision);
+}
