@@ -110,6 +110,10 @@ class Analysis {
   // C when it is folded into the constants, else 1.
   Rgb folded_color() const { return plan_.color_source == ColorSource::Folded ? plan_.color : Rgb{1, 1, 1}; }
 
+  double unit_roundoff() const {
+    return plan_.precision == Precision::Fp16 ? 0x1p-11 : plan_.precision == Precision::Fp64 ? 0x1p-53 : 0x1p-24;
+  }
+
   void choose_specular_power() {
     const double alpha = plan_.shininess;
     // fp16 computes the power in half: the exponent itself must be a half.
@@ -135,6 +139,15 @@ class Analysis {
       plan_.specular_power = SpecularPower::Stable;
       decide("specular power", "exp/log1p",
              fmt::format("shininess {:.9g}: exp(alpha log1p(-h)) with 1 - R.V = |R - V|^2 / 2, as asked", alpha));
+    } else if (options_.power == AnalysisOptions::PowerForm::Automatic && alpha * unit_roundoff() >= 0x1p-17) {
+      // x = R.V near 1 carries about one rounding of absolute error, and x^alpha
+      // multiplies its relative error by alpha (measured: 3% at alpha = 1e6 in
+      // fp32); h = |R - V|^2 / 2 = 1 - R.V has no such cancellation.
+      plan_.specular_power = SpecularPower::Stable;
+      decide("specular power", "exp/log1p",
+             fmt::format("shininess {:.9g} is large for {}: 1 - R.V would cancel near the highlight (relative error "
+                         "~{:.2g}), so exp(alpha log1p(-h)) with h = |R - V|^2 / 2",
+                         alpha, name(plan_.precision), alpha * unit_roundoff()));
     } else if (alpha == 1 && options_.power == AnalysisOptions::PowerForm::Automatic) {
       plan_.specular_power = SpecularPower::Linear;
       decide("specular power", "no pow", "shininess 1: the factor is max(R.V, 0) itself");

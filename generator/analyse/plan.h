@@ -113,8 +113,9 @@ struct Plan {
 // Choices a user (or a benchmark) may force; the defaults are the analysis's.
 struct AnalysisOptions {
   Precision precision = Precision::Fp32;
-  // The specular power: Automatic picks (0: 1; 1: linear; integer: chain;
-  // else pow); Builtin always pow; Chain where shininess is an integer;
+  // The specular power: Automatic picks (0: 1; alpha u >= 2^-17, u the tier's
+  // unit roundoff (alpha >= 128 in fp32, > 0.016 in fp16): stable; 1: linear;
+  // integer: chain; else pow); Builtin always pow; Chain where shininess is an integer;
   // Stable the exp/log1p form. Shininess 0 is the constant 1 in every form.
   enum class PowerForm { Automatic, Builtin, Chain, Stable } power = PowerForm::Automatic;
   NormalizeForm normalize = NormalizeForm::Scaled;

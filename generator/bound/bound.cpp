@@ -205,8 +205,12 @@ class Bounds {
         const Approx through_h{x.v, x.e + 8 * f.u};
         if (x.v == 0) return {0, power_input_error(through_h, alpha, x_max)};
         const double y = alpha * std::log1p(-(1 - x.v));
-        // log1p by log(u) z / (u - 1): log's absolute error, then exp's.
-        const double log_error = plan_.precision == Precision::Fp64 ? 8 * f.u : log_absolute_error(x.v);
+        // log1p: the series below |z| = 1/16 (a few u relative), else log(u) z /
+        // (u - 1) with log's absolute error; then exp's.
+        const double z = x.v - 1;
+        const double log_error = plan_.precision == Precision::Fp64 ? 8 * f.u
+                                 : std::abs(z) < 0.0625         ? 12 * f.u * std::abs(std::log1p(z))
+                                                                : log_absolute_error(x.v);
         const double e_y = alpha * (log_error + 4 * f.u * std::abs(1 - x.v));
         return {r, power_input_error(through_h, alpha, x_max) + r * (e_y + exp_error(y))};
       }

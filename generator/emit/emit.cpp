@@ -39,6 +39,11 @@ class Emitter {
     root.set("fp64_pow", fp64 && (form == SpecularPower::Pow || form == SpecularPower::Uniform ||
                                   form == SpecularPower::Stable));
     root.set("stable_power", form == SpecularPower::Stable);
+    // fp64's own log is accurate near 1, so only fp16 and fp32 take the series.
+    root.set("log1p_series", !fp64);
+    root.set("sixteenth", glsl_literal(0.0625, geometry_));
+    for (int k = 2; k <= 8; ++k)
+      root.set(fmt::format("c{}", k), glsl_literal((k % 2 == 0 ? -1.0 : 1.0) / k, geometry_));
     root.set("log", fp64 ? "phongc_log64" : "log");
     root.set("r1", glsl_literal(1, geometry_));
     root.set("plain_normalize", plan_.normalize == NormalizeForm::Plain);
