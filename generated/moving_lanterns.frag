@@ -35,6 +35,16 @@ vec3 phongc_normalize(vec3 v) {
     return u * inversesqrt(dot(u, u));
 }
 
+// |v| without overflow: the largest component times the length of v scaled by it.
+float phongc_length(vec3 v) {
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    if (m == 0.0) {
+        return 0.0;
+    }
+    vec3 u = v / m;
+    return m * sqrt(dot(u, u));
+}
+
 // max(R.V, 0)^shininess, R being S mirrored about N.
 float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
     vec3 R = 2.0 * SN * N - S;
@@ -74,7 +84,10 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[0].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[0].specular.rgb;
-        I += lit / max(dot(d, d), 1.0);
+
+        // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
+        float r = phongc_length(d);
+        I += r > 1.0 ? (lit / r) / r : lit;
     }
     // point light 1
     {
@@ -84,7 +97,10 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[1].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[1].specular.rgb;
-        I += lit / max(dot(d, d), 1.0);
+
+        // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
+        float r = phongc_length(d);
+        I += r > 1.0 ? (lit / r) / r : lit;
     }
     // point light 2
     {
@@ -94,7 +110,10 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[2].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[2].specular.rgb;
-        I += lit / max(dot(d, d), 1.0);
+
+        // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
+        float r = phongc_length(d);
+        I += r > 1.0 ? (lit / r) / r : lit;
     }
     // point light 3
     {
@@ -104,7 +123,10 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[3].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[3].specular.rgb;
-        I += lit / max(dot(d, d), 1.0);
+
+        // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
+        float r = phongc_length(d);
+        I += r > 1.0 ? (lit / r) / r : lit;
     }
     // point light 4
     {
@@ -114,7 +136,10 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[4].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[4].specular.rgb;
-        I += lit / max(dot(d, d), 1.0);
+
+        // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
+        float r = phongc_length(d);
+        I += r > 1.0 ? (lit / r) / r : lit;
     }
     // point light 5
     {
@@ -124,7 +149,10 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[5].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[5].specular.rgb;
-        I += lit / max(dot(d, d), 1.0);
+
+        // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
+        float r = phongc_length(d);
+        I += r > 1.0 ? (lit / r) / r : lit;
     }
 
     return I;

@@ -47,6 +47,16 @@ vec3 phongc_normalize(vec3 v) {
     return u * inversesqrt(dot(u, u));
 }
 
+// |v| without overflow: the largest component times the length of v scaled by it.
+float phongc_length(vec3 v) {
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    if (m == 0.0) {
+        return 0.0;
+    }
+    vec3 u = v / m;
+    return m * sqrt(dot(u, u));
+}
+
 // max(R.V, 0)^shininess, R being S mirrored about N.
 float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
     vec3 R = 2.0 * SN * N - S;
@@ -80,7 +90,10 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * values.material_diffuse.rgb * values.point[0].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * values.material_specular.rgb * values.point[0].specular.rgb;
-        I += lit / max(dot(d, d), 1.0);
+
+        // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
+        float r = phongc_length(d);
+        I += r > 1.0 ? (lit / r) / r : lit;
     }
 
     return I;

@@ -62,6 +62,7 @@ class Analysis {
     } else {
       for (std::size_t i = 0; i < scene_.point_lights.size(); ++i) add_point(i);
     }
+    choose_attenuation();
     if (!material_at_run_time_) check_vector_fits("/camera", scene_.camera);
     plan_.camera_in_block = material_at_run_time_ && plan_.needs_view();
     choose_scalar_arithmetic();
@@ -273,6 +274,26 @@ class Analysis {
     return lights;
   }
 
+  // Beyond r = sqrt(max) r^2 overflows and the light contributes 0; that is
+  // wrong by at most K / max for a term constant K, which matters only when K
+  // is within 2^30 of the format's largest value (or unknown: run-time values).
+  void choose_attenuation() {
+    if (plan_.point.empty() && !plan_.runtime_point) return;
+    const double largest_finite = plan_.precision == Precision::Fp64 ? DBL_MAX : FLT_MAX;
+    double largest_term = 0;
+    for (const auto& l : plan_.point)
+      for (const auto* t : {&l.diffuse, &l.specular})
+        if (*t) largest_term = std::max(largest_term, largest((*t)->constant));
+    const bool hazard = plan_.runtime_point.has_value() ? plan_.precision != Precision::Fp64
+                                                        : largest_term * 0x1p30 > largest_finite;
+    if (!hazard) return;
+    plan_.stable_attenuation = true;
+    decide("attenuation", "(lit / r) / r",
+           plan_.runtime_point ? "run-time intensities may be large: r^2 must not overflow"
+                               : fmt::format("a point light's term reaches {:.3g}: beyond r ~ 1.8e19, r^2 overflows "
+                                             "while the light still contributes", largest_term));
+  }
+
   // One float instead of a vec3 when every term is grey and nothing is
   // per-channel at run time.
   void choose_scalar_arithmetic() {
@@ -386,6 +407,8 @@ Plan uber_plan(const UberLimits& limits, Precision precision) {
   plan.specular_power = SpecularPower::Uniform;
   plan.camera_in_block = true;
   plan.specular_flagged = true;
+  // Any values: r^2 must not overflow (as the run-time plans decide).
+  plan.stable_attenuation = precision != Precision::Fp64;
   for (auto [lights, count] : {std::pair{&plan.runtime_directional, limits.directional},
                                std::pair{&plan.runtime_point, limits.point}}) {
     *lights = RuntimeLights{count, true, true, from_block, from_block};

@@ -100,6 +100,10 @@ struct Plan {
   bool specular_flagged = false;       // Uber-shader: specular terms only where the flags say so.
   NormalizeForm normalize = NormalizeForm::Scaled;
   SumForm sum = SumForm::Plain;
+  // Point lights attenuated as (lit / r) / r rather than lit / r^2: where
+  // an intensity is so large that a light beyond r^2's overflow (r ~ 1.8e19
+  // in fp32) still contributes.
+  bool stable_attenuation = false;
   std::vector<BakedDirectional> directional;
   std::vector<BakedPoint> point;
   std::optional<RuntimeLights> runtime_directional;

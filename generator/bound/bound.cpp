@@ -99,7 +99,9 @@ class Bounds {
       for (const auto& l : scene_.point_lights) {
         const Vec d = sub(exact(l.position), p, position_);
         Approx r2 = dot(d, d, position_);
-        if (r2.v > position_.max) r2 = {r2.v, 0};  // Overflows to inf in the shader: 1/inf = 0, as 1/r2 ~ 0.
+        // Overflowing to inf in the plain form gives 1/inf = 0 where 1/r^2 is
+        // below 2^-128: an absolute error under that times the constant.
+        if (r2.v > position_.max && !plan_.stable_attenuation) r2 = {r2.v, 0};
         add_light(I, normalize(d), N, V, l.diffuse, l.specular, r2);
       }
     }
@@ -249,7 +251,17 @@ class Bounds {
       Approx lit = mul(d_factor, constant(m.diffuse.value[c] * diffuse[c] * folded(c)), sums_);
       if (m.specular.value[c] * specular[c] != 0)
         lit = add(lit, mul(s_factor, constant(m.specular.value[c] * specular[c] * folded(c)), sums_), sums_);
-      if (r2) lit = div(lit, Approx{std::max(r2->v, 1.0), r2->v > 1 ? r2->e : 0}, sums_);
+      if (r2 && plan_.stable_attenuation) {
+        // r = m sqrt(dot(u, u)): its inputs' error (half of r^2's, relative) and
+        // the division, dot, sqrt and multiply (about 10 u); then two divisions.
+        const double r = std::sqrt(r2->v);
+        if (r > 1) {
+          const Approx length{r, r2->e / (2 * r) + 10 * position_.u * r};
+          lit = div(div(lit, length, sums_), length, sums_);
+        }
+      } else if (r2) {
+        lit = div(lit, Approx{std::max(r2->v, 1.0), r2->v > 1 ? r2->e : 0}, sums_);
+      }
       // Plain sums round at every partial sum; compensated ones carry about 2 u of the total.
       I[c] = plan_.sum == SumForm::Compensated ? Approx{I[c].v + lit.v, I[c].e + lit.e + 2 * sums_.u * std::abs(lit.v)}
                                                : add(I[c], lit, sums_);

@@ -47,6 +47,7 @@ class Emitter {
     root.set("log", fp64 ? "phongc_log64" : "log");
     root.set("r1", glsl_literal(1, geometry_));
     root.set("plain_normalize", plan_.normalize == NormalizeForm::Plain);
+    root.set("stable_attenuation", plan_.stable_attenuation);
     const bool compensated = plan_.sum == SumForm::Compensated;
     root.set("compensated", compensated);
     root.set("add_open", compensated ? "phongc_add(I, Ic, " : "I += ");
