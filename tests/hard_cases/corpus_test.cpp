@@ -3,6 +3,7 @@
 // README "Hard cases" says it does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -92,6 +93,14 @@ std::vector<Case> corpus() {
     cases.push_back({"grazing", s, {at_origin()}, [](const Verification& v, Precision) {
                        EXPECT_LE(v.colors[0][0], 1e-3);
                      }});
+  }
+  {  // A point light on the surface point: S = 0, no diffuse or specular (shininess > 0).
+    Scene s = base();
+    s.ambient = {0.5, 0.5, 0.5};
+    s.material.ambient = scalar(1);
+    s.point_lights.push_back({{0.25, 0.5, 0}, {}, {1, 1, 1}, {1, 1, 1}});
+    cases.push_back({"point_light_on_the_point", s, {{{0.25f, 0.5f, 0}, {0, 0, 1}, {1, 1, 1}}},
+                     [](const Verification& v, Precision) { EXPECT_EQ(v.colors[0][0], 0.5); }});
   }
   {  // A point light 1e-20 away (no amplification: max(r^2, 1)) and one 1e20 away.
     Scene s = base();
@@ -206,8 +215,9 @@ namespace {
 // The naive formulation as a baseline: plain normalisation turns the extreme
 // normals the scaled form handles into garbage, so the corpus does catch it.
 TEST(HardCases, NaiveNormalisationFailsTheExtremeNormals) {
-  const Case c = corpus()[9];
-  ASSERT_STREQ(c.name, "extreme_normal_lengths");
+  const auto all = corpus();
+  const Case c = *std::find_if(all.begin(), all.end(),
+                               [](const Case& x) { return std::string(x.name) == "extreme_normal_lengths"; });
   auto plan = analyse(c.scene, {.normalize = NormalizeForm::Plain});
   ASSERT_TRUE(plan.ok());
   auto v = verify(c.scene, *plan, c.samples, test::runner(), BuildOptions{});
