@@ -78,6 +78,13 @@ struct RuntimeLights {
   std::optional<Term> specular;
 };
 
+// The multiplication chain returns 0 below x = 2^(-E/n), where x^n < 2^-E:
+// far below each tier's resolution, and it keeps the chain out of subnormals
+// (fp16: its smallest normal). The emitter writes it, the bound accounts for it.
+inline double chain_cutoff_exponent(Precision precision) {
+  return precision == Precision::Fp16 ? 14 : precision == Precision::Fp64 ? 1000 : 100;
+}
+
 // One decision and why, in words a user reads (`phongc explain`).
 struct Decision {
   std::string subject;  // "specular", "directional light 0", ...

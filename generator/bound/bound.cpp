@@ -1,5 +1,7 @@
 #include "bound/bound.h"
 
+#include "scene/ambient.h"
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -84,7 +86,7 @@ class Bounds {
     const Vec p = exact(s.position);
     const Material& m = scene_.material;
     Vec I;
-    const Rgb a = total_ambient();
+    const Rgb a = total_ambient(scene_);
     for (int c = 0; c < 3; ++c) I[c] = constant(m.ambient.value[c] * a[c] * folded(c));
     const Vec N = normalize(exact(s.normal));
     const bool oriented = N[0].v != 0 || N[1].v != 0 || N[2].v != 0 || N[0].e > 0;
@@ -115,26 +117,16 @@ class Bounds {
   }
 
  private:
-  Rgb total_ambient() const {
-    Rgb a = scene_.ambient;
-    for (const auto& l : scene_.directional_lights)
-      for (int c = 0; c < 3; ++c) a[c] += l.ambient[c];
-    for (const auto& l : scene_.point_lights)
-      for (int c = 0; c < 3; ++c) a[c] += l.ambient[c];
-    return a;
-  }
   // C where the plan folds it into the constants, else 1.
+  // The held scene's C where the plan folds it into the constants, else 1.
   double folded(int c) const {
-    const Material& m = scene_.material;
-    return (!m.any_rgb() && !m.textured() && plan_.color_source != ColorSource::Uniform &&
-            plan_.color_source != ColorSource::Flagged)
-               ? std::get<Rgb>(m.color)[c]
-               : 1.0;
+    return plan_.color_source == ColorSource::Folded ? std::get<Rgb>(scene_.material.color)[c] : 1.0;
   }
+  // The shader multiplies I by a texel or a run-time colour at the end.
   bool texel_or_uniform_colour() const {
-    const Material& m = scene_.material;
-    return !m.any_rgb() && (m.textured() || plan_.color_source == ColorSource::Uniform ||
-                            plan_.color_source == ColorSource::Flagged);
+    const ColorSource source = plan_.color_source;
+    return source == ColorSource::Texture || source == ColorSource::Uniform ||
+           (source == ColorSource::Flagged && !scene_.material.any_rgb());
   }
   double colour(int c, const Sample& s) const {
     return scene_.material.textured() ? s.color[c] : std::get<Rgb>(scene_.material.color)[c];
@@ -188,7 +180,7 @@ class Bounds {
       case SpecularPower::Linear: return {x.v, std::min(x.e, x_max)};
       case SpecularPower::Chain: {
         const auto n = static_cast<double>(alpha);
-        const double E = plan_.precision == Precision::Fp16 ? 14 : plan_.precision == Precision::Fp64 ? 1000 : 100;
+        const double E = chain_cutoff_exponent(plan_.precision);
         const double r = std::pow(x.v, n);
         // Each squaring doubles the relative rounding: about n u in all; below
         // the threshold the chain returns 0, off by under 2^-E.

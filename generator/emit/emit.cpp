@@ -159,9 +159,9 @@ class Emitter {
   // under 2^-E, far below the tier's resolution, and returned as 0: the chain
   // would otherwise run through subnormals, which cost a microcode assist each
   // on x86 where flush-to-zero is off (lavapipe's compute threads: measured 2x
-  // slower). E = 100 for fp32, 1000 for fp64, 14 (the smallest normal) for fp16.
+  // slower). E is chain_cutoff_exponent (analyse/plan.h).
   std::string chain(unsigned long n) const {
-    const double e = plan_.precision == Precision::Fp16 ? 14 : plan_.precision == Precision::Fp64 ? 1000 : 100;
+    const double e = chain_cutoff_exponent(plan_.precision);
     const std::string real(scalar_type(geometry_));
     std::string body = fmt::format("    if (x < {}) {{\n        return {};\n    }}\n",
                                    glsl_literal(std::exp2(-e / static_cast<double>(n)), geometry_),

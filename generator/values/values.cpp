@@ -83,16 +83,6 @@ void pack_lights(Packer& p, const UniformMember& array, const std::vector<Light>
 
 }  // namespace
 
-Rgb total_ambient(const Scene& scene) {
-  Rgb a = scene.ambient;
-  auto add = [&](const auto& light) {
-    for (int c = 0; c < 3; ++c) a[c] += light.ambient[c];
-  };
-  for (const auto& l : scene.directional_lights) add(l);
-  for (const auto& l : scene.point_lights) add(l);
-  return a;
-}
-
 Result<Scene> apply_values(const Scene& structure, const Scene& values) {
   std::vector<Diagnostic> errors;
   Scene effective = structure;

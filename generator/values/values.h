@@ -6,6 +6,7 @@
 
 #include "analyse/uniform_layout.h"
 #include "common/diagnostic.h"
+#include "scene/ambient.h"
 #include "scene/scene.h"
 
 namespace phongc {
@@ -16,9 +17,6 @@ namespace phongc {
 // the structure (another light count, an RGB constant where the shader was
 // built for a scalar, a term the shader does not have).
 Result<Scene> apply_values(const Scene& structure, const Scene& values);
-
-// a: the scene's ambient plus every light's ambient, as the block holds it.
-Rgb total_ambient(const Scene& scene);
 
 // The std140 bytes of `block` for `scene` (an effective scene, as above, or
 // any scene for the uber-shader). Arrays longer than the scene's lists are
