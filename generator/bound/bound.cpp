@@ -57,7 +57,6 @@ Approx dot(const Vec& a, const Vec& b, const Format& f) {
   return add(s, mul(a[2], b[2], f), f);
 }
 Approx convert(Approx a, const Format& to) { return to.half ? rounded(a.v, a.e, to) : a; }
-Vec convert(const Vec& v, const Format& to) { return {convert(v[0], to), convert(v[1], to), convert(v[2], to)}; }
 Vec sub(const Vec& a, const Vec& b, const Format& f) {
   return {sub(a[0], b[0], f), sub(a[1], b[1], f), sub(a[2], b[2], f)};
 }

@@ -83,7 +83,9 @@ TEST_P(Example, EveryPrecisionTierMatchesTheOracle) {
       for (std::size_t i = 0; i < samples.size(); ++i)
         for (int k = 0; k < 3; ++k) {
           const double ref = result->reference[i][k];
-          if (ref > 1e-6 * largest) EXPECT_LE(std::abs(result->colors[i][k] - ref), 1e-9 * ref) << i;
+          if (ref > 1e-6 * largest) {
+            EXPECT_LE(std::abs(result->colors[i][k] - ref), 1e-9 * ref) << i;
+          }
         }
     }
   }
