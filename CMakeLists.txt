@@ -9,6 +9,25 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh). Debian's
+# glslang is built without RTTI, so UBSan's vptr check (which needs every
+# class's typeinfo) cannot link; every other check stays on and aborts.
+option(PHONGC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(PHONGC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all)
+endif()
+# libFuzzer targets (tests/fuzz), clang only: the library gets coverage
+# instrumentation; each target links libFuzzer's main.
+option(PHONGC_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(PHONGC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PHONGC_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Debian's glslang config uses Threads::Threads without finding it itself.
 find_package(Threads REQUIRED)
 find_package(glslang CONFIG REQUIRED)

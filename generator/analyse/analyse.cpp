@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "analyse/plan.h"
+#include "common/limits.h"
 
 namespace phongc {
 namespace {
@@ -76,13 +77,7 @@ class Analysis {
   void decide(std::string subject, std::string action, std::string reason) {
     plan_.decisions.push_back({std::move(subject), std::move(action), std::move(reason)});
   }
-  void fail(std::string pointer, std::string message) {
-    errors_.push_back(Diagnostic{scene_.file, location_of(pointer), std::move(pointer), std::move(message)});
-  }
-  SourceLocation location_of(const std::string& pointer) const {
-    auto it = scene_.locations.find(pointer);
-    return it == scene_.locations.end() ? SourceLocation{} : it->second;
-  }
+  void fail(std::string pointer, Diagnostic d) { errors_.push_back(scene_.located(std::move(d), std::move(pointer))); }
 
   // Whether a material term exists: with baked values, when it is not zero;
   // with run-time values, when the scene has the key (0 may change later).
@@ -118,10 +113,8 @@ class Analysis {
   void choose_specular_power() {
     const double alpha = plan_.shininess;
     // fp16 computes the power in half: the exponent itself must be a half.
-    constexpr double kLargestHalf = 65504;
     if (plan_.precision == Precision::Fp16 && has(scene_.material.specular) && alpha > kLargestHalf)
-      fail("/material/shininess", fmt::format("shininess {:.9g} does not fit in fp16 (at most {}); use fp32 or fp64",
-                                              alpha, kLargestHalf));
+      fail("/material/shininess", make<diag::ShininessTooLarge>(fmt::format("{:.9g}", alpha), "fp16", kLargestHalf));
     if (!has(scene_.material.specular)) {
       decide("specular", "dropped",
              material_at_run_time_ ? "the material has no specular key: no specular term, no pow"
@@ -313,14 +306,12 @@ class Analysis {
 
   void check_fits(const std::string& pointer, const Rgb& value, const char* what) {
     if (constants_in_fp32() && largest(value) > FLT_MAX)
-      fail(pointer, fmt::format("{} = {} does not fit in a 32-bit float shader constant (at most {:.9g})", what,
-                                describe(value), FLT_MAX));
+      fail(pointer, make<diag::ConstantOverflow>(what, describe(value), FLT_MAX));
   }
 
   void check_vector_fits(const std::string& pointer, const Vec3& value) {
     if (constants_in_fp32() && largest(value) > FLT_MAX)
-      fail(pointer, fmt::format("{} does not fit in a 32-bit float (at most {:.9g} in magnitude)", describe(value),
-                                FLT_MAX));
+      fail(pointer, make<diag::VectorOverflow>(describe(value), FLT_MAX));
   }
 
   // Every factor the constants meet in the shader (S.N, the specular power,
@@ -334,8 +325,7 @@ class Analysis {
     std::for_each(plan_.directional.begin(), plan_.directional.end(), add);
     std::for_each(plan_.point.begin(), plan_.point.end(), add);
     if (constants_in_fp32() && largest(bound) > FLT_MAX)
-      fail("", fmt::format("the lighting can reach {} here, beyond fp32's {:.9g}: lower the intensities",
-                           describe(bound), FLT_MAX));
+      fail("", make<diag::LightingOverflow>(describe(bound), FLT_MAX));
   }
 
   const Scene& scene_;
@@ -423,14 +413,14 @@ Plan uber_plan(const UberLimits& limits, Precision precision) {
 }
 
 std::optional<Diagnostic> uber_refuses(const Scene& scene, const UberLimits& limits) {
-  auto refuse = [&](const char* pointer, std::size_t count, std::size_t limit, const char* what) {
-    return Diagnostic{scene.file, {}, pointer,
-                      fmt::format("{} {} exceed the uber-shader's {}", count, what, limit)};
+  auto refuse = [&](const char* pointer, std::size_t count, std::size_t limit, const char* what, const char* flag) {
+    return scene.located(make<diag::UberTooSmall>(count, what, limit, limit, flag), pointer);
   };
   if (scene.directional_lights.size() > limits.directional)
-    return refuse("/directional_lights", scene.directional_lights.size(), limits.directional, "directional lights");
+    return refuse("/directional_lights", scene.directional_lights.size(), limits.directional, "directional lights",
+                  "directional");
   if (scene.point_lights.size() > limits.point)
-    return refuse("/point_lights", scene.point_lights.size(), limits.point, "point lights");
+    return refuse("/point_lights", scene.point_lights.size(), limits.point, "point lights", "point");
   return std::nullopt;
 }
 

@@ -8,6 +8,8 @@
 #include "cli/support.h"
 #include "common/atomic_output.h"
 #include "emit/values_header.h"
+#include "load/load.h"
+#include "load/printable.h"
 
 namespace phongc::cli {
 namespace {
@@ -28,8 +30,12 @@ std::string bytes_of(const std::vector<std::uint32_t>& words) {
   return std::string(reinterpret_cast<const char*>(words.data()), words.size() * sizeof(std::uint32_t));
 }
 
-// Make's syntax: spaces and '#' escaped, '$' doubled.
-std::string make_escaped(const std::string& path) {
+// Make's syntax, as GNU Make and Ninja both read depfiles: spaces and '#'
+// escaped with a backslash, '$' doubled. A newline has no escape, and ':'
+// has one for Make (\:) that Ninja reads as two characters: both refused.
+Result<std::string> make_escaped(const std::string& path) {
+  if (path.find_first_of(std::string("\n\r:", 3)) != std::string::npos)
+    return make<diag::UnwritableDepfilePath>(load::printable(path));
   std::string out;
   for (char c : path) {
     if (c == ' ' || c == '#') out += '\\';
@@ -40,29 +46,26 @@ std::string make_escaped(const std::string& path) {
 }
 
 int build(const BuildArguments& args) {
-  auto scene = load_scene_or_report(args.scene);
-  if (!scene) return kInvalidInput;
-  auto plan = plan_or_report(*scene, args.flags);
-  if (!plan) return kInvalidInput;
+  auto scene = load_scene_file(args.scene);
+  if (!scene) return fail(scene.errors());
+  auto plan = plan_for(*scene, args.flags);
+  if (!plan) return fail(plan.errors());
   const ShaderStage stage = args.stage == "comp" ? ShaderStage::Compute : ShaderStage::Fragment;
   auto shader = build_shader(*plan, stage, args.flags.options());
-  if (!shader) {
-    report(shader.errors());
-    return status_for(shader.errors());
-  }
-  std::vector<OutputFile> outputs{{args.output, bytes_of(shader->spirv)}};
-  if (!args.glsl.empty()) outputs.push_back({args.glsl, shader->glsl});
-  if (!args.header.empty()) outputs.push_back({args.header, emit_values_header(*plan)});
-  if (!args.reflection.empty()) outputs.push_back({args.reflection, emit_values_reflection(*plan)});
+  if (!shader) return fail(shader.errors());
+  std::vector<OutputFile> outputs{{args.output, bytes_of(shader->spirv), "-o"}};
+  if (!args.glsl.empty()) outputs.push_back({args.glsl, shader->glsl, "--glsl"});
+  if (!args.header.empty()) outputs.push_back({args.header, emit_values_header(*plan), "--header"});
+  if (!args.reflection.empty()) outputs.push_back({args.reflection, emit_values_reflection(*plan), "--reflection"});
   if (args.depfile || !args.depfile_path.empty()) {
     // The shader depends on the scene alone: templates are compiled into phongc.
     const std::string path = args.depfile_path.empty() ? args.output + ".d" : args.depfile_path;
-    outputs.push_back({path, fmt::format("{}: {}\n", make_escaped(args.output), make_escaped(args.scene))});
+    auto target = make_escaped(args.output);
+    auto prerequisite = make_escaped(args.scene);
+    if (!target || !prerequisite) return fail(!target ? target.errors() : prerequisite.errors());
+    outputs.push_back({path, fmt::format("{}: {}\n", *target, *prerequisite), args.depfile_path.empty() ? "-MD" : "-MF"});
   }
-  if (auto errors = write_atomically(outputs); !errors.empty()) {
-    report(errors);
-    return kCheckFailed;
-  }
+  if (auto errors = write_outputs(outputs, {args.scene}); !errors.empty()) return fail(errors);
   return kSuccess;
 }
 

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/support.h"
 #include "compare/spread.h"
+#include "load/load.h"
 
 namespace phongc::cli {
 namespace {
@@ -20,21 +21,20 @@ struct CheckArguments {
 // Returns the scene's status; prints its line.
 int check_one(const std::string& path, ProbeRunner& runner, const BuildFlags& flags) {
   const BuildOptions options = flags.options();
-  auto scene = load_scene_or_report(path);
-  if (!scene) return kInvalidInput;
-  auto plan = plan_or_report(*scene, flags);
-  if (!plan) return kInvalidInput;
+  auto failed = [&](const std::vector<Diagnostic>& errors) {
+    // The scene's line says FAIL whatever went wrong; the diagnostics say what.
+    fmt::print("FAIL {}: {}\n", path, errors.empty() ? std::string() : format(errors.front()));
+    return fail(errors);
+  };
+  auto scene = load_scene_file(path);
+  if (!scene) return failed(scene.errors());
+  auto plan = plan_for(*scene, flags);
+  if (!plan) return failed(plan.errors());
   // The fragment shader is not run (the probe runs the same function), but it
   // must compile and validate like the probe.
-  if (auto fragment = build_shader(*plan, ShaderStage::Fragment, options); !fragment) {
-    report(fragment.errors());
-    return kInternalError;
-  }
+  if (auto fragment = build_shader(*plan, ShaderStage::Fragment, options); !fragment) return failed(fragment.errors());
   auto result = verify(*scene, *plan, sample_spread(*scene), runner, options);
-  if (!result) {
-    report(result.errors());
-    return status_for(result.errors());
-  }
+  if (!result) return failed(result.errors());
   const Comparison& c = result->comparison;
   // A sample passes within the stated tolerance and within its propagated bound.
   const bool passed = c.passed() && result->outside_bound == 0;
@@ -49,10 +49,7 @@ int check_one(const std::string& path, ProbeRunner& runner, const BuildFlags& fl
 
 int check(const CheckArguments& args) {
   auto runner = ProbeRunner::open(args.device);
-  if (!runner) {
-    report(runner.errors());
-    return kCheckFailed;
-  }
+  if (!runner) return fail(runner.errors());
   fmt::print("device: {}\n", (*runner)->device_name());
   int worst = kSuccess, passed = 0;
   for (const auto& path : args.scenes) {
@@ -69,7 +66,7 @@ int check(const CheckArguments& args) {
 void add_check_command(CLI::App& app, int& status) {
   auto args = std::make_shared<CheckArguments>();
   CLI::App* command = app.add_subcommand("check", "Validate and run every scene on Vulkan against the reference");
-  command->add_option("scenes", args->scenes, "Scene files (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("scenes", args->scenes, "Scene files (JSON)")->required();
   command->add_option("--device", args->device, "Use the first Vulkan device whose name contains this");
   args->flags.add_to(*command);
   command->callback([args, &status] { status = check(*args); });

@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/support.h"
 #include "compare/spread.h"
+#include "load/load.h"
 
 namespace phongc::cli {
 namespace {
@@ -19,10 +20,10 @@ struct ExplainArguments {
 };
 
 int explain(const ExplainArguments& args) {
-  auto scene = load_scene_or_report(args.scene);
-  if (!scene) return kInvalidInput;
-  auto plan = plan_or_report(*scene, args.flags);
-  if (!plan) return kInvalidInput;
+  auto scene = load_scene_file(args.scene);
+  if (!scene) return fail(scene.errors());
+  auto plan = plan_for(*scene, args.flags);
+  if (!plan) return fail(plan.errors());
   const BoundSummary bound = summarise_bound(*scene, *plan, sample_spread(*scene));
   if (args.json) {
     nlohmann::json decisions = nlohmann::json::array();

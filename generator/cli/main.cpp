@@ -1,5 +1,6 @@
 // phongc: Phong-lighting scenes in JSON -> specialised, validated Vulkan shaders.
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include <string>
 #include <vector>
@@ -7,15 +8,43 @@
 #include "cli/commands.h"
 #include "cli/support.h"
 
+namespace {
+
+// A usage error as a diagnostic (P1301), so it has an ID, a kind and the
+// chosen format like every other; a missing or unknown subcommand lists them.
+int usage_error(const CLI::App& app, const CLI::ParseError& e) {
+  std::string message = e.what();
+  if (app.get_subcommands().empty()) {
+    std::vector<std::string> names;
+    for (const CLI::App* command : app.get_subcommands({})) names.push_back(command->get_name());
+    message += fmt::format("; allowed: phongc {} ... (phongc --help, phongc COMMAND --help)", fmt::join(names, "|"));
+  }
+  return phongc::cli::fail({phongc::make<phongc::diag::Usage>(message)});
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"phongc: turns a JSON scene (lights and a Phong material) into Vulkan shaders specialised for it"};
   app.set_version_flag("--version", std::string("phongc ") + PHONGC_VERSION);
   app.require_subcommand(1);
+  // Global options may stand before or after the subcommand.
+  app.fallthrough();
+  std::string diagnostics_format = "text";
+  app.add_option("--diagnostics-format", diagnostics_format,
+                 "How errors are printed on stderr: text (file:line:col: error P1104: ...) or json (one object a line)")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str()
+      ->each([](const std::string& f) {
+        phongc::cli::set_diagnostics_format(f == "json" ? phongc::cli::DiagnosticsFormat::Json
+                                                        : phongc::cli::DiagnosticsFormat::Text);
+      });
   int status = phongc::cli::kSuccess;
   phongc::cli::add_build_command(app, status);
   phongc::cli::add_run_command(app, status);
   phongc::cli::add_check_command(app, status);
   phongc::cli::add_explain_command(app, status);
+  phongc::cli::add_diagnostics_command(app, status);
   // glslc spells its depfile flags -MD and -MF; CLI11 allows only one letter
   // after a single dash, so they are registered as --MD and --MF.
   std::vector<std::string> storage(argv, argv + argc);
@@ -25,10 +54,14 @@ int main(int argc, char** argv) {
   for (auto& arg : storage) args.push_back(arg.data());
   try {
     app.parse(static_cast<int>(args.size()), args.data());
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    // --help and --version are successes; every other parse error is a usage error.
-    return code == 0 ? 0 : phongc::cli::kInvalidInput;
+    return usage_error(app, e);
   }
   return status;
 }

@@ -30,39 +30,27 @@ nlohmann::json color_list(const std::vector<Color>& colors) {
 }
 
 int run(const RunArguments& args) {
-  auto scene = load_scene_or_report(args.scene);
-  if (!scene) return kInvalidInput;
+  auto scene = load_scene_file(args.scene);
+  if (!scene) return fail(scene.errors());
   auto samples = load_samples_file(args.samples);
-  if (!samples) {
-    report(samples.errors());
-    return kInvalidInput;
-  }
+  if (!samples) return fail(samples.errors());
   if (!args.values.empty()) {
-    auto values = load_scene_or_report(args.values);
-    if (!values) return kInvalidInput;
+    auto values = load_scene_file(args.values);
+    if (!values) return fail(values.errors());
     // The uber-shader takes any scene's values; a specialised shader only
     // values that fit the structure it was built for.
     auto effective = args.flags.uber ? Result<Scene>(std::move(*values)) : apply_values(*scene, *values);
-    if (!effective) {
-      report(effective.errors());
-      return kInvalidInput;
-    }
+    if (!effective) return fail(effective.errors());
     scene = std::move(*effective);
   }
   if (samples->camera) scene->camera = *samples->camera;
-  auto plan = plan_or_report(*scene, args.flags);
-  if (!plan) return kInvalidInput;
+  auto plan = plan_for(*scene, args.flags);
+  if (!plan) return fail(plan.errors());
 
   auto runner = ProbeRunner::open(args.device);
-  if (!runner) {
-    report(runner.errors());
-    return kCheckFailed;
-  }
+  if (!runner) return fail(runner.errors());
   auto result = verify(*scene, *plan, samples->samples, **runner, args.flags.options());
-  if (!result) {
-    report(result.errors());
-    return status_for(result.errors());
-  }
+  if (!result) return fail(result.errors());
   nlohmann::json out;
   out["device"] = (*runner)->device_name();
   out["precision"] = std::string(name(plan->precision));
@@ -80,10 +68,9 @@ void add_run_command(CLI::App& app, int& status) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* command = app.add_subcommand("run", "Run the scene's probe over samples on Vulkan; print JSON");
   add_scene_argument(*command, args->scene);
-  command->add_option("--samples", args->samples, "Samples file (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("--samples", args->samples, "Samples file (JSON)")->required();
   command->add_option("--values", args->values,
-                      "Run-time values: a scene file whose values fill the block (the scene's own by default)")
-      ->check(CLI::ExistingFile);
+                      "Run-time values: a scene file whose values fill the block (the scene's own by default)");
   command->add_option("--device", args->device, "Use the first Vulkan device whose name contains this");
   args->flags.add_to(*command);
   command->callback([args, &status] { status = run(*args); });

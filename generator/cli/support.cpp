@@ -5,41 +5,67 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "common/limits.h"
 #include "load/load.h"
 #include "pipeline/choose.h"
 
 namespace phongc::cli {
 
-void report(const std::vector<Diagnostic>& diagnostics) { std::fputs(format(diagnostics).c_str(), stderr); }
+namespace {
 
-std::optional<Scene> load_scene_or_report(const std::string& path) {
-  auto scene = load_scene_file(path);
-  if (!scene) {
-    report(scene.errors());
-    return std::nullopt;
+DiagnosticsFormat diagnostics_format = DiagnosticsFormat::Text;
+
+// The uber-shader's block must fit Vulkan's guaranteed minimum of
+// maxUniformBufferRange, so a build runs on every device; the light limit
+// that fits is derived from the layout itself.
+std::optional<Diagnostic> uber_block_refuses(const UberLimits& limits, Precision precision) {
+  auto size = [&](const UberLimits& l) { return uber_plan(l, precision).block.size; };
+  if (size(limits) <= kMinMaxUniformBufferRange) return std::nullopt;
+  // Blame the point lights if the block fits without them, else the
+  // directional ones (which then cannot fit even alone).
+  UberLimits without = limits;
+  const char* flag = "point";
+  std::size_t UberLimits::*count = &UberLimits::point;
+  without.point = 0;
+  if (size(without) > kMinMaxUniformBufferRange) {
+    without = UberLimits{0, 0};
+    flag = "directional";
+    count = &UberLimits::directional;
   }
-  return std::move(*scene);
+  UberLimits one = without;
+  one.*count = 1;
+  const std::size_t fits = (kMinMaxUniformBufferRange - size(without)) / (size(one) - size(without));
+  return make<diag::UberLimitTooLarge>(flag, limits.*count, size(limits), fits, kMinMaxUniformBufferRange);
 }
 
-std::optional<Plan> plan_or_report(const Scene& scene, const BuildFlags& flags) {
+}  // namespace
+
+void set_diagnostics_format(DiagnosticsFormat format) { diagnostics_format = format; }
+
+void report(const std::vector<Diagnostic>& diagnostics) {
+  if (diagnostics_format == DiagnosticsFormat::Text) {
+    std::fputs(format(diagnostics).c_str(), stderr);
+    return;
+  }
+  for (const auto& d : diagnostics) std::fprintf(stderr, "%s\n", format_json(d).c_str());
+}
+
+int fail(const std::vector<Diagnostic>& diagnostics) {
+  report(diagnostics);
+  return exit_status(diagnostics);
+}
+
+Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags) {
   const Precision precision =
       parse_precision(flags.precision).value_or(scene.precision.value_or(Precision::Fp32));
   if (flags.uber) {
-    if (auto refusal = uber_refuses(scene, flags.uber_limits)) {
-      report({*refusal});
-      return std::nullopt;
-    }
+    if (auto refusal = uber_block_refuses(flags.uber_limits, precision)) return *refusal;
+    if (auto refusal = uber_refuses(scene, flags.uber_limits)) return *refusal;
     return uber_plan(flags.uber_limits, precision);
   }
   if (scene.accuracy_goal && flags.precision.empty() && flags.power == "automatic" &&
-      flags.normalize == "scaled" && flags.sum == "plain") {
-    auto chosen = choose_plan(scene, *scene.accuracy_goal);
-    if (!chosen) {
-      report(chosen.errors());
-      return std::nullopt;
-    }
-    return std::move(*chosen);
-  }
+      flags.normalize == "scaled" && flags.sum == "plain")
+    return choose_plan(scene, *scene.accuracy_goal);
   using Power = AnalysisOptions::PowerForm;
   AnalysisOptions options;
   options.precision = precision;
@@ -49,22 +75,11 @@ std::optional<Plan> plan_or_report(const Scene& scene, const BuildFlags& flags) 
                                             : Power::Automatic;
   options.normalize = flags.normalize == "plain" ? NormalizeForm::Plain : NormalizeForm::Scaled;
   options.sum = flags.sum == "compensated" ? SumForm::Compensated : SumForm::Plain;
-  auto plan = analyse(scene, options);
-  if (!plan) {
-    report(plan.errors());
-    return std::nullopt;
-  }
-  return std::move(*plan);
+  return analyse(scene, options);
 }
 
 CLI::Option* add_scene_argument(CLI::App& command, std::string& path) {
-  return command.add_option("scene", path, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
-}
-
-int status_for(const std::vector<Diagnostic>& diagnostics) {
-  const bool about_input = std::any_of(diagnostics.begin(), diagnostics.end(),
-                                       [](const Diagnostic& d) { return d.pointer.has_value(); });
-  return about_input ? kInvalidInput : kInternalError;
+  return command.add_option("scene", path, "Scene file (JSON)")->required();
 }
 
 void BuildFlags::add_to(CLI::App& command) {
@@ -94,9 +109,13 @@ void BuildFlags::add_to(CLI::App& command) {
   command.add_flag("--uber", uber,
                    "The general uber-shader instead of the scene's own: every value from the block, loops and "
                    "branches at run time");
+  // At most a list's limit each; the block they make is checked against
+  // Vulkan's minimum maxUniformBufferRange when the plan is made.
   command.add_option("--uber-directional", uber_limits.directional, "Directional lights the uber-shader handles")
+      ->check(CLI::Range(std::size_t{0}, kMaxLightsPerList))
       ->capture_default_str();
   command.add_option("--uber-point", uber_limits.point, "Point lights the uber-shader handles")
+      ->check(CLI::Range(std::size_t{0}, kMaxLightsPerList))
       ->capture_default_str();
 }
 

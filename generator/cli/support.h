@@ -1,9 +1,8 @@
 #pragma once
-// What every subcommand shares: exit statuses, loading with diagnostics
-// printed, and options that mean the same everywhere.
+// What every subcommand shares: exit statuses, diagnostics printed in the
+// chosen format, and options that mean the same everywhere.
 #include <CLI/CLI.hpp>
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,30 +13,29 @@
 
 namespace phongc::cli {
 
+// Statuses that are verdicts, not diagnostics; every failure's status comes
+// from its diagnostics' kind (common/diagnostic.h exit_status).
 enum ExitStatus : int {
   kSuccess = 0,
-  kCheckFailed = 1,    // A shader ran but disagreed with the reference, or no device could run it.
-  kInvalidInput = 2,   // A scene, samples file or command line that phongc refuses; nothing was written.
-  kInternalError = 3,  // A generated shader failed to compile or validate: a phongc bug.
+  kCheckFailed = 1,  // A shader ran but disagreed with the reference.
 };
 
-// Prints each diagnostic to stderr, one per line.
-void report(const std::vector<Diagnostic>& diagnostics);
+// --diagnostics-format: text (file:line:col: error P1104: ...) or json (one object a line).
+enum class DiagnosticsFormat { Text, Json };
+void set_diagnostics_format(DiagnosticsFormat format);
 
-// Loads and checks a scene, reporting errors; nullopt when it is refused.
-std::optional<Scene> load_scene_or_report(const std::string& path);
+// Prints each diagnostic to stderr, one per line, in the chosen format.
+void report(const std::vector<Diagnostic>& diagnostics);
+// Reports `diagnostics` and returns the exit status their kind gives.
+int fail(const std::vector<Diagnostic>& diagnostics);
 
 struct BuildFlags;
 // The plan to build for `scene`: its own (the analysis), or with --uber the
-// uber-shader's, if the scene fits it. Reports errors; nullopt on refusal.
-std::optional<Plan> plan_or_report(const Scene& scene, const BuildFlags& flags);
+// uber-shader's, if the scene fits it.
+Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags);
 
 // The positional SCENE.json argument every subcommand takes.
 CLI::Option* add_scene_argument(CLI::App& command, std::string& path);
-
-// Status for a failure of a stage after loading: an internal error unless the
-// diagnostics are about the input (they then carry a pointer).
-int status_for(const std::vector<Diagnostic>& diagnostics);
 
 // --target-env, -O and --uber, shared by build, run and check.
 struct BuildFlags {

@@ -1,77 +1,203 @@
 #include "common/atomic_output.h"
 
-#include <fmt/format.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <cstdlib>
+#include <optional>
+#include <system_error>
 
 namespace phongc {
 namespace {
 
-// Creates a unique temporary file next to `destination` (same directory, so
-// the final rename cannot cross a file system) and writes `contents` to it.
-std::string write_temporary(const std::filesystem::path& destination, const std::string& contents,
-                            std::string& error) {
-  std::string pattern = destination.string() + ".tmp.XXXXXX";
-  int fd = ::mkstemp(pattern.data());
-  if (fd < 0) {
-    error = fmt::format("cannot create a temporary file for '{}': {}", destination.string(), std::strerror(errno));
-    return {};
+namespace fs = std::filesystem;
+
+enum class Kind { Regular, Direct };
+
+// Where one output goes once links are resolved, and how it is written.
+struct Destination {
+  const OutputFile* file = nullptr;
+  fs::path target;  // The path written: the link's target for a symlink.
+  Kind kind = Kind::Regular;
+  std::optional<mode_t> mode;  // An existing regular file's permission bits.
+  // Identity, to find a path given twice or an input: the device and inode
+  // of what exists, else the target's absolute, normalised path.
+  std::optional<std::pair<dev_t, ino_t>> inode;
+  std::string absolute;
+  bool stdout_stream = false;
+  bool character_device = false;
+};
+
+std::string role_of(const OutputFile& f) { return f.role.empty() ? std::string("an output") : f.role; }
+
+Diagnostic cannot_write(const fs::path& path, int error) {
+  return make<diag::CannotWrite>(path.string(), std::strerror(error));
+}
+
+// Resolves `file` to where it will be written, or says why it cannot be.
+std::optional<Diagnostic> resolve(const OutputFile& file, Destination& d) {
+  d.file = &file;
+  if (file.path == "-") {
+    d.kind = Kind::Direct;
+    d.stdout_stream = true;
+    return std::nullopt;
   }
+  std::error_code ec;
+  struct stat st {};
+  if (::stat(file.path.c_str(), &st) != 0) {
+    if (errno != ENOENT) return cannot_write(file.path, errno);
+    // A new file, or a dangling symlink whose target is to be created.
+    fs::path target = file.path;
+    if (fs::is_symlink(file.path, ec)) target = file.path.parent_path() / fs::read_symlink(file.path, ec);
+    d.target = fs::weakly_canonical(fs::absolute(target, ec), ec);
+    if (ec) return cannot_write(file.path, ec.value());
+    d.absolute = d.target.string();
+    // Its directory must exist (checked again, for good, by the temporary file).
+    struct stat parent {};
+    if (::stat(d.target.parent_path().c_str(), &parent) != 0) return cannot_write(file.path, errno);
+    if (!S_ISDIR(parent.st_mode)) return cannot_write(file.path, ENOTDIR);
+    return std::nullopt;
+  }
+  d.inode = std::pair{st.st_dev, st.st_ino};
+  d.target = file.path;
+  if (S_ISDIR(st.st_mode)) return make<diag::OutputIsDirectory>(file.path.string());
+  if (S_ISREG(st.st_mode)) {
+    // A symlink's target is what is replaced, so the link stays.
+    d.target = fs::canonical(file.path, ec);
+    if (ec) return cannot_write(file.path, ec.value());
+    d.mode = st.st_mode & 07777;
+    return std::nullopt;
+  }
+  if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
+    // Written through the path as given: /dev/stdout resolves to a pipe or
+    // terminal that has no path of its own.
+    d.kind = Kind::Direct;
+    d.character_device = S_ISCHR(st.st_mode);
+    return std::nullopt;
+  }
+  return make<diag::UnsupportedOutputKind>(file.path.string(), S_ISBLK(st.st_mode) ? "a block device" : "a socket");
+}
+
+bool same(const Destination& a, const Destination& b) {
+  if (a.stdout_stream || b.stdout_stream) return a.stdout_stream && b.stdout_stream;
+  if (a.inode && b.inode) return *a.inode == *b.inode;
+  return !a.inode && !b.inode && a.absolute == b.absolute;
+}
+
+bool write_all(int fd, const std::string& contents) {
   const char* data = contents.data();
-  size_t left = contents.size();
+  std::size_t left = contents.size();
   while (left > 0) {
-    ssize_t written = ::write(fd, data, left);
+    const ssize_t written = ::write(fd, data, left);
     if (written < 0) {
       if (errno == EINTR) continue;
-      error = fmt::format("cannot write '{}': {}", destination.string(), std::strerror(errno));
-      ::close(fd);
-      ::unlink(pattern.c_str());
-      return {};
+      return false;
     }
     data += written;
-    left -= static_cast<size_t>(written);
+    left -= static_cast<std::size_t>(written);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    error = fmt::format("cannot write '{}': {}", destination.string(), std::strerror(errno));
+  return true;
+}
+
+// Creates a unique temporary file next to the target (same directory, so
+// the rename cannot cross a file system) holding the contents.
+std::optional<Diagnostic> write_temporary(const Destination& d, std::string& temporary) {
+  std::string pattern = d.target.string() + ".tmp.XXXXXX";
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) return cannot_write(d.file->path, errno);
+  if (!write_all(fd, d.file->contents) || ::fsync(fd) != 0) {
+    const int error = errno;
+    ::close(fd);
     ::unlink(pattern.c_str());
-    return {};
+    return cannot_write(d.file->path, error);
   }
-  // mkstemp creates 0600; outputs are ordinary files, so honour the umask.
-  mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::chmod(pattern.c_str(), 0666 & ~mask);
-  return pattern;
+  // mkstemp creates 0600: an existing file keeps its mode, a new one honours the umask.
+  mode_t mode = 0;
+  if (d.mode) {
+    mode = *d.mode;
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  if (::fchmod(fd, mode) != 0 || ::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(pattern.c_str());
+    return cannot_write(d.file->path, error);
+  }
+  temporary = std::move(pattern);
+  return std::nullopt;
+}
+
+std::optional<Diagnostic> write_direct(const Destination& d) {
+  if (d.stdout_stream) {
+    if (std::fwrite(d.file->contents.data(), 1, d.file->contents.size(), stdout) != d.file->contents.size() ||
+        std::fflush(stdout) != 0)
+      return make<diag::CannotWrite>("-", std::strerror(errno));
+    return std::nullopt;
+  }
+  // No O_CREAT: the device or FIFO exists (it was stat'ed); O_TRUNC means nothing to either.
+  const int fd = ::open(d.target.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) return cannot_write(d.file->path, errno);
+  const bool ok = write_all(fd, d.file->contents);
+  const int error = errno;
+  if (::close(fd) != 0 || !ok) return cannot_write(d.file->path, ok ? errno : error);
+  return std::nullopt;
 }
 
 }  // namespace
 
-std::vector<Diagnostic> write_atomically(const std::vector<OutputFile>& files) {
-  std::vector<std::string> temporaries;
+std::vector<Diagnostic> write_outputs(const std::vector<OutputFile>& files, const std::vector<fs::path>& inputs) {
+  // 1. Resolve and check every destination before touching any.
+  std::vector<Destination> destinations(files.size());
+  std::vector<Diagnostic> errors;
+  for (std::size_t i = 0; i < files.size(); ++i)
+    if (auto error = resolve(files[i], destinations[i])) errors.push_back(std::move(*error));
+  if (!errors.empty()) return errors;
+  for (const auto& input : inputs) {
+    struct stat st {};
+    if (::stat(input.c_str(), &st) != 0) continue;  // Not a file (stdin): nothing to overwrite.
+    for (const auto& d : destinations)
+      if (d.inode && *d.inode == std::pair{st.st_dev, st.st_ino})
+        errors.push_back(make<diag::OutputIsInput>(d.file->path.string()));
+  }
+  for (std::size_t i = 0; i < destinations.size(); ++i)
+    for (std::size_t j = i + 1; j < destinations.size(); ++j)
+      // /dev/null may take several outputs: each write goes nowhere, in order.
+      if (same(destinations[i], destinations[j]) && !destinations[i].character_device)
+        errors.push_back(make<diag::OutputTwice>(files[j].path.string(), role_of(files[i]), role_of(files[j])));
+  if (!errors.empty()) return errors;
+
+  // 2. Regular files through temporaries, renamed once all are written.
+  std::vector<std::pair<const Destination*, std::string>> temporaries;
   auto discard = [&] {
-    for (const auto& t : temporaries) ::unlink(t.c_str());
+    for (const auto& [d, t] : temporaries) ::unlink(t.c_str());
   };
-  for (const auto& file : files) {
-    std::string error;
-    std::string temporary = write_temporary(file.path, file.contents, error);
-    if (temporary.empty()) {
+  for (const auto& d : destinations) {
+    if (d.kind != Kind::Regular) continue;
+    std::string temporary;
+    if (auto error = write_temporary(d, temporary)) {
       discard();
-      return {internal_error(error)};
+      return {std::move(*error)};
     }
-    temporaries.push_back(std::move(temporary));
+    temporaries.emplace_back(&d, std::move(temporary));
   }
-  for (size_t i = 0; i < files.size(); ++i) {
-    if (std::rename(temporaries[i].c_str(), files[i].path.c_str()) != 0) {
-      std::string error = fmt::format("cannot write '{}': {}", files[i].path.string(), std::strerror(errno));
-      // Files already renamed stay; those not yet renamed are discarded.
-      for (size_t j = i; j < files.size(); ++j) ::unlink(temporaries[j].c_str());
-      return {internal_error(error)};
+  for (std::size_t i = 0; i < temporaries.size(); ++i) {
+    const auto& [d, temporary] = temporaries[i];
+    if (std::rename(temporary.c_str(), d->target.c_str()) != 0) {
+      const int error = errno;
+      for (std::size_t j = i; j < temporaries.size(); ++j) ::unlink(temporaries[j].second.c_str());
+      return {cannot_write(d->file->path, error)};
     }
   }
+
+  // 3. Devices, FIFOs and stdout last, in the order given.
+  for (const auto& d : destinations)
+    if (d.kind == Kind::Direct)
+      if (auto error = write_direct(d)) return {std::move(*error)};
   return {};
 }
 

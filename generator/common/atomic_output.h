@@ -1,7 +1,20 @@
 #pragma once
-// Writes a set of output files all-or-nothing: each goes to a temporary file
-// beside its destination and is renamed into place only once every one has
-// been written, so a failure never leaves a half-written or stale mix behind.
+// Writes a command's outputs all-or-nothing, each keeping its kind:
+//
+// 1. Every destination is checked before any is touched: a directory, a
+//    block device, an input of the command, or a path given twice (after
+//    resolving symlinks) is refused (kind input: exit 2).
+// 2. Regular files (new or existing) are written to temporary files beside
+//    their destination, which are renamed into place only once every one
+//    has been written. A symlink is resolved and its target replaced, so the
+//    link stays a link; an existing file keeps its permission bits.
+// 3. Character devices (/dev/null, a terminal), FIFOs and "-" (stdout) are
+//    written directly, last, so a failure before them leaves nothing behind.
+//    They are never renamed over: `-o /dev/null` leaves /dev/null a device.
+//
+// The renames of step 2 cannot fail for a reason the temporary files did
+// not already meet (same directory, same permissions), so a failure leaves
+// every destination as it was and no temporary file behind.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -11,12 +24,14 @@
 namespace phongc {
 
 struct OutputFile {
-  std::filesystem::path path;
-  std::string contents;  // Bytes, written verbatim.
+  std::filesystem::path path;  // "-" is standard output.
+  std::string contents;        // Bytes, written verbatim.
+  std::string role;            // How the command line names it ("-o", "--glsl"), for messages.
 };
 
-// Returns an empty vector on success, else the diagnostics; on failure no
-// destination is touched and no temporary file is left.
-std::vector<Diagnostic> write_atomically(const std::vector<OutputFile>& files);
+// Returns an empty vector on success, else the diagnostics. `inputs` are the
+// files the command read: no output may be one of them.
+std::vector<Diagnostic> write_outputs(const std::vector<OutputFile>& files,
+                                      const std::vector<std::filesystem::path>& inputs = {});
 
 }  // namespace phongc

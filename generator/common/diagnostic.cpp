@@ -1,8 +1,53 @@
 #include "common/diagnostic.h"
 
-#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
 
 namespace phongc {
+namespace {
+
+constexpr std::array kTable{
+#define PHONGC_DIAGNOSTIC(ID, KIND, NAME, FORMAT) diag::NAME::def,
+#include "common/diagnostic_table.h"
+#undef PHONGC_DIAGNOSTIC
+};
+
+constexpr bool ids_unique_and_ascending() {
+  for (std::size_t i = 1; i < kTable.size(); ++i)
+    if (kTable[i - 1].id >= kTable[i].id) return false;
+  return true;
+}
+static_assert(ids_unique_and_ascending(), "diagnostic_table.h: ids must be unique and in ascending order");
+
+constexpr std::string_view kAllowed = "; allowed: ";
+
+}  // namespace
+
+int exit_status(DiagnosticKind kind) {
+  switch (kind) {
+    case DiagnosticKind::Input: return 2;
+    case DiagnosticKind::Output:
+    case DiagnosticKind::Device: return 1;
+    case DiagnosticKind::Internal: return 3;
+  }
+  return 3;
+}
+
+std::string_view name(DiagnosticKind kind) {
+  switch (kind) {
+    case DiagnosticKind::Input: return "input";
+    case DiagnosticKind::Output: return "output";
+    case DiagnosticKind::Device: return "device";
+    case DiagnosticKind::Internal: return "internal";
+  }
+  return "internal";
+}
+
+std::span<const DiagnosticDef> diagnostic_table() { return kTable; }
+
+std::string code(std::uint16_t id) { return fmt::format("P{:04}", id); }
 
 std::string format(const Diagnostic& d) {
   std::string out;
@@ -11,7 +56,7 @@ std::string format(const Diagnostic& d) {
     if (d.location.line > 0) out += fmt::format(":{}:{}", d.location.line, d.location.column);
     out += ": ";
   }
-  out += "error: ";
+  out += fmt::format("error {}: ", code(d.id));
   if (d.pointer) out += (d.pointer->empty() ? std::string("(root)") : *d.pointer) + ": ";
   out += d.message;
   return out;
@@ -21,6 +66,30 @@ std::string format(const std::vector<Diagnostic>& diagnostics) {
   std::string out;
   for (const auto& d : diagnostics) out += format(d) + "\n";
   return out;
+}
+
+std::string format_json(const Diagnostic& d) {
+  const auto def = std::find_if(kTable.begin(), kTable.end(), [&](const DiagnosticDef& e) { return e.id == d.id; });
+  nlohmann::json out;
+  out["file"] = d.file.empty() ? nlohmann::json(nullptr) : nlohmann::json(d.file);
+  out["line"] = d.location.line > 0 ? nlohmann::json(d.location.line) : nlohmann::json(nullptr);
+  out["column"] = d.location.line > 0 ? nlohmann::json(d.location.column) : nlohmann::json(nullptr);
+  out["pointer"] = d.pointer ? nlohmann::json(*d.pointer) : nlohmann::json(nullptr);
+  out["id"] = code(d.id);
+  out["kind"] = std::string(name(d.kind));
+  out["name"] = def == kTable.end() ? std::string() : std::string(def->name);
+  const std::size_t split = d.message.find(kAllowed);
+  out["message"] = d.message.substr(0, split);
+  out["allowed"] = split == std::string::npos ? nlohmann::json(nullptr)
+                                              : nlohmann::json(d.message.substr(split + kAllowed.size()));
+  // Messages may carry bytes that are not UTF-8 (a compiler log); replace them.
+  return out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+int exit_status(const std::vector<Diagnostic>& diagnostics) {
+  int status = 0;
+  for (const auto& d : diagnostics) status = std::max(status, exit_status(d.kind));
+  return status;
 }
 
 }  // namespace phongc

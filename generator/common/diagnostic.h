@@ -1,14 +1,55 @@
 #pragma once
-// Diagnostics shared by every stage: one type, one format
-// (`file:line:col: error: /json/pointer: message`), so the CLI prints what a
-// stage reports without knowing which stage it was.
+// Diagnostics shared by every stage: one type, one table of what can be said
+// (diagnostic_table.h), one format
+// (`file:line:col: error P1104: /json/pointer: message`), so the CLI prints
+// what a stage reports without knowing which stage it was, and the exit
+// status follows from the diagnostic's kind.
+#include <fmt/format.h>
+
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
 
 namespace phongc {
+
+// What a diagnostic is about, which decides the exit status.
+enum class DiagnosticKind {
+  Input,     // The scene, samples or command line is refused; nothing was written (exit 2).
+  Output,    // An output could not be written (exit 1).
+  Device,    // The Vulkan device cannot run it: no device, a missing feature or limit (exit 1).
+  Internal,  // A generated shader failed to compile or validate: a phongc bug (exit 3).
+};
+
+int exit_status(DiagnosticKind kind);
+std::string_view name(DiagnosticKind kind);  // "input", "output", "device", "internal"
+
+// One entry of diagnostic_table.h.
+struct DiagnosticDef {
+  std::uint16_t id;
+  DiagnosticKind kind;
+  std::string_view name;    // CamelCase, as in the table.
+  std::string_view format;  // fmt syntax.
+};
+
+// diag::Name::def for each entry, and diag::Name::format for fmt's
+// compile-time check.
+namespace diag {
+#define PHONGC_DIAGNOSTIC(ID, KIND, NAME, FORMAT)                                  \
+  struct NAME {                                                                   \
+    static constexpr char format[] = FORMAT;                                      \
+    static constexpr DiagnosticDef def{ID, DiagnosticKind::KIND, #NAME, FORMAT}; \
+  };
+#include "common/diagnostic_table.h"
+#undef PHONGC_DIAGNOSTIC
+}  // namespace diag
+
+// Every entry, in table order.
+std::span<const DiagnosticDef> diagnostic_table();
 
 struct SourceLocation {
   int line = 0;    // 1-based; 0 when the position is unknown.
@@ -16,17 +57,48 @@ struct SourceLocation {
 };
 
 struct Diagnostic {
-  std::string file;          // Empty for diagnostics not tied to an input file.
+  std::uint16_t id = 0;
+  DiagnosticKind kind = DiagnosticKind::Internal;
+  std::string message;
+  std::string file;  // Empty for diagnostics not tied to an input file.
   SourceLocation location;
   // RFC 6901 JSON pointer of the value at fault ("" is the whole document,
   // printed as "(root)"); absent when the error is not about one value.
   std::optional<std::string> pointer;
-  std::string message;
+
+  // Builders, so a site reads `make<diag::X>(...).in(file).at(location)`.
+  Diagnostic&& in(std::string f) && {
+    file = std::move(f);
+    return std::move(*this);
+  }
+  Diagnostic&& at(SourceLocation l) && {
+    location = l;
+    return std::move(*this);
+  }
+  Diagnostic&& about(std::string p) && {
+    pointer = std::move(p);
+    return std::move(*this);
+  }
 };
 
-// `file:line:col: error: pointer: message`, omitting the parts that are unknown.
+// A diagnostic of table entry D, its message formatted from `args`.
+template <class D, class... Args>
+Diagnostic make(Args&&... args) {
+  return Diagnostic{D::def.id, D::def.kind, fmt::format(D::format, std::forward<Args>(args)...), {}, {}, {}};
+}
+
+std::string code(std::uint16_t id);  // "P1104"
+
+// `file:line:col: error P1104: pointer: message`, omitting the parts that are unknown.
 std::string format(const Diagnostic& diagnostic);
 std::string format(const std::vector<Diagnostic>& diagnostics);
+// One JSON object per line: file, line, column, pointer, id, kind, name,
+// message and allowed (the text after "; allowed: ", else null).
+std::string format_json(const Diagnostic& diagnostic);
+
+// The exit status of a failure: that of its most severe kind (internal over
+// input over device and output).
+int exit_status(const std::vector<Diagnostic>& diagnostics);
 
 // A value or the diagnostics that explain why there is none (Amber's Result,
 // carrying a payload). Never both, never neither.
@@ -53,9 +125,5 @@ class Result {
  private:
   std::variant<T, std::vector<Diagnostic>> state_;
 };
-
-// A diagnostic for an internal failure (a generated shader that does not
-// compile, a Vulkan call that fails): no file, no pointer.
-inline Diagnostic internal_error(std::string message) { return Diagnostic{{}, {}, {}, std::move(message)}; }
 
 }  // namespace phongc

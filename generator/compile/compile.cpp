@@ -53,12 +53,12 @@ Result<std::vector<std::uint32_t>> compile_glsl(const std::string& glsl, ShaderS
 
   const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
   if (!shader.parse(GetDefaultResources(), 450, ENoProfile, false, false, messages)) {
-    return internal_error(std::string("generated GLSL does not compile (a phongc bug):\n") + shader.getInfoLog());
+    return make<diag::GlslDoesNotCompile>(shader.getInfoLog());
   }
   glslang::TProgram program;
   program.addShader(&shader);
   if (!program.link(messages)) {
-    return internal_error(std::string("generated GLSL does not link (a phongc bug):\n") + program.getInfoLog());
+    return make<diag::GlslDoesNotLink>(program.getInfoLog());
   }
 
   std::vector<std::uint32_t> spirv;
@@ -68,7 +68,7 @@ Result<std::vector<std::uint32_t>> compile_glsl(const std::string& glsl, ShaderS
   options.disableOptimizer = true;    // The optimise stage runs SPIRV-Tools itself.
   options.validate = false;           // So does validation.
   glslang::GlslangToSpv(*program.getIntermediate(language), spirv, &logger, &options);
-  if (spirv.empty()) return internal_error("glslang produced no SPIR-V: " + logger.getAllMessages());
+  if (spirv.empty()) return make<diag::GlslDoesNotCompile>("glslang produced no SPIR-V: " + logger.getAllMessages());
   return spirv;
 }
 

@@ -327,9 +327,9 @@ Result<std::string> emit_glsl(const Plan& plan, ShaderStage stage) {
   mustache tmpl{std::string(stage == ShaderStage::Fragment ? templates::fragment : templates::probe)};
   // The values are GLSL made here, never scene text: nothing to escape.
   tmpl.set_custom_escape([](const std::string& text) { return text; });
-  if (!tmpl.is_valid()) return internal_error("invalid template (a phongc bug): " + tmpl.error_message());
+  if (!tmpl.is_valid()) return make<diag::TemplateFailed>("invalid template", tmpl.error_message());
   std::string glsl = tmpl.render(Emitter(plan).root());
-  if (!tmpl.is_valid()) return internal_error("template rendering failed (a phongc bug): " + tmpl.error_message());
+  if (!tmpl.is_valid()) return make<diag::TemplateFailed>("template rendering failed", tmpl.error_message());
   return tidy_blank_lines(glsl);
 }
 

@@ -15,14 +15,10 @@ using nlohmann::json;
 Checker::Checker(const LocatedJson& document, std::string_view text, std::string file_name, bool float32)
     : document_(document), lines_(text), file_name_(std::move(file_name)), float32_(float32) {}
 
-void Checker::error(const std::string& pointer, std::string message) {
-  auto found = document_.value_offsets.find(pointer);
-  errors_.push_back({found == document_.value_offsets.end() ? 0 : found->second, pointer, std::move(message)});
-}
-
-void Checker::key_error(const std::string& pointer, std::string message) {
-  auto found = document_.key_offsets.find(pointer);
-  errors_.push_back({found == document_.key_offsets.end() ? 0 : found->second, pointer, std::move(message)});
+void Checker::add(const std::unordered_map<std::string, std::size_t>& offsets, const std::string& pointer,
+                  Diagnostic d) {
+  auto found = offsets.find(pointer);
+  errors_.push_back({found == offsets.end() ? 0 : found->second, std::move(d).about(pointer)});
 }
 
 std::map<std::string, SourceLocation> Checker::value_locations() const {
@@ -40,9 +36,8 @@ std::vector<Diagnostic> Checker::diagnostics() const {
   out.reserve(all.size());
   for (auto& e : all) {
     // A key may hold a newline or an escape sequence; the line must stay one line.
-    std::optional<std::string> pointer;
-    if (e.pointer) pointer = printable(*e.pointer);
-    out.push_back({file_name_, lines_.locate(e.offset), std::move(pointer), std::move(e.message)});
+    if (e.diagnostic.pointer) e.diagnostic.pointer = printable(*e.diagnostic.pointer);
+    out.push_back(std::move(e.diagnostic).in(file_name_).at(lines_.locate(e.offset)));
   }
   return out;
 }
@@ -50,45 +45,44 @@ std::vector<Diagnostic> Checker::diagnostics() const {
 bool Checker::object(const json& value, const std::string& pointer, std::string_view what,
                      std::vector<std::string_view> allowed, const std::vector<std::string_view>& required) {
   if (!value.is_object()) {
-    error(pointer, fmt::format("expected {}, got {}", what, kind(value)));
+    error<diag::WrongType>(pointer, what, kind(value));
     return false;
   }
   std::sort(allowed.begin(), allowed.end());
   for (const auto& [key, member_value] : value.items()) {
     if (std::binary_search(allowed.begin(), allowed.end(), key)) continue;
-    std::string message = fmt::format("unknown key '{}'; ", printable(key));
-    if (auto suggestion = closest(key, allowed)) message += fmt::format("did you mean '{}'? ", *suggestion);
-    message += fmt::format("allowed keys: {}", fmt::join(allowed, ", "));
-    key_error(pointer_child(pointer, key), std::move(message));
+    const auto suggestion = closest(key, allowed);
+    key_error<diag::UnknownKey>(pointer_child(pointer, key), printable(key),
+                                suggestion ? fmt::format("did you mean '{}'? ", *suggestion) : std::string(),
+                                fmt::join(allowed, ", "));
   }
   for (std::string_view key : required)
-    if (!value.contains(key)) error(pointer, fmt::format("missing required key '{}'", key));
+    if (!value.contains(key)) error<diag::MissingKey>(pointer, key);
   return true;
 }
 
 bool Checker::array(const json& value, const std::string& pointer, std::string_view what) {
   if (value.is_array()) return true;
-  error(pointer, fmt::format("expected {}, got {}", what, kind(value)));
+  error<diag::WrongType>(pointer, what, kind(value));
   return false;
 }
 
 std::optional<double> Checker::number(const json& value, const std::string& pointer, Bound bound) {
   if (!value.is_number()) {
-    error(pointer, fmt::format("expected {}, got {}", bound == Bound::non_negative ? "a number >= 0" : "a number",
-                               kind(value)));
+    error<diag::WrongType>(pointer, bound == Bound::non_negative ? "a number >= 0" : "a number", kind(value));
     return std::nullopt;
   }
   double x = value.get<double>();
   if (!std::isfinite(x)) {  // The parser already rejects these; kept so no later stage ever sees one.
-    error(pointer, fmt::format("{} is not finite; allowed: a finite number", show(value)));
+    error<diag::NotFinite>(pointer, show(value));
     return std::nullopt;
   }
   if (float32_ && std::isinf(static_cast<float>(x))) {
-    error(pointer, fmt::format("{} does not fit in a 32-bit float (|x| <= 3.40282347e+38)", show(value)));
+    error<diag::NotFloat32>(pointer, show(value), "3.40282347e+38");
     return std::nullopt;
   }
   if (bound == Bound::non_negative && x < 0) {
-    error(pointer, fmt::format("{} is negative; allowed: a number >= 0", show(value)));
+    error<diag::Negative>(pointer, show(value));
     return std::nullopt;
   }
   return x;
@@ -97,7 +91,7 @@ std::optional<double> Checker::number(const json& value, const std::string& poin
 std::optional<std::array<double, 3>> Checker::triple(const json& value, const std::string& pointer, Bound bound,
                                                      std::string_view names) {
   if (!value.is_array() || value.size() != 3) {
-    error(pointer, fmt::format("expected {}, got {}", triple_expectation(names), kind(value)));
+    error<diag::WrongType>(pointer, triple_expectation(names), kind(value));
     return std::nullopt;
   }
   std::array<double, 3> out{};

@@ -22,8 +22,15 @@ class Checker {
   // that its consumer applies.
   Checker(const LocatedJson& document, std::string_view text, std::string file_name, bool float32 = false);
 
-  void error(const std::string& pointer, std::string message);      // Located at the value.
-  void key_error(const std::string& pointer, std::string message);  // Located at the member's key.
+  // A diagnostic of table entry D (common/diagnostic_table.h) about `pointer`.
+  template <class D, class... Args>
+  void error(const std::string& pointer, Args&&... args) {  // Located at the value.
+    add(document_.value_offsets, pointer, make<D>(std::forward<Args>(args)...));
+  }
+  template <class D, class... Args>
+  void key_error(const std::string& pointer, Args&&... args) {  // Located at the member's key.
+    add(document_.key_offsets, pointer, make<D>(std::forward<Args>(args)...));
+  }
   bool ok() const { return document_.errors.empty() && errors_.empty(); }
   // The document's own errors and the checker's, in document order.
   std::vector<Diagnostic> diagnostics() const;
@@ -43,6 +50,8 @@ class Checker {
                                               std::string_view names);
 
  private:
+  void add(const std::unordered_map<std::string, std::size_t>& offsets, const std::string& pointer, Diagnostic d);
+
   const LocatedJson& document_;
   LineIndex lines_;
   std::string file_name_;

@@ -1,3 +1,4 @@
+#include "common/limits.h"
 #include "load/checker.h"
 #include "load/load.h"
 #include "load/read_file.h"
@@ -23,6 +24,10 @@ void read_float3(Checker& c, const json& object, const std::string& pointer, std
 void read_samples(Checker& c, const json& value, SampleSet& set) {
   const std::string pointer = "/samples";
   if (!c.array(value, pointer, "an array of samples")) return;
+  if (value.size() > kMaxSamples) {
+    c.error<diag::TooManySamples>(pointer, value.size(), kMaxSamples);
+    return;
+  }
   for (std::size_t i = 0; i < value.size(); ++i) {
     const std::string sample_pointer = pointer_child(pointer, i);
     const json& sample_json = value[i];
@@ -56,7 +61,7 @@ Result<SampleSet> load_samples(std::string_view text, const std::string& file_na
 }
 
 Result<SampleSet> load_samples_file(const std::filesystem::path& path) {
-  Result<std::string> text = load::read_file(path);
+  Result<std::string> text = load::read_file(path, kMaxSamplesFileBytes);
   if (!text) return text.errors();
   return load_samples(*text, path.string());
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/limits.h"
+#include "common/probe_abi.h"
 #include "load/checker.h"
 #include "load/load.h"
 #include "load/printable.h"
@@ -31,14 +33,14 @@ bool valid_name(std::string_view name) {
 void read_name(Checker& c, const json& value, Scene& scene) {
   const std::string pointer = "/name";
   if (!value.is_string()) {
-    c.error(pointer, fmt::format("expected a string, got {}", load::kind(value)));
+    c.error<diag::WrongType>(pointer, "a string", load::kind(value));
     return;
   }
   const auto& name = value.get_ref<const std::string&>();
   if (name.size() > 64)
-    c.error(pointer, fmt::format("the name has {} characters; allowed: {}", name.size(), kNameRule));
+    c.error<diag::NameTooLong>(pointer, name.size(), kNameRule);
   else if (!valid_name(name))
-    c.error(pointer, fmt::format("'{}' is not a valid name; allowed: {}", load::printable(name), kNameRule));
+    c.error<diag::InvalidName>(pointer, load::printable(name), kNameRule);
   else
     scene.name = name;
 }
@@ -54,8 +56,8 @@ void read_coefficient(Checker& c, const json& value, const std::string& pointer,
   } else if (value.is_array()) {
     if (auto rgb = c.triple(value, pointer, Bound::non_negative, "[r, g, b]")) out = {*rgb, true, true};
   } else {
-    c.error(pointer, fmt::format("expected a number >= 0 or {}, got {}", load::triple_expectation("[r, g, b]"),
-                                 load::kind(value)));
+    c.error<diag::WrongType>(pointer, fmt::format("a number >= 0 or {}", load::triple_expectation("[r, g, b]")),
+                             load::kind(value));
   }
 }
 
@@ -64,17 +66,17 @@ void read_texture(Checker& c, const json& value, const std::string& pointer, Mat
   const json* binding = member(value, "texture");
   if (binding == nullptr) return;
   const std::string binding_pointer = pointer_child(pointer, "texture");
-  constexpr std::string_view kAllowed = "allowed: an integer 0..4294967295";
   if (!binding->is_number()) {
-    c.error(binding_pointer, fmt::format("expected an integer 0..4294967295, got {}", load::kind(*binding)));
+    c.error<diag::WrongType>(binding_pointer, fmt::format("an integer 0..{}", kMaxTextureBinding),
+                             load::kind(*binding));
     return;
   }
   // 2.0 is accepted as JSON Schema does: an integer is a value, not a spelling.
   double x = binding->get<double>();
   if (x != std::floor(x)) {
-    c.error(binding_pointer, fmt::format("{} is not an integer; {}", load::show(*binding), kAllowed));
-  } else if (x < 0 || x > 4294967295.0) {
-    c.error(binding_pointer, fmt::format("{} is out of range; {}", load::show(*binding), kAllowed));
+    c.error<diag::NotInteger>(binding_pointer, load::show(*binding), 0, kMaxTextureBinding);
+  } else if (x < 0 || x > kMaxTextureBinding) {
+    c.error<diag::IntegerOutOfRange>(binding_pointer, load::show(*binding), 0, kMaxTextureBinding);
   } else {
     material.color = TextureColor{static_cast<std::uint32_t>(x)};
   }
@@ -86,8 +88,9 @@ void read_color(Checker& c, const json& value, const std::string& pointer, Mater
   } else if (value.is_object()) {
     read_texture(c, value, pointer, material);
   } else {
-    c.error(pointer, fmt::format("expected {} or an object {{\"texture\": binding}}, got {}",
-                                 load::triple_expectation("[r, g, b]"), load::kind(value)));
+    c.error<diag::WrongType>(pointer,
+                             fmt::format("{} or an object {{\"texture\": binding}}", load::triple_expectation("[r, g, b]")),
+                             load::kind(value));
   }
 }
 
@@ -104,9 +107,7 @@ void check_texture_use(Checker& c, const json& material_json, const Material& ma
   if (rgb.empty()) return;
   std::string list = rgb.back();
   if (rgb.size() > 1) list = fmt::format("{} and {}", fmt::join(rgb.begin(), rgb.end() - 1, ", "), rgb.back());
-  c.error("/material/color",
-          fmt::format("a texture colour is only used with scalar ambient, diffuse and specular; here {} {} RGB", list,
-                      rgb.size() > 1 ? "are" : "is"));
+  c.error<diag::TextureWithRgb>("/material/color", list, rgb.size() > 1 ? "are" : "is");
 }
 
 void read_material(Checker& c, const json& value, Material& material) {
@@ -117,9 +118,14 @@ void read_material(Checker& c, const json& value, Material& material) {
   if (const json* v = member(value, "diffuse")) read_coefficient(c, *v, pointer + "/diffuse", material.diffuse);
   if (const json* v = member(value, "specular")) read_coefficient(c, *v, pointer + "/specular", material.specular);
   if (const json* v = member(value, "shininess")) {
-    if (auto x = c.number(*v, pointer + "/shininess", Bound::non_negative)) material.shininess = *x;
+    if (auto x = c.number(*v, pointer + "/shininess", Bound::non_negative)) {
+      if (*x > kMaxShininess)
+        c.error<diag::ShininessTooLarge>(pointer + "/shininess", load::show(*v), "fp32", kMaxShininess);
+      else
+        material.shininess = *x;
+    }
   } else if (value.contains("specular")) {
-    c.error(pointer, "'shininess' is required when 'specular' is given");
+    c.error<diag::ShininessRequired>(pointer);
   }
   if (const json* v = member(value, "color")) read_color(c, *v, pointer + "/color", material);
   check_texture_use(c, value, material);
@@ -142,8 +148,14 @@ void read_light_terms(Checker& c, const json& value, const std::string& pointer,
   read_rgb(c, value, pointer, "specular", light.specular);
 }
 
+bool within_light_limit(Checker& c, const json& list, const std::string& pointer) {
+  if (list.size() <= kMaxLightsPerList) return true;
+  c.error<diag::TooManyLights>(pointer, list.size(), kMaxLightsPerList);
+  return false;
+}
+
 void read_directional_lights(Checker& c, const json& value, const std::string& pointer, Scene& scene) {
-  if (!c.array(value, pointer, "an array of directional lights")) return;
+  if (!c.array(value, pointer, "an array of directional lights") || !within_light_limit(c, value, pointer)) return;
   for (std::size_t i = 0; i < value.size(); ++i) {
     const std::string light_pointer = pointer_child(pointer, i);
     const json& light_json = value[i];
@@ -156,7 +168,7 @@ void read_directional_lights(Checker& c, const json& value, const std::string& p
       if (auto direction = c.triple(*v, direction_pointer, Bound::any, "[x, y, z]")) {
         // A zero direction has no normalisation; the shader would divide by zero.
         if (*direction == Vec3{0, 0, 0})
-          c.error(direction_pointer, "the direction must not be the zero vector");
+          c.error<diag::ZeroDirection>(direction_pointer);
         else
           light.direction = *direction;
       }
@@ -167,7 +179,7 @@ void read_directional_lights(Checker& c, const json& value, const std::string& p
 }
 
 void read_point_lights(Checker& c, const json& value, const std::string& pointer, Scene& scene) {
-  if (!c.array(value, pointer, "an array of point lights")) return;
+  if (!c.array(value, pointer, "an array of point lights") || !within_light_limit(c, value, pointer)) return;
   for (std::size_t i = 0; i < value.size(); ++i) {
     const std::string light_pointer = pointer_child(pointer, i);
     const json& light_json = value[i];
@@ -187,19 +199,23 @@ void read_precision(Checker& c, const json& value, const json* tolerance, Scene&
   const std::string text = value.is_string() ? value.get<std::string>() : std::string();
   if (text == "auto") {
     if (tolerance == nullptr) {
-      c.error("/precision", "\"auto\" needs a \"tolerance\": {\"lsb8\": x} or {\"relative\": x}");
+      c.error<diag::AutoNeedsTolerance>("/precision");
       return;
     }
     if (!c.object(*tolerance, "/tolerance", "a tolerance object", {"lsb8", "relative"}, {})) return;
     if (tolerance->size() != 1) {
-      c.error("/tolerance", "give exactly one of 'lsb8' and 'relative'");
+      c.error<diag::ToleranceKeys>("/tolerance");
       return;
     }
-    const auto& [key, x] = *tolerance->items().begin();
+    // Copied out of the iterator: items() yields proxies that die with the
+    // statement, so a structured binding to one read freed stack (ASan).
+    const auto first = tolerance->begin();
+    const std::string key = first.key();
+    const json& x = first.value();
     const std::string pointer = pointer_child("/tolerance", key);
     if (auto v = c.number(x, pointer, Bound::non_negative)) {
       if (*v == 0) {
-        c.error(pointer, "0 is not allowed; allowed: a number > 0");
+        c.error<diag::ToleranceNotPositive>(pointer, load::show(x));
         return;
       }
       using Measure = Scene::AccuracyGoal::Measure;
@@ -207,16 +223,14 @@ void read_precision(Checker& c, const json& value, const json* tolerance, Scene&
     }
     return;
   }
-  if (tolerance != nullptr) c.key_error("/tolerance", "'tolerance' is only used with \"precision\": \"auto\"");
+  if (tolerance != nullptr) c.key_error<diag::ToleranceWithoutAuto>("/tolerance");
   if (auto precision = parse_precision(text)) {
     scene.precision = precision;
   } else {
-    c.error("/precision", fmt::format("expected \"fp16\", \"fp32\", \"fp64\" or \"auto\", got {}",
-                                      value.is_string() ? "'" + load::printable(text) + "'" : load::kind(value)));
+    c.error<diag::InvalidPrecision>("/precision",
+                                    value.is_string() ? "'" + load::printable(text) + "'" : load::kind(value));
   }
 }
-
-constexpr std::size_t kMaxRuntimeLights = 256;
 
 // A light list given as an object has its values at run time:
 // {"count": N} (values supplied when running) or {"values": [...]} (these
@@ -233,7 +247,7 @@ void read_light_list(Checker& c, const json& value, const std::string& pointer, 
   const json* count = member(value, "count");
   const json* values = member(value, "values");
   if (count == nullptr && values == nullptr) {
-    c.error(pointer, "a light list object needs 'count', 'values' or both");
+    c.error<diag::EmptyLightList>(pointer);
     return;
   }
   if (values != nullptr) read_list(c, *values, pointer_child(pointer, "values"), scene);
@@ -241,15 +255,28 @@ void read_light_list(Checker& c, const json& value, const std::string& pointer, 
   const std::string count_pointer = pointer_child(pointer, "count");
   const auto n = c.number(*count, count_pointer, Bound::non_negative);
   if (!n) return;
-  if (*n != std::floor(*n) || *n > kMaxRuntimeLights) {
-    c.error(count_pointer, fmt::format("{} is not allowed; allowed: an integer 0..{}", load::show(*count),
-                                       kMaxRuntimeLights));
+  if (*n != std::floor(*n)) {
+    c.error<diag::NotInteger>(count_pointer, load::show(*count), 0, kMaxLightsPerList);
+  } else if (*n > kMaxLightsPerList) {
+    c.error<diag::IntegerOutOfRange>(count_pointer, load::show(*count), 0, kMaxLightsPerList);
   } else if (values != nullptr && values->is_array() && values->size() != static_cast<std::size_t>(*n)) {
-    c.error(count_pointer, fmt::format("count {} does not match the {} light(s) in 'values'", *n, values->size()));
+    c.error<diag::CountMismatch>(count_pointer, *n, values->size());
   } else if (values == nullptr) {
     lights.assign(static_cast<std::size_t>(*n), Light{});
     scene.runtime.values_given = false;
   }
+}
+
+// Rules that join two parts of the scene, checked once both are read.
+void check_tier_and_bindings(Checker& c, const Scene& scene) {
+  // The run-time values block and the texture share set 0 in the fragment shader.
+  if (const auto* texture = std::get_if<TextureColor>(&scene.material.color);
+      texture != nullptr && scene.runtime.any() && texture->binding == probe_abi::kValuesBinding)
+    c.error<diag::BindingCollides>("/material/color/texture", texture->binding, probe_abi::kValuesBinding,
+                                   kMaxTextureBinding);
+  if (scene.precision == Precision::Fp16 && scene.material.shininess > kLargestHalf)
+    c.error<diag::ShininessTooLarge>("/material/shininess", fmt::format("{}", scene.material.shininess), "fp16",
+                                     kLargestHalf);
 }
 
 }  // namespace
@@ -263,20 +290,24 @@ Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
   scene.name = default_name(file_name);
   const json& root = document.root;
   if (c.object(root, "", "a scene object",
-               {"name", "ambient", "camera", "material", "directional_lights", "point_lights", "runtime",
+               {"$schema", "name", "ambient", "camera", "material", "directional_lights", "point_lights", "runtime",
                 "precision", "tolerance"},
                {"camera", "material"})) {
+    // "$schema" tells an editor which schema to check the file with; phongc
+    // has its own rules and only requires it to be the string it must be.
+    if (const json* v = member(root, "$schema"); v != nullptr && !v->is_string())
+      c.error<diag::WrongType>("/$schema", "a string (the schema's URI)", load::kind(*v));
     if (const json* v = member(root, "name")) read_name(c, *v, scene);
     read_rgb(c, root, "", "ambient", scene.ambient);
     read_vec3(c, root, "", "camera", scene.camera);
     if (const json* v = member(root, "material")) read_material(c, *v, scene.material);
     if (const json* v = member(root, "precision")) read_precision(c, *v, member(root, "tolerance"), scene);
-    else if (member(root, "tolerance")) c.key_error("/tolerance", "'tolerance' is only used with \"precision\": \"auto\"");
+    else if (member(root, "tolerance")) c.key_error<diag::ToleranceWithoutAuto>("/tolerance");
     if (const json* v = member(root, "runtime")) {
       if (v->is_boolean())
         scene.runtime.scene = v->get<bool>();
       else
-        c.error("/runtime", fmt::format("expected true or false, got {}", load::kind(*v)));
+        c.error<diag::WrongType>("/runtime", "true or false", load::kind(*v));
     }
     if (const json* v = member(root, "directional_lights"))
       read_light_list(c, *v, "/directional_lights", scene.directional_lights, scene.runtime.directional, scene,
@@ -284,6 +315,7 @@ Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
     if (const json* v = member(root, "point_lights"))
       read_light_list(c, *v, "/point_lights", scene.point_lights, scene.runtime.point, scene, read_point_lights);
   }
+  check_tier_and_bindings(c, scene);
   if (!c.ok()) return c.diagnostics();
   scene.file = file_name;
   scene.locations = c.value_locations();
@@ -291,7 +323,7 @@ Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
 }
 
 Result<Scene> load_scene_file(const std::filesystem::path& path) {
-  Result<std::string> text = load::read_file(path);
+  Result<std::string> text = load::read_file(path, kMaxSceneFileBytes);
   if (!text) return text.errors();
   return load_scene(*text, path.string());
 }

@@ -94,8 +94,7 @@ class Handler {
     frame.member_pointer = pointer_child(frame.pointer, name);
     frame.keep_member = frame.keys.insert(name).second;
     if (!frame.keep_member) {
-      out_.errors.push_back(
-          {start, frame.member_pointer, fmt::format("duplicate key '{}'; each key may appear once", printable(name))});
+      out_.errors.push_back({start, make<diag::DuplicateKey>(printable(name)).about(frame.member_pointer)});
     } else if (frame.value != nullptr) {
       out_.key_offsets.emplace(frame.member_pointer, start);
     }
@@ -106,9 +105,8 @@ class Handler {
   bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) {
     if (e.id == 406) {  // A number beyond double's range, which strtod made infinite.
       std::size_t start = token_start();
-      out_.errors.push_back({start, next_pointer(),
-                             fmt::format("{} is out of range; allowed: a number with magnitude <= {}", printable(token),
-                                         std::numeric_limits<double>::max())});
+      out_.errors.push_back(
+          {start, make<diag::NumberOutOfRange>(printable(token), std::numeric_limits<double>::max()).about(next_pointer())});
       return false;
     }
     // `position` counts the bytes read, the offending one included (an
@@ -119,7 +117,7 @@ class Handler {
     bool lexer_error = std::string_view(e.what()).find("; last read: '") != std::string_view::npos;
     std::size_t offset =
         lexer_error ? std::min(position > 0 ? position - 1 : 0, text_.size()) : unexpected_token_start(position);
-    out_.errors.push_back({offset, std::nullopt, "invalid JSON: " + explanation(e)});
+    out_.errors.push_back({offset, make<diag::InvalidJson>(explanation(e))});
     return false;
   }
 
@@ -220,8 +218,7 @@ class Handler {
     end_ = consumed_;
     std::string pointer = next_pointer();
     if (stack_.size() >= kMaxDepth) {
-      out_.errors.push_back(
-          {start, pointer, fmt::format("nesting is too deep; at most {} nested arrays and objects are allowed", kMaxDepth)});
+      out_.errors.push_back({start, make<diag::TooDeep>(kMaxDepth).about(pointer)});
       return false;
     }
     bool array = container.is_array();
@@ -261,6 +258,12 @@ std::string pointer_child(const std::string& pointer, std::size_t index) { retur
 
 LocatedJson parse_located(std::string_view text) {
   LocatedJson out;
+  // nlohmann's lexer takes a NUL byte for the end of the input, so the text
+  // after one would be dropped without a word: refuse it where it stands.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    out.errors.push_back({nul, make<diag::NulByte>()});
+    return out;
+  }
   std::size_t consumed = 0;
   Handler handler(text, consumed, out);
   CountingIterator begin(text.data(), text.data(), &consumed);

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/diagnostic.h"
+
 namespace phongc::load {
 
 // Deeper documents are rejected rather than built, so hostile input cannot
@@ -19,9 +21,8 @@ inline constexpr std::size_t kMaxDepth = 64;
 
 // An error before it is given a file name and line:column.
 struct LocatedError {
-  std::size_t offset = 0;               // 0-based byte offset into the text.
-  std::optional<std::string> pointer;  // Absent for syntax errors.
-  std::string message;
+  std::size_t offset = 0;  // 0-based byte offset into the text.
+  Diagnostic diagnostic;   // Its pointer is absent for syntax errors.
 };
 
 struct LocatedJson {

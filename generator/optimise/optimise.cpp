@@ -28,7 +28,7 @@ spvtools::MessageConsumer collect_into(std::string& log) {
 
 Result<bool> validate(const spvtools::SpirvTools& tools, const std::vector<std::uint32_t>& spirv,
                       const std::string& log, const char* what) {
-  if (!tools.Validate(spirv)) return internal_error(std::string(what) + " is not valid SPIR-V (a phongc bug):\n" + log);
+  if (!tools.Validate(spirv)) return make<diag::InvalidSpirv>(what, log);
   return true;
 }
 
@@ -48,7 +48,7 @@ Result<std::vector<std::uint32_t>> optimise_and_validate(const std::vector<std::
   else optimizer.RegisterSizePasses();
   std::vector<std::uint32_t> optimised;
   if (!optimizer.Run(spirv.data(), spirv.size(), &optimised))
-    return internal_error("spirv-opt failed (a phongc bug):\n" + log);
+    return make<diag::OptimiserFailed>(log);
   if (auto ok = validate(tools, optimised, log, "the optimised module"); !ok) return ok.errors();
   return optimised;
 }
@@ -60,7 +60,7 @@ Result<std::string> disassemble(const std::vector<std::uint32_t>& spirv, TargetE
   std::string text;
   if (!tools.Disassemble(spirv, &text,
                          SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT))
-    return internal_error("cannot disassemble:\n" + log);
+    return make<diag::Misuse>("cannot disassemble:\n" + log);
   return text;
 }
 

@@ -51,9 +51,7 @@ Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal) {
     plan->decisions.insert(plan->decisions.begin(), Decision{"precision auto", candidate.label, reason});
     return plan;
   }
-  auto it = scene.locations.find("/tolerance");
-  return Diagnostic{scene.file, it == scene.locations.end() ? SourceLocation{} : it->second, "/tolerance",
-                    fmt::format("no tier meets {}: {}", wanted, fmt::join(rejected, "; "))};
+  return scene.located(make<diag::NoTierMeetsTolerance>(wanted, fmt::join(rejected, "; ")), "/tolerance");
 }
 
 }  // namespace phongc

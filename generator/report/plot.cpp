@@ -511,18 +511,18 @@ bool encode(png_structp png, png_infop info, png_uint_32 width, png_uint_32 heig
 Result<std::string> to_png(Canvas& canvas) {
   PngSink sink;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_png_error, on_png_warning);
-  if (png == nullptr) return internal_error("cannot start libpng's PNG writer");
+  if (png == nullptr) return make<diag::Misuse>("cannot start libpng's PNG writer");
   png_infop info = png_create_info_struct(png);
   if (info == nullptr) {
     png_destroy_write_struct(&png, nullptr);
-    return internal_error("cannot start libpng's PNG writer");
+    return make<diag::Misuse>("cannot start libpng's PNG writer");
   }
   png_set_write_fn(png, &sink, on_png_write, on_png_flush);
   std::vector<png_bytep> rows(canvas.height());
   for (int y = 0; y < canvas.height(); ++y) rows[y] = canvas.row(y);
   const bool ok = encode(png, info, canvas.width(), canvas.height(), rows.data());
   png_destroy_write_struct(&png, &info);
-  if (!ok) return internal_error(fmt::format("cannot encode the plot as PNG: {}", sink.error));
+  if (!ok) return make<diag::Misuse>(fmt::format("cannot encode the plot as PNG: {}", sink.error));
   return std::move(sink.bytes);
 }
 
@@ -546,7 +546,7 @@ Shape series_shape(std::size_t s) { return kShapes[s % kShapes.size()]; }
 Result<std::string> render_png(const ScatterPlot& plot) {
   const int width = plot.width, height = plot.height;
   if (width < 400 || height < 300 || width > 8192 || height > 8192)
-    return internal_error(fmt::format("plot size {}x{} is outside 400x300 to 8192x8192", width, height));
+    return make<diag::Misuse>(fmt::format("plot size {}x{} is outside 400x300 to 8192x8192", width, height));
   Canvas canvas(width, height);
 
   // Points that can be drawn, and the values the axes must span.

@@ -542,13 +542,13 @@ Result<run_detail::ProbeShader> ProbeRunner::Impl::check(const std::vector<std::
                                                          const std::vector<Sample>& samples,
                                                          const std::vector<std::byte>& values,
                                                          ColorFormat format) const {
-  if (broken) return internal_error("the Vulkan runner is unusable after an earlier failure: " + *broken);
+  if (broken) return make<diag::RunnerBroken>(*broken);
 
   auto shader = run_detail::check_probe_spirv(spirv, shader_support, format);
   if (!shader) return shader.errors();
 
   if (values.size() > limits.maxUniformBufferRange) {
-    return internal_error(fmt::format(
+    return make<diag::DeviceLimit>(fmt::format(
         "{} bytes of run-time values do not fit the uniform buffer at binding {} on \"{}\": maxUniformBufferRange is "
         "{} bytes",
         values.size(), probe_abi::kValuesBinding, device_name, limits.maxUniformBufferRange));
@@ -558,7 +558,7 @@ Result<run_detail::ProbeShader> ProbeRunner::Impl::check(const std::vector<std::
                                                              limits.maxStorageBufferRange / sizeof(SampleRecord),
                                                              std::numeric_limits<std::uint32_t>::max()});
   if (samples.size() > max_samples) {
-    return internal_error(fmt::format(
+    return make<diag::DeviceLimit>(fmt::format(
         "{} samples do not fit one probe dispatch on \"{}\": it takes at most {} (maxComputeWorkGroupCount[0] = {} "
         "workgroups of {}; maxStorageBufferRange = {} bytes of {}-byte SampleRecords); split the sample set",
         samples.size(), device_name, max_samples, max_groups, kWorkgroupSize, limits.maxStorageBufferRange,
@@ -712,17 +712,16 @@ Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open(const std::string& device
   try {
     impl = std::make_unique<Impl>();
   } catch (const std::exception& e) {
-    return internal_error(
-        fmt::format("cannot load the Vulkan loader ({}); install libvulkan1 and mesa-vulkan-drivers", e.what()));
+    return make<diag::NoVulkanLoader>(fmt::format(" ({})", e.what()));
   } catch (...) {
-    return internal_error("cannot load the Vulkan loader; install libvulkan1 and mesa-vulkan-drivers");
+    return make<diag::NoVulkanLoader>("");
   }
   try {
     impl->open(device_filter);
   } catch (const std::exception& e) {
-    return internal_error(e.what());
+    return make<diag::NoDevice>(e.what());
   } catch (...) {
-    return internal_error("opening the Vulkan device failed with an unknown exception");
+    return make<diag::NoDevice>("opening the Vulkan device failed with an unknown exception");
   }
   return std::unique_ptr<ProbeRunner>(new ProbeRunner(std::move(impl)));
 }
@@ -737,11 +736,11 @@ Result<T> guarded(Impl& impl, const char* what, F&& f) {
     return std::forward<F>(f)();
   } catch (const VulkanFailure& e) {
     if (e.result == vk::Result::eErrorDeviceLost) impl.broken = e.what();
-    return internal_error(e.what());
+    return make<diag::VulkanCallFailed>(e.what());
   } catch (const std::exception& e) {
-    return internal_error(e.what());
+    return make<diag::VulkanCallFailed>(e.what());
   } catch (...) {
-    return internal_error(fmt::format("{} failed with an unknown exception", what));
+    return make<diag::VulkanCallFailed>(fmt::format("{} failed with an unknown exception", what));
   }
 }
 
@@ -769,10 +768,10 @@ Result<ProbeRunner::DispatchTiming> ProbeRunner::time_dispatches(const std::vect
   Impl& impl = *impl_;
   return guarded<DispatchTiming>(impl, "timing the probe", [&]() -> Result<DispatchTiming> {
     if (repetitions <= 0) {
-      return internal_error(fmt::format("time_dispatches needs at least one timed repetition, got {}", repetitions));
+      return make<diag::Misuse>(fmt::format("time_dispatches needs at least one timed repetition, got {}", repetitions));
     }
-    if (warmup < 0) return internal_error(fmt::format("time_dispatches needs warmup >= 0, got {}", warmup));
-    if (samples.empty()) return internal_error("time_dispatches needs at least one sample to dispatch");
+    if (warmup < 0) return make<diag::Misuse>(fmt::format("time_dispatches needs warmup >= 0, got {}", warmup));
+    if (samples.empty()) return make<diag::Misuse>("time_dispatches needs at least one sample to dispatch");
     auto shader = impl.check(spirv, samples, values, format);
     if (!shader) return shader.errors();
 

@@ -74,7 +74,7 @@ static_assert([] {
   return true;
 }());
 
-Diagnostic invalid(const std::string& message) { return internal_error("invalid probe SPIR-V: " + message); }
+Diagnostic invalid(const std::string& message) { return make<diag::ProbeSpirvInvalid>(message); }
 
 // A literal string starting at words[first], bounded by `end` (exclusive).
 std::optional<std::string> literal_string(const std::vector<std::uint32_t>& words, std::size_t first,
@@ -327,13 +327,12 @@ Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, c
     if (known == kCapabilityFeatures.end()) continue;
     const FeatureState state = support[known->feature];
     if (!state.offered) {
-      return internal_error(fmt::format("the shader needs {} (SPIR-V capability {}), which \"{}\" does not offer",
-                                        feature_name(known->feature), known->name, support.device_name));
+      return make<diag::MissingFeature>(feature_name(known->feature), known->name, support.device_name,
+                                        "does not offer");
     }
     if (!state.enabled) {
-      return internal_error(fmt::format(
-          "the shader needs {} (SPIR-V capability {}), which \"{}\" offers but the runner did not enable",
-          feature_name(known->feature), known->name, support.device_name));
+      return make<diag::MissingFeature>(feature_name(known->feature), known->name, support.device_name,
+                                        "offers but the runner did not enable");
     }
   }
 
@@ -390,8 +389,8 @@ Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, c
     if (width == float_widths.end() || (width->second != 32 && width->second != 64)) continue;
     const auto written = width->second == 64 ? probe_abi::ColorFormat::Float64 : probe_abi::ColorFormat::Float32;
     if (written != format) {
-      return internal_error(fmt::format("the probe writes its colours (binding {}) as {}, but was run for {}",
-                                        probe_abi::kColorsBinding, format_text(written), format_text(format)));
+      return make<diag::Misuse>(fmt::format("the probe writes its colours (binding {}) as {}, but was run for {}",
+                                            probe_abi::kColorsBinding, format_text(written), format_text(format)));
     }
   }
 

@@ -88,6 +88,25 @@ struct Scene {
     double value = 0.5;
   };
   std::optional<AccuracyGoal> accuracy_goal;
+
+  // `d` placed at the value `pointer` names in this scene's file: the one
+  // lookup every later stage uses, so no diagnostic with a pointer lacks its
+  // line and column. A pointer the file does not have (a key left out, a
+  // value given on the command line) gets the nearest enclosing value's place.
+  Diagnostic located(Diagnostic d, std::string pointer) const {
+    for (std::string at = pointer;;) {
+      if (auto it = locations.find(at); it != locations.end()) {
+        d.location = it->second;
+        break;
+      }
+      if (at.empty()) break;
+      const std::size_t slash = at.rfind('/');
+      at.resize(slash == std::string::npos ? 0 : slash);
+    }
+    d.file = file;
+    d.pointer = std::move(pointer);
+    return d;
+  }
 };
 
 // One shading sample: a surface point as the shader receives it. Stored in

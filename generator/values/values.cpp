@@ -11,31 +11,23 @@
 namespace phongc {
 namespace {
 
-Diagnostic mismatch(const Scene& values, std::string pointer, std::string message) {
-  auto it = values.locations.find(pointer);
-  return Diagnostic{values.file, it == values.locations.end() ? SourceLocation{} : it->second, std::move(pointer),
-                    std::move(message)};
-}
 
 void check_coefficient(const Scene& values, const Coefficient& built, const Coefficient& given, const char* key,
                        std::vector<Diagnostic>& errors) {
   const std::string pointer = std::string("/material/") + key;
   if (built.given != given.given)
-    errors.push_back(mismatch(values, given.given ? pointer : "/material",
-                              fmt::format("the shader was built {} a material '{}'", built.given ? "with" : "without",
-                                          key)));
+    errors.push_back(values.located(make<diag::ValuesMaterialMismatch>(built.given ? "with" : "without", key),
+                                    given.given ? pointer : "/material"));
   else if (built.rgb != given.rgb)
-    errors.push_back(mismatch(values, pointer,
-                              fmt::format("the shader was built for {} '{}'", built.rgb ? "an RGB" : "a scalar", key)));
+    errors.push_back(values.located(make<diag::ValuesKindMismatch>(built.rgb ? "an RGB" : "a scalar", key), pointer));
 }
 
 template <class Light>
 void check_count(const Scene& values, const std::vector<Light>& built, const std::vector<Light>& given,
                  const char* key, std::vector<Diagnostic>& errors) {
   if (built.size() != given.size())
-    errors.push_back(mismatch(values, std::string("/") + key,
-                              fmt::format("the shader was built for {} {}, these values have {}", built.size(), key,
-                                          given.size())));
+    errors.push_back(values.located(make<diag::ValuesCountMismatch>(built.size(), key, given.size()),
+                                    std::string("/") + key));
 }
 
 class Packer {
@@ -47,7 +39,7 @@ class Packer {
   }
   void put_float(std::uint32_t offset, double x, const char* what) {
     if (!(std::abs(x) <= FLT_MAX)) {
-      errors_.push_back(internal_error(fmt::format("{} value {:.9g} does not fit in a 32-bit float", what, x)));
+      errors_.push_back(make<diag::ValuesDoNotFit>(fmt::format("{} value {:.9g} does not fit in a 32-bit float", what, x)));
       return;
     }
     const float f = static_cast<float>(x);
@@ -62,8 +54,8 @@ class Packer {
 template <class Light>
 void pack_lights(Packer& p, const UniformMember& array, const std::vector<Light>& lights, const char* what) {
   if (lights.size() > array.array_count) {
-    p.errors_.push_back(internal_error(
-        fmt::format("{} {} exceed the block's {}", lights.size(), what, array.array_count)));
+    p.errors_.push_back(
+        make<diag::ValuesDoNotFit>(fmt::format("{} {} exceed the block's {}", lights.size(), what, array.array_count)));
     return;
   }
   for (std::size_t i = 0; i < lights.size(); ++i) {
@@ -93,9 +85,8 @@ Result<Scene> apply_values(const Scene& structure, const Scene& values) {
     check_coefficient(values, built.diffuse, given.diffuse, "diffuse", errors);
     check_coefficient(values, built.specular, given.specular, "specular", errors);
     if (built.textured() != given.textured())
-      errors.push_back(mismatch(values, "/material/color",
-                                fmt::format("the shader was built {} a texture colour",
-                                            built.textured() ? "with" : "without")));
+      errors.push_back(
+          values.located(make<diag::ValuesTextureMismatch>(built.textured() ? "with" : "without"), "/material/color"));
     effective.ambient = values.ambient;
     effective.camera = values.camera;
     effective.material = values.material;
@@ -109,14 +100,14 @@ Result<Scene> apply_values(const Scene& structure, const Scene& values) {
     effective.point_lights = values.point_lights;
   }
   if (!structure.runtime.any())
-    errors.push_back(mismatch(values, "", "the shader was built with every value baked in; it takes no values"));
+    errors.push_back(values.located(make<diag::ValuesForBakedShader>(), ""));
   if (!errors.empty()) return errors;
   return effective;
 }
 
 Result<std::vector<std::byte>> pack_values(const UniformBlock& block, const Scene& scene) {
   if (!scene.runtime.values_given)
-    return Diagnostic{scene.file, {}, "", "the scene gives only light counts: running it needs values (--values)"};
+    return scene.located(make<diag::ValuesNeeded>(), "");
   Packer p(block.size);
   const Material& m = scene.material;
   for (const auto& member : block.members) {

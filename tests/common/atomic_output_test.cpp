@@ -1,10 +1,13 @@
 #include "common/atomic_output.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace phongc {
 namespace {
@@ -31,7 +34,7 @@ class AtomicOutput : public ::testing::Test {
 
 TEST_F(AtomicOutput, WritesEveryFileVerbatim) {
   std::string binary("a\0b\xff", 4);
-  EXPECT_TRUE(write_atomically({{dir_ / "x.spv", binary}, {dir_ / "x.glsl", "text"}}).empty());
+  EXPECT_TRUE(write_outputs({{dir_ / "x.spv", binary}, {dir_ / "x.glsl", "text"}}).empty());
   EXPECT_EQ(read(dir_ / "x.spv"), binary);
   EXPECT_EQ(read(dir_ / "x.glsl"), "text");
   EXPECT_EQ(entries(), 2u);  // No temporary left behind.
@@ -39,11 +42,90 @@ TEST_F(AtomicOutput, WritesEveryFileVerbatim) {
 
 TEST_F(AtomicOutput, FailureTouchesNoDestinationAndLeavesNoTemporary) {
   std::ofstream(dir_ / "old.spv") << "old";
-  auto errors = write_atomically({{dir_ / "old.spv", "new"}, {dir_ / "missing" / "x.glsl", "text"}});
+  auto errors = write_outputs({{dir_ / "old.spv", "new"}, {dir_ / "missing" / "x.glsl", "text"}});
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].message.find("missing/x.glsl"), std::string::npos) << errors[0].message;
   EXPECT_EQ(read(dir_ / "old.spv"), "old");
   EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(AtomicOutput, SymlinkStaysALinkAndItsTargetIsReplaced) {
+  std::ofstream(dir_ / "target.spv") << "old";
+  fs::create_symlink("target.spv", dir_ / "link.spv");
+  EXPECT_TRUE(write_outputs({{dir_ / "link.spv", "new"}}).empty());
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.spv"));
+  EXPECT_EQ(read(dir_ / "target.spv"), "new");
+  EXPECT_EQ(entries(), 2u);
+}
+
+TEST_F(AtomicOutput, DanglingSymlinkCreatesItsTarget) {
+  fs::create_symlink("made.spv", dir_ / "link.spv");
+  EXPECT_TRUE(write_outputs({{dir_ / "link.spv", "new"}}).empty());
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.spv"));
+  EXPECT_EQ(read(dir_ / "made.spv"), "new");
+}
+
+TEST_F(AtomicOutput, ExistingFileKeepsItsMode) {
+  std::ofstream(dir_ / "x.spv") << "old";
+  fs::permissions(dir_ / "x.spv", fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  EXPECT_TRUE(write_outputs({{dir_ / "x.spv", "new"}}).empty());
+  EXPECT_EQ(fs::status(dir_ / "x.spv").permissions(),
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+}
+
+TEST_F(AtomicOutput, CharacterDeviceStaysADevice) {
+  // Two outputs may share /dev/null: each write goes nowhere.
+  EXPECT_TRUE(write_outputs({{"/dev/null", "spirv", "-o"}, {"/dev/null", "glsl", "--glsl"}}).empty());
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+}
+
+TEST_F(AtomicOutput, FifoIsWrittenNotReplaced) {
+  const fs::path fifo = dir_ / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] { received = read(fifo); });
+  EXPECT_TRUE(write_outputs({{fifo, "through the pipe"}}).empty());
+  reader.join();
+  EXPECT_EQ(received, "through the pipe");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+}
+
+TEST_F(AtomicOutput, DashIsStandardOutput) {
+  ::testing::internal::CaptureStdout();
+  const auto errors = write_outputs({{"-", std::string("a\0b", 3)}});
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), std::string("a\0b", 3));
+  EXPECT_TRUE(errors.empty());
+}
+
+TEST_F(AtomicOutput, DirectoryIsRefusedBeforeAnythingIsWritten) {
+  std::ofstream(dir_ / "old.spv") << "old";
+  fs::create_directory(dir_ / "somedir");
+  auto errors = write_outputs({{dir_ / "old.spv", "new", "-o"}, {dir_ / "somedir", "text", "--glsl"}});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].id, diag::OutputIsDirectory::def.id);
+  EXPECT_EQ(errors[0].kind, DiagnosticKind::Input);
+  EXPECT_EQ(read(dir_ / "old.spv"), "old");
+  EXPECT_EQ(entries(), 2u);
+}
+
+TEST_F(AtomicOutput, SamePathTwiceIsRefusedAfterResolvingLinks) {
+  fs::create_symlink("same.spv", dir_ / "alias.spv");
+  auto errors = write_outputs({{dir_ / "same.spv", "a", "-o"}, {dir_ / "alias.spv", "b", "--glsl"}});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].id, diag::OutputTwice::def.id);
+  EXPECT_NE(errors[0].message.find("-o and as --glsl"), std::string::npos) << errors[0].message;
+  EXPECT_FALSE(fs::exists(dir_ / "same.spv"));
+  errors = write_outputs({{dir_ / "x", "a"}, {dir_ / "." / "x", "b"}});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+}
+
+TEST_F(AtomicOutput, AnInputIsNeverAnOutput) {
+  std::ofstream(dir_ / "mine.json") << "{}";
+  auto errors = write_outputs({{dir_ / "mine.json", "spirv"}}, {dir_ / "mine.json"});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].id, diag::OutputIsInput::def.id);
+  EXPECT_EQ(read(dir_ / "mine.json"), "{}");
 }
 
 }  // namespace

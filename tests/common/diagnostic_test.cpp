@@ -1,27 +1,72 @@
 #include "common/diagnostic.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <set>
 
 namespace phongc {
 namespace {
 
-TEST(Diagnostic, FullFormIsFileLineColumnPointerMessage) {
-  EXPECT_EQ(format(Diagnostic{"scene.json", {3, 14}, "/material/ambient", "-1 is negative"}),
-            "scene.json:3:14: error: /material/ambient: -1 is negative");
+TEST(Diagnostic, FullFormIsFileLineColumnIdPointerMessage) {
+  EXPECT_EQ(format(make<diag::Negative>(-1).in("scene.json").at({3, 14}).about("/material/ambient")),
+            "scene.json:3:14: error P1104: /material/ambient: -1 is negative; allowed: a number >= 0");
 }
 
 TEST(Diagnostic, UnknownPartsAreLeftOut) {
-  EXPECT_EQ(format(Diagnostic{"scene.json", {}, std::nullopt, "cannot read"}), "scene.json: error: cannot read");
-  EXPECT_EQ(format(internal_error("boom")), "error: boom");
-  EXPECT_EQ(format(Diagnostic{"s.json", {1, 1}, "", "expected an object"}),
-            "s.json:1:1: error: (root): expected an object");
+  EXPECT_EQ(format(make<diag::CannotReadInput>("No such file").in("scene.json")),
+            "scene.json: error P1001: cannot read the file: No such file");
+  EXPECT_EQ(format(make<diag::Misuse>("boom")), "error P9008: boom");
+  EXPECT_EQ(format(make<diag::WrongType>("an object", "an array").in("s.json").at({1, 1}).about("")),
+            "s.json:1:1: error P1101: (root): expected an object, got an array");
+}
+
+TEST(Diagnostic, KindGivesTheExitStatus) {
+  EXPECT_EQ(exit_status(make<diag::Negative>(-1).kind), 2);
+  EXPECT_EQ(exit_status(make<diag::CannotWrite>("x", "EACCES").kind), 1);
+  EXPECT_EQ(exit_status(make<diag::MissingFeature>("f", "c", "d", "lacks").kind), 1);
+  EXPECT_EQ(exit_status(make<diag::GlslDoesNotCompile>("log").kind), 3);
+  // The most severe kind wins.
+  EXPECT_EQ(exit_status({make<diag::CannotWrite>("x", "y"), make<diag::Negative>(1), make<diag::Misuse>("z")}), 3);
+  EXPECT_EQ(exit_status(std::vector<Diagnostic>{}), 0);
+}
+
+TEST(Diagnostic, JsonSplitsTheAllowedPart) {
+  const auto line = format_json(make<diag::Negative>(-1).in("s.json").at({2, 5}).about("/ambient/0"));
+  const auto j = nlohmann::json::parse(line);
+  EXPECT_EQ(j["file"], "s.json");
+  EXPECT_EQ(j["line"], 2);
+  EXPECT_EQ(j["column"], 5);
+  EXPECT_EQ(j["pointer"], "/ambient/0");
+  EXPECT_EQ(j["id"], "P1104");
+  EXPECT_EQ(j["kind"], "input");
+  EXPECT_EQ(j["name"], "Negative");
+  EXPECT_EQ(j["message"], "-1 is negative");
+  EXPECT_EQ(j["allowed"], "a number >= 0");
+  const auto bare = nlohmann::json::parse(format_json(make<diag::Misuse>("boom")));
+  EXPECT_TRUE(bare["file"].is_null());
+  EXPECT_TRUE(bare["line"].is_null());
+  EXPECT_TRUE(bare["pointer"].is_null());
+  EXPECT_TRUE(bare["allowed"].is_null());
+  EXPECT_EQ(bare["kind"], "internal");
+}
+
+TEST(DiagnosticTable, IdsAreUniqueAndNamesToo) {
+  std::set<int> ids;
+  std::set<std::string_view> names;
+  for (const auto& d : diagnostic_table()) {
+    EXPECT_TRUE(ids.insert(d.id).second) << d.id;
+    EXPECT_TRUE(names.insert(d.name).second) << d.name;
+    EXPECT_FALSE(d.format.empty()) << d.name;
+  }
+  EXPECT_GT(ids.size(), 50u);
 }
 
 TEST(Result, HoldsAValueOrDiagnostics) {
   Result<int> good = 4;
   ASSERT_TRUE(good.ok());
   EXPECT_EQ(*good, 4);
-  Result<int> bad = internal_error("no");
+  Result<int> bad = make<diag::Misuse>("no");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.errors().size(), 1u);
 }

@@ -103,11 +103,11 @@ TEST(LocatedJson, DuplicateKeyKeepsFirstValueAndLocatesSecond) {
   EXPECT_KEY("/a", R"("a": 1)");
   ASSERT_EQ(d.errors.size(), 2u);
   EXPECT_EQ(d.errors[0].offset, text.find(R"("a": [)"));
-  EXPECT_EQ(d.errors[0].pointer, "/a");
-  EXPECT_EQ(d.errors[0].message, "duplicate key 'a'; each key may appear once");
+  EXPECT_EQ(d.errors[0].diagnostic.pointer, "/a");
+  EXPECT_EQ(d.errors[0].diagnostic.message, "duplicate key 'a'; each key may appear once");
   // Duplicates are found inside a discarded value too.
   EXPECT_EQ(d.errors[1].offset, text.find(R"("a": 5)"));
-  EXPECT_EQ(d.errors[1].pointer, "/a/1/a");
+  EXPECT_EQ(d.errors[1].diagnostic.pointer, "/a/1/a");
 }
 
 TEST(LocatedJson, DepthIsCapped) {
@@ -119,7 +119,7 @@ TEST(LocatedJson, DepthIsCapped) {
   EXPECT_FALSE(d.complete);
   ASSERT_EQ(d.errors.size(), 1u);
   EXPECT_EQ(d.errors[0].offset, kMaxDepth);
-  EXPECT_EQ(d.errors[0].message, "nesting is too deep; at most 64 nested arrays and objects are allowed");
+  EXPECT_EQ(d.errors[0].diagnostic.message, "nesting is too deep; at most 64 nested arrays and objects are allowed");
 
   std::string hostile(1'000'000, '[');
   EXPECT_FALSE(parse_located(hostile).complete);

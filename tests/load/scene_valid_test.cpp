@@ -107,11 +107,24 @@ TEST(SceneValid, TextureBinding) {
   ASSERT_TRUE(s.material.textured());
   EXPECT_EQ(std::get<TextureColor>(s.material.color).binding, 3u);
 
-  Scene max = load_ok(R"({"camera": [0, 0, 1], "material": {"color": {"texture": 4294967295}}})");
-  EXPECT_EQ(std::get<TextureColor>(max.material.color).binding, 4294967295u);
+  Scene max = load_ok(R"({"camera": [0, 0, 1], "material": {"color": {"texture": 31}}})");
+  EXPECT_EQ(std::get<TextureColor>(max.material.color).binding, 31u);
   // An integral value written with a fraction is an integer, as in JSON Schema.
   Scene two = load_ok(R"({"camera": [0, 0, 1], "material": {"color": {"texture": 2.0}}})");
   EXPECT_EQ(std::get<TextureColor>(two.material.color).binding, 2u);
+}
+
+TEST(SceneValid, DollarSchemaIsAcceptedAndIgnored) {
+  Scene s = load_ok(R"({"$schema": "https://phongc.dev/schemas/scene.schema.json", "camera": [0, 0, 1],
+                        "material": {"diffuse": 1}})");
+  EXPECT_EQ(s.material.diffuse.value, (Rgb{1, 1, 1}));
+}
+
+TEST(SceneValid, LightListsUpToTheirLimit) {
+  std::string lights;
+  for (int i = 0; i < 256; ++i) lights += std::string(i ? "," : "") + R"({"direction": [0, 0, -1]})";
+  Scene s = load_ok(R"({"camera": [0, 0, 1], "material": {"diffuse": 1}, "directional_lights": [)" + lights + "]}");
+  EXPECT_EQ(s.directional_lights.size(), 256u);
 }
 
 TEST(SceneValid, ConstantColourWithRgbConstantIsAccepted) {

@@ -5,21 +5,27 @@ Usage: check_schema.py REPO_ROOT
 
 Every examples/*.json and tests/load/data/scene/valid/*.json must be valid
 against schemas/scene.schema.json, every tests/load/data/scene/invalid/*.json
-invalid; likewise for samples. The same files are loaded by the C++ loader
-tests (tests/load/data_files_test.cpp), so the schema and the loader agree on
-them. Also checks the schemas' own conventions: "$id", a title and a
-description on every property, and "additionalProperties": false on every
-object. Exits 77 (skipped under ctest) when python3-jsonschema is missing.
+invalid (a text that is no JSON document counts as invalid), except invalid
+files that declare a rule the schema cannot say (schema_rules.RULES);
+likewise for samples. The same files are loaded by the C++ loader tests
+(tests/load/data_files_test.cpp), and agreement.py compares the schemas with
+the loader itself on every file. Also checks the schemas' own conventions: an
+"$id" that is an https URL, a title and a description on every property, and
+"additionalProperties": false on every object. Exits 77 (skipped under ctest)
+when python3-jsonschema is missing.
 """
 import json
 import pathlib
 import sys
+import urllib.parse
 
 try:
     from jsonschema import Draft202012Validator
 except ImportError:
     print("python3-jsonschema is not installed; skipping", file=sys.stderr)
     sys.exit(77)
+
+import schema_rules
 
 
 # Subschemas under these keywords test an instance; they declare nothing.
@@ -52,20 +58,38 @@ def check(root, schema_name, valid_files, invalid_files, problems):
     schema_path = root / "schemas" / schema_name
     schema = load(schema_path)
     Draft202012Validator.check_schema(schema)
-    if "$id" not in schema:
-        problems.append(f"{schema_path}: no \"$id\"")
+    # Editors take a schema's identifier for a URL (VS Code, JetBrains: "$schema"
+    # in the document names it); it need not resolve.
+    schema_id = urllib.parse.urlsplit(schema.get("$id", ""))
+    if schema_id.scheme != "https" or not schema_id.netloc or not schema_id.path.endswith("/" + schema_name):
+        problems.append(f"{schema_path}: \"$id\" is not an https URL ending in /{schema_name}")
     walk(schema, str(schema_path) + "#", problems)
     validator = Draft202012Validator(schema)
 
     if not valid_files or not invalid_files:
         problems.append(f"{schema_name}: no files to check")
+    checked = 0
     for path in valid_files:
-        for error in validator.iter_errors(load(path)):
+        try:
+            instance = schema_rules.read_instance(path)
+        except schema_rules.NotJson as e:
+            problems.append(f"{path}: {e}")
+            continue
+        for error in validator.iter_errors(instance):
             problems.append(f"{path}: rejected by {schema_name}: /{'/'.join(map(str, error.path))}: {error.message}")
+        checked += 1
     for path in invalid_files:
-        if validator.is_valid(load(path)):
+        if schema_rules.declared_rule(path) is not None:
+            continue  # The schema cannot say the rule it breaks.
+        try:
+            instance = schema_rules.read_instance(path)
+        except schema_rules.NotJson:
+            checked += 1
+            continue
+        if validator.is_valid(instance):
             problems.append(f"{path}: accepted by {schema_name}, which should reject it")
-    return len(valid_files) + len(invalid_files)
+        checked += 1
+    return checked
 
 
 def main():

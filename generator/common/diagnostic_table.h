@@ -1,0 +1,111 @@
+// Every diagnostic phongc can emit, one line each, in the style of Slang's
+// slang-diagnostic-defs.h:
+//
+//   PHONGC_DIAGNOSTIC(id, kind, Name, "format")
+//
+// - id: stable forever; printed as P<id> ("error P1104: ..."). Never reuse or
+//   renumber one: tools and people search for them. Ranges: 10xx the text of
+//   an input file, 11xx scene and samples values, 12xx what the analysis or
+//   the run-time values refuse, 13xx the command line, 20xx outputs, 30xx the
+//   Vulkan device, 90xx phongc's own bugs.
+// - kind: Input (exit 2: nothing was written), Output (exit 1), Device
+//   (exit 1), Internal (exit 3: a phongc bug). The exit status is read from
+//   the kind (diagnostic.h exit_status), never inferred from the message.
+// - format: fmt syntax, checked at compile time against each call's
+//   arguments. A refusal ends with "; allowed: ..." where there is a rule to
+//   state; the JSON form splits `allowed` off there.
+//
+// This file is included with PHONGC_DIAGNOSTIC defined by its reader
+// (diagnostic.h); README's table is generated from it (`phongc diagnostics
+// --markdown`) and a test keeps it current.
+
+// The text of an input file.
+PHONGC_DIAGNOSTIC(1001, Input, CannotReadInput, "cannot read the file: {}")
+PHONGC_DIAGNOSTIC(1002, Input, InputTooLarge, "the file is larger than {0} bytes; allowed: at most {0} bytes")
+PHONGC_DIAGNOSTIC(1003, Input, InvalidJson, "invalid JSON: {}")
+PHONGC_DIAGNOSTIC(1004, Input, NulByte, "a NUL byte; allowed: JSON text, which never contains one")
+PHONGC_DIAGNOSTIC(1005, Input, DuplicateKey, "duplicate key '{}'; each key may appear once")
+PHONGC_DIAGNOSTIC(1006, Input, TooDeep, "nesting is too deep; at most {} nested arrays and objects are allowed")
+PHONGC_DIAGNOSTIC(1007, Input, NumberOutOfRange, "{} is out of range; allowed: a number with magnitude <= {}")
+
+// Values in a scene or samples file.
+PHONGC_DIAGNOSTIC(1101, Input, WrongType, "expected {}, got {}")
+PHONGC_DIAGNOSTIC(1102, Input, UnknownKey, "unknown key '{}'; {}allowed keys: {}")
+PHONGC_DIAGNOSTIC(1103, Input, MissingKey, "missing required key '{}'")
+PHONGC_DIAGNOSTIC(1104, Input, Negative, "{} is negative; allowed: a number >= 0")
+PHONGC_DIAGNOSTIC(1105, Input, NotFinite, "{} is not finite; allowed: a finite number")
+PHONGC_DIAGNOSTIC(1106, Input, NotFloat32, "{} does not fit in a 32-bit float; allowed: |x| <= {}")
+PHONGC_DIAGNOSTIC(1107, Input, NameTooLong, "the name has {} characters; allowed: {}")
+PHONGC_DIAGNOSTIC(1108, Input, InvalidName, "'{}' is not a valid name; allowed: {}")
+PHONGC_DIAGNOSTIC(1109, Input, NotInteger, "{} is not an integer; allowed: an integer {}..{}")
+PHONGC_DIAGNOSTIC(1110, Input, IntegerOutOfRange, "{} is out of range; allowed: an integer {}..{}")
+PHONGC_DIAGNOSTIC(1111, Input, ZeroDirection, "the direction must not be the zero vector")
+PHONGC_DIAGNOSTIC(1112, Input, ShininessRequired, "'shininess' is required when 'specular' is given")
+PHONGC_DIAGNOSTIC(1113, Input, TextureWithRgb,
+                  "a texture colour is only used with scalar ambient, diffuse and specular; here {} {} RGB")
+PHONGC_DIAGNOSTIC(1114, Input, BindingCollides,
+                  "binding {} is taken by the run-time values block (set 0, binding {}); allowed: another binding "
+                  "0..{}")
+PHONGC_DIAGNOSTIC(1115, Input, InvalidPrecision, "expected \"fp16\", \"fp32\", \"fp64\" or \"auto\", got {}")
+PHONGC_DIAGNOSTIC(1116, Input, AutoNeedsTolerance, "\"auto\" needs a \"tolerance\"; allowed: {{\"lsb8\": x}} or "
+                  "{{\"relative\": x}}, x > 0")
+PHONGC_DIAGNOSTIC(1117, Input, ToleranceKeys, "give exactly one of 'lsb8' and 'relative'")
+PHONGC_DIAGNOSTIC(1118, Input, ToleranceNotPositive, "{} is not allowed; allowed: a number > 0")
+PHONGC_DIAGNOSTIC(1119, Input, ToleranceWithoutAuto, "'tolerance' is only used with \"precision\": \"auto\"")
+PHONGC_DIAGNOSTIC(1120, Input, EmptyLightList, "a light list object needs 'count', 'values' or both")
+PHONGC_DIAGNOSTIC(1121, Input, CountMismatch, "count {} does not match the {} light(s) in 'values'")
+PHONGC_DIAGNOSTIC(1122, Input, TooManyLights, "{} lights; allowed: at most {} in one list")
+PHONGC_DIAGNOSTIC(1123, Input, TooManySamples, "{} samples; allowed: at most {}")
+PHONGC_DIAGNOSTIC(1124, Input, ShininessTooLarge, "shininess {} does not fit in {}; allowed: at most {}")
+
+// What the analysis, the uber-shader or the run-time values refuse.
+PHONGC_DIAGNOSTIC(1201, Input, ConstantOverflow,
+                  "{} = {} does not fit in a 32-bit float shader constant; allowed: at most {:.9g}")
+PHONGC_DIAGNOSTIC(1202, Input, VectorOverflow, "{} does not fit in a 32-bit float; allowed: magnitude <= {:.9g}")
+PHONGC_DIAGNOSTIC(1203, Input, LightingOverflow,
+                  "the lighting can reach {} here, beyond fp32's {:.9g}: lower the intensities")
+PHONGC_DIAGNOSTIC(1204, Input, UberTooSmall, "{} {} exceed the uber-shader's {}; allowed: at most {} (or raise --uber-{})")
+PHONGC_DIAGNOSTIC(1205, Input, NoTierMeetsTolerance, "no tier meets {}: {}")
+PHONGC_DIAGNOSTIC(1206, Input, ValuesMaterialMismatch, "the shader was built {} a material '{}'")
+PHONGC_DIAGNOSTIC(1207, Input, ValuesKindMismatch, "the shader was built for {} '{}'")
+PHONGC_DIAGNOSTIC(1208, Input, ValuesCountMismatch, "the shader was built for {} {}, these values have {}")
+PHONGC_DIAGNOSTIC(1209, Input, ValuesTextureMismatch, "the shader was built {} a texture colour")
+PHONGC_DIAGNOSTIC(1210, Input, ValuesForBakedShader, "the shader was built with every value baked in; it takes no values")
+PHONGC_DIAGNOSTIC(1211, Input, ValuesNeeded, "the scene gives only light counts: running it needs values (--values)")
+
+// The command line.
+PHONGC_DIAGNOSTIC(1301, Input, Usage, "{}")
+PHONGC_DIAGNOSTIC(1302, Input, OutputIsInput, "'{}' is an input of this command; allowed: an output path that is not "
+                  "an input")
+PHONGC_DIAGNOSTIC(1303, Input, OutputTwice, "'{}' is given as {} and as {}; allowed: each output its own path")
+PHONGC_DIAGNOSTIC(1304, Input, OutputIsDirectory, "'{}' is a directory; allowed: a file path")
+PHONGC_DIAGNOSTIC(1305, Input, UnwritableDepfilePath,
+                  "'{}' cannot be written in a depfile; allowed: a path without newlines or ':' (which no escape "
+                  "spells for both Make and Ninja)")
+PHONGC_DIAGNOSTIC(1306, Input, UberLimitTooLarge,
+                  "--uber-{} {} needs a {}-byte values block; allowed: at most {} lights ({} bytes, Vulkan's minimum "
+                  "maxUniformBufferRange)")
+PHONGC_DIAGNOSTIC(1307, Input, UnsupportedOutputKind,
+                  "'{}' is {}; allowed: a regular file (or a symlink to one), a character device, a FIFO or - (stdout)")
+
+// Writing outputs.
+PHONGC_DIAGNOSTIC(2001, Output, CannotWrite, "cannot write '{}': {}")
+
+// The Vulkan device.
+PHONGC_DIAGNOSTIC(3001, Device, NoVulkanLoader, "cannot load the Vulkan loader{}; install libvulkan1 and "
+                  "mesa-vulkan-drivers")
+PHONGC_DIAGNOSTIC(3002, Device, NoDevice, "{}")
+PHONGC_DIAGNOSTIC(3003, Device, MissingFeature, "the shader needs {} (SPIR-V capability {}), which \"{}\" {}")
+PHONGC_DIAGNOSTIC(3004, Device, DeviceLimit, "{}")
+PHONGC_DIAGNOSTIC(3005, Device, VulkanCallFailed, "{}")
+PHONGC_DIAGNOSTIC(3006, Device, RunnerBroken, "the Vulkan runner is unusable after an earlier failure: {}")
+
+// phongc's own bugs: please report them.
+PHONGC_DIAGNOSTIC(9001, Internal, GlslDoesNotCompile, "generated GLSL does not compile (a phongc bug):\n{}")
+PHONGC_DIAGNOSTIC(9002, Internal, GlslDoesNotLink, "generated GLSL does not link (a phongc bug):\n{}")
+PHONGC_DIAGNOSTIC(9003, Internal, InvalidSpirv, "{} is not valid SPIR-V (a phongc bug):\n{}")
+PHONGC_DIAGNOSTIC(9004, Internal, OptimiserFailed, "spirv-opt failed (a phongc bug):\n{}")
+PHONGC_DIAGNOSTIC(9005, Internal, TemplateFailed, "{} (a phongc bug): {}")
+PHONGC_DIAGNOSTIC(9006, Internal, ProbeSpirvInvalid, "invalid probe SPIR-V: {}")
+PHONGC_DIAGNOSTIC(9007, Internal, ValuesDoNotFit, "{}")
+PHONGC_DIAGNOSTIC(9008, Internal, Misuse, "{}")
