@@ -23,3 +23,8 @@ done
 "$phongc" build "$root/examples/studio.json" --uber --stage frag -o "$out/uber.frag.spv" --glsl "$out/uber.frag" \
   --header "$out/uber.values.h" --reflection "$out/uber.values.json"
 "$phongc" build "$root/examples/studio.json" --uber --stage comp -o "$out/uber.comp.spv" --glsl "$out/uber.comp"
+# README's diagnostics table (checked by the readme_diagnostics test), only
+# when generating into the tree itself (the golden test generates elsewhere).
+if [ "$out" = "$root/generated" ]; then
+  cmake -DPHONGC="$phongc" -DREADME="$root/README.md" -DMODE=update -P "$root/tests/integration/readme_diagnostics.cmake"
+fi

@@ -1,6 +1,6 @@
 # Integration: real shaders on the Vulkan device (lavapipe in CI), through the
 # library and through the phongc executable.
-phongc_test(test_integration SOURCES examples_test.cpp cli_test.cpp specialisation_test.cpp runtime_values_test.cpp choose_test.cpp random_scenes_test.cpp
+phongc_test(test_integration SOURCES examples_test.cpp cli_test.cpp cli_outputs_test.cpp specialisation_test.cpp runtime_values_test.cpp choose_test.cpp random_scenes_test.cpp
   LIBS phongc_load phongc_pipeline nlohmann_json::nlohmann_json)
 target_include_directories(test_integration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_integration phongc)
@@ -14,3 +14,8 @@ add_test(NAME golden_generated
 find_program(SPIRV_VAL spirv-val REQUIRED)
 add_test(NAME spirv_val_generated
   COMMAND sh -c "set -e; n=0; for f in '${PROJECT_SOURCE_DIR}'/generated/*.spv; do '${SPIRV_VAL}' --target-env vulkan1.1 \"$f\"; n=$((n+1)); done; echo \"spirv-val accepted $n modules\"; [ $n -gt 0 ]")
+
+# README's diagnostics table is the table in the code.
+add_test(NAME readme_diagnostics
+  COMMAND ${CMAKE_COMMAND} -DPHONGC=$<TARGET_FILE:phongc> -DREADME=${PROJECT_SOURCE_DIR}/README.md -DMODE=check
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_diagnostics.cmake)

@@ -661,6 +661,10 @@ TEST_F(RunTest, CapabilityTheDeviceLacksIsAClearError) {
   ASSERT_FALSE(colors.ok());
   EXPECT_EQ(errors_of(colors).find("invalid probe SPIR-V"), std::string::npos) << errors_of(colors);
   EXPECT_NE(errors_of(colors).find(expected), std::string::npos) << errors_of(colors);
+  // A device's lack is the device's kind: exit 1, never "a phongc bug" (3).
+  EXPECT_EQ(colors.errors()[0].id, diag::MissingFeature::def.id);
+  EXPECT_EQ(colors.errors()[0].kind, DiagnosticKind::Device);
+  EXPECT_EQ(exit_status(colors.errors()), 1);
   auto timed = runner_->time_dispatches(spirv, samples, {}, 0, 1);
   ASSERT_FALSE(timed.ok());
   EXPECT_NE(errors_of(timed).find(expected), std::string::npos) << errors_of(timed);
