@@ -1,14 +1,17 @@
 include(GoogleTest)
 
 # phongc_test(NAME SOURCES... LIBS ...): one GoogleTest executable, tests
-# registered one by one with ctest.
+# registered one by one with ctest. Every test that touches the Vulkan device
+# runs under the Khronos validation layer (PHONGC_VALIDATION=1, which the
+# runner and the phongc processes the tests start read): a call the layer
+# reports as invalid fails the test.
 function(phongc_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     PHONGC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PHONGC_BINARY="$<TARGET_FILE:phongc>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHONGC_VALIDATION=1")
 endfunction()
 
 add_subdirectory(common)
@@ -25,3 +28,4 @@ add_subdirectory(report)
 add_subdirectory(bound)
 add_subdirectory(hard_cases)
 add_subdirectory(schema)
+add_subdirectory(fuzz)

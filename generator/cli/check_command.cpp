@@ -14,7 +14,7 @@ namespace {
 
 struct CheckArguments {
   std::vector<std::string> scenes;
-  std::string device;
+  DeviceFlags device;
   BuildFlags flags;
 };
 
@@ -48,12 +48,14 @@ int check_one(const std::string& path, ProbeRunner& runner, const BuildFlags& fl
 }
 
 int check(const CheckArguments& args) {
-  auto runner = ProbeRunner::open(args.device);
+  auto runner = args.device.open();
   if (!runner) return fail(runner.errors());
-  fmt::print("device: {}\n", (*runner)->device_name());
+  fmt::print("device: {}{}\n", (*runner)->device_name(),
+             (*runner)->validating() ? " (under VK_LAYER_KHRONOS_validation)" : "");
   int worst = kSuccess, passed = 0;
   for (const auto& path : args.scenes) {
     const int status = check_one(path, **runner, args.flags);
+    report_validation_warnings(**runner);
     if (status == kSuccess) ++passed;
     worst = std::max(worst, status);
   }
@@ -67,7 +69,7 @@ void add_check_command(CLI::App& app, int& status) {
   auto args = std::make_shared<CheckArguments>();
   CLI::App* command = app.add_subcommand("check", "Validate and run every scene on Vulkan against the reference");
   command->add_option("scenes", args->scenes, "Scene files (JSON)")->required();
-  command->add_option("--device", args->device, "Use the first Vulkan device whose name contains this");
+  args->device.add_to(*command);
   args->flags.add_to(*command);
   command->callback([args, &status] { status = check(*args); });
 }

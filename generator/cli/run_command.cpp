@@ -16,7 +16,7 @@ struct RunArguments {
   std::string scene;
   std::string samples;
   std::string values;
-  std::string device;
+  DeviceFlags device;
   BuildFlags flags;
 };
 
@@ -47,9 +47,10 @@ int run(const RunArguments& args) {
   auto plan = plan_for(*scene, args.flags);
   if (!plan) return fail(plan.errors());
 
-  auto runner = ProbeRunner::open(args.device);
+  auto runner = args.device.open();
   if (!runner) return fail(runner.errors());
   auto result = verify(*scene, *plan, samples->samples, **runner, args.flags.options());
+  report_validation_warnings(**runner);
   if (!result) return fail(result.errors());
   nlohmann::json out;
   out["device"] = (*runner)->device_name();
@@ -71,7 +72,7 @@ void add_run_command(CLI::App& app, int& status) {
   command->add_option("--samples", args->samples, "Samples file (JSON)")->required();
   command->add_option("--values", args->values,
                       "Run-time values: a scene file whose values fill the block (the scene's own by default)");
-  command->add_option("--device", args->device, "Use the first Vulkan device whose name contains this");
+  args->device.add_to(*command);
   args->flags.add_to(*command);
   command->callback([args, &status] { status = run(*args); });
 }

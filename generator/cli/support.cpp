@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <set>
 
 #include "common/limits.h"
 #include "load/load.h"
@@ -76,6 +77,25 @@ Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags) {
   options.normalize = flags.normalize == "plain" ? NormalizeForm::Plain : NormalizeForm::Scaled;
   options.sum = flags.sum == "compensated" ? SumForm::Compensated : SumForm::Plain;
   return analyse(scene, options);
+}
+
+void DeviceFlags::add_to(CLI::App& command) {
+  command.add_option("--device", device, "Use the first Vulkan device whose name contains this");
+  command.add_flag("--validation", validation,
+                   "Run under the Khronos validation layer (with synchronisation validation and best practices): "
+                   "any error it reports fails the run; also PHONGC_VALIDATION=1");
+}
+
+Result<std::unique_ptr<ProbeRunner>> DeviceFlags::open() const {
+  // Without the flag the environment decides (the runner reads PHONGC_VALIDATION).
+  return ProbeRunner::open(device, validation ? std::optional<bool>(true) : std::nullopt);
+}
+
+void report_validation_warnings(ProbeRunner& runner) {
+  // Once per message ID in the process: the same advice for every scene says nothing new.
+  static std::set<std::string> seen;
+  for (const auto& w : runner.take_validation_warnings())
+    if (seen.insert(w.substr(0, w.find(':'))).second) std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
 CLI::Option* add_scene_argument(CLI::App& command, std::string& path) {

@@ -34,6 +34,16 @@ struct BuildFlags;
 // uber-shader's, if the scene fits it.
 Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags);
 
+// --device and --validation, shared by the commands that run shaders.
+struct DeviceFlags {
+  std::string device;
+  bool validation = false;  // Or PHONGC_VALIDATION=1 in the environment.
+  void add_to(CLI::App& command);
+  Result<std::unique_ptr<ProbeRunner>> open() const;
+};
+// Prints the validation layer's warnings (best practices), once each.
+void report_validation_warnings(ProbeRunner& runner);
+
 // The positional SCENE.json argument every subcommand takes.
 CLI::Option* add_scene_argument(CLI::App& command, std::string& path);
 

@@ -99,6 +99,9 @@ PHONGC_DIAGNOSTIC(3003, Device, MissingFeature, "the shader needs {} (SPIR-V cap
 PHONGC_DIAGNOSTIC(3004, Device, DeviceLimit, "{}")
 PHONGC_DIAGNOSTIC(3005, Device, VulkanCallFailed, "{}")
 PHONGC_DIAGNOSTIC(3006, Device, RunnerBroken, "the Vulkan runner is unusable after an earlier failure: {}")
+PHONGC_DIAGNOSTIC(3007, Device, ValidationUnavailable,
+                  "validation needs {}, which the Vulkan loader does not find; install vulkan-validationlayers")
+PHONGC_DIAGNOSTIC(3008, Device, ValidationError, "the Vulkan validation layer reports {}")
 
 // phongc's own bugs: please report them.
 PHONGC_DIAGNOSTIC(9001, Internal, GlslDoesNotCompile, "generated GLSL does not compile (a phongc bug):\n{}")

@@ -15,6 +15,7 @@
 
 #include "common/probe_abi.h"
 #include "run/spirv_check.h"
+#include "run/validation.h"
 
 namespace phongc {
 namespace {
@@ -142,7 +143,11 @@ struct PreparedProbe {
 // before the instance, the instance before the loader).
 struct ProbeRunner::Impl {
   vk::raii::Context context;  // Loads libvulkan; throws if it is missing.
+  // With validation: what the layer reports (the messenger's user data, so
+  // it is created before and outlives the instance).
+  std::unique_ptr<run_detail::ValidationLog> validation;
   vk::raii::Instance instance{nullptr};
+  vk::raii::DebugUtilsMessengerEXT messenger{nullptr};
   vk::raii::PhysicalDevice physical_device{nullptr};
   std::string device_name;
   vk::PhysicalDeviceLimits limits;
@@ -193,7 +198,7 @@ struct ProbeRunner::Impl {
     }
   }
 
-  void open(const std::string& filter);
+  void open(const std::string& filter, const std::optional<run_detail::ValidationSetup>& validation_setup);
   void ensure_capacity(std::uint32_t count, ColorFormat format);
   void upload_values(const std::vector<std::byte>& values);
   // Checks what a dispatch of `spirv` over `samples` with `values` needs.
@@ -211,7 +216,8 @@ struct ProbeRunner::Impl {
   std::vector<std::array<double, 3>> read_colors(std::uint32_t count, ColorFormat format) const;
 };
 
-void ProbeRunner::Impl::open(const std::string& filter) {
+void ProbeRunner::Impl::open(const std::string& filter,
+                             const std::optional<run_detail::ValidationSetup>& validation_setup) {
   // Instance: Vulkan 1.1 at least, up to what the loader and these headers know.
   if (context.getDispatcher()->vkEnumerateInstanceVersion == nullptr) {
     throw std::runtime_error("the Vulkan loader only supports Vulkan 1.0; phongc needs a 1.1 loader");
@@ -239,8 +245,25 @@ void ProbeRunner::Impl::open(const std::string& filter) {
   }
   const vk::ApplicationInfo app_info("phongc", VK_MAKE_API_VERSION(0, 0, 1, 0), "phongc",
                                      VK_MAKE_API_VERSION(0, 0, 1, 0), api_version);
+  vk::InstanceCreateInfo instance_info(instance_flags, &app_info, {}, enabled_instance_extensions);
+  // With validation: the layer, the messenger (chained, so instance creation
+  // is checked too) and the validation features.
+  vk::DebugUtilsMessengerCreateInfoEXT messenger_info;
+  vk::ValidationFeaturesEXT validation_features;
+  if (validation_setup) {
+    validation = std::make_unique<run_detail::ValidationLog>();
+    enabled_instance_extensions.insert(enabled_instance_extensions.end(), validation_setup->extensions.begin(),
+                                       validation_setup->extensions.end());
+    instance_info.setPEnabledExtensionNames(enabled_instance_extensions);
+    instance_info.setPEnabledLayerNames(validation_setup->layers);
+    messenger_info = run_detail::messenger_info(*validation);
+    validation_features.setEnabledValidationFeatures(validation_setup->enables);
+    validation_features.pNext = &messenger_info;
+    instance_info.pNext = &validation_features;
+  }
   try {
-    instance = vk::raii::Instance(context, vk::InstanceCreateInfo(instance_flags, &app_info, {}, enabled_instance_extensions));
+    instance = vk::raii::Instance(context, instance_info);
+    if (validation) messenger = vk::raii::DebugUtilsMessengerEXT(instance, messenger_info);
   } catch (const vk::SystemError& e) {
     // The loader's answer when it finds no driver at all.
     if (result_of(e) == vk::Result::eErrorIncompatibleDriver) throw VulkanFailure(kNoDevice, result_of(e));
@@ -707,7 +730,8 @@ ProbeRunner::~ProbeRunner() = default;
 
 const std::string& ProbeRunner::device_name() const { return impl_->device_name; }
 
-Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open(const std::string& device_filter) {
+Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open(const std::string& device_filter,
+                                                      std::optional<bool> validation) {
   std::unique_ptr<Impl> impl;
   try {
     impl = std::make_unique<Impl>();
@@ -716,14 +740,28 @@ Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open(const std::string& device
   } catch (...) {
     return make<diag::NoVulkanLoader>("");
   }
+  std::optional<run_detail::ValidationSetup> setup;
+  if (run_detail::validation_wanted(validation)) {
+    auto found = run_detail::validation_setup(impl->context);
+    if (!found) return found.errors();
+    setup = std::move(*found);
+  }
   try {
-    impl->open(device_filter);
+    impl->open(device_filter, setup);
   } catch (const std::exception& e) {
     return make<diag::NoDevice>(e.what());
   } catch (...) {
     return make<diag::NoDevice>("opening the Vulkan device failed with an unknown exception");
   }
+  if (impl->validation)
+    if (auto errors = run_detail::validation_errors(*impl->validation); !errors.empty()) return errors;
   return std::unique_ptr<ProbeRunner>(new ProbeRunner(std::move(impl)));
+}
+
+bool ProbeRunner::validating() const { return impl_->validation != nullptr; }
+
+std::vector<std::string> ProbeRunner::take_validation_warnings() {
+  return impl_->validation ? impl_->validation->take_warnings() : std::vector<std::string>{};
 }
 
 namespace {
@@ -733,7 +771,11 @@ namespace {
 template <class T, class Impl, class F>
 Result<T> guarded(Impl& impl, const char* what, F&& f) {
   try {
-    return std::forward<F>(f)();
+    Result<T> result = std::forward<F>(f)();
+    // Whatever the driver did, a call the layer reports as invalid fails.
+    if (impl.validation)
+      if (auto errors = run_detail::validation_errors(*impl.validation); !errors.empty()) return errors;
+    return result;
   } catch (const VulkanFailure& e) {
     if (e.result == vk::Result::eErrorDeviceLost) impl.broken = e.what();
     return make<diag::VulkanCallFailed>(e.what());

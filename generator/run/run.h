@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,13 +23,24 @@ class ProbeRunner {
   // that the device offers. An empty `device_filter` picks the first physical
   // device; otherwise the first whose name contains `device_filter`. Kept open
   // for many runs: device creation is the expensive part.
-  static Result<std::unique_ptr<ProbeRunner>> open(const std::string& device_filter = {});
+  //
+  // With `validation` (by default: when PHONGC_VALIDATION is 1), the Khronos
+  // validation layer checks every call, with synchronisation validation and
+  // best practices: an error it reports fails the open() or run() it happened
+  // in, with its VUID; warnings are kept for take_validation_warnings(). A
+  // missing layer is an error, never a run without it.
+  static Result<std::unique_ptr<ProbeRunner>> open(const std::string& device_filter = {},
+                                                   std::optional<bool> validation = std::nullopt);
   ~ProbeRunner();
   ProbeRunner(const ProbeRunner&) = delete;
   ProbeRunner& operator=(const ProbeRunner&) = delete;
 
   // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   const std::string& device_name() const;
+
+  bool validating() const;
+  // The layer's warnings (best practices, performance) since the last call.
+  std::vector<std::string> take_validation_warnings();
 
   // Runs `spirv` (a compute shader following probe_abi) over `samples`;
   // returns one rgb colour per sample, in order. `values` is the std140 block

@@ -138,6 +138,20 @@ TEST_F(CliOutputs, EveryKindGivesItsExitStatus) {
   EXPECT_NE(unknown.err.find("build|run|check|explain|diagnostics"), std::string::npos) << unknown.err;
 }
 
+TEST_F(CliOutputs, ValidationWithoutTheLayerIsAnErrorNotASilentRun) {
+  auto checked = phongc("check " + example("studio") + " --validation");
+  EXPECT_EQ(checked.status, 0) << checked.err;
+  EXPECT_NE(checked.out.find("(under VK_LAYER_KHRONOS_validation)"), std::string::npos) << checked.out;
+  // The loader searches only VK_LAYER_PATH for explicit layers when it is set.
+  auto missing = phongc("check " + example("studio") + " --validation", "VK_LAYER_PATH=" + dir_.string());
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.err.find("error P3007: validation needs VK_LAYER_KHRONOS_validation"), std::string::npos)
+      << missing.err;
+  EXPECT_EQ(missing.out.find("PASS"), std::string::npos) << missing.out;
+  auto environment = phongc("check " + example("studio"), "PHONGC_VALIDATION=1 VK_LAYER_PATH=" + dir_.string());
+  EXPECT_EQ(environment.status, 1) << environment.out;
+}
+
 TEST_F(CliOutputs, LimitsAreLocatedInputErrors) {
   auto negative = phongc(build("-o x.spv --uber --uber-point -1"));
   EXPECT_EQ(negative.status, 2) << negative.err;

@@ -647,6 +647,34 @@ std::vector<std::uint32_t> with_capability(std::vector<std::uint32_t> spirv, std
   return spirv;
 }
 
+// A pipeline lavapipe runs without a word, but the specification forbids:
+// the shader's push constants (36 bytes) exceed the layout's range (probe_abi:
+// 4 bytes). spirv_check does not look at push constants, so only the
+// validation layer can catch it, and the run must fail naming the VUID.
+TEST(RunValidation, ABrokenPipelineFailsWithItsVuid) {
+  auto opened = ProbeRunner::open("", /*validation=*/true);
+  ASSERT_TRUE(opened.ok()) << phongc::format(opened.errors());
+  ASSERT_TRUE((*opened)->validating());
+  std::string glsl = probe(kLinearBody + "\n  c.x += float(pc.extra[i % 8u]);");
+  const std::string push = "layout(push_constant) uniform Push { uint count; } pc;\n";
+  glsl.replace(glsl.find(push), push.size(), "layout(push_constant) uniform Push { uint count; uint extra[8]; } pc;\n");
+  const auto spirv = compile(glsl);
+  const std::vector<Sample> samples{{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}};
+  auto colors = (*opened)->run(spirv, samples);
+  ASSERT_FALSE(colors.ok());
+  EXPECT_EQ(colors.errors()[0].id, diag::ValidationError::def.id);
+  EXPECT_EQ(exit_status(colors.errors()), 1);
+  EXPECT_NE(errors_of(colors).find("VUID-VkComputePipelineCreateInfo-layout-"), std::string::npos)
+      << errors_of(colors);
+  // The same runner goes on: a valid probe runs clean afterwards.
+  auto fine = (*opened)->run(compile(probe(kLinearBody)), samples);
+  EXPECT_TRUE(fine.ok()) << errors_of(fine);
+  // Without validation, lavapipe runs the broken one: what the layer is for.
+  auto unchecked = ProbeRunner::open("", /*validation=*/false);
+  ASSERT_TRUE(unchecked.ok());
+  EXPECT_TRUE((*unchecked)->run(spirv, samples).ok());
+}
+
 TEST_F(RunTest, CapabilityTheDeviceLacksIsAClearError) {
   // lavapipe offers every feature of run_detail::Feature but storageInputOutput16
   // (capability 4436, core SPIR-V from 1.3), so a compute probe declaring it

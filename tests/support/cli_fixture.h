@@ -39,10 +39,12 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // Runs phongc with `args` (already shell-quoted where needed).
-  Outcome phongc(const std::string& args) const {
+  // Runs phongc with `args` (already shell-quoted where needed), with
+  // `environment` ("NAME=value ...") added to the test's own.
+  Outcome phongc(const std::string& args, const std::string& environment = "") const {
     const fs::path err = dir_ / "stderr.txt";
-    const std::string command = std::string(PHONGC_BINARY) + " " + args + " 2>" + err.string();
+    const std::string command = (environment.empty() ? "" : "env " + environment + " ") + std::string(PHONGC_BINARY) +
+                                " " + args + " 2>" + err.string();
     Outcome o;
     FILE* pipe = ::popen(command.c_str(), "r");
     char buffer[4096];

@@ -9,6 +9,7 @@
 namespace phongc::test {
 
 inline ProbeRunner& runner() {
+  // Validated when ctest says so (PHONGC_VALIDATION=1, tests/CMakeLists.txt).
   static auto opened = ProbeRunner::open();
   if (!opened) {
     ADD_FAILURE() << format(opened.errors());
