@@ -11,6 +11,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev libfmt-dev libkainjow-mustache-dev
   libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libpng-dev
   python3 python3-jsonschema
+  vulkan-validationlayers
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -61,6 +61,11 @@ bool Checker::object(const json& value, const std::string& pointer, std::string_
   return true;
 }
 
+void Checker::schema_reference(const json& root) {
+  if (const json* v = member(root, "$schema"); v != nullptr && !v->is_string())
+    error<diag::WrongType>("/$schema", "a string (the schema's URI)", kind(*v));
+}
+
 bool Checker::array(const json& value, const std::string& pointer, std::string_view what) {
   if (value.is_array()) return true;
   error<diag::WrongType>(pointer, what, kind(value));

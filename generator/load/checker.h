@@ -41,6 +41,9 @@ class Checker {
   // `required` ones; `what` names it in the type error ("a light object").
   bool object(const nlohmann::json& value, const std::string& pointer, std::string_view what,
               std::vector<std::string_view> allowed, const std::vector<std::string_view>& required);
+  // A top-level "$schema" tells an editor which schema to check the file
+  // with; phongc has its own rules and only requires it to be a string.
+  void schema_reference(const nlohmann::json& root);
   // `what` as in object(): "an array of point lights".
   bool array(const nlohmann::json& value, const std::string& pointer, std::string_view what);
 

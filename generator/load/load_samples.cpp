@@ -51,7 +51,8 @@ Result<SampleSet> load_samples(std::string_view text, const std::string& file_na
 
   SampleSet set;
   const json& root = document.root;
-  if (c.object(root, "", "a samples object", {"camera", "samples"}, {"samples"})) {
+  if (c.object(root, "", "a samples object", {"$schema", "camera", "samples"}, {"samples"})) {
+    c.schema_reference(root);
     if (const json* v = member(root, "camera"))
       if (auto camera = c.triple(*v, "/camera", Bound::any, "[x, y, z]")) set.camera = *camera;
     if (const json* v = member(root, "samples")) read_samples(c, *v, set);

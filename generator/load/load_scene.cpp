@@ -293,10 +293,7 @@ Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
                {"$schema", "name", "ambient", "camera", "material", "directional_lights", "point_lights", "runtime",
                 "precision", "tolerance"},
                {"camera", "material"})) {
-    // "$schema" tells an editor which schema to check the file with; phongc
-    // has its own rules and only requires it to be the string it must be.
-    if (const json* v = member(root, "$schema"); v != nullptr && !v->is_string())
-      c.error<diag::WrongType>("/$schema", "a string (the schema's URI)", load::kind(*v));
+    c.schema_reference(root);
     if (const json* v = member(root, "name")) read_name(c, *v, scene);
     read_rgb(c, root, "", "ambient", scene.ambient);
     read_vec3(c, root, "", "camera", scene.camera);

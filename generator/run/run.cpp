@@ -14,6 +14,7 @@
 #include <vulkan/vulkan_raii.hpp>
 
 #include "common/probe_abi.h"
+#include "run/keep_loaded.h"
 #include "run/spirv_check.h"
 #include "run/validation.h"
 
@@ -753,6 +754,7 @@ Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open(const std::string& device
   } catch (...) {
     return make<diag::NoDevice>("opening the Vulkan device failed with an unknown exception");
   }
+  run_detail::keep_driver_libraries_loaded();
   if (impl->validation)
     if (auto errors = run_detail::validation_errors(*impl->validation); !errors.empty()) return errors;
   return std::unique_ptr<ProbeRunner>(new ProbeRunner(std::move(impl)));

@@ -27,8 +27,14 @@ template <class T>
 bool accepted(const Result<T>& result, const char* stage) {
   if (result.ok()) return true;
   if (result.errors().empty()) finding(stage);
-  for (const Diagnostic& d : result.errors())
+  for (const Diagnostic& d : result.errors()) {
     if (d.message.empty()) finding(stage, result.errors());
+    // Loading and analysing judge the input: their refusals are the input's
+    // kind (exit 2), never an internal error (exit 3) or a device's.
+    if (d.kind != DiagnosticKind::Input) finding("a refusal that is not of kind input", result.errors());
+    // A refusal that names a value also says where it stands.
+    if (d.pointer && d.location.line == 0) finding("a refusal with a pointer but no line:column", result.errors());
+  }
   (void)format(result.errors());  // What the CLI prints.
   return false;
 }

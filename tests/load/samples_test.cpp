@@ -55,7 +55,7 @@ TEST(SamplesInvalid, Structure) {
             "p.json:1:14: error P1103: /samples/0: missing required key 'normal'\n");
   EXPECT_EQ(errors(R"({"sample": []})"),
             "p.json:1:1: error P1103: (root): missing required key 'samples'\n"
-            "p.json:1:2: error P1102: /sample: unknown key 'sample'; did you mean 'samples'? allowed keys: camera, samples\n");
+            "p.json:1:2: error P1102: /sample: unknown key 'sample'; did you mean 'samples'? allowed keys: $schema, camera, samples\n");
   EXPECT_EQ(errors(R"({"samples": [{"position": [0, 0, 0], "normal": [0, 0, 1], "colour": [1, 1, 1]}]})"),
             "p.json:1:59: error P1102: /samples/0/colour: unknown key 'colour'; did you mean 'color'? "
             "allowed keys: color, normal, position\n");
