@@ -13,6 +13,7 @@ packages=(
   python3 python3-jsonschema
   vulkan-validationlayers
   clang libclang-rt-14-dev
+  spirv-headers spirv-cross
 )
 missing=()
 for p in "${packages[@]}"; do

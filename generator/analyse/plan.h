@@ -119,6 +119,10 @@ struct Plan {
   std::vector<Decision> decisions;
 
   bool needs_view() const;  // Some specular term needs V.
+  // The shaders take a texel: the fragment shader samples the colour texture
+  // at the uv the vertex shader passes on (Texture, and the uber-shader's
+  // Flagged, whose flags may ask for it); the probe reads it from the sample.
+  bool takes_texel() const { return color_source == ColorSource::Texture || color_source == ColorSource::Flagged; }
 };
 
 // Choices a user (or a benchmark) may force; the defaults are the analysis's.

@@ -1,4 +1,4 @@
-// phongc build SCENE.json -o OUT.spv [--glsl OUT.glsl] [--stage frag|comp] [-O...] [-MD] [-MF FILE]
+// phongc build SCENE.json -o OUT.spv [--glsl OUT.glsl] [--stage frag|vert|comp] [-O...] [-MD] [-MF FILE]
 #include <fmt/format.h>
 
 #include <memory>
@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/support.h"
 #include "common/atomic_output.h"
+#include "emit/reflection.h"
 #include "emit/values_header.h"
 #include "load/load.h"
 #include "load/printable.h"
@@ -50,13 +51,15 @@ int build(const BuildArguments& args) {
   if (!scene) return fail(scene.errors());
   auto plan = plan_for(*scene, args.flags);
   if (!plan) return fail(plan.errors());
-  const ShaderStage stage = args.stage == "comp" ? ShaderStage::Compute : ShaderStage::Fragment;
+  const ShaderStage stage = args.stage == "comp"   ? ShaderStage::Compute
+                           : args.stage == "vert" ? ShaderStage::Vertex
+                                                  : ShaderStage::Fragment;
   auto shader = build_shader(*plan, stage, args.flags.options());
   if (!shader) return fail(shader.errors());
   std::vector<OutputFile> outputs{{args.output, bytes_of(shader->spirv), "-o"}};
   if (!args.glsl.empty()) outputs.push_back({args.glsl, shader->glsl, "--glsl"});
   if (!args.header.empty()) outputs.push_back({args.header, emit_values_header(*plan), "--header"});
-  if (!args.reflection.empty()) outputs.push_back({args.reflection, emit_values_reflection(*plan), "--reflection"});
+  if (!args.reflection.empty()) outputs.push_back({args.reflection, emit_reflection(*plan, stage), "--reflection"});
   if (args.depfile || !args.depfile_path.empty()) {
     // The shader depends on the scene alone: templates are compiled into phongc.
     const std::string path = args.depfile_path.empty() ? args.output + ".d" : args.depfile_path;
@@ -77,11 +80,13 @@ void add_build_command(CLI::App& app, int& status) {
   add_scene_argument(*command, args->scene);
   command->add_option("-o,--output", args->output, "SPIR-V output file")->required();
   command->add_option("--glsl", args->glsl, "Also write the generated GLSL here");
-  command->add_option("--stage", args->stage, "Which shader: frag (default) or comp (the probe)")
-      ->check(CLI::IsMember({"frag", "comp"}))
+  command->add_option("--stage", args->stage,
+                      "Which shader: frag (default), vert (the vertex shader that feeds it) or comp (the probe)")
+      ->check(CLI::IsMember({"frag", "vert", "comp"}))
       ->capture_default_str();
   command->add_option("--header", args->header, "Also write the C++ header of the run-time values block");
-  command->add_option("--reflection", args->reflection, "Also write the run-time values block's layout as JSON");
+  command->add_option("--reflection", args->reflection,
+                      "Also write the module's reflection as JSON: descriptors, values block, stage interface");
   command->add_flag("--MD", args->depfile, "Write a Make depfile to OUTPUT.d (or -MF)");
   command->add_option("--MF", args->depfile_path, "Depfile path (implies -MD)");
   args->flags.add_to(*command);

@@ -30,9 +30,9 @@ int check_one(const std::string& path, ProbeRunner& runner, const BuildFlags& fl
   if (!scene) return failed(scene.errors());
   auto plan = plan_for(*scene, flags);
   if (!plan) return failed(plan.errors());
-  // The fragment shader is not run (the probe runs the same function), but it
-  // must compile and validate like the probe.
-  if (auto fragment = build_shader(*plan, ShaderStage::Fragment, options); !fragment) return failed(fragment.errors());
+  // The vertex and fragment shaders are not run (the probe runs the same
+  // function), but they must compile, link with each other and validate.
+  if (auto graphics = build_graphics_shaders(*plan, options); !graphics) return failed(graphics.errors());
   auto result = verify(*scene, *plan, sample_spread(*scene), runner, options);
   if (!result) return failed(result.errors());
   const Comparison& c = result->comparison;

@@ -3,6 +3,9 @@
 // both include this header, so neither restates the other's layout.
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
+
+#include "common/shader_interface.h"
 
 namespace phongc::probe_abi {
 
@@ -14,8 +17,14 @@ inline constexpr std::uint32_t kSamplesBinding = 0;  // readonly: SampleRecord[c
 inline constexpr std::uint32_t kColorsBinding = 1;   // writeonly: colours[count], see ColorFormat
 // Uniform buffer (std140) with the scene's run-time values, for shaders built
 // with values at run time (and the uber-shader); unused by fully baked ones.
-// The same set and binding in the fragment shader.
-inline constexpr std::uint32_t kValuesBinding = 2;
+// The same set and binding as the fragment shader's (shader_interface.h).
+inline constexpr std::uint32_t kValuesBinding = shader_interface::kValuesBinding;
+static_assert(shader_interface::kMaterialSet == 0, "the probe's one set is the fragment shader's set 0");
+
+// The GLSL block names the probe declares (and the reflection reports).
+inline constexpr std::string_view kSamplesBlockName = "Samples";
+inline constexpr std::string_view kColorsBlockName = "Colors";
+inline constexpr std::string_view kPushConstantsName = "Probe";
 
 // What the probe writes at kColorsBinding, one element per sample, in sample
 // order: rgb = FragColor, a = 1 (the runner reads rgb only).

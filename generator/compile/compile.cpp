@@ -4,6 +4,7 @@
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
+#include <memory>
 #include <mutex>
 
 namespace phongc {
@@ -37,39 +38,83 @@ glslang::EShTargetLanguageVersion spirv_version(TargetEnv env) {
   return glslang::EShTargetSpv_1_3;
 }
 
-}  // namespace
+EShLanguage language_of(ShaderStage stage) {
+  switch (stage) {
+    case ShaderStage::Fragment: return EShLangFragment;
+    case ShaderStage::Vertex: return EShLangVertex;
+    case ShaderStage::Compute: return EShLangCompute;
+  }
+  return EShLangFragment;
+}
 
-Result<std::vector<std::uint32_t>> compile_glsl(const std::string& glsl, ShaderStage stage, TargetEnv env) {
+const auto kMessages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
+
+// One stage's shader with the strings glslang keeps pointers to, alive as long as it.
+struct Unit {
+  explicit Unit(const StageSource& source)
+      : shader(language_of(source.stage)),
+        name("generated." + std::string(stage_name(source.stage))),
+        text(source.glsl.c_str()),
+        name_text(name.c_str()) {}
+  glslang::TShader shader;
+  std::string name;
+  const char* text;
+  const char* name_text;
+};
+
+// Parses every source into `units` and links them as one program, so
+// glslang checks the interfaces between the stages (names, types, locations).
+Result<bool> parse_and_link(const std::vector<StageSource>& sources, TargetEnv env,
+                            std::vector<std::unique_ptr<Unit>>& units, glslang::TProgram& program) {
   initialise_glslang_once();
-  const EShLanguage language = stage == ShaderStage::Fragment ? EShLangFragment : EShLangCompute;
-
-  glslang::TShader shader(language);
-  const char* source = glsl.c_str();
-  const char* source_name = stage == ShaderStage::Fragment ? "generated.frag" : "generated.comp";
-  shader.setStringsWithLengthsAndNames(&source, nullptr, &source_name, 1);
-  shader.setEnvInput(glslang::EShSourceGlsl, language, glslang::EShClientVulkan, 100);
-  shader.setEnvClient(glslang::EShClientVulkan, client_version(env));
-  shader.setEnvTarget(glslang::EShTargetSpv, spirv_version(env));
-
-  const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
-  if (!shader.parse(GetDefaultResources(), 450, ENoProfile, false, false, messages)) {
-    return make<diag::GlslDoesNotCompile>(shader.getInfoLog());
+  for (const auto& source : sources) {
+    const EShLanguage language = language_of(source.stage);
+    Unit& unit = *units.emplace_back(std::make_unique<Unit>(source));
+    glslang::TShader* shader = &unit.shader;
+    shader->setStringsWithLengthsAndNames(&unit.text, nullptr, &unit.name_text, 1);
+    shader->setEnvInput(glslang::EShSourceGlsl, language, glslang::EShClientVulkan, 100);
+    shader->setEnvClient(glslang::EShClientVulkan, client_version(env));
+    shader->setEnvTarget(glslang::EShTargetSpv, spirv_version(env));
+    if (!shader->parse(GetDefaultResources(), 450, ENoProfile, false, false, kMessages))
+      return make<diag::GlslDoesNotCompile>(shader->getInfoLog());
+    program.addShader(shader);
   }
-  glslang::TProgram program;
-  program.addShader(&shader);
-  if (!program.link(messages)) {
-    return make<diag::GlslDoesNotLink>(program.getInfoLog());
-  }
+  if (!program.link(kMessages)) return make<diag::GlslDoesNotLink>(program.getInfoLog());
+  return true;
+}
 
+Result<std::vector<std::uint32_t>> to_spirv(glslang::TProgram& program, ShaderStage stage) {
   std::vector<std::uint32_t> spirv;
   spv::SpvBuildLogger logger;
   glslang::SpvOptions options;
   options.generateDebugInfo = false;  // No source text or paths: output is machine independent.
   options.disableOptimizer = true;    // The optimise stage runs SPIRV-Tools itself.
   options.validate = false;           // So does validation.
-  glslang::GlslangToSpv(*program.getIntermediate(language), spirv, &logger, &options);
+  glslang::GlslangToSpv(*program.getIntermediate(language_of(stage)), spirv, &logger, &options);
   if (spirv.empty()) return make<diag::GlslDoesNotCompile>("glslang produced no SPIR-V: " + logger.getAllMessages());
   return spirv;
+}
+
+}  // namespace
+
+Result<std::vector<std::uint32_t>> compile_glsl(const std::string& glsl, ShaderStage stage, TargetEnv env) {
+  auto modules = compile_linked({{stage, glsl}}, env);
+  if (!modules) return modules.errors();
+  return std::move(modules->front());
+}
+
+Result<std::vector<std::vector<std::uint32_t>>> compile_linked(const std::vector<StageSource>& sources,
+                                                                TargetEnv env) {
+  std::vector<std::unique_ptr<Unit>> units;  // Outlive the program, which points into them.
+  glslang::TProgram program;
+  if (auto linked = parse_and_link(sources, env, units, program); !linked) return linked.errors();
+  std::vector<std::vector<std::uint32_t>> modules;
+  for (const auto& source : sources) {
+    auto spirv = to_spirv(program, source.stage);
+    if (!spirv) return spirv.errors();
+    modules.push_back(std::move(*spirv));
+  }
+  return modules;
 }
 
 }  // namespace phongc

@@ -16,4 +16,16 @@ namespace phongc {
 Result<std::vector<std::uint32_t>> compile_glsl(const std::string& glsl, ShaderStage stage,
                                                 TargetEnv env = kDefaultTargetEnv);
 
+struct StageSource {
+  ShaderStage stage = ShaderStage::Fragment;
+  std::string glsl;
+};
+
+// Compiles several stages (one each) and links them as one glslang program,
+// as a pipeline uses them: a mismatch between one stage's outputs and the
+// next one's inputs (type or location of the same name) is a link error
+// (GlslDoesNotLink). One module per source, in order.
+Result<std::vector<std::vector<std::uint32_t>>> compile_linked(const std::vector<StageSource>& sources,
+                                                                TargetEnv env = kDefaultTargetEnv);
+
 }  // namespace phongc

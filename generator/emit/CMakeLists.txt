@@ -4,6 +4,7 @@ set(templates
   ${template_dir}/directional_light.glsl.mustache
   ${template_dir}/point_light.glsl.mustache
   ${template_dir}/fragment.glsl.mustache
+  ${template_dir}/vertex.glsl.mustache
   ${template_dir}/probe.comp.mustache)
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp)
 add_custom_command(
@@ -14,6 +15,6 @@ add_custom_command(
   COMMENT "Embedding GLSL templates"
   VERBATIM)
 
-phongc_stage(emit SOURCES emit.cpp glsl_literal.cpp values_header.cpp ${embedded}
+phongc_stage(emit SOURCES emit.cpp glsl_literal.cpp values_header.cpp interface.cpp reflection.cpp ${embedded}
   DEPENDS phongc_common phongc_analyse fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(phongc_emit PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})

@@ -7,6 +7,8 @@
 #include <kainjow/mustache.hpp>
 
 #include "common/probe_abi.h"
+#include "common/shader_interface.h"
+#include "emit/interface.h"
 #include "emit/glsl_literal.h"
 #include "emit/templates.h"
 
@@ -20,8 +22,9 @@ using kainjow::mustache::mustache;
 // (Filament's CodeGenerator style); the templates arrange them.
 class Emitter {
  public:
-  explicit Emitter(const Plan& plan)
+  Emitter(const Plan& plan, ShaderStage stage)
       : plan_(plan),
+        stage_(stage),
         geometry_(plan.precision == Precision::Fp16   ? LiteralType::Half
                   : plan.precision == Precision::Fp64 ? LiteralType::Double
                                                       : LiteralType::Float),
@@ -30,9 +33,8 @@ class Emitter {
 
   data root() const {
     data root;
-    const bool texel = plan_.color_source == ColorSource::Texture || plan_.color_source == ColorSource::Flagged;
-    root.set("takes_texel", texel);
-    root.set("texture_binding", std::to_string(plan_.texture_binding));
+    root.set("takes_texel", plan_.takes_texel());
+    set_interface(root);
     root.set("fp16", plan_.precision == Precision::Fp16);
     const auto form = plan_.specular_power;
     const bool fp64 = plan_.precision == Precision::Fp64;
@@ -89,6 +91,9 @@ class Emitter {
     root.set("workgroup_size", std::to_string(probe_abi::kWorkgroupSize));
     root.set("samples_binding", std::to_string(probe_abi::kSamplesBinding));
     root.set("colors_binding", std::to_string(probe_abi::kColorsBinding));
+    root.set("samples_block", std::string(probe_abi::kSamplesBlockName));
+    root.set("colors_block", std::string(probe_abi::kColorsBlockName));
+    root.set("push_constants_block", std::string(probe_abi::kPushConstantsName));
     root.set("lighting", partial(templates::lighting));
     root.set("directional_light", partial(templates::directional_light));
     root.set("point_light", partial(templates::point_light));
@@ -96,6 +101,52 @@ class Emitter {
   }
 
  private:
+  static data variables(const std::vector<shader_interface::Variable>& list) {
+    data out{data::type::list};
+    for (const auto& v : list) {
+      data d;
+      d.set("location", std::to_string(v.location));
+      d.set("type", std::string(v.glsl_type));
+      d.set("name", std::string(v.name));
+      out.push_back(d);
+    }
+    return out;
+  }
+
+  // The stage's declarations and the names its code uses, all from
+  // emit/interface.h and common/shader_interface.h.
+  void set_interface(data& root) const {
+    namespace si = shader_interface;
+    const StageInterface i = stage_interface(plan_, stage_);
+    root.set("inputs", variables(i.inputs));
+    root.set("outputs", variables(i.outputs));
+    root.set("position_attribute", std::string(si::kPositionAttribute.name));
+    root.set("normal_attribute", std::string(si::kNormalAttribute.name));
+    root.set("uv_attribute", std::string(si::kUvAttribute.name));
+    root.set("position_varying", std::string(si::kPositionVarying.name));
+    root.set("normal_varying", std::string(si::kNormalVarying.name));
+    root.set("uv_varying", std::string(si::kUvVarying.name));
+    root.set("frag_color", std::string(si::kFragColor.name));
+    root.set("material_set", std::to_string(si::kMaterialSet));
+    root.set("texture_binding", std::to_string(plan_.texture_binding));
+    root.set("texture_name", std::string(si::kTextureName));
+    root.set("values_block", std::string(si::kValuesBlockName));
+    root.set("transform_set", std::to_string(si::kTransformSet));
+    root.set("transform_binding", std::to_string(si::kTransformBinding));
+    root.set("transform_block", std::string(si::kTransformBlockName));
+    data members{data::type::list};
+    for (const auto& m : si::kTransformMembers) {
+      data d;
+      d.set("type", std::string(m.glsl_type));
+      d.set("name", std::string(m.name));
+      members.push_back(d);
+    }
+    root.set("transform_members", members);
+    root.set("model", std::string(si::kTransformMembers[0].name));
+    root.set("normal_matrix", std::string(si::kTransformMembers[1].name));
+    root.set("view_projection", std::string(si::kTransformMembers[2].name));
+  }
+
   static data partial(std::string_view text) {
     return kainjow::mustache::partial([text] { return std::string(text); });
   }
@@ -182,7 +233,8 @@ class Emitter {
   data block() const {
     if (plan_.block.empty()) return data(false);
     data block;
-    block.set("binding", std::to_string(probe_abi::kValuesBinding));
+    block.set("set", std::to_string(shader_interface::kMaterialSet));
+    block.set("binding", std::to_string(shader_interface::kValuesBinding));
     data structs{data::type::list};
     data members{data::type::list};
     for (const auto& m : plan_.block.members) {
@@ -276,6 +328,7 @@ class Emitter {
   }
 
   const Plan& plan_;
+  const ShaderStage stage_;
   const LiteralType geometry_;  // Directions, dot products, the specular power.
   const LiteralType position_;  // Positions and distances.
   const LiteralType sums_;      // I and the constants it sums: fp32 even for fp16.
@@ -324,11 +377,14 @@ std::string tidy_blank_lines(const std::string& text) {
 }  // namespace
 
 Result<std::string> emit_glsl(const Plan& plan, ShaderStage stage) {
-  mustache tmpl{std::string(stage == ShaderStage::Fragment ? templates::fragment : templates::probe)};
+  const std::string_view text = stage == ShaderStage::Fragment ? templates::fragment
+                                : stage == ShaderStage::Vertex ? templates::vertex
+                                                               : templates::probe;
+  mustache tmpl{std::string(text)};
   // The values are GLSL made here, never scene text: nothing to escape.
   tmpl.set_custom_escape([](const std::string& text) { return text; });
   if (!tmpl.is_valid()) return make<diag::TemplateFailed>("invalid template", tmpl.error_message());
-  std::string glsl = tmpl.render(Emitter(plan).root());
+  std::string glsl = tmpl.render(Emitter(plan, stage).root());
   if (!tmpl.is_valid()) return make<diag::TemplateFailed>("template rendering failed", tmpl.error_message());
   return tidy_blank_lines(glsl);
 }

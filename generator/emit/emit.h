@@ -9,7 +9,9 @@
 
 namespace phongc {
 
-// The fragment shader or the compute probe for `plan`. Deterministic: the
+// The fragment shader, the vertex shader that feeds it (fp32 in every tier;
+// it depends on the plan only through Plan::takes_texel) or the compute probe
+// for `plan`. Stage interfaces come from emit/interface.h. Deterministic: the
 // same plan gives the same bytes.
 Result<std::string> emit_glsl(const Plan& plan, ShaderStage stage);
 

@@ -24,6 +24,22 @@ Result<BuiltShader> build_shader(const Plan& plan, ShaderStage stage, const Buil
   return BuiltShader{stage, std::move(*glsl), std::move(*optimised)};
 }
 
+Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options) {
+  auto vertex = emit_glsl(plan, ShaderStage::Vertex);
+  if (!vertex) return vertex.errors();
+  auto fragment = emit_glsl(plan, ShaderStage::Fragment);
+  if (!fragment) return fragment.errors();
+  auto compiled =
+      compile_linked({{ShaderStage::Vertex, *vertex}, {ShaderStage::Fragment, *fragment}}, options.target_env);
+  if (!compiled) return compiled.errors();
+  auto optimised_vertex = optimise_and_validate((*compiled)[0], options.optimisation, options.target_env);
+  if (!optimised_vertex) return optimised_vertex.errors();
+  auto optimised_fragment = optimise_and_validate((*compiled)[1], options.optimisation, options.target_env);
+  if (!optimised_fragment) return optimised_fragment.errors();
+  return GraphicsShaders{{ShaderStage::Vertex, std::move(*vertex), std::move(*optimised_vertex)},
+                         {ShaderStage::Fragment, std::move(*fragment), std::move(*optimised_fragment)}};
+}
+
 namespace {
 
 // The scene as the shader of `plan` holds it. The block's values are fp32 in

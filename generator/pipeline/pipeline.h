@@ -32,6 +32,17 @@ struct BuiltShader {
 // emit -> compile -> optimise and validate.
 Result<BuiltShader> build_shader(const Plan& plan, ShaderStage stage, const BuildOptions& options);
 
+// The vertex and fragment shaders a renderer binds together: compiled and
+// linked as one glslang program, so a mismatch between the vertex shader's
+// outputs and the fragment shader's inputs fails (GlslDoesNotLink, a phongc
+// bug), then each optimised and validated. Each module is the one
+// build_shader gives for its stage.
+struct GraphicsShaders {
+  BuiltShader vertex;
+  BuiltShader fragment;
+};
+Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options);
+
 // What running the probe on some samples gave, next to the reference.
 struct Verification {
   std::vector<std::array<double, 3>> colors;  // As run() returns them: fp32 widened exactly.

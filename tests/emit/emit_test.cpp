@@ -2,8 +2,10 @@
 // and everything emitted compiles and validates.
 #include "emit/emit.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "common/shader_interface.h"
 #include "compile/compile.h"
 #include "optimise/optimise.h"
 #include "support/scenes.h"
@@ -11,8 +13,8 @@
 namespace phongc {
 namespace {
 
-std::string emit_ok(const Scene& scene, ShaderStage stage) {
-  auto plan = analyse(scene);
+std::string emit_ok(const Scene& scene, ShaderStage stage, const AnalysisOptions& options = {}) {
+  auto plan = analyse(scene, options);
   EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format(plan.errors()));
   auto glsl = emit_glsl(*plan, stage);
   EXPECT_TRUE(glsl.ok());
@@ -33,8 +35,8 @@ Scene rich_scene() {
   return s;
 }
 
-TEST(Emit, BothStagesCompileAndValidate) {
-  for (auto stage : {ShaderStage::Fragment, ShaderStage::Compute}) {
+TEST(Emit, EveryStageCompilesAndValidates) {
+  for (auto stage : {ShaderStage::Fragment, ShaderStage::Vertex, ShaderStage::Compute}) {
     expect_valid_spirv(emit_ok(rich_scene(), stage), stage);
     Scene textured = rich_scene();
     textured.material.color = TextureColor{2};
@@ -80,6 +82,59 @@ TEST(Emit, SceneTextNeverReachesTheGlsl) {
   s.name = "*/ #error injected";
   for (auto stage : {ShaderStage::Fragment, ShaderStage::Compute})
     EXPECT_EQ(emit_ok(s, stage).find("injected"), std::string::npos);
+}
+
+TEST(Emit, TheVertexShaderPassesUvOnlyWithATexture) {
+  namespace si = shader_interface;
+  const std::string plain = emit_ok(rich_scene(), ShaderStage::Vertex);
+  EXPECT_EQ(plain.find("vec2"), std::string::npos) << plain;
+  Scene s = rich_scene();
+  s.material.color = TextureColor{7};
+  const std::string textured = emit_ok(s, ShaderStage::Vertex);
+  const std::string uv_input =
+      fmt::format("layout(location = {}) in vec2 {};", si::kUvAttribute.location, si::kUvAttribute.name);
+  EXPECT_NE(textured.find(uv_input), std::string::npos) << textured;
+  EXPECT_NE(textured.find(fmt::format("{} = {};", si::kUvVarying.name, si::kUvAttribute.name)), std::string::npos)
+      << textured;
+  EXPECT_EQ(textured.find("sampler"), std::string::npos) << textured;
+}
+
+// Both stages declare the varyings of common/shader_interface.h, the vertex
+// shader as outputs and the fragment shader as inputs.
+TEST(Emit, VertexOutputsAreFragmentInputs) {
+  namespace si = shader_interface;
+  Scene s = rich_scene();
+  s.material.color = TextureColor{7};
+  const std::string vertex = emit_ok(s, ShaderStage::Vertex);
+  const std::string fragment = emit_ok(s, ShaderStage::Fragment);
+  for (const auto& v : {si::kPositionVarying, si::kNormalVarying, si::kUvVarying}) {
+    EXPECT_NE(vertex.find(fmt::format("layout(location = {}) out {} {};", v.location, v.glsl_type, v.name)),
+              std::string::npos)
+        << vertex;
+    EXPECT_NE(fragment.find(fmt::format("layout(location = {}) in {} {};", v.location, v.glsl_type, v.name)),
+              std::string::npos)
+        << fragment;
+  }
+  EXPECT_NE(vertex.find(fmt::format("layout(std140, set = {}, binding = {}) uniform {} {{\n    mat4 model;\n"
+                                    "    mat4 normal_matrix;\n    mat4 view_projection;\n}};",
+                                    si::kTransformSet, si::kTransformBinding, si::kTransformBlockName)),
+            std::string::npos)
+      << vertex;
+  EXPECT_NE(vertex.find("gl_Position = view_projection * world;"), std::string::npos) << vertex;
+}
+
+// Positions and stage interfaces are fp32 in every tier: the vertex shader is
+// the same, and the fragment shader takes vec3 in each.
+TEST(Emit, TheVertexShaderIsFp32InEveryTier) {
+  const std::string fp32 = emit_ok(rich_scene(), ShaderStage::Vertex);
+  for (Precision tier : {Precision::Fp16, Precision::Fp64}) {
+    AnalysisOptions options;
+    options.precision = tier;
+    EXPECT_EQ(emit_ok(rich_scene(), ShaderStage::Vertex, options), fp32);
+    const std::string fragment = emit_ok(rich_scene(), ShaderStage::Fragment, options);
+    EXPECT_NE(fragment.find("layout(location = 0) in vec3 v_position;"), std::string::npos) << fragment;
+    EXPECT_NE(fragment.find("layout(location = 1) in vec3 v_normal;"), std::string::npos) << fragment;
+  }
 }
 
 TEST(Emit, SamePlanGivesSameBytes) {

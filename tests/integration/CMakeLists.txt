@@ -5,6 +5,19 @@ phongc_test(test_integration SOURCES examples_test.cpp cli_test.cpp cli_outputs_
 target_include_directories(test_integration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_integration phongc)
 
+# The vertex and fragment shaders link, and their SPIR-V interfaces agree
+# (read with SPIRV-Tools' parser and the spirv-headers enumerants).
+find_path(SPIRV_HEADERS_INCLUDE_DIR spirv/unified1/spirv.hpp REQUIRED)
+phongc_test(test_stage_interface SOURCES stage_interface_test.cpp
+  LIBS phongc_load phongc_pipeline phongc_compile SPIRV-Tools-static)
+target_include_directories(test_stage_interface PRIVATE ${PROJECT_SOURCE_DIR}/tests ${SPIRV_HEADERS_INCLUDE_DIR})
+
+# The reflection JSON against spirv-cross's reading of each module; skipped
+# (GTEST_SKIP) only where spirv-cross is not installed.
+phongc_test(test_reflection SOURCES reflection_test.cpp
+  LIBS phongc_load phongc_pipeline nlohmann_json::nlohmann_json)
+target_include_directories(test_reflection PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
 # generated/ is what the generator produces today, byte for byte.
 add_test(NAME golden_generated
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPHONGC=$<TARGET_FILE:phongc>

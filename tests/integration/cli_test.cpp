@@ -29,7 +29,7 @@ TEST_F(Cli, BuildWritesValidatedSpirvGlslAndDepfile) {
 }
 
 TEST_F(Cli, BuildIsDeterministic) {
-  for (const char* stage : {"frag", "comp"}) {
+  for (const char* stage : {"frag", "vert", "comp"}) {
     ASSERT_EQ(phongc("build " + example("textured") + " --stage " + stage + " -o " + (dir_ / "a").string()).status, 0);
     ASSERT_EQ(phongc("build " + example("textured") + " --stage " + stage + " -o " + (dir_ / "b").string()).status, 0);
     EXPECT_EQ(read_file(dir_ / "a"), read_file(dir_ / "b"));
@@ -48,7 +48,7 @@ TEST_F(Cli, BadSceneExitsTwoWithLocatedErrorAndWritesNothing) {
 TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(phongc("build").status, 2);
   EXPECT_EQ(phongc("frobnicate").status, 2);
-  EXPECT_EQ(phongc("build " + example("studio") + " -o x --stage vert").status, 2);
+  EXPECT_EQ(phongc("build " + example("studio") + " -o x --stage geom").status, 2);
 }
 
 TEST_F(Cli, RunPrintsColoursReferenceAndErrorsAsJson) {
@@ -134,7 +134,44 @@ TEST_F(Cli, BakedSceneHasNoValuesBlock) {
                    (dir_ / "s.json").string())
                 .status,
             0);
-  EXPECT_EQ(nlohmann::json::parse(read_file(dir_ / "s.json"))["block"], nullptr);
+  const auto j = nlohmann::json::parse(read_file(dir_ / "s.json"));
+  EXPECT_EQ(j["block"], nullptr);
+  EXPECT_EQ(j["values_block"], nullptr);
+  EXPECT_EQ(j["stage"], "frag");
+  EXPECT_EQ(j["descriptors"], nlohmann::json::array());
+  EXPECT_EQ(j["fragment_outputs"][0]["format"], "R32G32B32A32_SFLOAT");
+}
+
+TEST_F(Cli, VertexShaderAndItsReflection) {
+  const fs::path spv = dir_ / "t.vert.spv";
+  auto o = phongc("build " + example("textured") + " --stage vert -o " + spv.string() + " --glsl " +
+                  (dir_ / "t.vert").string() + " --reflection " + (dir_ / "t.vert.json").string());
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(read_file(spv).substr(0, 4), std::string("\x03\x02\x23\x07", 4));
+  EXPECT_NE(read_file(dir_ / "t.vert").find("gl_Position = view_projection * world;"), std::string::npos);
+  const auto j = nlohmann::json::parse(read_file(dir_ / "t.vert.json"));
+  EXPECT_EQ(j["stage"], "vert");
+  EXPECT_EQ(j["entry_point"], "main");
+  ASSERT_EQ(j["descriptors"].size(), 1u);
+  EXPECT_EQ(j["descriptors"][0]["set"], 1);
+  EXPECT_EQ(j["descriptors"][0]["binding"], 0);
+  EXPECT_EQ(j["descriptors"][0]["type"], "uniform_buffer");
+  EXPECT_EQ(j["descriptors"][0]["name"], "PhongcTransform");
+  EXPECT_EQ(j["transform_block"]["size"], 192);
+  ASSERT_EQ(j["vertex_inputs"].size(), 3u);  // The texture needs uv.
+  EXPECT_EQ(j["vertex_inputs"][2]["format"], "R32G32_SFLOAT");
+  EXPECT_EQ(j["values_block"], nullptr);
+  EXPECT_FALSE(j.contains("fragment_outputs"));
+  // The probe's reflection names its buffers and push constants.
+  ASSERT_EQ(phongc("build " + example("runtime_studio") + " --stage comp -o " + (dir_ / "p.spv").string() +
+                   " --reflection " + (dir_ / "p.json").string())
+                .status,
+            0);
+  const auto p = nlohmann::json::parse(read_file(dir_ / "p.json"));
+  EXPECT_EQ(p["descriptors"].size(), 3u);
+  EXPECT_EQ(p["push_constants"][0]["size"], 4);
+  EXPECT_EQ(p["values_block"]["binding"], 2);
+  EXPECT_EQ(p["members"], p["values_block"]["members"]);  // The old format's fields stay.
 }
 
 TEST_F(Cli, PrecisionTiersFromTheCommandLine) {

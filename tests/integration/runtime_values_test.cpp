@@ -181,7 +181,7 @@ TEST(RuntimeValues, GeneratedHeaderMatchesThePackedBlock) {
 
 void expect_reflection_matches(const std::string& file, const UniformBlock& block) {
   std::ifstream in(fs::path(PHONGC_SOURCE_DIR) / "generated" / file);
-  const auto json = nlohmann::json::parse(in);
+  const auto json = nlohmann::json::parse(in)["values_block"];
   EXPECT_EQ(json["set"], 0);
   EXPECT_EQ(json["binding"], 2);
   EXPECT_EQ(json["size"], block.size);
@@ -195,10 +195,10 @@ void expect_reflection_matches(const std::string& file, const UniformBlock& bloc
 TEST(RuntimeValues, ReflectionAndHeaderAgreeWithTheLayout) {
   auto plan = analyse(example("runtime_studio"));
   ASSERT_TRUE(plan.ok());
-  expect_reflection_matches("runtime_studio.values.json", plan->block);
+  expect_reflection_matches("runtime_studio.frag.json", plan->block);
   EXPECT_EQ(sizeof(phongc_runtime_studio::PhongcValues), plan->block.size);
   const Plan uber = uber_plan(UberLimits{});
-  expect_reflection_matches("uber.values.json", uber.block);
+  expect_reflection_matches("uber.frag.json", uber.block);
   EXPECT_EQ(sizeof(phongc_uber::PhongcValues), uber.block.size);
   EXPECT_EQ(offsetof(phongc_uber::PhongcValues, point), uber.block.members.back().offset);
 }

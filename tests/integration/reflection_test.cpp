@@ -1,0 +1,278 @@
+// The reflection JSON (`phongc build --reflection`) says what the module
+// declares, as spirv-cross reads it from the SPIR-V: every descriptor's set,
+// binding, type and name; the uniform blocks' members with offsets, sizes
+// and strides; the push constants; the vertex inputs and fragment outputs
+// with their types. Skipped only when spirv-cross is not installed.
+#include <gtest/gtest-spi.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include <unistd.h>
+
+#include "emit/reflection.h"
+#include "pipeline/pipeline.h"
+#include "support/example_plans.h"
+
+namespace phongc {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string run_and_capture(const std::string& command, int& status) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) {
+    status = -1;
+    return out;
+  }
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  status = pclose(pipe);
+  return out;
+}
+
+std::string spirv_cross() {
+  int status = 0;
+  std::string path = run_and_capture("command -v spirv-cross 2>/dev/null", status);
+  while (!path.empty() && (path.back() == '\n' || path.back() == '\r')) path.pop_back();
+  return status == 0 ? path : std::string();
+}
+
+// std140 bytes of a member type as spirv-cross names it; a struct's from its
+// own members (rounded up to 16).
+std::uint32_t std140_size(const json& types, const std::string& type) {
+  static const std::map<std::string, std::uint32_t> sizes{
+      {"uint", 4}, {"int", 4}, {"float", 4}, {"vec2", 8}, {"vec3", 12}, {"vec4", 16}, {"mat4", 64}};
+  if (auto it = sizes.find(type); it != sizes.end()) return it->second;
+  if (!types.contains(type)) return 0;
+  const json& last = types[type]["members"].back();
+  const std::uint32_t bytes = last.contains("array")
+                                  ? last["array_stride"].get<std::uint32_t>() * last["array"][0].get<std::uint32_t>()
+                                  : std140_size(types, last["type"]);
+  const std::uint32_t end = last["offset"].get<std::uint32_t>() + bytes;
+  return (end + 15) / 16 * 16;
+}
+
+// Our block members against spirv-cross's members of the same type.
+void expect_members_match(const json& ours, const json& types, const std::string& type_id, const std::string& where) {
+  ASSERT_TRUE(types.contains(type_id)) << where;
+  const json& theirs = types[type_id]["members"];
+  ASSERT_EQ(ours.size(), theirs.size()) << where << ": " << theirs.dump();
+  for (std::size_t i = 0; i < ours.size(); ++i) {
+    const json& o = ours[i];
+    const json& t = theirs[i];
+    const std::string at = where + "." + o["name"].get<std::string>();
+    EXPECT_EQ(o["name"], t["name"]) << at;
+    EXPECT_EQ(o["offset"], t["offset"]) << at;
+    const std::string their_type = t["type"];
+    if (o.contains("members")) {
+      // A struct: spirv-cross names it by id; compare its name and fields.
+      EXPECT_EQ(o["type"], types[their_type]["name"]) << at;
+      expect_members_match(o["members"], types, their_type, at);
+    } else {
+      EXPECT_EQ(o["type"], their_type) << at;
+    }
+    EXPECT_EQ(o["size"].get<std::uint32_t>(), std140_size(types, their_type)) << at;
+    if (o.contains("array_count")) {
+      ASSERT_TRUE(t.contains("array")) << at;
+      EXPECT_EQ(o["array_count"], t["array"][0]) << at;
+      EXPECT_EQ(o["array_stride"], t["array_stride"]) << at;
+    } else {
+      EXPECT_FALSE(t.contains("array")) << at;
+    }
+    if (o.contains("matrix_stride")) {
+      EXPECT_EQ(o["matrix_stride"], t["matrix_stride"]) << at;
+      EXPECT_EQ(o["matrix_layout"], "column_major") << at;
+      EXPECT_FALSE(t.value("row_major", false)) << at;
+    }
+  }
+}
+
+// The block (values_block or transform_block) at `block`'s set and binding
+// among spirv-cross's ubos.
+void expect_block_matches(const json& block, const json& cross, const std::string& where) {
+  const json ubos = cross.value("ubos", json::array());
+  const json* found = nullptr;
+  for (const json& u : ubos)
+    if (u["set"] == block["set"] && u["binding"] == block["binding"]) found = &u;
+  ASSERT_NE(found, nullptr) << where << ": no uniform buffer at " << block["set"] << ", " << block["binding"];
+  EXPECT_EQ((*found)["name"], block["block"]) << where;
+  EXPECT_EQ((*found)["block_size"], block["size"]) << where;
+  expect_members_match(block["members"], cross["types"], (*found)["type"],
+                       where + " " + block["block"].get<std::string>());
+}
+
+void expect_variables_match(const json& ours, const json& theirs, const std::string& where) {
+  static const std::map<std::string, std::string> formats{
+      {"vec2", "R32G32_SFLOAT"}, {"vec3", "R32G32B32_SFLOAT"}, {"vec4", "R32G32B32A32_SFLOAT"}};
+  std::map<int, json> by_location;
+  for (const json& t : theirs) by_location[t["location"].get<int>()] = t;
+  ASSERT_EQ(ours.size(), by_location.size()) << where << ": " << theirs.dump();
+  for (const json& o : ours) {
+    const std::string at = where + " location " + std::to_string(o["location"].get<int>());
+    ASSERT_TRUE(by_location.count(o["location"].get<int>())) << at;
+    const json& t = by_location[o["location"].get<int>()];
+    EXPECT_EQ(o["name"], t["name"]) << at;
+    EXPECT_EQ(o["type"], t["type"]) << at;
+    ASSERT_TRUE(formats.count(t["type"])) << at;
+    EXPECT_EQ(o["format"], formats.at(t["type"])) << at;
+  }
+}
+
+void expect_reflection_matches(const json& ours, const json& cross, ShaderStage stage, const std::string& where) {
+  EXPECT_EQ(ours["stage"], stage_name(stage)) << where;
+  ASSERT_EQ(cross["entryPoints"].size(), 1u) << where;
+  EXPECT_EQ(ours["entry_point"], cross["entryPoints"][0]["name"]) << where;
+  EXPECT_EQ(cross["entryPoints"][0]["mode"], stage_name(stage)) << where;
+
+  // Every resource spirv-cross finds is a descriptor of ours, and no other.
+  for (const auto& [key, value] : cross.items())
+    EXPECT_TRUE(key == "entryPoints" || key == "types" || key == "inputs" || key == "outputs" || key == "ubos" ||
+                key == "ssbos" || key == "textures" || key == "push_constants")
+        << where << ": spirv-cross reports " << key << ": " << value.dump();
+  std::map<std::pair<int, int>, std::pair<std::string, std::string>> theirs;  // (set, binding) -> (type, name)
+  auto collect = [&](const char* key, const char* type) {
+    for (const json& r : cross.value(key, json::array()))
+      theirs[{r["set"].get<int>(), r["binding"].get<int>()}] = {type, r["name"].get<std::string>()};
+  };
+  collect("ubos", "uniform_buffer");
+  collect("ssbos", "storage_buffer");
+  collect("textures", "combined_image_sampler");
+  std::size_t unused = 0;
+  for (const json& d : ours["descriptors"]) {
+    const std::pair<int, int> key{d["set"].get<int>(), d["binding"].get<int>()};
+    const std::string at = where + " set " + std::to_string(key.first) + " binding " + std::to_string(key.second);
+    if (!theirs.count(key) && stage == ShaderStage::Compute && d["type"] == "storage_buffer") {
+      // The probe ABI's buffers, which the runner always binds: the optimiser
+      // drops the samples of a probe that reads none (ambient_only).
+      ++unused;
+      continue;
+    }
+    ASSERT_TRUE(theirs.count(key)) << at << " is not in the module";
+    EXPECT_EQ(d["type"], theirs[key].first) << at;
+    EXPECT_EQ(d["name"], theirs[key].second) << at;
+    if (d["type"] == "uniform_buffer") {
+      for (const json& u : cross["ubos"])
+        if (u["set"] == key.first && u["binding"] == key.second) {
+          EXPECT_EQ(d["size"], u["block_size"]) << at;
+        }
+    }
+  }
+  // And no descriptor of the module is missing from ours.
+  EXPECT_EQ(ours["descriptors"].size(), theirs.size() + unused) << where << ": " << ours["descriptors"].dump();
+
+  // Uniform blocks, member by member.
+  if (ours["values_block"].is_null()) {
+    EXPECT_EQ(ours["block"], nullptr) << where;
+  } else {
+    expect_block_matches(ours["values_block"], cross, where);
+    for (const char* key : {"block", "set", "binding", "size", "members"})  // The old format's fields.
+      EXPECT_EQ(ours[key], ours["values_block"][key]) << where << " " << key;
+  }
+  EXPECT_EQ(ours.contains("transform_block"), stage == ShaderStage::Vertex) << where;
+  if (stage == ShaderStage::Vertex) expect_block_matches(ours["transform_block"], cross, where);
+
+  // Push constants: the block's name and members; the size covers them.
+  const json cross_push = cross.value("push_constants", json::array());
+  ASSERT_EQ(ours["push_constants"].size(), cross_push.size()) << where;
+  for (std::size_t i = 0; i < cross_push.size(); ++i) {
+    const json& o = ours["push_constants"][i];
+    const std::string type = cross_push[i]["type"];
+    EXPECT_EQ(o["name"], cross["types"][type]["name"]) << where;
+    expect_members_match(o["members"], cross["types"], type, where + " push constants");
+    const json& last = cross["types"][type]["members"].back();
+    EXPECT_EQ(o["size"].get<std::uint32_t>(),
+              last["offset"].get<std::uint32_t>() + std140_size(cross["types"], last["type"]))
+        << where;
+  }
+
+  // The stage interface a renderer describes.
+  EXPECT_EQ(ours.contains("vertex_inputs"), stage == ShaderStage::Vertex) << where;
+  EXPECT_EQ(ours.contains("fragment_outputs"), stage == ShaderStage::Fragment) << where;
+  if (stage == ShaderStage::Vertex) expect_variables_match(ours["vertex_inputs"], cross["inputs"], where + " inputs");
+  if (stage == ShaderStage::Fragment)
+    expect_variables_match(ours["fragment_outputs"], cross["outputs"], where + " outputs");
+}
+
+class Reflection : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    tool_ = spirv_cross();
+    if (tool_.empty()) GTEST_SKIP() << "spirv-cross is not installed (Debian: apt-get install spirv-cross)";
+    dir_ = fs::temp_directory_path() / ("phongc_reflection_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    if (!dir_.empty()) fs::remove_all(dir_, ignored);
+  }
+
+  json reflect(const std::vector<std::uint32_t>& spirv) {
+    const fs::path file = dir_ / "module.spv";
+    {
+      std::ofstream out(file, std::ios::binary);
+      out.write(reinterpret_cast<const char*>(spirv.data()), static_cast<std::streamsize>(spirv.size() * 4));
+    }
+    int status = 0;
+    const std::string text = run_and_capture("'" + tool_ + "' '" + file.string() + "' --reflect", status);
+    EXPECT_EQ(status, 0) << text;
+    return json::parse(text);
+  }
+
+  std::string tool_;
+  fs::path dir_;
+};
+
+TEST_F(Reflection, AgreesWithSpirvCrossForEveryExampleAndStage) {
+  std::vector<std::string> errors;
+  const auto plans = test::example_plans(errors);
+  ASSERT_GE(plans.size(), 9u * 3);
+  std::size_t checked = 0;
+  for (const auto& [name, plan] : plans) {
+    for (ShaderStage stage : {ShaderStage::Vertex, ShaderStage::Fragment, ShaderStage::Compute}) {
+      const std::string where = name + " " + std::string(stage_name(stage));
+      auto shader = build_shader(plan, stage, BuildOptions{});
+      ASSERT_TRUE(shader.ok()) << where << ": " << format(shader.errors());
+      const json ours = json::parse(emit_reflection(plan, stage));
+      expect_reflection_matches(ours, reflect(shader->spirv), stage, where);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 9u * 3 * 3);
+}
+
+// The check can fail: a reflection that misplaces a member or a binding is caught.
+TEST_F(Reflection, AWrongReflectionIsCaught) {
+  std::vector<std::string> errors;
+  const auto plans = test::example_plans(errors);
+  const auto uber =
+      std::find_if(plans.begin(), plans.end(), [](const auto& p) { return p.name == "studio uber fp32"; });
+  ASSERT_NE(uber, plans.end());
+  auto shader = build_shader(uber->plan, ShaderStage::Fragment, BuildOptions{});
+  ASSERT_TRUE(shader.ok());
+  const json cross = reflect(shader->spirv);
+  const json good = json::parse(emit_reflection(uber->plan, ShaderStage::Fragment));
+  for (const char* pointer : {"/values_block/members/2/offset", "/descriptors/0/binding",
+                                     "/values_block/members/10/members/1/offset", "/fragment_outputs/0/location"}) {
+    json bad = good;
+    bad[json::json_pointer(pointer)] = bad[json::json_pointer(pointer)].get<int>() + 4;
+    ::testing::TestPartResultArray failures;
+    {
+      ::testing::ScopedFakeTestPartResultReporter reporter(
+          ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &failures);
+      expect_reflection_matches(bad, cross, ShaderStage::Fragment, "bad");
+    }
+    EXPECT_GT(failures.size(), 0) << pointer << " changed, yet nothing failed";
+  }
+}
+
+}  // namespace
+}  // namespace phongc
