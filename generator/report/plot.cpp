@@ -326,9 +326,15 @@ void draw_ring(Canvas& canvas, double cx, double cy) {
 
 // The text of tick values on a linear axis with ticks `step` apart.
 std::string linear_label(double v, double step, bool scientific) {
+  char buffer[64];
+  // A degenerate axis (all values equal) has no step: log10(0) is -inf,
+  // which no int holds (UBSan found it).
+  if (!(step > 0) || !std::isfinite(step) || !std::isfinite(v)) {
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
+  }
   if (std::abs(v) < step * 1e-6) return "0";
   const int step_exp = static_cast<int>(std::floor(std::log10(step) + 1e-9));
-  char buffer[64];
   if (!scientific) {
     std::snprintf(buffer, sizeof buffer, "%.*f", std::clamp(-step_exp, 0, 15), v);
     return buffer;
