@@ -1,6 +1,6 @@
-// load -> analyse -> emit -> compile -> optimise and validate, as the CLI's
-// plan_or_report chains them (without flags), no Vulkan device. A scene the
-// loader and the analysis accept must give both shaders: build_shader failing
+// load -> analyse -> emit -> compile -> optimise and validate (every stage), as the CLI's
+// plan_for chains them (without flags), no Vulkan device. A scene the
+// loader and the analysis accept must give every shader: build_shader failing
 // is an internal error (README: exit status 3), hence a finding.
 #include "analyse/plan.h"
 #include "fuzz.h"
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                   ? choose_plan(*scene, *scene->accuracy_goal)
                   : analyse(*scene, AnalysisOptions{.precision = scene->precision.value_or(Precision::Fp32)});
   if (!fuzz::accepted(plan, "the analysis failed without a diagnostic")) return 0;
-  for (ShaderStage stage : {ShaderStage::Fragment, ShaderStage::Compute}) {
+  for (ShaderStage stage : {ShaderStage::Fragment, ShaderStage::Vertex, ShaderStage::Compute}) {
     auto shader = build_shader(*plan, stage, BuildOptions{});
     if (!shader) fuzz::finding("build_shader failed: internal error", shader.errors());
     if (shader->spirv.empty()) fuzz::finding("build_shader gave an empty module");
