@@ -14,6 +14,7 @@ packages=(
   vulkan-validationlayers
   clang libclang-rt-14-dev
   spirv-headers spirv-cross
+  libtinyobjloader-dev libtinygltf-dev
 )
 missing=()
 for p in "${packages[@]}"; do

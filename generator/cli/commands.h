@@ -7,6 +7,7 @@ namespace phongc::cli {
 void add_build_command(CLI::App& app, int& status);
 void add_run_command(CLI::App& app, int& status);
 void add_check_command(CLI::App& app, int& status);
+void add_render_command(CLI::App& app, int& status);
 void add_explain_command(CLI::App& app, int& status);
 void add_diagnostics_command(CLI::App& app, int& status);
 

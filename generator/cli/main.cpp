@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   phongc::cli::add_check_command(app, status);
   phongc::cli::add_explain_command(app, status);
   phongc::cli::add_diagnostics_command(app, status);
+  phongc::cli::add_render_command(app, status);
   // glslc spells its depfile flags -MD and -MF; CLI11 allows only one letter
   // after a single dash, so they are registered as --MD and --MF.
   std::vector<std::string> storage(argv, argv + argc);

@@ -7,7 +7,6 @@
 #include "cli/commands.h"
 #include "cli/support.h"
 #include "load/load.h"
-#include "values/values.h"
 
 namespace phongc::cli {
 namespace {
@@ -30,19 +29,10 @@ nlohmann::json color_list(const std::vector<Color>& colors) {
 }
 
 int run(const RunArguments& args) {
-  auto scene = load_scene_file(args.scene);
+  auto scene = scene_with_values(args.scene, args.values, args.flags.uber);
   if (!scene) return fail(scene.errors());
   auto samples = load_samples_file(args.samples);
   if (!samples) return fail(samples.errors());
-  if (!args.values.empty()) {
-    auto values = load_scene_file(args.values);
-    if (!values) return fail(values.errors());
-    // The uber-shader takes any scene's values; a specialised shader only
-    // values that fit the structure it was built for.
-    auto effective = args.flags.uber ? Result<Scene>(std::move(*values)) : apply_values(*scene, *values);
-    if (!effective) return fail(effective.errors());
-    scene = std::move(*effective);
-  }
   if (samples->camera) scene->camera = *samples->camera;
   auto plan = plan_for(*scene, args.flags);
   if (!plan) return fail(plan.errors());

@@ -8,6 +8,7 @@
 
 #include "common/limits.h"
 #include "load/load.h"
+#include "values/values.h"
 #include "pipeline/choose.h"
 
 namespace phongc::cli {
@@ -91,11 +92,31 @@ Result<std::unique_ptr<ProbeRunner>> DeviceFlags::open() const {
   return ProbeRunner::open(device, validation ? std::optional<bool>(true) : std::nullopt);
 }
 
-void report_validation_warnings(ProbeRunner& runner) {
+Result<std::unique_ptr<Renderer>> DeviceFlags::open_renderer() const {
+  return Renderer::open(device, validation ? std::optional<bool>(true) : std::nullopt);
+}
+
+namespace {
+
+void report_warnings(const std::vector<std::string>& warnings) {
   // Once per message ID in the process: the same advice for every scene says nothing new.
   static std::set<std::string> seen;
-  for (const auto& w : runner.take_validation_warnings())
+  for (const auto& w : warnings)
     if (seen.insert(w.substr(0, w.find(':'))).second) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
+
+}  // namespace
+
+void report_validation_warnings(ProbeRunner& runner) { report_warnings(runner.take_validation_warnings()); }
+void report_validation_warnings(Renderer& renderer) { report_warnings(renderer.take_validation_warnings()); }
+
+Result<Scene> scene_with_values(const std::string& scene_path, const std::string& values_path, bool uber) {
+  auto scene = load_scene_file(scene_path);
+  if (!scene || values_path.empty()) return scene;
+  auto values = load_scene_file(values_path);
+  if (!values) return values.errors();
+  if (uber) return std::move(*values);
+  return apply_values(*scene, *values);
 }
 
 CLI::Option* add_scene_argument(CLI::App& command, std::string& path) {

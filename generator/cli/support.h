@@ -9,6 +9,7 @@
 #include "analyse/plan.h"
 #include "common/diagnostic.h"
 #include "pipeline/pipeline.h"
+#include "run/render.h"
 #include "scene/scene.h"
 
 namespace phongc::cli {
@@ -40,9 +41,16 @@ struct DeviceFlags {
   bool validation = false;  // Or PHONGC_VALIDATION=1 in the environment.
   void add_to(CLI::App& command);
   Result<std::unique_ptr<ProbeRunner>> open() const;
+  Result<std::unique_ptr<Renderer>> open_renderer() const;
 };
 // Prints the validation layer's warnings (best practices), once each.
 void report_validation_warnings(ProbeRunner& runner);
+void report_validation_warnings(Renderer& renderer);
+
+// The scene at `scene`, with the values of the scene file `values` when
+// given (run and render's --values): the uber-shader takes any scene's
+// values, a specialised shader only values that fit its structure.
+Result<Scene> scene_with_values(const std::string& scene, const std::string& values, bool uber);
 
 // The positional SCENE.json argument every subcommand takes.
 CLI::Option* add_scene_argument(CLI::App& command, std::string& path);

@@ -27,6 +27,8 @@ PHONGC_DIAGNOSTIC(1004, Input, NulByte, "a NUL byte; allowed: JSON text, which n
 PHONGC_DIAGNOSTIC(1005, Input, DuplicateKey, "duplicate key '{}'; each key may appear once")
 PHONGC_DIAGNOSTIC(1006, Input, TooDeep, "nesting is too deep; at most {} nested arrays and objects are allowed")
 PHONGC_DIAGNOSTIC(1007, Input, NumberOutOfRange, "{} is out of range; allowed: a number with magnitude <= {}")
+PHONGC_DIAGNOSTIC(1008, Input, MeshParseFailed, "cannot load the mesh: {}")
+PHONGC_DIAGNOSTIC(1009, Input, ImageUnreadable, "cannot read the image: {}; allowed: a PNG file")
 
 // Values in a scene or samples file.
 PHONGC_DIAGNOSTIC(1101, Input, WrongType, "expected {}, got {}")
@@ -57,6 +59,7 @@ PHONGC_DIAGNOSTIC(1121, Input, CountMismatch, "count {} does not match the {} li
 PHONGC_DIAGNOSTIC(1122, Input, TooManyLights, "{} lights; allowed: at most {} in one list")
 PHONGC_DIAGNOSTIC(1123, Input, TooManySamples, "{} samples; allowed: at most {}")
 PHONGC_DIAGNOSTIC(1124, Input, ShininessTooLarge, "shininess {} does not fit in {}; allowed: at most {}")
+PHONGC_DIAGNOSTIC(1125, Input, MeshUnusable, "the mesh {}; allowed: {}")
 
 // What the analysis, the uber-shader or the run-time values refuse.
 PHONGC_DIAGNOSTIC(1201, Input, ConstantOverflow,
@@ -87,6 +90,8 @@ PHONGC_DIAGNOSTIC(1306, Input, UberLimitTooLarge,
                   "maxUniformBufferRange)")
 PHONGC_DIAGNOSTIC(1307, Input, UnsupportedOutputKind,
                   "'{}' is {}; allowed: a regular file (or a symlink to one), a character device, a FIFO or - (stdout)")
+PHONGC_DIAGNOSTIC(1308, Input, UnknownMeshFormat,
+                  "'{}' is not a mesh phongc reads; allowed: sphere, floor, or a .obj, .gltf or .glb file")
 
 // Writing outputs.
 PHONGC_DIAGNOSTIC(2001, Output, CannotWrite, "cannot write '{}': {}")
@@ -102,6 +107,7 @@ PHONGC_DIAGNOSTIC(3006, Device, RunnerBroken, "the Vulkan runner is unusable aft
 PHONGC_DIAGNOSTIC(3007, Device, ValidationUnavailable,
                   "validation needs {}, which the Vulkan loader does not find; install vulkan-validationlayers")
 PHONGC_DIAGNOSTIC(3008, Device, ValidationError, "the Vulkan validation layer reports {}")
+PHONGC_DIAGNOSTIC(3009, Device, RenderUnsupported, "\"{}\" cannot render: {}")
 
 // phongc's own bugs: please report them.
 PHONGC_DIAGNOSTIC(9001, Internal, GlslDoesNotCompile, "generated GLSL does not compile (a phongc bug):\n{}")
@@ -112,3 +118,4 @@ PHONGC_DIAGNOSTIC(9005, Internal, TemplateFailed, "{} (a phongc bug): {}")
 PHONGC_DIAGNOSTIC(9006, Internal, ProbeSpirvInvalid, "invalid probe SPIR-V: {}")
 PHONGC_DIAGNOSTIC(9007, Internal, ValuesDoNotFit, "{}")
 PHONGC_DIAGNOSTIC(9008, Internal, Misuse, "{}")
+PHONGC_DIAGNOSTIC(9009, Internal, GraphicsSpirvInvalid, "invalid {} shader SPIR-V: {}")

@@ -35,6 +35,27 @@ inline constexpr std::uint32_t kMaxTextureBinding = 31;
 inline constexpr double kMaxShininess = FLT_MAX;
 inline constexpr double kLargestHalf = 65504;
 
+// Meshes for `phongc render`. A mesh file is read with this cap (a 64 MiB
+// OBJ is some 2 million triangles). Vertices and triangles are bounded so
+// the vertex buffers stay under 32 MiB and 24 MiB of host memory, and a draw
+// on lavapipe under a few seconds.
+inline constexpr std::size_t kMaxMeshFileBytes = std::size_t{64} << 20;
+inline constexpr std::size_t kMaxMeshVertices = std::size_t{1} << 20;
+inline constexpr std::size_t kMaxMeshTriangles = std::size_t{1} << 21;
+
+// A rendered image's width and height: every covered pixel is evaluated by
+// the 113-bit oracle and its bound (up to ~45 us each: lantern_row, whose
+// fractional shininess takes Boost's pow, on the floor at 2048 x 2048 covers
+// 731,184 pixels and took 34 s on 2 cores), and its four RGBA32F
+// attachments are read back (256 MiB at 2048 x 2048).
+inline constexpr std::uint32_t kMaxRenderSide = 2048;
+
+// A texture for `phongc render --texture`: its PNG file is read with this
+// cap, and each side at most 4096 texels (Vulkan's guaranteed
+// maxImageDimension2D; 256 MiB as the RGBA32F texture phongc binds).
+inline constexpr std::size_t kMaxTextureFileBytes = std::size_t{64} << 20;
+inline constexpr std::uint32_t kMaxTextureSide = 4096;
+
 // Vulkan's guaranteed minimum of maxUniformBufferRange: a values block no
 // larger runs on every device. Builds are checked against it; runs against
 // the device's own limit.

@@ -38,6 +38,16 @@ inline constexpr Variable kUvVarying{2, "v_uv", "vec2", "R32G32_SFLOAT"};       
 // The fragment shader's colour attachment: vec4(FragColor, 1).
 inline constexpr Variable kFragColor{0, "FragColor", "vec4", "R32G32B32A32_SFLOAT"};
 
+// The capture variant of the fragment shader (what `phongc render` draws
+// with): the same shader, lighting code byte for byte, that also writes the
+// varyings it received to attachments of their own, exactly (fp32 to
+// R32G32B32A32_SFLOAT): xyz of the position and the normal, xy of the uv
+// (only with the texture), every other component 0. The renderer reads them
+// back and evaluates the reference at exactly those inputs.
+inline constexpr Variable kCapturePosition{1, "phongc_capture_position", "vec4", "R32G32B32A32_SFLOAT"};
+inline constexpr Variable kCaptureNormal{2, "phongc_capture_normal", "vec4", "R32G32B32A32_SFLOAT"};
+inline constexpr Variable kCaptureUv{3, "phongc_capture_uv", "vec4", "R32G32B32A32_SFLOAT"};
+
 // Set 0: the material's resources, read by the fragment shader (and the
 // probe). The run-time values block (std140) at kValuesBinding, and the
 // colour texture, a combined image sampler at the scene's binding (0..31, not

@@ -22,9 +22,10 @@ using kainjow::mustache::mustache;
 // (Filament's CodeGenerator style); the templates arrange them.
 class Emitter {
  public:
-  Emitter(const Plan& plan, ShaderStage stage)
+  Emitter(const Plan& plan, ShaderStage stage, FragmentVariant variant)
       : plan_(plan),
         stage_(stage),
+        variant_(variant),
         geometry_(plan.precision == Precision::Fp16   ? LiteralType::Half
                   : plan.precision == Precision::Fp64 ? LiteralType::Double
                                                       : LiteralType::Float),
@@ -113,13 +114,33 @@ class Emitter {
     return out;
   }
 
+  // The capture variant's statements: each capture output is its varying,
+  // widened to vec4 with zeros.
+  static data captures(const std::vector<shader_interface::Variable>& outputs) {
+    namespace si = shader_interface;
+    data out{data::type::list};
+    for (const auto& v : outputs) {
+      std::string value;
+      if (v.name == si::kCapturePosition.name) value = fmt::format("vec4({}, 0.0)", si::kPositionVarying.name);
+      else if (v.name == si::kCaptureNormal.name) value = fmt::format("vec4({}, 0.0)", si::kNormalVarying.name);
+      else if (v.name == si::kCaptureUv.name) value = fmt::format("vec4({}, 0.0, 0.0)", si::kUvVarying.name);
+      else continue;
+      data d;
+      d.set("name", std::string(v.name));
+      d.set("value", value);
+      out.push_back(d);
+    }
+    return out;
+  }
+
   // The stage's declarations and the names its code uses, all from
   // emit/interface.h and common/shader_interface.h.
   void set_interface(data& root) const {
     namespace si = shader_interface;
-    const StageInterface i = stage_interface(plan_, stage_);
+    const StageInterface i = stage_interface(plan_, stage_, variant_);
     root.set("inputs", variables(i.inputs));
     root.set("outputs", variables(i.outputs));
+    root.set("captures", captures(i.outputs));
     root.set("position_attribute", std::string(si::kPositionAttribute.name));
     root.set("normal_attribute", std::string(si::kNormalAttribute.name));
     root.set("uv_attribute", std::string(si::kUvAttribute.name));
@@ -329,6 +350,7 @@ class Emitter {
 
   const Plan& plan_;
   const ShaderStage stage_;
+  const FragmentVariant variant_;
   const LiteralType geometry_;  // Directions, dot products, the specular power.
   const LiteralType position_;  // Positions and distances.
   const LiteralType sums_;      // I and the constants it sums: fp32 even for fp16.
@@ -376,7 +398,10 @@ std::string tidy_blank_lines(const std::string& text) {
 
 }  // namespace
 
-Result<std::string> emit_glsl(const Plan& plan, ShaderStage stage) {
+Result<std::string> emit_glsl(const Plan& plan, ShaderStage stage, FragmentVariant variant) {
+  if (variant == FragmentVariant::Capture && stage != ShaderStage::Fragment)
+    return make<diag::Misuse>(fmt::format("the capture variant is a fragment shader's, not a {} shader's",
+                                          stage_name(stage)));
   const std::string_view text = stage == ShaderStage::Fragment ? templates::fragment
                                 : stage == ShaderStage::Vertex ? templates::vertex
                                                                : templates::probe;
@@ -384,7 +409,7 @@ Result<std::string> emit_glsl(const Plan& plan, ShaderStage stage) {
   // The values are GLSL made here, never scene text: nothing to escape.
   tmpl.set_custom_escape([](const std::string& text) { return text; });
   if (!tmpl.is_valid()) return make<diag::TemplateFailed>("invalid template", tmpl.error_message());
-  std::string glsl = tmpl.render(Emitter(plan, stage).root());
+  std::string glsl = tmpl.render(Emitter(plan, stage, variant).root());
   if (!tmpl.is_valid()) return make<diag::TemplateFailed>("template rendering failed", tmpl.error_message());
   return tidy_blank_lines(glsl);
 }

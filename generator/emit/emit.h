@@ -6,6 +6,7 @@
 #include "analyse/plan.h"
 #include "common/diagnostic.h"
 #include "common/shader_stage.h"
+#include "emit/interface.h"
 
 namespace phongc {
 
@@ -13,6 +14,10 @@ namespace phongc {
 // it depends on the plan only through Plan::takes_texel) or the compute probe
 // for `plan`. Stage interfaces come from emit/interface.h. Deterministic: the
 // same plan gives the same bytes.
-Result<std::string> emit_glsl(const Plan& plan, ShaderStage stage);
+// `variant` Capture (fragment only) gives the same fragment shader with the
+// capture outputs of shader_interface.h added: their declarations and the
+// statements writing them are the only lines that differ; every other line,
+// the lighting code among them, is the plain variant's, byte for byte.
+Result<std::string> emit_glsl(const Plan& plan, ShaderStage stage, FragmentVariant variant = FragmentVariant::Plain);
 
 }  // namespace phongc

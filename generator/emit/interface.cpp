@@ -18,7 +18,7 @@ std::string_view descriptor_type_name(DescriptorType type) {
   return "uniform_buffer";
 }
 
-StageInterface stage_interface(const Plan& plan, ShaderStage stage) {
+StageInterface stage_interface(const Plan& plan, ShaderStage stage, FragmentVariant variant) {
   StageInterface i;
   i.stage = stage;
   const bool texel = plan.takes_texel();
@@ -42,6 +42,11 @@ StageInterface stage_interface(const Plan& plan, ShaderStage stage) {
       i.inputs = {si::kPositionVarying, si::kNormalVarying};
       if (texel) i.inputs.push_back(si::kUvVarying);
       i.outputs = {si::kFragColor};
+      if (variant == FragmentVariant::Capture) {
+        i.outputs.push_back(si::kCapturePosition);
+        i.outputs.push_back(si::kCaptureNormal);
+        if (texel) i.outputs.push_back(si::kCaptureUv);
+      }
       values();
       if (texel)
         i.descriptors.push_back(

@@ -44,6 +44,11 @@ struct StageInterface {
   std::vector<PushConstantRange> push_constants;
 };
 
-StageInterface stage_interface(const Plan& plan, ShaderStage stage);
+// The fragment shader a renderer ships, or its capture variant
+// (shader_interface.h kCapturePosition...), which writes the varyings it
+// received to extra outputs. Other stages have one variant.
+enum class FragmentVariant { Plain, Capture };
+
+StageInterface stage_interface(const Plan& plan, ShaderStage stage, FragmentVariant variant = FragmentVariant::Plain);
 
 }  // namespace phongc

@@ -1,2 +1,2 @@
-phongc_stage(pipeline SOURCES pipeline.cpp choose.cpp
-  DEPENDS phongc_analyse phongc_emit phongc_compile phongc_optimise phongc_values phongc_bound phongc_run phongc_reference phongc_compare)
+phongc_stage(pipeline SOURCES pipeline.cpp choose.cpp render_check.cpp
+  DEPENDS phongc_analyse phongc_emit phongc_compile phongc_optimise phongc_values phongc_bound phongc_run phongc_reference phongc_compare phongc_mesh)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "bound/bound.h"
 #include "compare/spread.h"
@@ -24,10 +25,11 @@ Result<BuiltShader> build_shader(const Plan& plan, ShaderStage stage, const Buil
   return BuiltShader{stage, std::move(*glsl), std::move(*optimised)};
 }
 
-Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options) {
+Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options,
+                                               FragmentVariant variant) {
   auto vertex = emit_glsl(plan, ShaderStage::Vertex);
   if (!vertex) return vertex.errors();
-  auto fragment = emit_glsl(plan, ShaderStage::Fragment);
+  auto fragment = emit_glsl(plan, ShaderStage::Fragment, variant);
   if (!fragment) return fragment.errors();
   auto compiled =
       compile_linked({{ShaderStage::Vertex, *vertex}, {ShaderStage::Fragment, *fragment}}, options.target_env);
@@ -40,11 +42,9 @@ Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOpti
                          {ShaderStage::Fragment, std::move(*fragment), std::move(*optimised_fragment)}};
 }
 
-namespace {
-
-// The scene as the shader of `plan` holds it. The block's values are fp32 in
-// every tier, and its `ambient` is a, summed before it is rounded: so the
-// reference sees a folded into the scene's ambient and rounded once.
+// The block's values are fp32 in every tier, and its `ambient` is a, summed
+// before it is rounded: so the reference sees a folded into the scene's
+// ambient and rounded once.
 Scene held_by(const Scene& scene, const Plan& plan) {
   if (plan.block.empty()) return as_held_by(scene, plan.precision);
   Scene folded = scene;
@@ -62,7 +62,12 @@ Scene held_by(const Scene& scene, const Plan& plan) {
   return held;
 }
 
-}  // namespace
+double bound_ratio(double error, double bound) {
+  if (std::isnan(error) || std::isnan(bound)) return std::numeric_limits<double>::infinity();
+  if (error == 0) return 0;
+  if (bound == 0) return std::numeric_limits<double>::infinity();
+  return error / bound;
+}
 
 BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples) {
   const Scene held = held_by(scene, plan);

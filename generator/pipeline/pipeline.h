@@ -12,6 +12,7 @@
 #include "common/shader_stage.h"
 #include "common/target_env.h"
 #include "compare/compare.h"
+#include "emit/interface.h"
 #include "optimise/optimise.h"
 #include "run/run.h"
 #include "scene/scene.h"
@@ -41,7 +42,11 @@ struct GraphicsShaders {
   BuiltShader vertex;
   BuiltShader fragment;
 };
-Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options);
+// `variant` Capture gives the fragment shader's capture variant
+// (emit/emit.h), which `phongc render` draws with; the vertex shader is the
+// same either way.
+Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options,
+                                               FragmentVariant variant = FragmentVariant::Plain);
 
 // What running the probe on some samples gave, next to the reference.
 struct Verification {
@@ -66,6 +71,15 @@ struct BoundSummary {
   double max_lsb8 = 0;
 };
 BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples);
+
+// The scene as a shader of `plan` holds it, for the oracle and the bound:
+// as_held_by the plan's precision, with run-time values as the fp32 block
+// holds them (its `ambient` the sum a, rounded once).
+Scene held_by(const Scene& scene, const Plan& plan);
+
+// One channel's error as a fraction of its bound: 0 when both are 0, +inf
+// for an error (or a NaN) where the bound allows none.
+double bound_ratio(double error, double bound);
 
 // Builds the probe for `plan`, runs it over `samples` and compares it with
 // the 113-bit oracle of `scene` evaluated at the values a shader of the

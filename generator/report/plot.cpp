@@ -1,7 +1,6 @@
 #include "report/plot.h"
 
 #include <fmt/format.h>
-#include <png.h>
 
 #include <algorithm>
 #include <array>
@@ -11,9 +10,12 @@
 #include <limits>
 #include <string_view>
 
-#include "report/font.h"
+#include "image/font.h"
+#include "image/png.h"
 
 namespace phongc::report {
+
+namespace font = image::font;
 
 std::vector<std::pair<std::size_t, std::size_t>> pareto_front(const ScatterPlot& plot) {
   struct Candidate {
@@ -96,6 +98,7 @@ class Canvas {
   int width() const { return width_; }
   int height() const { return height_; }
   std::uint8_t* row(int y) { return rgb_.data() + static_cast<std::size_t>(y) * width_ * 3; }
+  const std::vector<std::uint8_t>& pixels() const { return rgb_; }
 
   // Mixes `c` into pixel (x, y) with opacity `alpha` (0..1); outside is ignored.
   void blend(int x, int y, Color c, double alpha = 1.0) {
@@ -471,65 +474,11 @@ Axis make_axis(bool log, const std::vector<double>& values, double p0, double p1
 
 // ---------------------------------------------------------------- PNG
 
-struct PngSink {
-  std::string bytes;
-  char error[200] = "";
-};
-
-void on_png_error(png_structp png, png_const_charp message) {
-  auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
-  std::snprintf(sink->error, sizeof sink->error, "%s", message);
-  png_longjmp(png, 1);
-}
-
-void on_png_warning(png_structp, png_const_charp) {}
-
-void on_png_write(png_structp png, png_bytep data, std::size_t length) {
-  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
-  bool ok = true;
-  try {
-    sink->bytes.append(reinterpret_cast<const char*>(data), length);
-  } catch (...) {
-    ok = false;
-  }
-  if (!ok) png_error(png, "out of memory");
-}
-
-void on_png_flush(png_structp) {}
-
-// The libpng calls, apart from anything with a destructor, since a libpng
-// error longjmps back to the setjmp here.
-bool encode(png_structp png, png_infop info, png_uint_32 width, png_uint_32 height, png_bytepp rows) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-  // Fixed settings, so that the bytes depend on the pixels only.
-  png_set_compression_level(png, 9);
-  png_set_compression_mem_level(png, 8);
-  png_set_compression_window_bits(png, 15);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
-  png_set_rows(png, info, rows);
-  png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
-  return true;
-}
-
 Result<std::string> to_png(Canvas& canvas) {
-  PngSink sink;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_png_error, on_png_warning);
-  if (png == nullptr) return make<diag::Misuse>("cannot start libpng's PNG writer");
-  png_infop info = png_create_info_struct(png);
-  if (info == nullptr) {
-    png_destroy_write_struct(&png, nullptr);
-    return make<diag::Misuse>("cannot start libpng's PNG writer");
-  }
-  png_set_write_fn(png, &sink, on_png_write, on_png_flush);
-  std::vector<png_bytep> rows(canvas.height());
-  for (int y = 0; y < canvas.height(); ++y) rows[y] = canvas.row(y);
-  const bool ok = encode(png, info, canvas.width(), canvas.height(), rows.data());
-  png_destroy_write_struct(&png, &info);
-  if (!ok) return make<diag::Misuse>(fmt::format("cannot encode the plot as PNG: {}", sink.error));
-  return std::move(sink.bytes);
+  auto png = image::encode_png(static_cast<std::uint32_t>(canvas.width()), static_cast<std::uint32_t>(canvas.height()),
+                               image::PngColor::Rgb, canvas.pixels());
+  if (!png) return make<diag::Misuse>(fmt::format("cannot encode the plot as PNG: {}", png.errors().front().message));
+  return png;
 }
 
 // ---------------------------------------------------------------- plot

@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string_view>
 #include <utility>
 
@@ -32,10 +34,13 @@ constexpr std::uint32_t kOpSpecConstant = 50;
 constexpr std::uint32_t kOpSpecConstantComposite = 51;
 constexpr std::uint32_t kOpTypeFloat = 22;
 constexpr std::uint32_t kOpTypeVector = 23;
+constexpr std::uint32_t kOpTypeSampledImage = 27;
 constexpr std::uint32_t kOpTypeRuntimeArray = 29;
 constexpr std::uint32_t kOpTypeStruct = 30;
 constexpr std::uint32_t kOpTypePointer = 32;
 constexpr std::uint32_t kOpVariable = 59;
+constexpr std::uint32_t kExecutionModelVertex = 0;
+constexpr std::uint32_t kExecutionModelFragment = 4;
 constexpr std::uint32_t kExecutionModelGLCompute = 5;
 constexpr std::uint32_t kExecutionModeLocalSize = 17;
 constexpr std::uint32_t kExecutionModeLocalSizeId = 38;
@@ -74,7 +79,8 @@ static_assert([] {
   return true;
 }());
 
-Diagnostic invalid(const std::string& message) { return make<diag::ProbeSpirvInvalid>(message); }
+// How a module is refused: ProbeSpirvInvalid, or GraphicsSpirvInvalid naming the stage.
+using Invalid = std::function<Diagnostic(const std::string&)>;
 
 // A literal string starting at words[first], bounded by `end` (exclusive).
 std::optional<std::string> literal_string(const std::vector<std::uint32_t>& words, std::size_t first,
@@ -105,6 +111,7 @@ std::string version_text(std::uint32_t spirv_version) {
 }
 
 struct EntryPoint {
+  std::uint32_t model = 0;  // SPIR-V execution model.
   std::uint32_t id = 0;
   std::string name;
 };
@@ -116,17 +123,332 @@ struct ResourceVariable {
   std::uint32_t pointer_type = 0;
 };
 
-// What the runner's descriptor set layout has at each binding of set 0.
-const char* abi_descriptor(std::uint32_t binding) {
-  if (binding == probe_abi::kSamplesBinding || binding == probe_abi::kColorsBinding) return "a storage buffer";
-  if (binding == probe_abi::kValuesBinding) return "a uniform buffer";
-  return nullptr;
+// What one walk over the instruction stream collects for the checks.
+struct ModuleFacts {
+  std::vector<EntryPoint> entry_points;
+  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> local_sizes;     // entry id -> size
+  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> local_size_ids;  // entry id -> ids
+  std::optional<std::uint32_t> workgroup_size_id;  // Decorated BuiltIn WorkgroupSize: overrides the modes.
+  std::map<std::uint32_t, std::uint32_t> scalar_constants;                  // id -> 32-bit value
+  std::map<std::uint32_t, std::vector<std::uint32_t>> composite_constants;  // id -> constituent ids
+  std::vector<std::uint32_t> capabilities;
+  std::map<std::uint32_t, std::uint32_t> descriptor_sets, bindings;  // variable id -> decoration value
+  std::map<std::uint32_t, std::vector<std::uint32_t>> decorations;   // id -> decorations without operands
+  std::map<std::uint32_t, std::uint32_t> pointee;                    // pointer type id -> pointee type id
+  std::map<std::uint32_t, std::vector<std::uint32_t>> structs;       // struct type id -> member type ids
+  std::map<std::uint32_t, std::uint32_t> runtime_arrays;             // type id -> element type id
+  std::map<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>> vectors;  // type id -> (component, count)
+  std::map<std::uint32_t, std::uint32_t> float_widths;               // type id -> width in bits
+  std::set<std::uint32_t> sampled_images;                            // OpTypeSampledImage ids
+  std::vector<ResourceVariable> resources;
+
+  // The value of a 32-bit integer constant, if `id` is one.
+  std::optional<std::uint32_t> constant(std::uint32_t id) const {
+    const auto it = scalar_constants.find(id);
+    if (it == scalar_constants.end()) return std::nullopt;
+    return it->second;
+  }
+  bool has_decoration(std::uint32_t id, std::uint32_t decoration) const {
+    const auto it = decorations.find(id);
+    return it != decorations.end() && std::find(it->second.begin(), it->second.end(), decoration) != it->second.end();
+  }
+};
+
+std::vector<std::uint32_t> operands(const std::vector<std::uint32_t>& words, std::size_t first, std::size_t end) {
+  return {words.begin() + static_cast<std::ptrdiff_t>(first), words.begin() + static_cast<std::ptrdiff_t>(end)};
+}
+
+// Records what the checks need of one instruction, the `count` words at `at`.
+std::optional<std::string> record_execution(ModuleFacts& f, const std::vector<std::uint32_t>& w, std::size_t at,
+                                            std::uint32_t opcode, std::uint32_t count) {
+  const std::size_t end = at + count;
+  if (opcode == kOpCapability && count >= 2) {
+    f.capabilities.push_back(w[at + 1]);
+  } else if (opcode == kOpEntryPoint && count >= 4) {
+    auto name = literal_string(w, at + 3, end);
+    if (!name) return fmt::format("the OpEntryPoint at word {} has an unterminated name", at);
+    f.entry_points.push_back({w[at + 1], w[at + 2], std::move(*name)});
+  } else if ((opcode == kOpExecutionMode || opcode == kOpExecutionModeId) && count == 6) {
+    const std::array<std::uint32_t, 3> sizes{w[at + 3], w[at + 4], w[at + 5]};
+    if (opcode == kOpExecutionMode && w[at + 2] == kExecutionModeLocalSize) f.local_sizes.push_back({w[at + 1], sizes});
+    if (opcode == kOpExecutionModeId && w[at + 2] == kExecutionModeLocalSizeId)
+      f.local_size_ids.push_back({w[at + 1], sizes});
+  } else if (opcode == kOpDecorate && count >= 4 && w[at + 2] == kDecorationBuiltIn &&
+             w[at + 3] == kBuiltInWorkgroupSize) {
+    f.workgroup_size_id = w[at + 1];
+  } else if (opcode == kOpDecorate && count >= 3) {
+    const std::uint32_t target = w[at + 1], decoration = w[at + 2];
+    if (decoration == kDecorationDescriptorSet && count >= 4) f.descriptor_sets[target] = w[at + 3];
+    if (decoration == kDecorationBinding && count >= 4) f.bindings[target] = w[at + 3];
+    if (count == 3) f.decorations[target].push_back(decoration);
+  } else if ((opcode == kOpConstant || opcode == kOpSpecConstant) && count == 4) {
+    f.scalar_constants[w[at + 2]] = w[at + 3];  // Spec constants: the runner specialises nothing.
+  } else if ((opcode == kOpConstantComposite || opcode == kOpSpecConstantComposite) && count >= 3) {
+    f.composite_constants[w[at + 2]] = operands(w, at + 3, end);
+  }
+  return std::nullopt;
+}
+
+void record_type(ModuleFacts& f, const std::vector<std::uint32_t>& w, std::size_t at, std::uint32_t opcode,
+                 std::uint32_t count) {
+  if (opcode == kOpTypeStruct && count >= 2) {
+    f.structs[w[at + 1]] = operands(w, at + 2, at + count);
+  } else if (opcode == kOpTypeRuntimeArray && count == 3) {
+    f.runtime_arrays[w[at + 1]] = w[at + 2];
+  } else if (opcode == kOpTypeVector && count == 4) {
+    f.vectors[w[at + 1]] = {w[at + 2], w[at + 3]};
+  } else if (opcode == kOpTypeFloat && count >= 3) {
+    f.float_widths[w[at + 1]] = w[at + 2];
+  } else if (opcode == kOpTypeSampledImage && count == 3) {
+    f.sampled_images.insert(w[at + 1]);
+  } else if (opcode == kOpTypePointer && count == 4) {
+    f.pointee[w[at + 1]] = w[at + 3];
+  } else if (opcode == kOpVariable && count >= 4) {
+    const std::uint32_t storage_class = w[at + 3];
+    if (storage_class == kStorageClassUniformConstant || storage_class == kStorageClassUniform ||
+        storage_class == kStorageClassStorageBuffer) {
+      f.resources.push_back({w[at + 2], storage_class, w[at + 1]});
+    }
+  }
+}
+
+// The header's checks, then one walk over the instruction stream.
+Result<ModuleFacts> walk(const std::vector<std::uint32_t>& spirv, const Invalid& invalid) {
+  if (spirv.empty()) return invalid("the module is empty");
+  if (spirv[0] != kMagic) {
+    return invalid(fmt::format("word 0 is {:#010x}, not the SPIR-V magic number {:#010x}{}", spirv[0], kMagic,
+                               spirv[0] == 0x03022307 ? " (the module is byte-swapped)" : ""));
+  }
+  if (spirv.size() <= kHeaderWords) {
+    return invalid(fmt::format("{} words is too short: the header alone is {} words and a module needs instructions",
+                               spirv.size(), kHeaderWords));
+  }
+  ModuleFacts facts;
+  for (std::size_t at = kHeaderWords; at < spirv.size();) {
+    const std::uint32_t opcode = spirv[at] & 0xffffu;
+    const std::uint32_t count = spirv[at] >> 16;
+    if (count == 0 || count > spirv.size() - at) {
+      return invalid(fmt::format("the instruction at word {} (opcode {}) has word count {}, but {} words remain", at,
+                                 opcode, count, spirv.size() - at));
+    }
+    if (auto error = record_execution(facts, spirv, at, opcode, count)) return invalid(*error);
+    record_type(facts, spirv, at, opcode, count);
+    at += count;
+  }
+  return facts;
+}
+
+// Version: the device must accept it (this is also the validator's
+// environment); then full validation, so nothing malformed reaches the
+// driver's compiler.
+std::optional<Diagnostic> check_version_and_validate(const std::vector<std::uint32_t>& spirv,
+                                                     const ShaderSupport& support, const Invalid& invalid) {
+  const std::uint32_t version = spirv[1];
+  const auto [max_version, env] = spirv_for_vulkan(support.vulkan_version);
+  if ((version & 0xff0000ffu) != 0 || version < 0x00010000) {
+    return invalid(fmt::format("word 1 ({:#010x}) is not a SPIR-V version", version));
+  }
+  if (version > max_version) {
+    return invalid(fmt::format("SPIR-V {} needs a newer Vulkan than the device's {}.{}, which takes SPIR-V {} at most",
+                               version_text(version), VK_API_VERSION_MAJOR(support.vulkan_version),
+                               VK_API_VERSION_MINOR(support.vulkan_version), version_text(max_version)));
+  }
+  std::vector<std::string> messages;
+  spvtools::SpirvTools tools(env);
+  tools.SetMessageConsumer([&messages](spv_message_level_t level, const char*, const spv_position_t& position,
+                                       const char* message) {
+    if (level <= SPV_MSG_ERROR && messages.size() < 5) {
+      messages.push_back(fmt::format("word {}: {}", position.index, message ? message : "(no message)"));
+    }
+  });
+  if (!tools.Validate(spirv)) {
+    std::string text = "SPIRV-Tools validation failed";
+    for (const auto& m : messages) text += "\n  " + m;
+    return invalid(text);
+  }
+  return std::nullopt;
+}
+
+// The entry point of `model` ("main" when there are several); null if none.
+const EntryPoint* find_entry_point(const ModuleFacts& facts, std::uint32_t model) {
+  const EntryPoint* entry = nullptr;
+  for (const auto& e : facts.entry_points) {
+    if (e.model != model) continue;
+    if (entry == nullptr || e.name == "main") entry = &e;
+  }
+  return entry;
+}
+
+// The probe ABI's workgroup: kWorkgroupSize x 1 x 1. The size in effect: the
+// WorkgroupSize built-in wins over the execution modes; LocalSizeId names
+// constants. Sizes that cannot be resolved here are left to the driver.
+std::optional<Diagnostic> check_workgroup(const ModuleFacts& facts, const EntryPoint& entry,
+                                          const ShaderSupport& support, const Invalid& invalid) {
+  for (const auto& [id, ids] : facts.local_size_ids) {
+    if (id == entry.id && !support.maintenance4) {
+      return invalid("the LocalSizeId execution mode needs the maintenance4 feature, which the device lacks");
+    }
+  }
+  std::optional<std::array<std::uint32_t, 3>> size;
+  const auto resolve = [&facts](const std::vector<std::uint32_t>& ids) -> std::optional<std::array<std::uint32_t, 3>> {
+    if (ids.size() != 3) return std::nullopt;
+    const auto x = facts.constant(ids[0]), y = facts.constant(ids[1]), z = facts.constant(ids[2]);
+    if (x && y && z) return std::array<std::uint32_t, 3>{*x, *y, *z};
+    return std::nullopt;
+  };
+  for (const auto& [id, literal] : facts.local_sizes) {
+    if (id == entry.id) size = literal;
+  }
+  for (const auto& [id, ids] : facts.local_size_ids) {
+    if (id != entry.id) continue;
+    if (auto resolved = resolve({ids.begin(), ids.end()})) size = resolved;
+  }
+  if (facts.workgroup_size_id) {
+    const auto it = facts.composite_constants.find(*facts.workgroup_size_id);
+    if (it != facts.composite_constants.end())
+      if (auto resolved = resolve(it->second)) size = resolved;
+  }
+  constexpr std::array<std::uint32_t, 3> kExpected{probe_abi::kWorkgroupSize, 1, 1};
+  if (size && *size != kExpected) {
+    return invalid(fmt::format("entry point \"{}\" has local size {}x{}x{}; probe_abi requires {}x1x1", entry.name,
+                               (*size)[0], (*size)[1], (*size)[2], probe_abi::kWorkgroupSize));
+  }
+  return std::nullopt;
+}
+
+// Capabilities that need a device feature: the device must offer it and the
+// runner must have enabled it, or creating the module is invalid usage.
+std::optional<Diagnostic> check_capabilities(const std::vector<std::uint32_t>& capabilities,
+                                             const ShaderSupport& support) {
+  for (const std::uint32_t capability : capabilities) {
+    const auto known = std::find_if(kCapabilityFeatures.begin(), kCapabilityFeatures.end(),
+                                    [capability](const CapabilityFeature& c) { return c.capability == capability; });
+    if (known == kCapabilityFeatures.end()) continue;
+    const FeatureState state = support[known->feature];
+    if (!state.offered) {
+      return make<diag::MissingFeature>(feature_name(known->feature), known->name, support.device_name,
+                                        "does not offer");
+    }
+    if (!state.enabled) {
+      return make<diag::MissingFeature>(feature_name(known->feature), known->name, support.device_name,
+                                        "offers but the runner did not enable");
+    }
+  }
+  return std::nullopt;
+}
+
+const char* kind_text(DescriptorKind kind) {
+  switch (kind) {
+    case DescriptorKind::StorageBuffer: return "a storage buffer";
+    case DescriptorKind::UniformBuffer: return "a uniform buffer";
+    case DescriptorKind::CombinedImageSampler: return "a combined image sampler";
+    case DescriptorKind::Other: return "an image, sampler or other non-buffer descriptor";
+  }
+  return "a descriptor";
+}
+
+// One descriptor variable: where it is and what it is.
+struct FoundDescriptor {
+  std::uint32_t set = 0, binding = 0;
+  DescriptorKind kind = DescriptorKind::Other;
+  bool array = false;  // An array of descriptors (of blocks, or of images).
+  std::optional<std::uint32_t> block;  // The block's struct type, for a buffer.
+};
+
+// Every descriptor the module declares (variables with a set and a binding;
+// the validator sees that descriptors have both).
+std::vector<FoundDescriptor> descriptors_of(const ModuleFacts& facts) {
+  std::vector<FoundDescriptor> out;
+  for (const ResourceVariable& variable : facts.resources) {
+    const auto set = facts.descriptor_sets.find(variable.id);
+    const auto binding = facts.bindings.find(variable.id);
+    if (set == facts.descriptor_sets.end() || binding == facts.bindings.end()) continue;
+    FoundDescriptor d;
+    d.set = set->second;
+    d.binding = binding->second;
+    // The block is the pointee itself; an array of blocks is several descriptors.
+    const auto type = facts.pointee.find(variable.pointer_type);
+    const bool block = type != facts.pointee.end() && facts.structs.count(type->second) != 0;
+    if (variable.storage_class == kStorageClassUniformConstant) {
+      // An array of images points at an OpTypeArray: a kind no layout here has.
+      const bool sampled = type != facts.pointee.end() && facts.sampled_images.count(type->second) != 0;
+      d.kind = sampled ? DescriptorKind::CombinedImageSampler : DescriptorKind::Other;
+    } else {
+      const bool buffer_block = type != facts.pointee.end() && facts.has_decoration(type->second, kDecorationBufferBlock);
+      d.kind = variable.storage_class == kStorageClassStorageBuffer || buffer_block ? DescriptorKind::StorageBuffer
+                                                                                   : DescriptorKind::UniformBuffer;
+      d.array = !block;
+      if (block) d.block = type->second;
+    }
+    out.push_back(d);
+  }
+  return out;
+}
+
+// Descriptors: each must be one the runner's layout has, one descriptor each;
+// a pipeline that uses others is invalid, and drivers need not survive it.
+// `expected` gives the layout's kind at a set and binding (nullopt: none);
+// `layout` describes the layout for messages ("probe_abi, which has ...").
+// The probe's layout has no images, so there a combined image sampler is
+// just a non-buffer descriptor.
+std::optional<Diagnostic> check_descriptors(
+    const std::vector<FoundDescriptor>& found,
+    const std::function<std::optional<DescriptorKind>(std::uint32_t, std::uint32_t)>& expected,
+    const std::string& layout, const std::string& layout_name, bool images, const Invalid& invalid) {
+  for (const FoundDescriptor& d : found) {
+    const auto where = fmt::format("the descriptor at set {}, binding {}", d.set, d.binding);
+    const std::optional<DescriptorKind> wanted = expected(d.set, d.binding);
+    if (!wanted) return invalid(fmt::format("{} is not in {}", where, layout));
+    if (d.array) {
+      return invalid(fmt::format("{} is an array of descriptors; {} has one {} there", where, layout_name,
+                                 kind_text(*wanted)));
+    }
+    const DescriptorKind actual =
+        !images && d.kind == DescriptorKind::CombinedImageSampler ? DescriptorKind::Other : d.kind;
+    if (actual != *wanted) {
+      return invalid(fmt::format("{} is {}; {} has {} there", where, kind_text(actual), layout_name,
+                                 kind_text(*wanted)));
+    }
+  }
+  return std::nullopt;
 }
 
 // How probe_abi names a colours element type, for messages.
 const char* format_text(probe_abi::ColorFormat format) {
   return format == probe_abi::ColorFormat::Float64 ? "ColorFormat::Float64 (dvec4 colors[], 32 bytes per sample)"
                                                    : "ColorFormat::Float32 (vec4 colors[], 16 bytes per sample)";
+}
+
+// The colours: a block ending in a runtime array of 4-component float
+// vectors, whose width must be the format's (other shapes are left alone).
+std::optional<Diagnostic> check_colors_format(const ModuleFacts& facts, const std::vector<FoundDescriptor>& found,
+                                              probe_abi::ColorFormat format) {
+  for (const FoundDescriptor& d : found) {
+    if (d.set != 0 || d.binding != probe_abi::kColorsBinding || !d.block) continue;
+    const auto block_type = facts.structs.find(*d.block);
+    if (block_type == facts.structs.end() || block_type->second.empty()) continue;
+    const auto array = facts.runtime_arrays.find(block_type->second.back());
+    if (array == facts.runtime_arrays.end()) continue;
+    const auto vector = facts.vectors.find(array->second);
+    if (vector == facts.vectors.end() || vector->second.second != 4) continue;
+    const auto width = facts.float_widths.find(vector->second.first);
+    if (width == facts.float_widths.end() || (width->second != 32 && width->second != 64)) continue;
+    const auto written = width->second == 64 ? probe_abi::ColorFormat::Float64 : probe_abi::ColorFormat::Float32;
+    if (written != format) {
+      return make<diag::Misuse>(fmt::format("the probe writes its colours (binding {}) as {}, but was run for {}",
+                                            probe_abi::kColorsBinding, format_text(written), format_text(format)));
+    }
+  }
+  return std::nullopt;
+}
+
+// What the probe runner's descriptor set layout has at each binding of set 0.
+std::optional<DescriptorKind> probe_descriptor(std::uint32_t set, std::uint32_t binding) {
+  if (set != 0) return std::nullopt;
+  if (binding == probe_abi::kSamplesBinding || binding == probe_abi::kColorsBinding)
+    return DescriptorKind::StorageBuffer;
+  if (binding == probe_abi::kValuesBinding) return DescriptorKind::UniformBuffer;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -149,6 +471,7 @@ const char* feature_name(Feature feature) {
   return "(unknown feature)";
 }
 
+
 const std::array<CapabilityFeature, kFeatureCount>& capability_features() { return kCapabilityFeatures; }
 
 std::optional<std::vector<std::uint32_t>> declared_capabilities(const std::vector<std::uint32_t>& spirv) {
@@ -165,236 +488,56 @@ std::optional<std::vector<std::uint32_t>> declared_capabilities(const std::vecto
 
 Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support,
                                       probe_abi::ColorFormat format) {
-  if (spirv.empty()) return invalid("the module is empty");
-  if (spirv[0] != kMagic) {
-    return invalid(fmt::format("word 0 is {:#010x}, not the SPIR-V magic number {:#010x}{}", spirv[0], kMagic,
-                               spirv[0] == 0x03022307 ? " (the module is byte-swapped)" : ""));
-  }
-  if (spirv.size() <= kHeaderWords) {
-    return invalid(fmt::format("{} words is too short: the header alone is {} words and a module needs instructions",
-                               spirv.size(), kHeaderWords));
-  }
-
-  // Walk the instruction stream once, collecting what the ABI checks need.
-  std::vector<EntryPoint> entry_points;
-  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> local_sizes;     // entry id -> size
-  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> local_size_ids;  // entry id -> ids
-  std::optional<std::uint32_t> workgroup_size_id;  // Decorated BuiltIn WorkgroupSize: overrides the modes.
-  std::map<std::uint32_t, std::uint32_t> scalar_constants;                 // id -> 32-bit value
-  std::map<std::uint32_t, std::vector<std::uint32_t>> composite_constants;  // id -> constituent ids
-  std::vector<std::uint32_t> capabilities;
-  std::map<std::uint32_t, std::uint32_t> descriptor_sets, bindings;  // variable id -> decoration value
-  std::map<std::uint32_t, std::vector<std::uint32_t>> decorations;   // id -> decorations without operands
-  std::map<std::uint32_t, std::uint32_t> pointee;                    // pointer type id -> pointee type id
-  std::map<std::uint32_t, std::vector<std::uint32_t>> structs;            // struct type id -> member type ids
-  std::map<std::uint32_t, std::uint32_t> runtime_arrays;                   // type id -> element type id
-  std::map<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>> vectors;  // type id -> (component, count)
-  std::map<std::uint32_t, std::uint32_t> float_widths;                     // type id -> width in bits
-  std::vector<ResourceVariable> resources;
-  for (std::size_t at = kHeaderWords; at < spirv.size();) {
-    const std::uint32_t opcode = spirv[at] & 0xffffu;
-    const std::uint32_t count = spirv[at] >> 16;
-    if (count == 0 || count > spirv.size() - at) {
-      return invalid(fmt::format("the instruction at word {} (opcode {}) has word count {}, but {} words remain", at,
-                                 opcode, count, spirv.size() - at));
-    }
-    const std::size_t end = at + count;
-    if (opcode == kOpCapability && count >= 2) {
-      capabilities.push_back(spirv[at + 1]);
-    } else if (opcode == kOpEntryPoint && count >= 4) {
-      if (spirv[at + 1] == kExecutionModelGLCompute) {
-        auto name = literal_string(spirv, at + 3, end);
-        if (!name) return invalid(fmt::format("the OpEntryPoint at word {} has an unterminated name", at));
-        entry_points.push_back({spirv[at + 2], std::move(*name)});
-      }
-    } else if ((opcode == kOpExecutionMode || opcode == kOpExecutionModeId) && count == 6) {
-      const std::array<std::uint32_t, 3> operands{spirv[at + 3], spirv[at + 4], spirv[at + 5]};
-      if (opcode == kOpExecutionMode && spirv[at + 2] == kExecutionModeLocalSize) {
-        local_sizes.push_back({spirv[at + 1], operands});
-      } else if (opcode == kOpExecutionModeId && spirv[at + 2] == kExecutionModeLocalSizeId) {
-        local_size_ids.push_back({spirv[at + 1], operands});
-      }
-    } else if (opcode == kOpDecorate && count >= 4 && spirv[at + 2] == kDecorationBuiltIn &&
-               spirv[at + 3] == kBuiltInWorkgroupSize) {
-      workgroup_size_id = spirv[at + 1];
-    } else if (opcode == kOpDecorate && count >= 3) {
-      const std::uint32_t target = spirv[at + 1], decoration = spirv[at + 2];
-      if (decoration == kDecorationDescriptorSet && count >= 4) descriptor_sets[target] = spirv[at + 3];
-      if (decoration == kDecorationBinding && count >= 4) bindings[target] = spirv[at + 3];
-      if (count == 3) decorations[target].push_back(decoration);
-    } else if (opcode == kOpTypeStruct && count >= 2) {
-      structs[spirv[at + 1]].assign(spirv.begin() + static_cast<std::ptrdiff_t>(at + 2),
-                                    spirv.begin() + static_cast<std::ptrdiff_t>(end));
-    } else if (opcode == kOpTypeRuntimeArray && count == 3) {
-      runtime_arrays[spirv[at + 1]] = spirv[at + 2];
-    } else if (opcode == kOpTypeVector && count == 4) {
-      vectors[spirv[at + 1]] = {spirv[at + 2], spirv[at + 3]};
-    } else if (opcode == kOpTypeFloat && count >= 3) {
-      float_widths[spirv[at + 1]] = spirv[at + 2];
-    } else if (opcode == kOpTypePointer && count == 4) {
-      pointee[spirv[at + 1]] = spirv[at + 3];
-    } else if (opcode == kOpVariable && count >= 4) {
-      const std::uint32_t storage_class = spirv[at + 3];
-      if (storage_class == kStorageClassUniformConstant || storage_class == kStorageClassUniform ||
-          storage_class == kStorageClassStorageBuffer) {
-        resources.push_back({spirv[at + 2], storage_class, spirv[at + 1]});
-      }
-    } else if ((opcode == kOpConstant || opcode == kOpSpecConstant) && count == 4) {
-      scalar_constants[spirv[at + 2]] = spirv[at + 3];  // Spec constants: the runner specialises nothing.
-    } else if ((opcode == kOpConstantComposite || opcode == kOpSpecConstantComposite) && count >= 3) {
-      composite_constants[spirv[at + 2]].assign(spirv.begin() + static_cast<std::ptrdiff_t>(at + 3),
-                                                spirv.begin() + static_cast<std::ptrdiff_t>(end));
-    }
-    at = end;
-  }
-  // The value of a 32-bit integer constant, if `id` is one.
-  const auto constant = [&scalar_constants](std::uint32_t id) -> std::optional<std::uint32_t> {
-    const auto it = scalar_constants.find(id);
-    if (it == scalar_constants.end()) return std::nullopt;
-    return it->second;
-  };
-
-  // Version: the device must accept it (this is also the validator's environment).
-  const std::uint32_t version = spirv[1];
-  const auto [max_version, env] = spirv_for_vulkan(support.vulkan_version);
-  if ((version & 0xff0000ffu) != 0 || version < 0x00010000) {
-    return invalid(fmt::format("word 1 ({:#010x}) is not a SPIR-V version", version));
-  }
-  if (version > max_version) {
-    return invalid(fmt::format("SPIR-V {} needs a newer Vulkan than the device's {}.{}, which takes SPIR-V {} at most",
-                               version_text(version), VK_API_VERSION_MAJOR(support.vulkan_version),
-                               VK_API_VERSION_MINOR(support.vulkan_version), version_text(max_version)));
-  }
-
-  // Full validation, so nothing malformed reaches the driver's compiler.
-  std::vector<std::string> messages;
-  spvtools::SpirvTools tools(env);
-  tools.SetMessageConsumer([&messages](spv_message_level_t level, const char*, const spv_position_t& position,
-                                       const char* message) {
-    if (level <= SPV_MSG_ERROR && messages.size() < 5) {
-      messages.push_back(fmt::format("word {}: {}", position.index, message ? message : "(no message)"));
-    }
-  });
-  if (!tools.Validate(spirv)) {
-    std::string text = "SPIRV-Tools validation failed";
-    for (const auto& m : messages) text += "\n  " + m;
-    return invalid(text);
-  }
-
+  const Invalid invalid = [](const std::string& message) { return make<diag::ProbeSpirvInvalid>(message); };
+  auto facts = walk(spirv, invalid);
+  if (!facts) return facts.errors();
+  if (auto error = check_version_and_validate(spirv, support, invalid)) return *error;
   // The ABI: one GLCompute entry point ("main" when there are several) whose
   // workgroup is kWorkgroupSize x 1 x 1.
-  if (entry_points.empty()) return invalid("no GLCompute entry point (is this a compute shader?)");
-  const EntryPoint* entry = &entry_points.front();
-  for (const auto& e : entry_points) {
-    if (e.name == "main") entry = &e;
-  }
-  for (const auto& [id, ids] : local_size_ids) {
-    if (id == entry->id && !support.maintenance4) {
-      return invalid("the LocalSizeId execution mode needs the maintenance4 feature, which the device lacks");
-    }
-  }
+  const EntryPoint* entry = find_entry_point(*facts, kExecutionModelGLCompute);
+  if (entry == nullptr) return invalid("no GLCompute entry point (is this a compute shader?)");
+  if (auto error = check_workgroup(*facts, *entry, support, invalid)) return *error;
+  if (auto error = check_capabilities(facts->capabilities, support)) return *error;
+  // probe_abi: set 0, storage buffers at 0 and 1, the values' uniform buffer at 2.
+  const auto found = descriptors_of(*facts);
+  const std::string layout = fmt::format(
+      "probe_abi, which has set 0 with storage buffers at bindings {} and {} and a uniform buffer at binding {}",
+      probe_abi::kSamplesBinding, probe_abi::kColorsBinding, probe_abi::kValuesBinding);
+  if (auto error = check_descriptors(found, probe_descriptor, layout, "probe_abi", /*images=*/false, invalid))
+    return *error;
+  if (auto error = check_colors_format(*facts, found, format)) return *error;
+  return ProbeShader{entry->name, std::move(facts->capabilities)};
+}
 
-  // The workgroup size in effect: the WorkgroupSize built-in wins over the
-  // execution modes; LocalSizeId names constants. Sizes that cannot be
-  // resolved here are left to the driver.
-  std::optional<std::array<std::uint32_t, 3>> size;
-  for (const auto& [id, literal] : local_sizes) {
-    if (id == entry->id) size = literal;
-  }
-  for (const auto& [id, ids] : local_size_ids) {
-    if (id != entry->id) continue;
-    const auto x = constant(ids[0]), y = constant(ids[1]), z = constant(ids[2]);
-    if (x && y && z) size = std::array<std::uint32_t, 3>{*x, *y, *z};
-  }
-  if (workgroup_size_id) {
-    const auto it = composite_constants.find(*workgroup_size_id);
-    if (it != composite_constants.end() && it->second.size() == 3) {
-      const auto x = constant(it->second[0]), y = constant(it->second[1]), z = constant(it->second[2]);
-      if (x && y && z) size = std::array<std::uint32_t, 3>{*x, *y, *z};
-    }
-  }
-  constexpr std::array<std::uint32_t, 3> kExpected{probe_abi::kWorkgroupSize, 1, 1};
-  if (size && *size != kExpected) {
-    return invalid(fmt::format("entry point \"{}\" has local size {}x{}x{}; probe_abi requires {}x1x1", entry->name,
-                               (*size)[0], (*size)[1], (*size)[2], probe_abi::kWorkgroupSize));
-  }
-
-  // Capabilities that need a device feature: the device must offer it and the
-  // runner must have enabled it, or creating the module is invalid usage.
-  for (const std::uint32_t capability : capabilities) {
-    const auto known = std::find_if(kCapabilityFeatures.begin(), kCapabilityFeatures.end(),
-                                    [capability](const CapabilityFeature& c) { return c.capability == capability; });
-    if (known == kCapabilityFeatures.end()) continue;
-    const FeatureState state = support[known->feature];
-    if (!state.offered) {
-      return make<diag::MissingFeature>(feature_name(known->feature), known->name, support.device_name,
-                                        "does not offer");
-    }
-    if (!state.enabled) {
-      return make<diag::MissingFeature>(feature_name(known->feature), known->name, support.device_name,
-                                        "offers but the runner did not enable");
-    }
-  }
-
-  // Descriptors: each must be one the runner's layout has (probe_abi: set 0,
-  // storage buffers at 0 and 1, the values' uniform buffer at 2), one
-  // descriptor each; a pipeline that uses others is invalid, and drivers need
-  // not survive it.
-  const auto has_decoration = [&decorations](std::uint32_t id, std::uint32_t decoration) {
-    const auto it = decorations.find(id);
-    return it != decorations.end() &&
-           std::find(it->second.begin(), it->second.end(), decoration) != it->second.end();
+Result<GraphicsShader> check_graphics_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support,
+                                            GraphicsStage stage, const std::vector<LayoutDescriptor>& layout) {
+  const char* stage_text = stage == GraphicsStage::Vertex ? "vertex" : "fragment";
+  const Invalid invalid = [stage_text](const std::string& message) {
+    return make<diag::GraphicsSpirvInvalid>(stage_text, message);
   };
-  for (const ResourceVariable& variable : resources) {
-    const auto set = descriptor_sets.find(variable.id);
-    const auto binding = bindings.find(variable.id);
-    // Descriptors have both (the validator sees to that); anything else is not one.
-    if (set == descriptor_sets.end() || binding == bindings.end()) continue;
-    const auto where = fmt::format("the descriptor at set {}, binding {}", set->second, binding->second);
-    const char* expected = abi_descriptor(binding->second);
-    if (set->second != 0 || expected == nullptr) {
-      return invalid(fmt::format("{} is not in probe_abi, which has set 0 with storage buffers at bindings {} and {} "
-                                 "and a uniform buffer at binding {}",
-                                 where, probe_abi::kSamplesBinding, probe_abi::kColorsBinding,
-                                 probe_abi::kValuesBinding));
-    }
-    // The block is the pointee itself; an array of blocks is several descriptors.
-    const auto type = pointee.find(variable.pointer_type);
-    const bool block = type != pointee.end() && structs.count(type->second) != 0;
-    const char* actual = "an image, sampler or other non-buffer descriptor";
-    if (variable.storage_class == kStorageClassStorageBuffer) {
-      actual = "a storage buffer";
-    } else if (variable.storage_class == kStorageClassUniform) {
-      actual = type != pointee.end() && has_decoration(type->second, kDecorationBufferBlock) ? "a storage buffer"
-                                                                                             : "a uniform buffer";
-    }
-    if (variable.storage_class != kStorageClassUniformConstant && !block) {
-      return invalid(fmt::format("{} is an array of descriptors; probe_abi has one {} there", where, expected));
-    }
-    if (std::string_view(actual) != expected) {
-      return invalid(fmt::format("{} is {}; probe_abi has {} there", where, actual, expected));
-    }
-
-    // The colours: a block ending in a runtime array of 4-component float
-    // vectors, whose width must be the format's (other shapes are left alone).
-    if (binding->second != probe_abi::kColorsBinding) continue;
-    const auto block_type = structs.find(type->second);  // Exists: `block` holds here.
-    if (block_type == structs.end() || block_type->second.empty()) continue;
-    const auto& members = block_type->second;
-    const auto array = runtime_arrays.find(members.back());
-    if (array == runtime_arrays.end()) continue;
-    const auto vector = vectors.find(array->second);
-    if (vector == vectors.end() || vector->second.second != 4) continue;
-    const auto width = float_widths.find(vector->second.first);
-    if (width == float_widths.end() || (width->second != 32 && width->second != 64)) continue;
-    const auto written = width->second == 64 ? probe_abi::ColorFormat::Float64 : probe_abi::ColorFormat::Float32;
-    if (written != format) {
-      return make<diag::Misuse>(fmt::format("the probe writes its colours (binding {}) as {}, but was run for {}",
-                                            probe_abi::kColorsBinding, format_text(written), format_text(format)));
-    }
-  }
-
-  return ProbeShader{entry->name, std::move(capabilities)};
+  auto facts = walk(spirv, invalid);
+  if (!facts) return facts.errors();
+  if (auto error = check_version_and_validate(spirv, support, invalid)) return *error;
+  const std::uint32_t model = stage == GraphicsStage::Vertex ? kExecutionModelVertex : kExecutionModelFragment;
+  const EntryPoint* entry = find_entry_point(*facts, model);
+  if (entry == nullptr) return invalid(fmt::format("no {} entry point (is this a {} shader?)",
+                                                   stage == GraphicsStage::Vertex ? "Vertex" : "Fragment", stage_text));
+  if (auto error = check_capabilities(facts->capabilities, support)) return *error;
+  std::string described;
+  for (const auto& d : layout)
+    described += fmt::format("{}{} at set {}, binding {}", described.empty() ? "" : "; ", kind_text(d.kind), d.set,
+                             d.binding);
+  const auto expected = [&layout](std::uint32_t set, std::uint32_t binding) -> std::optional<DescriptorKind> {
+    for (const auto& d : layout)
+      if (d.set == set && d.binding == binding) return d.kind;
+    return std::nullopt;
+  };
+  const std::string text =
+      fmt::format("the renderer's layout, which has {}", described.empty() ? "no descriptors" : described);
+  if (auto error = check_descriptors(descriptors_of(*facts), expected, text, "the renderer's layout",
+                                     /*images=*/true, invalid))
+    return *error;
+  return GraphicsShader{entry->name, std::move(facts->capabilities)};
 }
 
 }  // namespace phongc::run_detail

@@ -1,6 +1,7 @@
 #pragma once
 // Private to the run stage: checks that a SPIR-V module is a probe the runner
-// can dispatch (probe_abi.h) before any of it reaches the driver. Drivers are
+// can dispatch (probe_abi.h), or a vertex or fragment shader the renderer can
+// bind (render.h), before any of it reaches the driver. Drivers are
 // not required to survive malformed SPIR-V, so this is what turns "invalid
 // SPIR-V" into a diagnostic rather than a crash.
 #include <array>
@@ -70,6 +71,22 @@ struct ProbeShader {
   std::vector<std::uint32_t> capabilities;  // Every OpCapability operand, in module order.
 };
 
+struct GraphicsShader {
+  std::string entry_point;  // Name of the Vertex or Fragment entry point.
+  std::vector<std::uint32_t> capabilities;
+};
+
+enum class DescriptorKind { StorageBuffer, UniformBuffer, CombinedImageSampler, Other };
+
+// One binding of a renderer's descriptor set layouts.
+struct LayoutDescriptor {
+  std::uint32_t set = 0;
+  std::uint32_t binding = 0;
+  DescriptorKind kind = DescriptorKind::UniformBuffer;
+};
+
+enum class GraphicsStage { Vertex, Fragment };
+
 // The operands of the module's OpCapability instructions, in order; nullopt
 // when the instruction stream is malformed (check_probe_spirv says how).
 std::optional<std::vector<std::uint32_t>> declared_capabilities(const std::vector<std::uint32_t>& spirv);
@@ -82,5 +99,13 @@ std::optional<std::vector<std::uint32_t>> declared_capabilities(const std::vecto
 // type matching `format` where the module makes it plain (vec4 vs dvec4).
 Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support,
                                       probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
+
+// The same checks for a graphics stage: header and instruction stream,
+// SPIRV-Tools validation, a Vertex or Fragment entry point ("main" when there
+// are several), the capabilities' features, and every descriptor one of
+// `layout`'s, of its kind, one descriptor each. Refusals are
+// GraphicsSpirvInvalid (or MissingFeature).
+Result<GraphicsShader> check_graphics_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support,
+                                            GraphicsStage stage, const std::vector<LayoutDescriptor>& layout);
 
 }  // namespace phongc::run_detail

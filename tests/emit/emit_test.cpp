@@ -137,6 +137,46 @@ TEST(Emit, TheVertexShaderIsFp32InEveryTier) {
   }
 }
 
+// The capture variant is the same shader plus its capture outputs: dropping
+// the lines that name a capture gives the plain variant byte for byte, so the
+// lighting code the renderer checks is the code users ship.
+TEST(Emit, TheCaptureVariantDiffersOnlyByItsCaptureLines) {
+  Scene textured = rich_scene();
+  textured.material.color = TextureColor{4};
+  std::vector<std::pair<std::string, Plan>> plans;
+  for (Precision tier : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
+    AnalysisOptions options;
+    options.precision = tier;
+    for (const Scene& scene : {rich_scene(), textured}) {
+      auto plan = analyse(scene, options);
+      ASSERT_TRUE(plan.ok()) << format(plan.errors());
+      plans.emplace_back(std::string(name(tier)), *plan);
+    }
+    plans.emplace_back(std::string("uber ") + std::string(name(tier)), uber_plan(UberLimits{}, tier));
+  }
+  for (const auto& [label, plan] : plans) {
+    auto plain = emit_glsl(plan, ShaderStage::Fragment);
+    auto capture = emit_glsl(plan, ShaderStage::Fragment, FragmentVariant::Capture);
+    ASSERT_TRUE(plain.ok() && capture.ok()) << label;
+    std::string kept;
+    int captures = 0;
+    std::size_t start = 0;
+    while (start < capture->size()) {
+      const std::size_t end = capture->find('\n', start) + 1;
+      const std::string line = capture->substr(start, end - start);
+      if (line.find("phongc_capture_") != std::string::npos) ++captures;
+      else kept += line;
+      start = end;
+    }
+    EXPECT_EQ(kept, *plain) << label;
+    // Declaration and assignment of position and normal, and of uv with a texel.
+    EXPECT_EQ(captures, plan.takes_texel() ? 6 : 4) << label << *capture;
+    expect_valid_spirv(*capture, ShaderStage::Fragment);
+  }
+  // Only a fragment shader has the variant.
+  EXPECT_FALSE(emit_glsl(plans.front().second, ShaderStage::Vertex, FragmentVariant::Capture).ok());
+}
+
 TEST(Emit, SamePlanGivesSameBytes) {
   EXPECT_EQ(emit_ok(rich_scene(), ShaderStage::Compute), emit_ok(rich_scene(), ShaderStage::Compute));
 }

@@ -1,9 +1,16 @@
+find_package(PNG REQUIRED)
+
 # Integration: real shaders on the Vulkan device (lavapipe in CI), through the
 # library and through the phongc executable.
-phongc_test(test_integration SOURCES examples_test.cpp cli_test.cpp cli_outputs_test.cpp specialisation_test.cpp runtime_values_test.cpp choose_test.cpp random_scenes_test.cpp
-  LIBS phongc_load phongc_pipeline nlohmann_json::nlohmann_json)
+phongc_test(test_integration SOURCES examples_test.cpp cli_test.cpp cli_outputs_test.cpp specialisation_test.cpp runtime_values_test.cpp choose_test.cpp random_scenes_test.cpp render_cli_test.cpp
+  LIBS phongc_load phongc_pipeline nlohmann_json::nlohmann_json PNG::PNG)
 target_include_directories(test_integration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_integration phongc)
+
+# The shaders through the graphics pipeline, every pixel against the oracle.
+phongc_test(test_render_integration SOURCES render_test.cpp
+  LIBS phongc_load phongc_pipeline phongc_mesh phongc_compile phongc_optimise)
+target_include_directories(test_render_integration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The vertex and fragment shaders link, and their SPIR-V interfaces agree
 # (read with SPIRV-Tools' parser and the spirv-headers enumerants).

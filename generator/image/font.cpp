@@ -13,9 +13,9 @@
 //   #...#
 //   #...#
 //   #...#
-#include "report/font.h"
+#include "image/font.h"
 
-namespace phongc::report::font {
+namespace phongc::image::font {
 namespace {
 
 constexpr int kFirst = 32;
@@ -126,4 +126,4 @@ const std::uint8_t* glyph(char c) {
   return kGlyphs[(code >= kFirst && code <= kLast ? code : '?') - kFirst];
 }
 
-}  // namespace phongc::report::font
+}  // namespace phongc::image::font

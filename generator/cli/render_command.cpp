@@ -1,0 +1,192 @@
+// phongc render SCENE.json -o IMAGE.png: draws a mesh with the scene's vertex
+// and fragment shaders on Vulkan, checks every covered pixel against the
+// oracle within its bound, writes the picture (and the raw pixels, and the
+// heatmap of error / bound). One line of verdict.
+#include <fmt/format.h>
+
+#include <charconv>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/support.h"
+#include "common/atomic_output.h"
+#include "common/limits.h"
+#include "image/heatmap.h"
+#include "image/png.h"
+#include "load/load.h"
+#include "load/read_file.h"
+#include "mesh/mesh.h"
+#include "pipeline/render_check.h"
+#include "values/values.h"
+
+namespace phongc::cli {
+namespace {
+
+struct RenderArguments {
+  std::string scene;
+  std::string output;
+  std::string raw;
+  std::string diff;
+  std::string mesh = "sphere";
+  std::string values;
+  std::string texture;  // BINDING=IMAGE.png
+  std::uint32_t width = 256;
+  std::uint32_t height = 256;
+  DeviceFlags device;
+  BuildFlags flags;
+};
+
+// The built-in meshes by name, else a file (fitted to the unit sphere).
+Result<Mesh> mesh_for(const std::string& name, RenderSettings& settings) {
+  if (name == "sphere") return uv_sphere();
+  if (name == "floor") return floor_quad();
+  settings.fit_to_unit_sphere = true;
+  return load_mesh_file(name);
+}
+
+// The picture: each covered pixel's colour clamped to [0, 1] and sRGB
+// encoded, opaque; the background transparent.
+Result<std::string> picture_png(const RenderVerification& r) {
+  image::Rgba8 picture(r.width, r.height);
+  for (const PixelCheck& p : r.pixels)
+    picture.set(static_cast<int>(p.x), static_cast<int>(p.y),
+                {image::srgb8(p.color[0]), image::srgb8(p.color[1]), image::srgb8(p.color[2])});
+  return image::encode_png(picture.width, picture.height, image::PngColor::Rgba, picture.pixels);
+}
+
+Result<std::string> heatmap_png(const RenderVerification& r) {
+  std::vector<std::optional<double>> ratios(std::size_t{r.width} * r.height);
+  for (const PixelCheck& p : r.pixels) ratios[std::size_t{p.y} * r.width + p.x] = p.ratio;
+  const image::Rgba8 heatmap = image::bound_heatmap(r.width, r.height, ratios);
+  return image::encode_png(heatmap.width, heatmap.height, image::PngColor::Rgba, heatmap.pixels);
+}
+
+// The raw pixels, covered ones only, in the order of the image's rows.
+// Floats are widened to double exactly and printed as the shortest text
+// that reads back as the same double, hence the same float.
+std::string raw_json(const RenderVerification& r) {
+  const auto triple = [](const auto& v) { return nlohmann::ordered_json::array({double(v[0]), double(v[1]), double(v[2])}); };
+  nlohmann::ordered_json out;
+  out["width"] = r.width;
+  out["height"] = r.height;
+  out["device"] = r.device;
+  out["precision"] = std::string(name(r.precision));
+  nlohmann::ordered_json pixels = nlohmann::ordered_json::array();
+  for (const PixelCheck& p : r.pixels) {
+    nlohmann::ordered_json pixel;
+    pixel["x"] = p.x;
+    pixel["y"] = p.y;
+    pixel["position"] = triple(p.sample.position);
+    pixel["normal"] = triple(p.sample.normal);
+    if (p.uv) pixel["uv"] = {double((*p.uv)[0]), double((*p.uv)[1])};
+    pixel["color"] = triple(p.color);
+    pixel["reference"] = triple(p.reference);
+    pixels.push_back(std::move(pixel));
+  }
+  out["pixels"] = std::move(pixels);
+  return out.dump() + "\n";
+}
+
+// --texture BINDING=IMAGE.png: the image, for the texture the shader
+// samples at that binding. (The image's path is returned for the inputs.)
+Result<RenderTexture> texture_for(const std::string& argument, const Plan& plan, std::string& path) {
+  const auto equals = argument.find('=');
+  std::uint32_t binding = 0;
+  const char* first = argument.data();
+  const auto parsed = std::from_chars(first, first + (equals == std::string::npos ? 0 : equals), binding);
+  if (equals == std::string::npos || parsed.ec != std::errc() || parsed.ptr != first + equals)
+    return make<diag::Usage>(fmt::format("--texture {}: expected BINDING=IMAGE.png", argument));
+  if (!plan.takes_texel() || binding != plan.texture_binding) {
+    return make<diag::Usage>(fmt::format(
+        "--texture {}: the shader samples no texture at binding {}; allowed: {}", argument, binding,
+        plan.takes_texel() ? fmt::format("binding {}", plan.texture_binding) : std::string("no --texture")));
+  }
+  path = argument.substr(equals + 1);
+  auto bytes = load::read_file(path, kMaxTextureFileBytes);
+  if (!bytes) return bytes.errors();
+  auto decoded = image::decode_png(*bytes, path);
+  if (!decoded) return decoded.errors();
+  return texture_from_rgba8(decoded->width, decoded->height, decoded->rgba);
+}
+
+int render(const RenderArguments& args) {
+  auto scene = scene_with_values(args.scene, args.values, args.flags.uber);
+  if (!scene) return fail(scene.errors());
+  auto plan = plan_for(*scene, args.flags);
+  if (!plan) return fail(plan.errors());
+  RenderSettings settings;
+  settings.width = args.width;
+  settings.height = args.height;
+  auto mesh = mesh_for(args.mesh, settings);
+  if (!mesh) return fail(mesh.errors());
+  std::string texture_path;
+  if (!args.texture.empty()) {
+    auto texture = texture_for(args.texture, *plan, texture_path);
+    if (!texture) return fail(texture.errors());
+    settings.texture = std::move(*texture);
+  }
+
+  auto renderer = args.device.open_renderer();
+  if (!renderer) return fail(renderer.errors());
+  auto result = render_and_verify(*scene, *plan, *mesh, settings, **renderer, args.flags.options());
+  report_validation_warnings(**renderer);
+  if (!result) return fail(result.errors());
+
+  std::vector<OutputFile> outputs;
+  auto picture = picture_png(*result);
+  if (!picture) return fail(picture.errors());
+  outputs.push_back({args.output, std::move(*picture), "-o"});
+  if (!args.raw.empty()) outputs.push_back({args.raw, raw_json(*result), "--raw"});
+  if (!args.diff.empty()) {
+    auto heatmap = heatmap_png(*result);
+    if (!heatmap) return fail(heatmap.errors());
+    outputs.push_back({args.diff, std::move(*heatmap), "--diff"});
+  }
+  std::vector<std::filesystem::path> inputs{args.scene};
+  if (!args.values.empty()) inputs.emplace_back(args.values);
+  if (settings.fit_to_unit_sphere) inputs.emplace_back(args.mesh);
+  if (!texture_path.empty()) inputs.emplace_back(texture_path);
+  if (auto errors = write_outputs(outputs, inputs); !errors.empty()) return fail(errors);
+
+  const RenderVerification& r = *result;
+  fmt::print("{} {}: {}x{} {} on \"{}\": {} pixels covered, max abs error {:.3g}, max rel error {:.3g}, worst at "
+             "{:.3g} of bound{}\n",
+             r.passed() ? "PASS" : "FAIL", args.scene, r.width, r.height, args.mesh, r.device, r.pixels.size(),
+             r.max_abs_error, r.max_rel_error, r.worst_bound_ratio,
+             r.passed() ? "" : fmt::format(" ({} pixels outside their bound)", r.outside_bound));
+  return r.passed() ? kSuccess : kCheckFailed;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, int& status) {
+  auto args = std::make_shared<RenderArguments>();
+  CLI::App* command = app.add_subcommand(
+      "render", "Draw a mesh with the scene's shaders on Vulkan, check every pixel against the reference, write a PNG");
+  add_scene_argument(*command, args->scene);
+  command->add_option("-o,--output", args->output, "The picture (PNG, sRGB; the background transparent)")->required();
+  command->add_option("--width", args->width, "Image width in pixels")
+      ->check(CLI::Range(std::uint32_t{1}, kMaxRenderSide))
+      ->capture_default_str();
+  command->add_option("--height", args->height, "Image height in pixels")
+      ->check(CLI::Range(std::uint32_t{1}, kMaxRenderSide))
+      ->capture_default_str();
+  command->add_option("--mesh", args->mesh,
+                      "sphere (a unit UV sphere at the origin), floor (a square under it, for a grazing view), or a "
+                      ".obj, .gltf or .glb file (scaled and moved onto the unit sphere)")
+      ->capture_default_str();
+  command->add_option("--raw", args->raw, "Every covered pixel's inputs, colour and reference (JSON)");
+  command->add_option("--diff", args->diff, "Each pixel's error as a fraction of its bound (PNG, with a legend)");
+  command->add_option("--texture", args->texture,
+                      "BINDING=IMAGE.png: the texture the shader samples at that binding (each 8-bit channel c as "
+                      "c / 255; sampled NEAREST, clamped to the edge); a checkerboard of 8 x 8 distinct texels by "
+                      "default");
+  command->add_option("--values", args->values,
+                      "Run-time values: a scene file whose values fill the block (the scene's own by default)");
+  args->device.add_to(*command);
+  args->flags.add_to(*command);
+  command->callback([args, &status] { status = render(*args); });
+}
+
+}  // namespace phongc::cli

@@ -1,0 +1,33 @@
+#pragma once
+// Stage beside report: 8-bit images as PNG (libpng), for `phongc render`'s
+// pictures and the report's plots. Deterministic: the same pixels give the
+// same bytes (no time or text chunks, fixed compression settings); the
+// pixels are marked sRGB.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/diagnostic.h"
+
+namespace phongc::image {
+
+enum class PngColor { Rgb, Rgba };
+
+// `pixels` holds width * height pixels of 3 (Rgb) or 4 (Rgba) bytes, row
+// by row from the top. Fails (Misuse) for a size of 0 or a pixel count that
+// does not match, or a libpng error.
+Result<std::string> encode_png(std::uint32_t width, std::uint32_t height, PngColor color,
+                               const std::vector<std::uint8_t>& pixels);
+
+// A PNG read whole (libpng's simplified API), any colour type and depth,
+// as 8-bit RGBA rows from the top (grey and palette images expanded, 16-bit
+// channels reduced to 8, no alpha: 255). A refusal is ImageUnreadable
+// (an input error) naming `file`.
+struct DecodedImage {
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+Result<DecodedImage> decode_png(const std::string& bytes, const std::string& file);
+
+}  // namespace phongc::image

@@ -1,0 +1,6 @@
+# Meshes for `phongc render`: procedural ones, and files read by Debian's
+# tinyobjloader (libtinyobjloader-dev) and tinygltf (libtinygltf-dev).
+find_package(tinyobjloader CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+phongc_stage(mesh SOURCES mesh.cpp procedural.cpp obj.cpp gltf.cpp
+  DEPENDS phongc_common phongc_load fmt::fmt tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)

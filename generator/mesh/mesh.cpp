@@ -1,0 +1,103 @@
+#include "mesh/mesh.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "common/limits.h"
+#include "load/read_file.h"
+
+namespace phongc {
+
+BoundingSphere bounding_sphere(const Mesh& mesh) {
+  BoundingSphere sphere;
+  if (mesh.positions.empty()) return sphere;
+  std::array<double, 3> low = {mesh.positions[0][0], mesh.positions[0][1], mesh.positions[0][2]};
+  std::array<double, 3> high = low;
+  for (const auto& p : mesh.positions) {
+    for (int c = 0; c < 3; ++c) {
+      low[c] = std::min<double>(low[c], p[c]);
+      high[c] = std::max<double>(high[c], p[c]);
+    }
+  }
+  for (int c = 0; c < 3; ++c) sphere.centre[c] = (low[c] + high[c]) / 2;
+  for (const auto& p : mesh.positions) {
+    const double r = std::hypot(p[0] - sphere.centre[0], p[1] - sphere.centre[1], p[2] - sphere.centre[2]);
+    sphere.radius = std::max(sphere.radius, r);
+  }
+  return sphere;
+}
+
+namespace mesh_detail {
+
+std::vector<std::array<float, 3>> computed_normals(const std::vector<std::array<float, 3>>& positions,
+                                                   const std::vector<std::uint32_t>& indices) {
+  std::vector<std::array<double, 3>> sums(positions.size(), {0, 0, 0});
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const auto& a = positions[indices[t]];
+    const auto& b = positions[indices[t + 1]];
+    const auto& c = positions[indices[t + 2]];
+    const std::array<double, 3> u{double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
+    const std::array<double, 3> v{double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
+    const std::array<double, 3> n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 3; ++i) sums[indices[t + k]][i] += n[i];
+  }
+  std::vector<std::array<float, 3>> normals;
+  normals.reserve(sums.size());
+  for (const auto& s : sums) {
+    // Unit length, so the shader's inputs are ordinary whatever the mesh's scale.
+    const double l = std::hypot(s[0], s[1], s[2]);
+    normals.push_back(l > 0 ? std::array<float, 3>{float(s[0] / l), float(s[1] / l), float(s[2] / l)}
+                            : std::array<float, 3>{0, 0, 0});
+  }
+  return normals;
+}
+
+std::optional<Diagnostic> check_mesh(const Mesh& mesh, const std::string& file) {
+  const auto unusable = [&](std::string what, std::string allowed) {
+    return make<diag::MeshUnusable>(std::move(what), std::move(allowed)).in(file);
+  };
+  if (mesh.indices.empty() || mesh.indices.size() % 3 != 0)
+    return unusable("has no triangles", "at least one triangle");
+  if (mesh.positions.size() > kMaxMeshVertices)
+    return unusable(fmt::format("has {} vertices", mesh.positions.size()), fmt::format("at most {}", kMaxMeshVertices));
+  if (mesh.triangles() > kMaxMeshTriangles)
+    return unusable(fmt::format("has {} triangles", mesh.triangles()), fmt::format("at most {}", kMaxMeshTriangles));
+  if (mesh.normals.size() != mesh.positions.size() || (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size()))
+    return make<diag::Misuse>("a mesh needs one normal (and one uv, if any) per position");
+  const auto last = std::max_element(mesh.indices.begin(), mesh.indices.end());
+  if (*last >= mesh.positions.size()) {
+    return unusable(fmt::format("has the vertex index {} but {} vertices", *last, mesh.positions.size()),
+                    "indices below the vertex count");
+  }
+  const auto finite = [](const auto& v) { return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); }); };
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    if (!finite(mesh.positions[i]) || !finite(mesh.normals[i]) || (!mesh.uvs.empty() && !finite(mesh.uvs[i])))
+      return unusable(fmt::format("vertex {} has a coordinate that is not a finite fp32 number", i),
+                      "finite positions, normals and uvs");
+  }
+  return std::nullopt;
+}
+
+}  // namespace mesh_detail
+
+Result<Mesh> load_mesh_file(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".obj" && extension != ".gltf" && extension != ".glb")
+    return make<diag::UnknownMeshFormat>(path.string());
+  auto bytes = load::read_file(path, kMaxMeshFileBytes);
+  if (!bytes) return bytes.errors();
+  auto mesh = extension == ".obj" ? mesh_detail::load_obj(*bytes, path.string())
+                                  : mesh_detail::load_gltf(*bytes, extension == ".glb", path);
+  if (!mesh) return mesh.errors();
+  mesh->name = path.string();
+  if (auto error = mesh_detail::check_mesh(*mesh, path.string())) return *error;
+  return mesh;
+}
+
+}  // namespace phongc

@@ -1,0 +1,371 @@
+#include "run/device.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <exception>
+#include <stdexcept>
+#include <vector>
+
+#include "run/keep_loaded.h"
+#include "run/vulkan_call.h"
+
+namespace phongc::run_detail {
+namespace {
+
+constexpr const char* kNoDevice = "no Vulkan device found; install mesa-vulkan-drivers for lavapipe";
+
+std::string version_text(std::uint32_t version) {
+  return fmt::format("{}.{}", VK_API_VERSION_MAJOR(version), VK_API_VERSION_MINOR(version));
+}
+
+bool has_extension(const std::vector<vk::ExtensionProperties>& extensions, const char* name) {
+  return std::any_of(extensions.begin(), extensions.end(),
+                     [name](const vk::ExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
+// The instance's API version: what the loader supports, at least 1.1 and at
+// most 1.3 (what these headers and the runners know).
+std::uint32_t instance_version(const vk::raii::Context& context) {
+  if (context.getDispatcher()->vkEnumerateInstanceVersion == nullptr) {
+    throw std::runtime_error("the Vulkan loader only supports Vulkan 1.0; phongc needs a 1.1 loader");
+  }
+  const std::uint32_t loader_version = vk_call("vkEnumerateInstanceVersion", [&] {
+    return context.enumerateInstanceVersion();
+  });
+  if (loader_version < VK_API_VERSION_1_1) {
+    throw std::runtime_error(fmt::format("the Vulkan loader supports Vulkan {}; phongc needs 1.1",
+                                         version_text(loader_version)));
+  }
+  return std::min(VK_MAKE_API_VERSION(0, VK_API_VERSION_MAJOR(loader_version), VK_API_VERSION_MINOR(loader_version), 0),
+                  VK_API_VERSION_1_3);
+}
+
+void create_instance(Device& d, const std::optional<ValidationSetup>& validation_setup) {
+  d.api_version = instance_version(d.context);
+  // Portability drivers (MoltenVK) are only listed when asked for; nothing else is needed.
+  const auto instance_extensions = vk_call("vkEnumerateInstanceExtensionProperties", [&] {
+    return d.context.enumerateInstanceExtensionProperties();
+  });
+  std::vector<const char*> extensions;
+  vk::InstanceCreateFlags flags;
+  if (has_extension(instance_extensions, VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
+    extensions.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
+    flags |= vk::InstanceCreateFlagBits::eEnumeratePortabilityKHR;
+  }
+  const vk::ApplicationInfo app_info("phongc", VK_MAKE_API_VERSION(0, 0, 1, 0), "phongc",
+                                     VK_MAKE_API_VERSION(0, 0, 1, 0), d.api_version);
+  vk::InstanceCreateInfo instance_info(flags, &app_info, {}, extensions);
+  // With validation: the layer, the messenger (chained, so instance creation
+  // is checked too) and the validation features.
+  vk::DebugUtilsMessengerCreateInfoEXT messenger;
+  vk::ValidationFeaturesEXT features;
+  if (validation_setup) {
+    d.validation = std::make_unique<ValidationLog>();
+    extensions.insert(extensions.end(), validation_setup->extensions.begin(), validation_setup->extensions.end());
+    instance_info.setPEnabledExtensionNames(extensions);
+    instance_info.setPEnabledLayerNames(validation_setup->layers);
+    messenger = messenger_info(*d.validation);
+    features.setEnabledValidationFeatures(validation_setup->enables);
+    features.pNext = &messenger;
+    instance_info.pNext = &features;
+  }
+  try {
+    d.instance = vk::raii::Instance(d.context, instance_info);
+    if (d.validation) d.messenger = vk::raii::DebugUtilsMessengerEXT(d.instance, messenger);
+  } catch (const vk::SystemError& e) {
+    // The loader's answer when it finds no driver at all.
+    if (result_of(e) == vk::Result::eErrorIncompatibleDriver) throw VulkanFailure(kNoDevice, result_of(e));
+    throw VulkanFailure(fmt::format("vkCreateInstance failed: {}", vk::to_string(result_of(e))), result_of(e));
+  }
+}
+
+// The first device whose name contains the filter (any, without one).
+void select_physical_device(Device& d, const std::string& filter) {
+  vk::raii::PhysicalDevices devices = vk_call("vkEnumeratePhysicalDevices", [&] {
+    return vk::raii::PhysicalDevices(d.instance);
+  });
+  if (devices.empty()) throw std::runtime_error(kNoDevice);
+  std::vector<std::string> names;
+  for (auto& candidate : devices) {
+    const std::string name = candidate.getProperties().deviceName;
+    names.push_back(name);
+    if (!*d.physical_device && name.find(filter) != std::string::npos) {  // "" matches all.
+      d.physical_device = std::move(candidate);
+    }
+  }
+  if (!*d.physical_device) {
+    std::string available;
+    for (const auto& name : names) available += fmt::format("{}\"{}\"", available.empty() ? "" : ", ", name);
+    throw std::runtime_error(
+        fmt::format("no Vulkan device name contains \"{}\"; available devices: {}", filter, available));
+  }
+  const vk::PhysicalDeviceProperties properties = d.physical_device.getProperties();
+  d.name = properties.deviceName.data();
+  d.limits = properties.limits;
+  d.memory_properties = d.physical_device.getMemoryProperties();
+  d.shader_support.device_name = d.name;
+  d.shader_support.vulkan_version = std::min(d.api_version, properties.apiVersion);
+  d.timestamp_period_ns = properties.limits.timestampPeriod;
+}
+
+void select_queue_family(Device& d, QueueUse use) {
+  const vk::QueueFlags needed = use == QueueUse::Compute
+                                    ? vk::QueueFlags(vk::QueueFlagBits::eCompute)
+                                    : vk::QueueFlagBits::eGraphics | vk::QueueFlagBits::eCompute;
+  const auto families = d.physical_device.getQueueFamilyProperties();
+  const auto family = std::find_if(families.begin(), families.end(), [needed](const vk::QueueFamilyProperties& f) {
+    return f.queueCount > 0 && (f.queueFlags & needed) == needed;
+  });
+  if (family == families.end()) {
+    throw std::runtime_error(fmt::format("Vulkan device \"{}\" has no queue family with {}", d.name,
+                                         use == QueueUse::Compute ? "compute" : "graphics and compute"));
+  }
+  d.queue_family = static_cast<std::uint32_t>(family - families.begin());
+  d.timestamp_bits = family->timestampValidBits;
+}
+
+// The feature structures passed to vkCreateDevice. They start all-false;
+// only the members copied from the queried ones are turned on. Not copyable:
+// `chain` points into it.
+struct FeatureRequest {
+  vk::PhysicalDeviceFeatures core;
+  vk::PhysicalDeviceVulkan11Features vulkan11;
+  vk::PhysicalDeviceVulkan12Features vulkan12;
+  vk::PhysicalDeviceVulkan13Features vulkan13;
+  vk::PhysicalDevice16BitStorageFeatures storage16;
+  vk::PhysicalDeviceShaderFloat16Int8Features float16_int8;
+  vk::PhysicalDevice8BitStorageFeatures storage8;
+  std::vector<const char*> extensions;
+  void* chain = nullptr;  // The device create info's pNext, built front first.
+
+  FeatureRequest() = default;
+  FeatureRequest(const FeatureRequest&) = delete;
+  FeatureRequest& operator=(const FeatureRequest&) = delete;
+  template <class S>
+  void link(S& structure) {
+    structure.pNext = chain;
+    chain = &structure;
+  }
+};
+
+// Records one feature's `offered` or `enabled` flag, from the feature
+// structure of any Vulkan version that has the members.
+using Flag = bool FeatureState::*;
+constexpr Flag kOffered = &FeatureState::offered;
+constexpr Flag kEnabled = &FeatureState::enabled;
+void note(ShaderSupport& s, Flag flag, Feature feature, vk::Bool32 value) { s[feature].*flag = value == VK_TRUE; }
+void note_core(ShaderSupport& s, Flag flag, const vk::PhysicalDeviceFeatures& f) {
+  note(s, flag, Feature::ShaderFloat64, f.shaderFloat64);
+  note(s, flag, Feature::ShaderInt64, f.shaderInt64);
+  note(s, flag, Feature::ShaderInt16, f.shaderInt16);
+}
+template <class F>
+void note_16bit_storage(ShaderSupport& s, Flag flag, const F& f) {
+  note(s, flag, Feature::StorageBuffer16BitAccess, f.storageBuffer16BitAccess);
+  note(s, flag, Feature::UniformAndStorageBuffer16BitAccess, f.uniformAndStorageBuffer16BitAccess);
+  note(s, flag, Feature::StoragePushConstant16, f.storagePushConstant16);
+  note(s, flag, Feature::StorageInputOutput16, f.storageInputOutput16);
+}
+template <class F>
+void note_float16_int8(ShaderSupport& s, Flag flag, const F& f) {
+  note(s, flag, Feature::ShaderFloat16, f.shaderFloat16);
+  note(s, flag, Feature::ShaderInt8, f.shaderInt8);
+}
+template <class F>
+void note_8bit_storage(ShaderSupport& s, Flag flag, const F& f) {
+  note(s, flag, Feature::StorageBuffer8BitAccess, f.storageBuffer8BitAccess);
+  note(s, flag, Feature::UniformAndStorageBuffer8BitAccess, f.uniformAndStorageBuffer8BitAccess);
+  note(s, flag, Feature::StoragePushConstant8, f.storagePushConstant8);
+}
+template <class To, class From>
+void copy_16bit_storage(To& to, const From& from) {
+  to.storageBuffer16BitAccess = from.storageBuffer16BitAccess;
+  to.uniformAndStorageBuffer16BitAccess = from.uniformAndStorageBuffer16BitAccess;
+  to.storagePushConstant16 = from.storagePushConstant16;
+  to.storageInputOutput16 = from.storageInputOutput16;
+}
+template <class To, class From>
+void copy_8bit_storage(To& to, const From& from) {
+  to.storageBuffer8BitAccess = from.storageBuffer8BitAccess;
+  to.uniformAndStorageBuffer8BitAccess = from.uniformAndStorageBuffer8BitAccess;
+  to.storagePushConstant8 = from.storagePushConstant8;
+}
+
+// From 1.2 on the features live in Vulkan11/12Features (which the
+// per-feature structures must then not duplicate). maintenance4 (core in 1.3,
+// supported by every 1.3 device): SPIR-V 1.6 from glslang always states the
+// workgroup size with LocalSizeId, which needs it. dynamicRendering (1.3) for
+// the renderer.
+void request_vulkan12(Device& d, QueueUse use, FeatureRequest& r) {
+  ShaderSupport& support = d.shader_support;
+  const auto supported = d.physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan11Features,
+                                                        vk::PhysicalDeviceVulkan12Features>();
+  const auto& v11 = supported.get<vk::PhysicalDeviceVulkan11Features>();
+  const auto& v12 = supported.get<vk::PhysicalDeviceVulkan12Features>();
+  note_16bit_storage(support, kOffered, v11);
+  note_float16_int8(support, kOffered, v12);
+  note_8bit_storage(support, kOffered, v12);
+  copy_16bit_storage(r.vulkan11, v11);
+  r.vulkan12.shaderFloat16 = v12.shaderFloat16;
+  r.vulkan12.shaderInt8 = v12.shaderInt8;
+  copy_8bit_storage(r.vulkan12, v12);
+  r.link(r.vulkan11);
+  r.link(r.vulkan12);
+  if (support.vulkan_version < VK_API_VERSION_1_3) return;
+  const auto v13 = d.physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan13Features>();
+  const auto& f13 = v13.get<vk::PhysicalDeviceVulkan13Features>();
+  support.maintenance4 = f13.maintenance4 == VK_TRUE;
+  r.vulkan13.maintenance4 = support.maintenance4;
+  d.dynamic_rendering = use == QueueUse::GraphicsAndCompute && f13.dynamicRendering == VK_TRUE;
+  r.vulkan13.dynamicRendering = d.dynamic_rendering;
+  r.link(r.vulkan13);
+}
+
+// Before 1.2: 16-bit storage is core in 1.1; float16/int8 and 8-bit storage
+// come from extensions.
+void request_vulkan11(Device& d, const std::vector<vk::ExtensionProperties>& extensions, FeatureRequest& r) {
+  ShaderSupport& support = d.shader_support;
+  const auto supported =
+      d.physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDevice16BitStorageFeatures>();
+  const auto& f16 = supported.get<vk::PhysicalDevice16BitStorageFeatures>();
+  note_16bit_storage(support, kOffered, f16);
+  copy_16bit_storage(r.storage16, f16);
+  r.link(r.storage16);
+  if (has_extension(extensions, VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME)) {
+    const auto ext =
+        d.physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceShaderFloat16Int8Features>();
+    const auto& f = ext.get<vk::PhysicalDeviceShaderFloat16Int8Features>();
+    note_float16_int8(support, kOffered, f);
+    r.float16_int8.shaderFloat16 = f.shaderFloat16;
+    r.float16_int8.shaderInt8 = f.shaderInt8;
+    r.extensions.push_back(VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME);
+    r.link(r.float16_int8);
+  }
+  if (has_extension(extensions, VK_KHR_8BIT_STORAGE_EXTENSION_NAME)) {
+    const auto ext = d.physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDevice8BitStorageFeatures>();
+    const auto& f = ext.get<vk::PhysicalDevice8BitStorageFeatures>();
+    note_8bit_storage(support, kOffered, f);
+    copy_8bit_storage(r.storage8, f);
+    r.extensions.push_back(VK_KHR_8BIT_STORAGE_EXTENSION_NAME);
+    r.link(r.storage8);
+  }
+}
+
+// Every feature a shader's SPIR-V capabilities may need (Feature) that the
+// device offers; what goes to vkCreateDevice is what the shader check calls
+// enabled (the structures that are not in the chain are all-false).
+void request_features(Device& d, QueueUse use, FeatureRequest& r) {
+  const auto extensions = vk_call("vkEnumerateDeviceExtensionProperties", [&] {
+    return d.physical_device.enumerateDeviceExtensionProperties();
+  });
+  // Required wherever it is offered (portability implementations).
+  constexpr const char* kPortabilitySubset = "VK_KHR_portability_subset";
+  if (has_extension(extensions, kPortabilitySubset)) r.extensions.push_back(kPortabilitySubset);
+
+  ShaderSupport& support = d.shader_support;
+  const vk::PhysicalDeviceFeatures available = d.physical_device.getFeatures();
+  note_core(support, kOffered, available);
+  r.core.shaderFloat64 = available.shaderFloat64;
+  r.core.shaderInt64 = available.shaderInt64;
+  r.core.shaderInt16 = available.shaderInt16;
+  if (support.vulkan_version >= VK_API_VERSION_1_2) {
+    request_vulkan12(d, use, r);
+  } else if (support.vulkan_version >= VK_API_VERSION_1_1) {
+    request_vulkan11(d, extensions, r);
+  }
+  note_core(support, kEnabled, r.core);
+  if (support.vulkan_version >= VK_API_VERSION_1_2) {
+    note_16bit_storage(support, kEnabled, r.vulkan11);
+    note_float16_int8(support, kEnabled, r.vulkan12);
+    note_8bit_storage(support, kEnabled, r.vulkan12);
+  } else {
+    note_16bit_storage(support, kEnabled, r.storage16);
+    note_float16_int8(support, kEnabled, r.float16_int8);
+    note_8bit_storage(support, kEnabled, r.storage8);
+  }
+}
+
+void create_device(Device& d, QueueUse use) {
+  FeatureRequest request;
+  request_features(d, use, request);
+  const float priority = 1.0f;
+  const vk::DeviceQueueCreateInfo queue_info({}, d.queue_family, 1, &priority);
+  vk::DeviceCreateInfo device_info({}, queue_info, {}, request.extensions, &request.core);
+  device_info.pNext = request.chain;
+  d.device = vk_call("vkCreateDevice", [&] { return vk::raii::Device(d.physical_device, device_info); });
+  d.queue = vk::raii::Queue(d.device, d.queue_family, 0);
+  d.command_pool = vk_call("vkCreateCommandPool", [&] {
+    return vk::raii::CommandPool(
+        d.device, vk::CommandPoolCreateInfo(vk::CommandPoolCreateFlagBits::eResetCommandBuffer, d.queue_family));
+  });
+  d.command_buffer = vk_call("vkAllocateCommandBuffers", [&] {
+    vk::raii::CommandBuffers buffers(
+        d.device, vk::CommandBufferAllocateInfo(*d.command_pool, vk::CommandBufferLevel::ePrimary, 1));
+    return std::move(buffers.front());
+  });
+  d.fence = vk_call("vkCreateFence", [&] { return vk::raii::Fence(d.device, vk::FenceCreateInfo()); });
+}
+
+}  // namespace
+
+void Device::wait_idle() noexcept {
+  if (!*device) return;
+  try {
+    device.waitIdle();
+  } catch (...) {  // NOLINT: a lost device is idle enough.
+  }
+}
+
+void Device::begin_commands() {
+  vk_call("vkResetCommandBuffer", [&] { command_buffer.reset(); });
+  vk_call("vkBeginCommandBuffer", [&] {
+    command_buffer.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+  });
+}
+
+Device::Waited Device::submit_and_wait(std::chrono::nanoseconds timeout) {
+  vk_call("vkEndCommandBuffer", [&] { command_buffer.end(); });
+  vk_call("vkResetFences", [&] { device.resetFences(*fence); });
+  const vk::CommandBuffer submitted = *command_buffer;
+  const auto start = std::chrono::steady_clock::now();
+  vk_call("vkQueueSubmit", [&] { queue.submit(vk::SubmitInfo({}, {}, submitted), *fence); });
+  const vk::Result waited = vk_call("vkWaitForFences", [&] {
+    return device.waitForFences(*fence, VK_TRUE, static_cast<std::uint64_t>(timeout.count()));
+  });
+  return {waited, std::chrono::steady_clock::now() - start};
+}
+
+Result<std::unique_ptr<Device>> open_device(const std::string& filter, std::optional<bool> validation, QueueUse use) {
+  std::unique_ptr<Device> d;
+  try {
+    d = std::make_unique<Device>();
+  } catch (const std::exception& e) {
+    return make<diag::NoVulkanLoader>(fmt::format(" ({})", e.what()));
+  } catch (...) {
+    return make<diag::NoVulkanLoader>("");
+  }
+  std::optional<ValidationSetup> setup;
+  if (validation_wanted(validation)) {
+    auto found = validation_setup(d->context);
+    if (!found) return found.errors();
+    setup = std::move(*found);
+  }
+  try {
+    create_instance(*d, setup);
+    select_physical_device(*d, filter);
+    select_queue_family(*d, use);
+    create_device(*d, use);
+  } catch (const std::exception& e) {
+    return make<diag::NoDevice>(e.what());
+  } catch (...) {
+    return make<diag::NoDevice>("opening the Vulkan device failed with an unknown exception");
+  }
+  keep_driver_libraries_loaded();
+  if (d->validation)
+    if (auto errors = validation_errors(*d->validation); !errors.empty()) return errors;
+  return d;
+}
+
+}  // namespace phongc::run_detail

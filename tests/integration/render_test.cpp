@@ -1,0 +1,225 @@
+// The shaders users ship, through a real graphics pipeline on lavapipe: every
+// example renders with every covered pixel inside its propagated bound, in
+// every tier and as the uber-shader, on the sphere, the floor and mesh files;
+// and a shader with a deliberately wrong term is caught.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "compile/compile.h"
+#include "emit/emit.h"
+#include "load/load.h"
+#include "optimise/optimise.h"
+#include "pipeline/render_check.h"
+#include "support/renderer.h"
+
+namespace phongc {
+namespace {
+
+namespace fs = std::filesystem;
+using test::renderer;
+
+std::vector<std::string> example_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(fs::path(PHONGC_SOURCE_DIR) / "examples"))
+    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Scene load_example(const std::string& name) {
+  auto scene = load_scene_file(fs::path(PHONGC_SOURCE_DIR) / "examples" / (name + ".json"));
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : format(scene.errors()));
+  return scene.ok() ? *scene : Scene{};
+}
+
+RenderSettings small() {
+  RenderSettings s;
+  s.width = 64;
+  s.height = 64;
+  return s;
+}
+
+// Renders and checks; the summary says what failed where.
+RenderVerification expect_inside(const Scene& scene, const Plan& plan, const Mesh& mesh, const RenderSettings& settings,
+                                 const std::string& label, std::size_t min_pixels = 100) {
+  auto r = render_and_verify(scene, plan, mesh, settings, renderer(), BuildOptions{});
+  EXPECT_TRUE(r.ok()) << label << ": " << (r.ok() ? "" : format(r.errors()));
+  if (!r.ok()) return {};
+  EXPECT_TRUE(r->passed()) << label << ": " << r->outside_bound << " of " << r->pixels.size()
+                           << " pixels outside their bound, worst at " << r->worst_bound_ratio;
+  EXPECT_GE(r->pixels.size(), min_pixels) << label;
+  EXPECT_LE(r->worst_bound_ratio, 1.0) << label;
+  return *r;
+}
+
+class RenderExample : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RenderExample, EveryPixelInsideItsBoundInEveryTierAndAsTheUberShader) {
+  const Scene scene = load_example(GetParam());
+  const Mesh sphere = uv_sphere();
+  int rendered = 0;
+  for (Precision tier : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
+    AnalysisOptions options;
+    options.precision = tier;
+    auto plan = analyse(scene, options);
+    if (!plan && tier == Precision::Fp16) continue;  // fp16 refuses some shininess values.
+    ASSERT_TRUE(plan.ok()) << format(plan.errors());
+    const auto r = expect_inside(scene, *plan, sphere, small(), GetParam() + " " + std::string(name(tier)));
+    EXPECT_EQ(r.precision, tier);
+    ++rendered;
+    if (!uber_refuses(scene, UberLimits{}))
+      expect_inside(scene, uber_plan(UberLimits{}, tier), sphere, small(), GetParam() + " uber " + std::string(name(tier)));
+  }
+  EXPECT_GE(rendered, 2);
+}
+
+TEST_P(RenderExample, TheFloor) {
+  const Scene scene = load_example(GetParam());
+  auto plan = analyse(scene, AnalysisOptions{});
+  ASSERT_TRUE(plan.ok()) << format(plan.errors());
+  expect_inside(scene, *plan, floor_quad(), small(), GetParam() + " floor");
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, RenderExample, ::testing::ValuesIn(example_names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(Render, TheFloorIsSeenAtAGrazingAngleFromStudiosCamera) {
+  const Scene scene = load_example("studio");  // Camera (0, 0, 5): 1 above the floor's plane.
+  auto plan = analyse(scene, AnalysisOptions{});
+  ASSERT_TRUE(plan.ok());
+  const auto r = expect_inside(scene, *plan, floor_quad(), small(), "studio floor");
+  // The eye sees the floor's centre 11 degrees above its plane, and every
+  // covered pixel at under 20 degrees.
+  const double height = r.view.eye[1] - (-1.0);
+  EXPECT_LT(std::atan2(height, std::hypot(r.view.eye[0], r.view.eye[2])), 12 * 3.14159265358979 / 180);
+  for (const PixelCheck& p : r.pixels) {
+    const double to_eye[3] = {r.view.eye[0] - p.sample.position[0], r.view.eye[1] - p.sample.position[1],
+                              r.view.eye[2] - p.sample.position[2]};
+    const double sine = to_eye[1] / std::hypot(to_eye[0], to_eye[1], to_eye[2]);
+    EXPECT_LT(sine, std::sin(20 * 3.14159265358979 / 180)) << p.x << "," << p.y;
+  }
+}
+
+TEST(Render, TexturedPixelsSeeTheTexelVulkansNearestRuleSelects) {
+  const Scene scene = load_example("textured");
+  auto plan = analyse(scene, AnalysisOptions{});
+  ASSERT_TRUE(plan.ok());
+  ASSERT_TRUE(plan->takes_texel());
+  RenderSettings settings = small();
+  settings.width = 96;
+  const auto r = expect_inside(scene, *plan, uv_sphere(), settings, "textured");
+  EXPECT_TRUE(r.textured);
+  std::set<std::array<float, 3>> texels;
+  for (const PixelCheck& p : r.pixels) {
+    ASSERT_TRUE(p.uv.has_value());
+    texels.insert(p.sample.color);
+  }
+  EXPECT_GE(texels.size(), 12u) << "the sphere should show many of the 64 texels";
+  // Edges are rare: a pixel centre within 2^-8 of a texel's edge.
+  EXPECT_LT(r.ambiguous_texels, r.pixels.size() / 10);
+  // The rule: floor(u * 8), floor(v * 8), clamped; both neighbours within
+  // 2^-8 of a texel edge.
+  const RenderTexture texture = checkerboard_texture(plan->texture_binding);
+  const auto selected = nearest_texels(texture, {0.999f, 0.55f}, 8);
+  ASSERT_EQ(selected.size(), 1u);
+  EXPECT_EQ(selected[0], (std::array<std::uint32_t, 2>{7, 4}));
+  EXPECT_EQ(nearest_texels(texture, {0.25f, 0.5f}, 8).size(), 4u);  // A corner of four texels.
+  EXPECT_EQ(nearest_texels(texture, {1.5f, -1.0f}, 8)[0], (std::array<std::uint32_t, 2>{7, 0}));  // Clamped.
+}
+
+TEST(Render, MeshFilesFittedOntoTheUnitSphere) {
+  const fs::path data = fs::path(PHONGC_SOURCE_DIR) / "tests" / "mesh" / "data";
+  RenderSettings settings = small();
+  settings.fit_to_unit_sphere = true;
+  for (const char* file : {"cube.obj", "quad.gltf", "tetrahedron.obj"}) {
+    auto mesh = load_mesh_file(data / file);
+    ASSERT_TRUE(mesh.ok()) << format(mesh.errors());
+    for (const char* example : {"studio", "textured"}) {
+      const Scene scene = load_example(example);
+      auto plan = analyse(scene, AnalysisOptions{});
+      ASSERT_TRUE(plan.ok());
+      if (plan->takes_texel() && mesh->uvs.empty()) {
+        auto refused = render_and_verify(scene, *plan, *mesh, settings, renderer(), BuildOptions{});
+        ASSERT_FALSE(refused.ok());
+        EXPECT_EQ(refused.errors()[0].id, diag::MeshUnusable::def.id) << format(refused.errors());
+        continue;
+      }
+      const auto r = expect_inside(scene, *plan, *mesh, settings, std::string(example) + " on " + file);
+      EXPECT_DOUBLE_EQ(r.view.radius, 1.0);
+    }
+  }
+}
+
+// The capture variant of `scene`'s fragment shader with `edit` applied to
+// its GLSL, compiled with the vertex shader as the renderer's pair.
+GraphicsShaders edited_shaders(const Plan& plan, const std::string& from, const std::string& to) {
+  auto vertex = emit_glsl(plan, ShaderStage::Vertex);
+  auto fragment = emit_glsl(plan, ShaderStage::Fragment, FragmentVariant::Capture);
+  EXPECT_TRUE(vertex.ok() && fragment.ok());
+  std::string glsl = *fragment;
+  const auto at = glsl.find(from);
+  EXPECT_NE(at, std::string::npos) << from << " not in\n" << glsl;
+  if (at != std::string::npos) glsl.replace(at, from.size(), to);
+  auto compiled = compile_linked({{ShaderStage::Vertex, *vertex}, {ShaderStage::Fragment, glsl}});
+  EXPECT_TRUE(compiled.ok()) << (compiled.ok() ? "" : format(compiled.errors()));
+  auto v = optimise_and_validate((*compiled)[0], OptimisationLevel::Performance);
+  auto f = optimise_and_validate((*compiled)[1], OptimisationLevel::Performance);
+  EXPECT_TRUE(v.ok() && f.ok());
+  return {{ShaderStage::Vertex, *vertex, *v}, {ShaderStage::Fragment, glsl, *f}};
+}
+
+TEST(Render, AWrongTermIsCaught) {
+  for (const char* example : {"studio", "textured", "sun_diffuse"}) {
+    const Scene scene = load_example(example);
+    auto plan = analyse(scene, AnalysisOptions{});
+    ASSERT_TRUE(plan.ok());
+    // FragColor's rgb scaled by 1.01 (its alpha, the coverage, kept).
+    const auto shaders = edited_shaders(*plan, "), 1.0);\n", ") * 1.01, 1.0);\n");
+    auto r = render_and_verify(scene, *plan, uv_sphere(), small(), renderer(), shaders);
+    ASSERT_TRUE(r.ok()) << format(r.errors());
+    EXPECT_FALSE(r->passed()) << example;
+    EXPECT_GT(r->outside_bound, r->pixels.size() / 2) << example;
+    EXPECT_GT(r->worst_bound_ratio, 10) << example;
+  }
+}
+
+TEST(Render, APerturbedConstantIsCaught) {
+  // A plan whose directional light's diffuse constant is 0.1% too large, as a
+  // folding bug might make it: only the pixels that light reaches change.
+  const Scene scene = load_example("studio");
+  auto plan = analyse(scene, AnalysisOptions{});
+  ASSERT_TRUE(plan.ok());
+  ASSERT_FALSE(plan->directional.empty());
+  ASSERT_TRUE(plan->directional[0].diffuse.has_value());
+  Plan wrong = *plan;
+  for (double& c : wrong.directional[0].diffuse->constant) c *= 1.001;
+  auto shaders = build_graphics_shaders(wrong, BuildOptions{}, FragmentVariant::Capture);
+  ASSERT_TRUE(shaders.ok()) << format(shaders.errors());
+  auto r = render_and_verify(scene, *plan, uv_sphere(), small(), renderer(), *shaders);
+  ASSERT_TRUE(r.ok()) << format(r.errors());
+  EXPECT_FALSE(r->passed());
+  EXPECT_GT(r->outside_bound, 10u);
+  // The right plan passes the same render.
+  expect_inside(scene, *plan, uv_sphere(), small(), "studio");
+}
+
+TEST(Render, TheViewLooksAtTheMeshFromTheScenesCamera) {
+  RenderSettings settings = small();
+  const View far = view_for({0, 0, 5}, uv_sphere(), settings);
+  EXPECT_EQ(far.eye, (std::array<double, 3>{0, 0, 5}));  // Far enough: the camera itself.
+  EXPECT_EQ(far.up, (std::array<double, 3>{0, 1, 0}));
+  EXPECT_LT(far.near, 4.0);
+  EXPECT_GT(far.far, 6.0);
+  const View close = view_for({0, 0, 1}, uv_sphere(), settings);  // ambient_only's camera, on the sphere.
+  EXPECT_DOUBLE_EQ(close.eye[2], close.fit_distance);
+  EXPECT_GT(close.near, 0.0);
+  const View above = view_for({0, 4, 0}, uv_sphere(), settings);
+  EXPECT_EQ(above.up, (std::array<double, 3>{0, 0, 1}));
+}
+
+}  // namespace
+}  // namespace phongc

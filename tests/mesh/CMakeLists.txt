@@ -1,0 +1,2 @@
+# Meshes: the procedural ones, and OBJ and glTF files through their loaders.
+phongc_test(test_mesh SOURCES mesh_test.cpp LIBS phongc_mesh)
