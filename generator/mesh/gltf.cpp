@@ -9,24 +9,17 @@
 #include <cstring>
 
 #include "common/limits.h"
+#include "common/matrix.h"
 #include "mesh/mesh.h"
 
 namespace phongc::mesh_detail {
 namespace {
 
-using Matrix = std::array<double, 16>;  // Column-major, as glTF stores it.
-constexpr Matrix kIdentity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+using Matrix = Matrix4;  // Column-major, as glTF stores it.
+constexpr Matrix kIdentity = kIdentity4;
 // Node hierarchies deeper than this are refused (a valid file has no cycles;
 // this stops one that does).
 constexpr int kMaxNodeDepth = 64;
-
-Matrix multiply(const Matrix& a, const Matrix& b) {
-  Matrix m{};
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r)
-      for (int k = 0; k < 4; ++k) m[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
-  return m;
-}
 
 // The node's local matrix: `matrix`, or translation * rotation * scale.
 Matrix local_matrix(const tinygltf::Node& node) {

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "bound/bound.h"
+#include "common/matrix.h"
 #include "reference/oracle.h"
 #include "values/values.h"
 
@@ -17,7 +18,7 @@ namespace {
 
 namespace si = shader_interface;
 using Vec = std::array<double, 3>;
-using Matrix = std::array<double, 16>;  // Column-major: m[column * 4 + row].
+using Matrix = Matrix4;  // Column-major: m[column * 4 + row].
 
 Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -26,14 +27,6 @@ Vec cross(const Vec& a, const Vec& b) {
 }
 Vec scaled(const Vec& v, double s) { return {v[0] * s, v[1] * s, v[2] * s}; }
 Vec normalized(const Vec& v) { return scaled(v, 1 / std::sqrt(dot(v, v))); }
-
-Matrix multiply(const Matrix& a, const Matrix& b) {
-  Matrix m{};
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r)
-      for (int k = 0; k < 4; ++k) m[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
-  return m;
-}
 
 // Right-handed: the eye looks down its -z.
 Matrix look_at(const Vec& eye, const Vec& centre, const Vec& up) {
