@@ -182,8 +182,7 @@ void add_render_command(CLI::App& app, int& status) {
                       "BINDING=IMAGE.png: the texture the shader samples at that binding (each 8-bit channel c as "
                       "c / 255; sampled NEAREST, clamped to the edge); a checkerboard of 8 x 8 distinct texels by "
                       "default");
-  command->add_option("--values", args->values,
-                      "Run-time values: a scene file whose values fill the block (the scene's own by default)");
+  add_values_option(*command, args->values);
   args->device.add_to(*command);
   args->flags.add_to(*command);
   command->callback([args, &status] { status = render(*args); });

@@ -60,8 +60,7 @@ void add_run_command(CLI::App& app, int& status) {
   CLI::App* command = app.add_subcommand("run", "Run the scene's probe over samples on Vulkan; print JSON");
   add_scene_argument(*command, args->scene);
   command->add_option("--samples", args->samples, "Samples file (JSON)")->required();
-  command->add_option("--values", args->values,
-                      "Run-time values: a scene file whose values fill the block (the scene's own by default)");
+  add_values_option(*command, args->values);
   args->device.add_to(*command);
   args->flags.add_to(*command);
   command->callback([args, &status] { status = run(*args); });

@@ -119,6 +119,11 @@ Result<Scene> scene_with_values(const std::string& scene_path, const std::string
   return apply_values(*scene, *values);
 }
 
+CLI::Option* add_values_option(CLI::App& command, std::string& path) {
+  return command.add_option("--values", path,
+                            "Run-time values: a scene file whose values fill the block (the scene's own by default)");
+}
+
 CLI::Option* add_scene_argument(CLI::App& command, std::string& path) {
   return command.add_option("scene", path, "Scene file (JSON)")->required();
 }

@@ -52,6 +52,9 @@ void report_validation_warnings(Renderer& renderer);
 // values, a specialised shader only values that fit its structure.
 Result<Scene> scene_with_values(const std::string& scene, const std::string& values, bool uber);
 
+// --values FILE, shared by run and render.
+CLI::Option* add_values_option(CLI::App& command, std::string& path);
+
 // The positional SCENE.json argument every subcommand takes.
 CLI::Option* add_scene_argument(CLI::App& command, std::string& path);
 
