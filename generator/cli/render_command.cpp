@@ -31,6 +31,7 @@ struct RenderArguments {
   std::string mesh = "sphere";
   std::string values;
   std::string texture;  // BINDING=IMAGE.png
+  std::string filter = "nearest";
   std::uint32_t width = 256;
   std::uint32_t height = 256;
   DeviceFlags device;
@@ -118,6 +119,7 @@ int render(const RenderArguments& args) {
   RenderSettings settings;
   settings.width = args.width;
   settings.height = args.height;
+  settings.filter = args.filter == "linear" ? TextureFilter::Linear : TextureFilter::Nearest;
   auto mesh = mesh_for(args.mesh, settings);
   if (!mesh) return fail(mesh.errors());
   std::string texture_path;
@@ -180,8 +182,13 @@ void add_render_command(CLI::App& app, int& status) {
   command->add_option("--diff", args->diff, "Each pixel's error as a fraction of its bound (PNG, with a legend)");
   command->add_option("--texture", args->texture,
                       "BINDING=IMAGE.png: the texture the shader samples at that binding (each 8-bit channel c as "
-                      "c / 255; sampled NEAREST, clamped to the edge); a checkerboard of 8 x 8 distinct texels by "
-                      "default");
+                      "c / 255, clamped to the edge); a checkerboard of 8 x 8 distinct texels by default");
+  command->add_option("--filter", args->filter,
+                      "How the texture is sampled: nearest (the shader receives one texel exactly) or linear "
+                      "(bilinear; each pixel judged against the range of colours the device's subTexelPrecisionBits "
+                      "allow)")
+      ->check(CLI::IsMember({"nearest", "linear"}))
+      ->capture_default_str();
   add_values_option(*command, args->values);
   args->device.add_to(*command);
   args->flags.add_to(*command);

@@ -159,14 +159,60 @@ std::vector<std::array<std::uint32_t, 2>> nearest_texels(const RenderTexture& te
   return out;
 }
 
+TexelRange linear_texel_range(const RenderTexture& texture, std::array<float, 2> uv, std::uint32_t sub_texel_bits) {
+  const double quantum = std::ldexp(1.0, -static_cast<int>(std::min<std::uint32_t>(sub_texel_bits, 30)));
+  // Where along one axis of `size` texels the filter may sample: the ends of
+  // the window, and each texel centre (an integer here) inside it.
+  const auto positions = [quantum](float coordinate, std::uint32_t size) {
+    const double x = static_cast<double>(coordinate) * size - 0.5;
+    const double slack = quantum + size * std::ldexp(1.0, -22);
+    std::vector<double> out{x - slack, x + slack};
+    for (double k = std::ceil(x - slack); k < x + slack; ++k) out.push_back(k);
+    return out;
+  };
+  const auto texel = [&texture](double i, double j) -> const std::array<float, 4>& {
+    const auto clamp = [](double v, std::uint32_t size) {
+      return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(size - 1)));
+    };
+    return texture.texels[clamp(j, texture.height) * texture.width + clamp(i, texture.width)];
+  };
+  std::array<double, 3> low{HUGE_VAL, HUGE_VAL, HUGE_VAL}, high{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  double largest = 0;
+  for (const double y : positions(uv[1], texture.height)) {
+    for (const double x : positions(uv[0], texture.width)) {
+      const double i = std::floor(x), j = std::floor(y), a = x - i, b = y - j;
+      const auto &t00 = texel(i, j), &t10 = texel(i + 1, j), &t01 = texel(i, j + 1), &t11 = texel(i + 1, j + 1);
+      for (int c = 0; c < 3; ++c) {
+        const double v = (1 - b) * ((1 - a) * t00[c] + a * t10[c]) + b * ((1 - a) * t01[c] + a * t11[c]);
+        low[c] = std::min(low[c], v);
+        high[c] = std::max(high[c], v);
+        for (const auto* t : {&t00, &t10, &t01, &t11}) largest = std::max(largest, std::abs(double{(*t)[c]}));
+      }
+    }
+  }
+  const double arithmetic = 4 * std::ldexp(largest, -24);
+  TexelRange out;
+  for (int c = 0; c < 3; ++c) {
+    const double lo = low[c] - arithmetic, hi = high[c] + arithmetic;
+    out.low[c] = static_cast<float>(lo);
+    if (out.low[c] > lo) out.low[c] = std::nextafter(out.low[c], -HUGE_VALF);
+    out.high[c] = static_cast<float>(hi);
+    if (out.high[c] < hi) out.high[c] = std::nextafter(out.high[c], HUGE_VALF);
+  }
+  return out;
+}
+
 namespace {
 
-// A covered pixel before judging: its inputs, and the samples (one per
-// texel candidate) at which the oracle is evaluated.
+// A covered pixel before judging: its inputs, and the samples at which the
+// oracle is evaluated: one per nearest texel candidate (the pixel is judged
+// by the best), or with a linear filter the two ends of its texel range
+// (the pixel is judged against the range between them).
 struct Covered {
   PixelCheck pixel;
   std::size_t first_sample = 0;
   std::size_t samples = 1;
+  bool range = false;
 };
 
 // Every covered pixel (FragColor's alpha 1; the attachments are cleared to
@@ -192,6 +238,18 @@ std::vector<Covered> covered_pixels(const RenderedImage& image, const RenderText
         samples.push_back(c.pixel.sample);
       } else {
         c.pixel.uv = std::array<float, 2>{image.attachments[3][at][0], image.attachments[3][at][1]};
+        if (texture->filter == TextureFilter::Linear) {
+          const TexelRange range = linear_texel_range(*texture, *c.pixel.uv, sub_texel_bits);
+          c.range = true;
+          c.samples = 2;
+          for (const auto& end : {range.low, range.high}) {
+            Sample s = c.pixel.sample;
+            s.color = end;
+            samples.push_back(s);
+          }
+          out.push_back(c);
+          continue;
+        }
         const auto texels = nearest_texels(*texture, *c.pixel.uv, sub_texel_bits);
         c.samples = texels.size();
         for (const auto& [i, j] : texels) {
@@ -207,6 +265,39 @@ std::vector<Covered> covered_pixels(const RenderedImage& image, const RenderText
   return out;
 }
 
+// Adds a judged pixel to the verdict.
+void summarise(const PixelCheck& p, bool ambiguous, RenderVerification& out) {
+  if (ambiguous) ++out.ambiguous_texels;
+  if (!(p.ratio <= 1)) ++out.outside_bound;
+  out.worst_bound_ratio = std::max(out.worst_bound_ratio, p.ratio);
+  for (int k = 0; k < 3; ++k) {
+    const double error = std::abs(p.color[k] - p.reference[k]);
+    out.max_abs_error = std::max(out.max_abs_error, error);
+    if (p.reference[k] != 0) out.max_rel_error = std::max(out.max_rel_error, error / std::abs(p.reference[k]));
+  }
+  out.pixels.push_back(p);
+}
+
+// A linearly filtered pixel: the oracle at the two ends of its texel range
+// brackets the oracle at whatever texel the filter returned (the output is
+// I * C, I >= 0, per channel), and the error there is within the larger of
+// the ends' bounds (the bound grows with C).
+void judge_range(Covered& c, const std::vector<Sample>& samples, const std::vector<std::array<double, 3>>& reference,
+                 const std::vector<std::array<double, 3>>& bounds, bool widen) {
+  PixelCheck& p = c.pixel;
+  const std::size_t lo = c.first_sample, hi = c.first_sample + 1;
+  p.ratio = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double low = std::min(reference[lo][k], reference[hi][k]);
+    const double high = std::max(reference[lo][k], reference[hi][k]);
+    p.reference[k] = (low + high) / 2;
+    p.bound[k] = (high - low) / 2 + std::max(bounds[lo][k], bounds[hi][k]);
+    if (widen) p.bound[k] = bound_after_float_rounding(p.reference[k], p.bound[k]);
+    p.ratio = std::max(p.ratio, bound_ratio(std::abs(p.color[k] - p.reference[k]), p.bound[k]));
+    p.sample.color[k] = static_cast<float>((double{samples[lo].color[k]} + samples[hi].color[k]) / 2);
+  }
+}
+
 // Judges each covered pixel by the candidate texel its colour is closest to
 // in bound ratio, and sums up. `widen` adds fp32's rounding of FragColor to
 // the bound (the fp64 tier computes in double and writes a vec4): then the
@@ -216,6 +307,11 @@ void judge(std::vector<Covered>& covered, const std::vector<Sample>& samples,
            bool widen, RenderVerification& out) {
   for (Covered& c : covered) {
     PixelCheck& p = c.pixel;
+    if (c.range) {
+      judge_range(c, samples, reference, bounds, widen);
+      summarise(p, /*ambiguous=*/false, out);
+      continue;
+    }
     std::optional<double> best;
     for (std::size_t s = c.first_sample; s < c.first_sample + c.samples; ++s) {
       std::array<double, 3> bound = bounds[s];
@@ -231,31 +327,14 @@ void judge(std::vector<Covered>& covered, const std::vector<Sample>& samples,
       p.bound = bound;
       p.sample.color = samples[s].color;
     }
-    if (c.samples > 1) ++out.ambiguous_texels;
-    if (!(p.ratio <= 1)) ++out.outside_bound;
-    out.worst_bound_ratio = std::max(out.worst_bound_ratio, p.ratio);
-    for (int k = 0; k < 3; ++k) {
-      const double error = std::abs(p.color[k] - p.reference[k]);
-      out.max_abs_error = std::max(out.max_abs_error, error);
-      if (p.reference[k] != 0) out.max_rel_error = std::max(out.max_rel_error, error / std::abs(p.reference[k]));
-    }
-    out.pixels.push_back(p);
+    summarise(p, c.samples > 1, out);
   }
 }
 
 }  // namespace
 
-Result<RenderVerification> render_and_verify(const Scene& scene, const Plan& plan, const Mesh& mesh,
-                                             const RenderSettings& settings, Renderer& renderer,
-                                             const BuildOptions& options) {
-  auto shaders = build_graphics_shaders(plan, options, FragmentVariant::Capture);
-  if (!shaders) return shaders.errors();
-  return render_and_verify(scene, plan, mesh, settings, renderer, *shaders);
-}
-
-Result<RenderVerification> render_and_verify(const Scene& scene, const Plan& plan, const Mesh& mesh,
-                                             const RenderSettings& settings, Renderer& renderer,
-                                             const GraphicsShaders& shaders) {
+Result<RenderJob> render_job(const Scene& scene, const Plan& plan, const Mesh& mesh, const RenderSettings& settings,
+                             const GraphicsShaders& shaders, FragmentVariant variant) {
   const bool textured = plan.takes_texel();
   if (textured && mesh.uvs.empty()) {
     return make<diag::MeshUnusable>(fmt::format("'{}' has no texture coordinates, which the scene's texture needs",
@@ -265,7 +344,7 @@ Result<RenderVerification> render_and_verify(const Scene& scene, const Plan& pla
   RenderJob job;
   job.vertex_spirv = shaders.vertex.spirv;
   job.fragment_spirv = shaders.fragment.spirv;
-  job.captures = textured ? 3 : 2;
+  job.captures = variant == FragmentVariant::Plain ? 0 : textured ? 3 : 2;
   job.mesh = &mesh;
   job.uv = textured;
   job.width = settings.width;
@@ -278,11 +357,29 @@ Result<RenderVerification> render_and_verify(const Scene& scene, const Plan& pla
   if (textured) {
     job.texture = settings.texture ? *settings.texture : checkerboard_texture(plan.texture_binding);
     job.texture->binding = plan.texture_binding;
+    job.texture->filter = settings.filter;
   }
+  job.transform = view_for(scene.camera, mesh, settings).transform;
+  return job;
+}
+
+Result<RenderVerification> render_and_verify(const Scene& scene, const Plan& plan, const Mesh& mesh,
+                                             const RenderSettings& settings, Renderer& renderer,
+                                             const BuildOptions& options) {
+  auto shaders = build_graphics_shaders(plan, options, FragmentVariant::Capture);
+  if (!shaders) return shaders.errors();
+  return render_and_verify(scene, plan, mesh, settings, renderer, *shaders);
+}
+
+Result<RenderVerification> render_and_verify(const Scene& scene, const Plan& plan, const Mesh& mesh,
+                                             const RenderSettings& settings, Renderer& renderer,
+                                             const GraphicsShaders& shaders) {
+  auto job = render_job(scene, plan, mesh, settings, shaders, FragmentVariant::Capture);
+  if (!job) return job.errors();
+  const bool textured = job->texture.has_value();
   RenderVerification out;
   out.view = view_for(scene.camera, mesh, settings);
-  job.transform = out.view.transform;
-  auto image = renderer.render(job);
+  auto image = renderer.render(*job);
   if (!image) return image.errors();
 
   out.device = renderer.device_name();
@@ -290,8 +387,9 @@ Result<RenderVerification> render_and_verify(const Scene& scene, const Plan& pla
   out.width = settings.width;
   out.height = settings.height;
   out.textured = textured;
+  if (job->texture) out.filter = job->texture->filter;
   std::vector<Sample> samples;
-  auto covered = covered_pixels(*image, job.texture ? &*job.texture : nullptr, renderer.sub_texel_precision_bits(),
+  auto covered = covered_pixels(*image, job->texture ? &*job->texture : nullptr, renderer.sub_texel_precision_bits(),
                                 samples);
   const Scene held = held_by(scene, plan);
   const auto reference = reference::oracle_colors(held, samples);

@@ -31,8 +31,9 @@ struct RenderSettings {
   bool fit_to_unit_sphere = false;
   double vertical_fov_degrees = 45;
   // The texture a textured shader samples; none: checkerboard_texture().
-  // Its binding is set to the plan's.
+  // Its binding is set to the plan's, its filter to `filter`.
   std::optional<RenderTexture> texture;
+  TextureFilter filter = TextureFilter::Nearest;
 };
 
 // How the mesh is seen: the transform block's matrices and what they came
@@ -74,13 +75,31 @@ RenderTexture texture_from_rgba8(std::uint32_t width, std::uint32_t height, cons
 std::vector<std::array<std::uint32_t, 2>> nearest_texels(const RenderTexture& texture, std::array<float, 2> uv,
                                                          std::uint32_t sub_texel_bits);
 
+// The colours Vulkan's linear filter may return for `uv`, per channel: the
+// bilinear value at (u * width - 1/2, v * height - 1/2) (texels clamped to
+// the edge) wherever the device's quantisation puts the coordinate, i.e.
+// anywhere within 2^-sub_texel_bits of a texel (plus the fp32 rounding of
+// u * width), over which the piecewise bilinear value is extreme at the
+// corners of that box and where it crosses texel centres; widened by 4 fp32
+// ulps of the largest of those texels for the filter's own arithmetic,
+// which Vulkan leaves to the implementation. `low` is rounded down and
+// `high` up to floats, so the exact range lies inside.
+struct TexelRange {
+  std::array<float, 3> low{}, high{};
+};
+TexelRange linear_texel_range(const RenderTexture& texture, std::array<float, 2> uv, std::uint32_t sub_texel_bits);
+
 struct PixelCheck {
   std::uint32_t x = 0, y = 0;  // y = 0 at the top.
   Sample sample;               // The fragment shader's inputs: v_position, v_normal, the texel (when sampled).
   std::optional<std::array<float, 2>> uv;  // v_uv, with a texture.
   std::array<double, 3> color{};           // FragColor as rendered, before any clamping.
-  std::array<double, 3> reference{};       // The oracle at the sample.
-  std::array<double, 3> bound{};           // Its bound per channel.
+  // The oracle at the sample, and its bound per channel. With a linear
+  // filter: the middle of the oracle's range over the texel range (the
+  // output is I * C with I >= 0, so the range's ends give its ends), and
+  // the bound is half that range plus the larger of the two ends' bounds.
+  std::array<double, 3> reference{};
+  std::array<double, 3> bound{};
   double ratio = 0;                        // The largest error / bound of its channels.
 };
 
@@ -92,13 +111,23 @@ struct RenderVerification {
   bool textured = false;              // A texture was bound and sampled.
   std::vector<PixelCheck> pixels;     // Covered pixels only, row by row from the top.
   std::size_t outside_bound = 0;      // Pixels with a channel outside its bound.
-  std::size_t ambiguous_texels = 0;   // Pixels whose uv lies on a texel edge (judged by the better neighbour).
+  std::size_t ambiguous_texels = 0;   // Nearest: pixels whose uv lies on a texel edge (judged by the better neighbour).
+  TextureFilter filter = TextureFilter::Nearest;
   double max_abs_error = 0;
   double max_rel_error = 0;           // Over channels whose reference is not 0.
   double worst_bound_ratio = 0;
 
   bool passed() const { return outside_bound == 0; }
 };
+
+// The draw of `mesh` with `shaders` (their fragment shader of `variant`) for
+// `plan`: the attributes and captures the variant needs, the values block
+// packed from `scene`, the texture where the plan samples one (the
+// settings' or the checkerboard, at the plan's binding, with the settings'
+// filter), the view of view_for. What render_and_verify draws, and what a
+// benchmark times with the plain variant.
+Result<RenderJob> render_job(const Scene& scene, const Plan& plan, const Mesh& mesh, const RenderSettings& settings,
+                             const GraphicsShaders& shaders, FragmentVariant variant);
 
 // Builds the scene's graphics shaders (the capture variant), renders `mesh`
 // and checks every covered pixel. `scene` is the plan's source, or for

@@ -12,6 +12,7 @@
 #include "run/device.h"
 #include "run/memory.h"
 #include "run/spirv_check.h"
+#include "run/timestamps.h"
 #include "run/validation.h"
 #include "run/vulkan_call.h"
 
@@ -81,16 +82,18 @@ const std::vector<run_detail::LayoutDescriptor> kTransformDescriptors{
 
 // The device comes first, so C++ destroys it last.
 struct Renderer::Impl {
-  std::unique_ptr<run_detail::Device> d;
+  std::shared_ptr<run_detail::Device> d;  // Shared with probe_runner()'s.
   // Read by run_detail::guarded(); they live in the device.
   run_detail::ValidationLog* validation = nullptr;
   std::optional<std::string>& broken;
   vk::Format depth_format = vk::Format::eUndefined;
+  // Around the draw, for time_draws (unavailable where the queue has no timestamps).
+  std::optional<run_detail::Timestamps> timestamps;
   // A frame whose draw timed out: still in use by the device, so it lives
   // until the device is idle (in the destructor).
   std::vector<std::unique_ptr<Frame>> in_flight;
 
-  explicit Impl(std::unique_ptr<run_detail::Device> device)
+  explicit Impl(std::shared_ptr<run_detail::Device> device)
       : d(std::move(device)), validation(d->validation.get()), broken(d->broken) {}
   ~Impl() { d->wait_idle(); }
 
@@ -106,10 +109,17 @@ struct Renderer::Impl {
   void create_pipeline(Frame& f, const RenderJob& job, const std::string& vertex_entry,
                        const std::string& fragment_entry) const;
   void record_texture_upload(const Frame& f, const RenderTexture& texture) const;
-  void record_draw(const Frame& f, const RenderJob& job) const;
+  void record_draw(const Frame& f, const RenderJob& job, bool timed) const;
   void record_read_back(const Frame& f, const RenderJob& job) const;
   RenderedImage read_back(const Frame& f, const RenderJob& job) const;
+  // Checks `job` and its modules and creates everything its draws use.
+  Result<std::unique_ptr<Frame>> prepare(const RenderJob& job);
+  // Records with `record`, submits and waits. A submission that does not
+  // finish keeps `frame` alive (in_flight), marks the device broken, throws.
+  template <class Record>
+  void submit(std::unique_ptr<Frame>& frame, Record record);
   Result<RenderedImage> render(const RenderJob& job);
+  Result<DeviceTiming> time_draws(const RenderJob& job, int warmup, int repetitions);
 };
 
 // What the device must offer for this job: dynamic rendering, the formats,
@@ -122,6 +132,9 @@ std::optional<Diagnostic> Renderer::Impl::check_device(const RenderJob& job) con
     return unsupported("R32G32B32A32_SFLOAT is not a colour attachment format there");
   if (job.texture && !supports(kTextureFormat, F::eSampledImage | F::eTransferDst))
     return unsupported("R32G32B32A32_SFLOAT cannot be sampled there");
+  if (job.texture && job.texture->filter == TextureFilter::Linear &&
+      !supports(kTextureFormat, F::eSampledImageFilterLinear))
+    return unsupported("R32G32B32A32_SFLOAT cannot be sampled with linear filtering there");
   if (depth_format == vk::Format::eUndefined) return unsupported("it has no depth attachment format phongc uses");
   const vk::PhysicalDeviceLimits& limits = d->limits;
   const std::uint32_t outputs = 1 + job.captures;
@@ -213,7 +226,8 @@ void Renderer::Impl::create_texture(Frame& f, const RenderTexture& texture) cons
                                   vk::Extent2D(texture.width, texture.height), U::eSampled | U::eTransferDst,
                                   vk::ImageAspectFlagBits::eColor);
   constexpr auto kClamp = vk::SamplerAddressMode::eClampToEdge;
-  const vk::SamplerCreateInfo info({}, vk::Filter::eNearest, vk::Filter::eNearest, vk::SamplerMipmapMode::eNearest,
+  const vk::Filter filter = texture.filter == TextureFilter::Linear ? vk::Filter::eLinear : vk::Filter::eNearest;
+  const vk::SamplerCreateInfo info({}, filter, filter, vk::SamplerMipmapMode::eNearest,
                                    kClamp, kClamp, kClamp, 0.0f, VK_FALSE, 1.0f, VK_FALSE, vk::CompareOp::eNever, 0.0f,
                                    0.0f, vk::BorderColor::eFloatTransparentBlack, VK_FALSE);
   f.sampler = vk_call("vkCreateSampler", [&] { return vk::raii::Sampler(d->device, info); });
@@ -336,11 +350,12 @@ void Renderer::Impl::record_texture_upload(const Frame& f, const RenderTexture& 
                                          L::eShaderReadOnlyOptimal));
 }
 
-void Renderer::Impl::record_draw(const Frame& f, const RenderJob& job) const {
+void Renderer::Impl::record_draw(const Frame& f, const RenderJob& job, bool timed) const {
   const vk::raii::CommandBuffer& commands = d->command_buffer;
   using A = vk::AccessFlagBits;
   using L = vk::ImageLayout;
   using S = vk::PipelineStageFlagBits;
+  if (timed) timestamps->record_start(commands);
   std::vector<vk::ImageMemoryBarrier> to_attachment;
   for (const DeviceImage& target : f.targets)
     to_attachment.push_back(
@@ -372,6 +387,7 @@ void Renderer::Impl::record_draw(const Frame& f, const RenderJob& job) const {
   commands.bindIndexBuffer(*f.indices.buffer, 0, vk::IndexType::eUint32);
   commands.drawIndexed(static_cast<std::uint32_t>(job.mesh->indices.size()), 1, 0, 0, 0);
   commands.endRendering();
+  if (timed) timestamps->record_end(commands);
 }
 
 void Renderer::Impl::record_read_back(const Frame& f, const RenderJob& job) const {
@@ -406,7 +422,7 @@ RenderedImage Renderer::Impl::read_back(const Frame& f, const RenderJob& job) co
   return image;
 }
 
-Result<RenderedImage> Renderer::Impl::render(const RenderJob& job) {
+Result<std::unique_ptr<Frame>> Renderer::Impl::prepare(const RenderJob& job) {
   if (auto error = check(job)) return *error;
   auto vertex = run_detail::check_graphics_spirv(job.vertex_spirv, d->shader_support, run_detail::GraphicsStage::Vertex,
                                                  kTransformDescriptors);
@@ -421,11 +437,13 @@ Result<RenderedImage> Renderer::Impl::render(const RenderJob& job) {
   if (job.texture) create_texture(*frame, *job.texture);
   create_descriptors(*frame, job);
   create_pipeline(*frame, job, vertex->entry_point, fragment->entry_point);
+  return frame;
+}
 
+template <class Record>
+void Renderer::Impl::submit(std::unique_ptr<Frame>& frame, Record record) {
   d->begin_commands();
-  if (job.texture) record_texture_upload(*frame, *job.texture);
-  record_draw(*frame, job);
-  record_read_back(*frame, job);
+  record(*frame);
   const auto waited = d->submit_and_wait(kFenceTimeout);
   if (waited.result != vk::Result::eSuccess) {
     // Still running: keep what it uses alive and stop using this device.
@@ -435,7 +453,39 @@ Result<RenderedImage> Renderer::Impl::render(const RenderJob& job) {
                          vk::to_string(waited.result));
     throw std::runtime_error(*broken);
   }
-  return read_back(*frame, job);
+}
+
+Result<RenderedImage> Renderer::Impl::render(const RenderJob& job) {
+  auto frame = prepare(job);
+  if (!frame) return frame.errors();
+  submit(*frame, [&](const Frame& f) {
+    if (job.texture) record_texture_upload(f, *job.texture);
+    record_draw(f, job, /*timed=*/false);
+    record_read_back(f, job);
+  });
+  return read_back(**frame, job);
+}
+
+Result<DeviceTiming> Renderer::Impl::time_draws(const RenderJob& job, int warmup, int repetitions) {
+  if (repetitions <= 0)
+    return make<diag::Misuse>(fmt::format("time_draws needs at least one timed repetition, got {}", repetitions));
+  if (warmup < 0) return make<diag::Misuse>(fmt::format("time_draws needs warmup >= 0, got {}", warmup));
+  auto frame = prepare(job);
+  if (!frame) return frame.errors();
+  // The upload is set-up, not part of a frame.
+  if (job.texture) submit(*frame, [&](const Frame& f) { record_texture_upload(f, *job.texture); });
+  const bool gpu_timed = timestamps->available();
+  DeviceTiming timing;
+  timing.clock = gpu_timed ? "gpu timestamps" : "host wall clock";
+  for (int i = 0; i < warmup + repetitions; ++i) {
+    const bool timed = i >= warmup;
+    const auto start = std::chrono::steady_clock::now();
+    submit(*frame, [&](const Frame& f) { record_draw(f, job, timed && gpu_timed); });
+    if (!timed) continue;
+    timing.seconds.push_back(gpu_timed ? timestamps->seconds()
+                                       : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return timing;
 }
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -445,6 +495,11 @@ Result<std::unique_ptr<Renderer>> Renderer::open(const std::string& device_filte
   auto device = run_detail::open_device(device_filter, validation, run_detail::QueueUse::GraphicsAndCompute);
   if (!device) return device.errors();
   auto impl = std::make_unique<Impl>(std::move(*device));
+  try {
+    impl->timestamps.emplace(*impl->d);
+  } catch (const std::exception& e) {
+    return make<diag::NoDevice>(e.what());
+  }
   using F = vk::FormatFeatureFlagBits;
   for (const vk::Format format : {vk::Format::eD32Sfloat, vk::Format::eX8D24UnormPack32, vk::Format::eD16Unorm}) {
     if (impl->supports(format, F::eDepthStencilAttachment)) {
@@ -468,6 +523,18 @@ std::vector<std::string> Renderer::take_validation_warnings() {
 Result<RenderedImage> Renderer::render(const RenderJob& job) {
   Impl& impl = *impl_;
   return run_detail::guarded<RenderedImage>(impl, "rendering", [&]() -> Result<RenderedImage> { return impl.render(job); });
+}
+
+Result<DeviceTiming> Renderer::time_draws(const RenderJob& job, int warmup, int repetitions) {
+  Impl& impl = *impl_;
+  return run_detail::guarded<DeviceTiming>(impl, "timing draws", [&]() -> Result<DeviceTiming> {
+    return impl.time_draws(job, warmup, repetitions);
+  });
+}
+
+Result<std::unique_ptr<ProbeRunner>> Renderer::probe_runner() {
+  if (impl_->broken) return make<diag::RunnerBroken>(*impl_->broken);
+  return ProbeRunner::open_on(impl_->d);
 }
 
 }  // namespace phongc

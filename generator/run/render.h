@@ -16,18 +16,33 @@
 #include "common/diagnostic.h"
 #include "common/shader_interface.h"
 #include "mesh/mesh.h"
+#include "run/run.h"
+#include "run/timing.h"
 
 namespace phongc {
 
+// How the sampler filters the texture (magnification and minification; one
+// mip level, so no mipmapping).
+enum class TextureFilter {
+  // Vulkan's nearest rule: texel floor(u * width), floor(v * height),
+  // clamped: the shader receives a texel exactly as given.
+  Nearest,
+  // Bilinear: the four texels around (u * width - 1/2, v * height - 1/2),
+  // clamped, weighted by the fractions, which the device quantises to
+  // subTexelPrecisionBits. Needs R32G32B32A32_SFLOAT to offer
+  // SAMPLED_IMAGE_FILTER_LINEAR (optional in Vulkan; lavapipe does).
+  Linear,
+};
+
 // The colour texture, a combined image sampler at set 0, `binding`: texels
 // in R32G32B32A32_SFLOAT, row-major, row 0 at t = 0, one mip level, sampled
-// NEAREST with clamp-to-edge, so a shader receives a texel exactly as given
-// (Vulkan's nearest rule: texel floor(u * width), floor(v * height), clamped).
+// with `filter` and clamp-to-edge.
 struct RenderTexture {
   std::uint32_t binding = 0;
   std::uint32_t width = 0;
   std::uint32_t height = 0;
   std::vector<std::array<float, 4>> texels;  // width * height.
+  TextureFilter filter = TextureFilter::Nearest;
 };
 
 struct RenderJob {
@@ -84,6 +99,21 @@ class Renderer {
   // capabilities' features enabled, their descriptors those of the layout
   // `job` makes).
   Result<RenderedImage> render(const RenderJob& job);
+
+  // For benchmarks: prepares `job` once (modules, pipeline, buffers,
+  // attachments, the texture uploaded), then records and submits `warmup`
+  // untimed draws and `repetitions` timed ones, each waited on its fence;
+  // nothing is read back. Timed with timestamps around the draw (its
+  // barriers and the render pass's clears included) where the queue has
+  // them, else the host's clock around submit and wait: the frame's time on
+  // the device, without pipeline creation. Needs warmup >= 0, repetitions >= 1.
+  Result<DeviceTiming> time_draws(const RenderJob& job, int warmup, int repetitions);
+
+  // A probe runner on this renderer's Vulkan instance and device (`check`
+  // runs the probe and the renders on one device: one start-up, one
+  // validation log, whose warnings either object takes). Either may be
+  // destroyed first.
+  Result<std::unique_ptr<ProbeRunner>> probe_runner();
 
  private:
   struct Impl;

@@ -15,6 +15,7 @@
 #include "run/device.h"
 #include "run/memory.h"
 #include "run/spirv_check.h"
+#include "run/timestamps.h"
 #include "run/validation.h"
 #include "run/vulkan_call.h"
 
@@ -61,14 +62,13 @@ struct PreparedProbe {
 // The device comes first, so C++ destroys it last: everything below is made
 // from it (sets and buffers before the device, as Vulkan needs).
 struct ProbeRunner::Impl {
-  std::unique_ptr<run_detail::Device> d;
+  std::shared_ptr<run_detail::Device> d;  // Shared with a Renderer's (Renderer::probe_runner).
   // Read by run_detail::guarded(); they live in the device.
   run_detail::ValidationLog* validation = nullptr;
   std::optional<std::string>& broken;
 
-  // Two timestamps around the dispatch; null where the queue has none.
-  vk::raii::QueryPool timestamps{nullptr};
-  std::uint64_t timestamp_mask = 0;  // timestampValidBits low bits set.
+  // Around the dispatch (unavailable where the queue has no timestamps).
+  std::optional<run_detail::Timestamps> timestamps;
   vk::raii::DescriptorSetLayout set_layout{nullptr};
   vk::raii::PipelineLayout pipeline_layout{nullptr};
   vk::raii::DescriptorPool descriptor_pool{nullptr};
@@ -90,7 +90,7 @@ struct ProbeRunner::Impl {
   std::vector<vk::raii::Pipeline> in_flight_pipelines;
   std::vector<vk::raii::ShaderModule> in_flight_modules;
 
-  explicit Impl(std::unique_ptr<run_detail::Device> device)
+  explicit Impl(std::shared_ptr<run_detail::Device> device)
       : d(std::move(device)), validation(d->validation.get()), broken(d->broken) {}
   // Nothing may be destroyed while the device still uses it.
   ~Impl() { d->wait_idle(); }
@@ -111,18 +111,12 @@ struct ProbeRunner::Impl {
   // With `timed`, returns how long it took: from timestamps where the queue
   // has them, otherwise host time around submit and wait.
   std::optional<double> dispatch(PreparedProbe& probe, bool timed);
-  double read_timestamps() const;
   std::vector<std::array<double, 3>> read_colors(std::uint32_t count, ColorFormat format) const;
 };
 
 void ProbeRunner::Impl::create_probe_objects() {
   const vk::raii::Device& device = d->device;
-  if (d->timestamp_bits > 0) {
-    timestamps = vk_call("vkCreateQueryPool", [&] {
-      return vk::raii::QueryPool(device, vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, 2));
-    });
-    timestamp_mask = d->timestamp_bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << d->timestamp_bits) - 1;
-  }
+  timestamps.emplace(*d);
   // The layouts are the ABI, so they do not depend on the shader.
   const std::array<vk::DescriptorSetLayoutBinding, 3> bindings{{
       {probe_abi::kSamplesBinding, vk::DescriptorType::eStorageBuffer, 1, vk::ShaderStageFlagBits::eCompute},
@@ -290,19 +284,16 @@ PreparedProbe ProbeRunner::Impl::prepare(const std::vector<std::uint32_t>& spirv
 }
 
 std::optional<double> ProbeRunner::Impl::dispatch(PreparedProbe& probe, bool timed) {
-  const bool gpu_timed = timed && *timestamps;
+  const bool gpu_timed = timed && timestamps->available();
   d->begin_commands();
   vk::raii::CommandBuffer& commands = d->command_buffer;
-  if (gpu_timed) {
-    commands.resetQueryPool(*timestamps, 0, 2);
-    commands.writeTimestamp(vk::PipelineStageFlagBits::eTopOfPipe, *timestamps, 0);
-  }
+  if (gpu_timed) timestamps->record_start(commands);
   commands.bindPipeline(vk::PipelineBindPoint::eCompute, *probe.pipeline);
   commands.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline_layout, 0, *descriptor_set, nullptr);
   const PushConstants push{probe.count};
   commands.pushConstants<PushConstants>(*pipeline_layout, vk::ShaderStageFlagBits::eCompute, 0, push);
   commands.dispatch((probe.count + kWorkgroupSize - 1) / kWorkgroupSize, 1, 1);
-  if (gpu_timed) commands.writeTimestamp(vk::PipelineStageFlagBits::eBottomOfPipe, *timestamps, 1);
+  if (gpu_timed) timestamps->record_end(commands);
   // Shader writes must be visible to the host read that may follow. (Host
   // writes before the submission are made visible to the device by it.)
   const vk::MemoryBarrier to_host(vk::AccessFlagBits::eShaderWrite, vk::AccessFlagBits::eHostRead);
@@ -321,21 +312,7 @@ std::optional<double> ProbeRunner::Impl::dispatch(PreparedProbe& probe, bool tim
   }
   if (!timed) return std::nullopt;
   if (!gpu_timed) return waited.host.count();
-  return read_timestamps();
-}
-
-double ProbeRunner::Impl::read_timestamps() const {
-  const auto [result, ticks] = vk_call("vkGetQueryPoolResults", [&] {
-    return timestamps.getResults<std::uint64_t>(0, 2, 2 * sizeof(std::uint64_t), sizeof(std::uint64_t),
-                                                vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
-  });
-  if (result != vk::Result::eSuccess) {
-    throw std::runtime_error(fmt::format("vkGetQueryPoolResults returned {} after the dispatch finished",
-                                         vk::to_string(result)));
-  }
-  // Modular difference: the counter may wrap within its valid bits.
-  const std::uint64_t elapsed = ((ticks[1] & timestamp_mask) - (ticks[0] & timestamp_mask)) & timestamp_mask;
-  return static_cast<double>(elapsed) * d->timestamp_period_ns * 1e-9;
+  return timestamps->seconds();
 }
 
 namespace {
@@ -389,7 +366,11 @@ Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open(const std::string& device
                                                       std::optional<bool> validation) {
   auto device = run_detail::open_device(device_filter, validation, run_detail::QueueUse::Compute);
   if (!device) return device.errors();
-  auto impl = std::make_unique<Impl>(std::move(*device));
+  return open_on(std::move(*device));
+}
+
+Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open_on(std::shared_ptr<run_detail::Device> device) {
+  auto impl = std::make_unique<Impl>(std::move(device));
   try {
     impl->create_probe_objects();
   } catch (const std::exception& e) {
@@ -438,7 +419,7 @@ Result<ProbeRunner::DispatchTiming> ProbeRunner::time_dispatches(const std::vect
     PreparedProbe probe = impl.prepare(spirv, *shader, samples, values, format, /*preset_colors=*/false);
     for (int i = 0; i < warmup; ++i) impl.dispatch(probe, /*timed=*/false);
     DispatchTiming timing;
-    timing.clock = *impl.timestamps ? "gpu timestamps" : "host wall clock";
+    timing.clock = impl.timestamps->available() ? "gpu timestamps" : "host wall clock";
     timing.seconds.reserve(static_cast<std::size_t>(repetitions));
     for (int i = 0; i < repetitions; ++i) timing.seconds.push_back(*impl.dispatch(probe, /*timed=*/true));
     return timing;

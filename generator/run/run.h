@@ -11,9 +11,15 @@
 
 #include "common/diagnostic.h"
 #include "common/probe_abi.h"
+#include "run/timing.h"
 #include "scene/scene.h"
 
 namespace phongc {
+
+namespace run_detail {
+struct Device;
+}
+class Renderer;
 
 class ProbeRunner {
  public:
@@ -57,10 +63,7 @@ class ProbeRunner {
                                                  const std::vector<std::byte>& values = {},
                                                  probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
 
-  struct DispatchTiming {
-    std::vector<double> seconds;  // One per timed repetition, in order.
-    std::string clock;            // "gpu timestamps" or "host wall clock".
-  };
+  using DispatchTiming = DeviceTiming;
   // For benchmarks: builds the pipeline and uploads `samples` and `values`
   // once, then runs `warmup` untimed dispatches and `repetitions` timed ones
   // (each records and submits one dispatch of all samples and waits on its
@@ -74,6 +77,9 @@ class ProbeRunner {
                                          probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
 
  private:
+  // Renderer::probe_runner() opens one on the renderer's device.
+  friend class Renderer;
+  static Result<std::unique_ptr<ProbeRunner>> open_on(std::shared_ptr<run_detail::Device> device);
   struct Impl;
   explicit ProbeRunner(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;

@@ -131,6 +131,60 @@ TEST(Render, TexturedPixelsSeeTheTexelVulkansNearestRuleSelects) {
   EXPECT_EQ(nearest_texels(texture, {1.5f, -1.0f}, 8)[0], (std::array<std::uint32_t, 2>{7, 0}));  // Clamped.
 }
 
+TEST(Render, LinearFilteringEveryPixelInsideTheRangeItsSubTexelPrecisionAllows) {
+  const Scene scene = load_example("textured");
+  for (Precision tier : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
+    AnalysisOptions options;
+    options.precision = tier;
+    auto plan = analyse(scene, options);
+    ASSERT_TRUE(plan.ok()) << format(plan.errors());
+    RenderSettings settings = small();
+    settings.width = 96;
+    RenderSettings nearest = settings;
+    settings.filter = TextureFilter::Linear;
+    const std::string label = "textured linear " + std::string(name(tier));
+    const auto linear = expect_inside(scene, *plan, uv_sphere(), settings, label);
+    EXPECT_EQ(linear.filter, TextureFilter::Linear);
+    EXPECT_EQ(linear.ambiguous_texels, 0u) << "a linear filter has no texel edges to straddle";
+    // The filter really blends: most pixels' colours differ from nearest's,
+    // and blended texels are no texel of the checkerboard.
+    const auto picked = expect_inside(scene, *plan, uv_sphere(), nearest, "textured nearest " + std::string(name(tier)));
+    ASSERT_EQ(linear.pixels.size(), picked.pixels.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < linear.pixels.size(); ++i) differ += linear.pixels[i].color != picked.pixels[i].color;
+    EXPECT_GT(differ, linear.pixels.size() / 2) << label;
+  }
+}
+
+TEST(Render, LinearTexelRangeFollowsVulkansBilinearRule) {
+  RenderTexture t;
+  t.width = 2;
+  t.height = 1;
+  t.texels = {{0, 0, 0, 1}, {1, 0.5f, 0.25f, 1}};
+  const auto inside = [](const TexelRange& r, std::array<double, 3> v) {
+    for (int c = 0; c < 3; ++c)
+      if (!(r.low[c] <= v[c] && v[c] <= r.high[c])) return false;
+    return true;
+  };
+  // At a texel's centre (u = 1/4): that texel, within the quantum's reach of
+  // its neighbour: 2^-8 of the difference.
+  const TexelRange centre = linear_texel_range(t, {0.25f, 0.5f}, 8);
+  EXPECT_TRUE(inside(centre, {0, 0, 0}));
+  EXPECT_NEAR(centre.high[0], 1.0 / 256, 1e-5);
+  EXPECT_LT(centre.high[0], 1.0 / 200);
+  // Half-way between the centres (u = 1/2): the average.
+  const TexelRange middle = linear_texel_range(t, {0.5f, 0.5f}, 8);
+  EXPECT_TRUE(inside(middle, {0.5, 0.25, 0.125}));
+  EXPECT_FALSE(inside(middle, {0.45, 0.25, 0.125}));
+  // More sub-texel bits, a narrower range.
+  const TexelRange fine = linear_texel_range(t, {0.5f, 0.5f}, 16);
+  EXPECT_LT(fine.high[0] - fine.low[0], middle.high[0] - middle.low[0]);
+  // Past the edge, clamp-to-edge: the edge texel alone.
+  const TexelRange clamped = linear_texel_range(t, {1.5f, 0.5f}, 8);
+  EXPECT_TRUE(inside(clamped, {1, 0.5, 0.25}));
+  EXPECT_LT(clamped.high[0] - clamped.low[0], 1e-6);
+}
+
 TEST(Render, MeshFilesFittedOntoTheUnitSphere) {
   const fs::path data = fs::path(PHONGC_SOURCE_DIR) / "tests" / "mesh" / "data";
   RenderSettings settings = small();

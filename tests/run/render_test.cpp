@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -112,6 +113,23 @@ TEST(Render, AFullViewQuadCoversEveryPixelWithItsInterpolatedInputs) {
   }
 }
 
+// For benchmarks: the draw alone, timed, repeatedly on one prepared frame.
+TEST(Render, TimesDrawsOfOnePreparedFrame) {
+  const Mesh mesh = quad(-1, -1, 1, 1, 0.5f, {0, 0, 1});
+  auto timing = test::renderer().time_draws(job_for(mesh), /*warmup=*/1, /*repetitions=*/3);
+  ASSERT_TRUE(timing.ok()) << format(timing.errors());
+  ASSERT_EQ(timing->seconds.size(), 3u);
+  for (double s : timing->seconds) {
+    EXPECT_GT(s, 0);
+    EXPECT_LT(s, 10);
+  }
+  EXPECT_TRUE(timing->clock == "gpu timestamps" || timing->clock == "host wall clock") << timing->clock;
+  EXPECT_FALSE(test::renderer().time_draws(job_for(mesh), 0, 0).ok());
+  EXPECT_FALSE(test::renderer().time_draws(job_for(mesh), -1, 1).ok());
+  // The renderer is still usable.
+  EXPECT_TRUE(test::renderer().render(job_for(mesh)).ok());
+}
+
 TEST(Render, UncoveredPixelsStayClearedAndTheNearerSurfaceWins) {
   // The far quad covers the left half, the near one the top half, drawn after.
   Mesh mesh = quad(-1, -1, 0, 1, 0.75f, {1, 0, 0});
@@ -155,6 +173,42 @@ void main() { color = vec4(texture(u_color, v_uv).rgb, 1.0); }
       const auto& t = texture.texels[(y / 4) * 4 + x / 4];
       EXPECT_EQ(image->attachments[0][y * 16 + x], (std::array<float, 4>{t[0], t[1], t[2], 1})) << x << "," << y;
     }
+  // Timed frames upload the texture once, before the first.
+  auto timing = test::renderer().time_draws(job, 0, 2);
+  ASSERT_TRUE(timing.ok()) << format(timing.errors());
+  EXPECT_EQ(timing->seconds.size(), 2u);
+}
+
+// LINEAR blends the texels around (u * width - 1/2, v * height - 1/2): a
+// pixel centre half-way between two texel centres gets their average.
+TEST(Render, LinearFilteringBlendsNeighbouringTexels) {
+  const std::string fragment = R"(#version 450
+layout(location = 2) in vec2 v_uv;
+layout(set = 0, binding = 0) uniform sampler2D u_color;
+layout(location = 0) out vec4 color;
+void main() { color = vec4(texture(u_color, v_uv).rgb, 1.0); }
+)";
+  const Mesh mesh = quad(-1, -1, 1, 1, 0.5f, {0, 0, 1});
+  RenderJob job = job_for(mesh, fragment, 0);
+  job.width = 4;
+  job.height = 1;
+  RenderTexture texture;
+  texture.width = 2;
+  texture.height = 1;
+  texture.texels = {{0, 0, 0, 1}, {1, 0.5f, 0.25f, 1}};
+  texture.filter = TextureFilter::Linear;
+  job.texture = texture;
+  auto image = test::renderer().render(job);
+  ASSERT_TRUE(image.ok()) << errors_of(image);
+  // Pixel centres at u = 1/8, 3/8, 5/8, 7/8: the first and last clamp to a
+  // texel; the middle two are 1/4 and 3/4 of the way (within 2^-bits).
+  const double slack = std::ldexp(1.0, -static_cast<int>(test::renderer().sub_texel_precision_bits()));
+  const auto& row = image->attachments[0];
+  EXPECT_EQ(row[0][0], 0.0f);
+  EXPECT_EQ(row[3][0], 1.0f);
+  EXPECT_NEAR(row[1][0], 0.25, slack);
+  EXPECT_NEAR(row[2][0], 0.75, slack);
+  EXPECT_NEAR(row[2][1], 0.375, slack);
 }
 
 TEST(Render, TheValuesBlockIsBoundAtBinding2) {

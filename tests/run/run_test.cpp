@@ -20,6 +20,7 @@
 
 #include "common/probe_abi.h"
 #include "compile/compile.h"
+#include "run/render.h"
 #include "run/run.h"
 #include "run/spirv_check.h"
 
@@ -817,6 +818,27 @@ TEST(RunOpenTest, RunnersCanBeOpenedAndClosedRepeatedly) {
     ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
     EXPECT_EQ((*colors)[0], (Rgb{30, 36, 42}));
   }
+}
+
+// `check` runs the probe on the renderer's device (one instance, one
+// device): the same exact colours, and either may be closed first.
+TEST(RunOnTheRenderersDevice, AProbeRunnerSharesTheDeviceAndOutlivesTheRenderer) {
+  auto renderer = Renderer::open();
+  ASSERT_TRUE(renderer.ok()) << errors_of(renderer);
+  auto runner = (*renderer)->probe_runner();
+  ASSERT_TRUE(runner.ok()) << errors_of(runner);
+  EXPECT_EQ((*runner)->device_name(), (*renderer)->device_name());
+  EXPECT_EQ((*runner)->validating(), (*renderer)->validating());
+  const std::vector<Sample> samples{{{1, 2, 3}, {0, 0, 1}, {1, 1, 1}},
+                                    {{-1.5f, -2.25f, -1000}, {-0.5f, 0.125f, -4}, {0.25f, -0.75f, 2}}};
+  const auto spirv = compile(probe(kLinearBody));
+  auto colors = (*runner)->run(spirv, samples);
+  ASSERT_TRUE(colors.ok()) << errors_of(colors);
+  for (std::size_t i = 0; i < samples.size(); ++i) EXPECT_EQ((*colors)[i], linear(samples[i])) << i;
+  (*renderer).reset();
+  colors = (*runner)->run(spirv, samples);
+  ASSERT_TRUE(colors.ok()) << errors_of(colors);
+  EXPECT_EQ((*colors)[1], linear(samples[1]));
 }
 
 }  // namespace
