@@ -4,7 +4,9 @@ project(phongc VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Only a top-level build picks its build type: under add_subdirectory(phongc)
+# the parent's (even none) stays, in its cache and for phongc.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -39,13 +41,20 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_path(KAINJOW_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(generator)
+include(cmake/phongc_add_shaders.cmake)
+include(cmake/phongc_package.cmake)
 
-include(CTest)
-if(BUILD_TESTING)
-  find_package(GTest REQUIRED)
-  add_subdirectory(tests)
+# A parent project that adds phongc gets its targets and phongc_add_shaders,
+# not its tests (nor CTest's BUILD_TESTING) or benchmarks.
+if(PROJECT_IS_TOP_LEVEL)
+  include(CTest)
+  if(BUILD_TESTING)
+    find_package(GTest REQUIRED)
+    add_subdirectory(tests)
+  endif()
+
+  # Benchmarks: programs that print measurements (not tests).
+  add_subdirectory(bench)
 endif()
-
-# Benchmarks: programs that print measurements (not tests).
-add_subdirectory(bench)

@@ -16,8 +16,11 @@
 // compensated (Kahan sums).
 //
 // bench_accuracy [SCENE.json...] [--samples N] [--repetitions R] [--csv FILE] [--markdown FILE]
-//                [--plot FILE.png] [--device NAME] [--passes P]
+//                [--device NAME] [--passes P]
 // Without scenes: examples/studio.json, examples/lantern_row.json, examples/textured.json.
+// The plot and the Pareto front come from the CSV: bench/plot_accuracy.py
+// (matplotlib) draws the one and prints the other; the report ends with the
+// command.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -45,7 +48,6 @@
 #include "compare/spread.h"
 #include "load/load.h"
 #include "pipeline/pipeline.h"
-#include "report/plot.h"
 #include "run/run.h"
 #include "values/values.h"
 
@@ -103,19 +105,6 @@ const char* power_name(SpecularPower p) {
 
 
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one;
-  return in >> one ? one : "unknown";
-}
-
 struct Row {
   std::string scene, tier, variant;
   std::string power;                   // The specular power form of the plan.
@@ -136,7 +125,7 @@ struct Options {
   std::size_t samples = kDefaultSamples;
   int repetitions = 5;
   int passes = 3;
-  std::string csv, markdown, plot, device;
+  std::string csv, markdown, device;
 };
 
 // The progress line: redrawn in place on a terminal, one line per row elsewhere.
@@ -238,49 +227,6 @@ void time_row(Row& row, const std::vector<Sample>& timed, ProbeRunner& runner, c
 std::string check_cell(const Row& r) {
   if (r.comparison.passed()) return fmt::format("pass ({:.2g}x)", r.comparison.worst_ratio);
   return fmt::format("FAIL {}/{} ({:.3g}x)", r.comparison.failures, r.comparison.samples, r.comparison.worst_ratio);
-}
-
-// The points of the plot: with one scene each row; with several, per
-// tier x variant the median time and the worst max relative error over the
-// scenes it was measured on.
-report::ScatterPlot make_plot(const std::vector<Row>& rows, const std::vector<std::string>& scenes,
-                              std::size_t samples) {
-  report::ScatterPlot plot;
-  plot.width = 1100;
-  plot.height = 700;
-  const bool aggregate = scenes.size() > 1;
-  plot.title = aggregate ? fmt::format("Cost vs accuracy per tier x variant, {} scenes: x median, y max over scenes",
-                                       scenes.size())
-                         : fmt::format("Cost vs accuracy per tier x variant: {}", scenes.front());
-  plot.x_label = fmt::format("ms per 1M samples{} (N = {})", aggregate ? ", median over scenes" : "", samples);
-  plot.y_label = aggregate ? "max relative error, worst scene" : "max relative error";
-  for (Precision tier : kTiers) {
-    report::Series series{.name = std::string(name(tier)), .points = {}};
-    for (const Variant& v : variants()) {
-      std::vector<double> times;
-      double worst = 0;
-      for (const Row& r : rows) {
-        if (r.failure || r.tier != name(tier) || r.variant != v.name) continue;
-        times.push_back(r.ms_per_million);
-        worst = std::max(worst, r.errors.max_rel);
-      }
-      if (times.empty()) continue;
-      std::string label = fmt::format("{} {}", name(tier), v.name);
-      if (times.size() < scenes.size()) label += fmt::format(" ({}/{} scenes)", times.size(), scenes.size());
-      series.points.push_back({median(times), worst, label});
-    }
-    plot.series.push_back(std::move(series));
-  }
-  return plot;
-}
-
-std::string front_text(const report::ScatterPlot& plot) {
-  std::string text;
-  for (auto [s, p] : report::pareto_front(plot)) {
-    const report::Point& pt = plot.series[s].points[p];
-    text += fmt::format("{}{} ({:.1f} ms, {:.2e})", text.empty() ? "" : "; ", pt.label, pt.x, pt.y);
-  }
-  return text.empty() ? "(none)" : text;
 }
 
 int run(const Options& options) {
@@ -392,19 +338,11 @@ int run(const Options& options) {
                       e.max_lsb8, e.off_by_one_code, e.non_finite, check_cell(r), r.ms_per_million,
                       r.samples_per_s);
   }
-  std::vector<std::string> scene_names;
-  for (const Scene& s : scenes) scene_names.push_back(s.name);
-  report::ScatterPlot plot = make_plot(rows, scene_names, options.samples);
-  md += fmt::format("\nPareto front ({}; lower time and lower max rel error are better): {}\n", plot.title,
-                    front_text(plot));
-  if (scenes.size() > 1) {
-    for (const std::string& s : scene_names) {
-      std::vector<Row> of_scene;
-      for (const Row& r : rows)
-        if (r.scene == s) of_scene.push_back(r);
-      md += fmt::format("Pareto front of {}: {}\n", s, front_text(make_plot(of_scene, {s}, options.samples)));
-    }
-  }
+  const std::string script = (std::filesystem::path(PHONGC_SOURCE_DIR) / "bench" / "plot_accuracy.py").string();
+  md += options.csv.empty()
+            ? fmt::format("\nPlot and Pareto front: write the rows with --csv FILE, then python3 {} FILE PLOT.png\n",
+                          script)
+            : fmt::format("\nPlot and Pareto front: python3 {} {} PLOT.png\n", script, options.csv);
   md += fmt::format("\nTotal run time: {:.1f} s\n", total_s);
   fmt::print("{}", md);
 
@@ -441,15 +379,6 @@ int run(const Options& options) {
     }
     write(options.csv, csv, std::ios::out);
   }
-  if (!options.plot.empty()) {
-    auto png = report::render_png(plot);
-    if (!png) {
-      fmt::print(stderr, "bench_accuracy: plot: {}\n", format(png.errors()));
-      status = 1;
-    } else {
-      write(options.plot, *png, std::ios::out | std::ios::binary);
-    }
-  }
   return status;
 }
 
@@ -470,7 +399,6 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--csv", options.csv, "Also write the rows as CSV to this file");
   app.add_option("--markdown", options.markdown, "Also write the report (as printed) to this file");
-  app.add_option("--plot", options.plot, "Write a PNG scatter plot of time against max relative error");
   app.add_option("--passes", options.passes,
                  "Time every row this many times, interleaved, and report the lowest median (shared machines)")
       ->check(CLI::Range(1, 100))

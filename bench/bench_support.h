@@ -1,7 +1,10 @@
 #pragma once
-// What both benchmark programs need: the timed samples and small statistics.
+// What the benchmark programs share: scenes, the timed samples and small statistics.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -31,6 +34,115 @@ inline std::vector<Sample> timing_samples(std::size_t count) {
     }
   }
   return samples;
+}
+
+// Scenes, built in code from formulas of the index (no RNG).
+
+inline Coefficient scalar(double v) { return {{v, v, v}, /*rgb=*/false, /*given=*/true}; }
+inline Coefficient rgb(double r, double g, double b) { return {{r, g, b}, /*rgb=*/true, /*given=*/true}; }
+
+inline Vec3 directional_direction(std::size_t k, std::size_t count) {
+  const double theta = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(count) + 0.3;
+  return {std::cos(theta), -1.0 - 0.25 * static_cast<double>(k % 3), std::sin(theta) - 0.5};
+}
+
+// `directional` and `point` lights, RGB material with ambient, diffuse and
+// specular, point lights on a ring around the unit sphere of samples
+// (bench_variants' scenes 3-5, bench_optimise's ladder).
+inline Scene lit(std::string name, std::size_t directional, std::size_t point, double shininess) {
+  Scene s;
+  s.name = std::move(name);
+  s.ambient = {0.03, 0.03, 0.04};
+  s.camera = {0, 1.5, 5};
+  s.material.ambient = rgb(0.2, 0.2, 0.3);
+  s.material.diffuse = rgb(0.7, 0.6, 0.5);
+  s.material.specular = rgb(0.5, 0.5, 0.4);
+  s.material.shininess = shininess;
+  for (std::size_t k = 0; k < directional; ++k) {
+    const double scale = 1.0 / static_cast<double>(directional);
+    const double t = static_cast<double>(k % 4);
+    DirectionalLight l;
+    l.direction = directional_direction(k, directional);
+    l.ambient = k % 2 == 0 ? Rgb{0.01, 0.01, 0.01} : Rgb{0, 0, 0};
+    l.diffuse = {(0.8 + 0.1 * t) * scale, (0.9 - 0.1 * t) * scale, 0.85 * scale};
+    l.specular = {0.6 * scale, 0.6 * scale, (0.5 + 0.1 * t) * scale};
+    s.directional_lights.push_back(l);
+  }
+  for (std::size_t j = 0; j < point; ++j) {
+    const double phi = 2 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(point) + 0.1;
+    const double scale = 4.0 / static_cast<double>(point);
+    const double t = static_cast<double>(j % 3);
+    PointLight l;
+    l.position = {2.5 * std::cos(phi), 0.5 * (static_cast<double>(j % 4) - 1.5), 2.5 * std::sin(phi)};
+    l.ambient = j % 3 == 0 ? Rgb{0.005, 0.004, 0.003} : Rgb{0, 0, 0};
+    l.diffuse = {(1.0 + 0.5 * t) * scale, (2.0 - 0.5 * t) * scale, 1.5 * scale};
+    l.specular = {0.8 * scale, (0.5 + 0.2 * t) * scale, 0.6 * scale};
+    s.point_lights.push_back(l);
+  }
+  return s;
+}
+
+// The ladder of bench_variants and bench_frames, sparse to dense.
+
+// 1. One directional light, diffuse only, scalar material, constant colour.
+inline Scene sparse_diffuse() {
+  Scene s;
+  s.name = "sparse_diffuse";
+  s.camera = {0, 0, 5};
+  s.material.diffuse = scalar(0.8);
+  s.material.color = Rgb{0.9, 0.7, 0.5};
+  s.directional_lights.push_back({{1, -2, -1}, {0, 0, 0}, {1, 1, 1}, {0, 0, 0}});
+  return s;
+}
+
+// 2. One directional light, diffuse and specular, integer shininess, scalar material.
+inline Scene sparse_specular() {
+  Scene s;
+  s.name = "sparse_specular";
+  s.camera = {0, 0, 5};
+  s.material.diffuse = scalar(0.7);
+  s.material.specular = scalar(0.4);
+  s.material.shininess = 16;
+  s.material.color = Rgb{0.8, 0.8, 0.9};
+  s.directional_lights.push_back({{1, -2, -1}, {0, 0, 0}, {0.9, 0.9, 0.9}, {1, 1, 1}});
+  return s;
+}
+
+inline std::vector<Scene> ladder() {
+  return {sparse_diffuse(), sparse_specular(), lit("mixed_6", 2, 4, 32), lit("mixed_20", 4, 16, 20.5),
+          lit("dense_40", 8, 32, 37.3)};
+}
+
+// A CSV field, quoted where it must be.
+inline std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// The 1-minute load average, where the system says (Linux); timings on a
+// shared CPU driver are only as quiet as the machine.
+inline std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one;
+  if (!(in >> one)) return "unknown";
+  return one;
+}
+
+// The instructions of a SPIR-V module (after its 5-word header).
+inline std::size_t instruction_count(const std::vector<std::uint32_t>& words) {
+  std::size_t count = 0;
+  for (std::size_t i = 5; i < words.size();) {
+    const std::uint32_t word_count = words[i] >> 16;
+    if (word_count == 0) break;  // Malformed; cannot happen after validation.
+    ++count;
+    i += word_count;
+  }
+  return count;
 }
 
 inline double median(std::vector<double> v) {

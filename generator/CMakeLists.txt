@@ -1,11 +1,23 @@
-# One static library per stage. Each links only the stages whose output it
-# consumes, so the one-way data flow Scene -> Plan -> GLSL -> SPIR-V -> results
-# is enforced by the linker, not by convention.
+# One static library per stage (an INTERFACE library for a stage without
+# SOURCES). Each links only the stages whose output it consumes, so the
+# one-way data flow Scene -> Plan -> GLSL -> SPIR-V -> results is enforced by
+# the linker, not by convention. phongc::<name> is the stage's name both in
+# this tree (an ALIAS, for add_subdirectory(phongc)) and in the installed
+# package (its EXPORT_NAME). Stage headers are not installed: their include
+# directory is the source tree's alone.
 function(phongc_stage name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
-  add_library(phongc_${name} STATIC ${ARG_SOURCES})
-  target_include_directories(phongc_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-  target_link_libraries(phongc_${name} PUBLIC ${ARG_DEPENDS})
+  if(ARG_SOURCES)
+    add_library(phongc_${name} STATIC ${ARG_SOURCES})
+    set(scope PUBLIC)
+  else()
+    add_library(phongc_${name} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  add_library(phongc::${name} ALIAS phongc_${name})
+  set_target_properties(phongc_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(phongc_${name} ${scope} $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+  target_link_libraries(phongc_${name} ${scope} ${ARG_DEPENDS})
 endfunction()
 
 add_subdirectory(common)
@@ -22,6 +34,6 @@ add_subdirectory(run)
 add_subdirectory(reference)
 add_subdirectory(compare)
 add_subdirectory(pipeline)
+add_subdirectory(api)
 add_subdirectory(image)
 add_subdirectory(cli)
-add_subdirectory(report)

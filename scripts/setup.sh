@@ -8,9 +8,9 @@ cd "$root"
 packages=(
   cmake ninja-build g++ pkg-config
   glslang-dev glslang-tools spirv-tools libvulkan-dev mesa-vulkan-drivers vulkan-tools
-  nlohmann-json3-dev libcli11-dev libfmt-dev libkainjow-mustache-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libpng-dev
-  python3 python3-jsonschema
+  nlohmann-json3-dev libcli11-dev libfmt-dev libkainjow-mustache-dev libxxhash-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libpng-dev libstb-dev
+  python3 python3-jsonschema python3-matplotlib
   vulkan-validationlayers
   clang libclang-rt-14-dev
   spirv-headers spirv-cross

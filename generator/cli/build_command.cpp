@@ -1,94 +1,144 @@
-// phongc build SCENE.json -o OUT.spv [--glsl OUT.glsl] [--stage frag|vert|comp] [-O...] [-MD] [-MF FILE]
-#include <fmt/format.h>
-
+// phongc build SCENE.json|- -o OUT.spv [--glsl F] [--header F] [--reflection F] [--embed F] [-MD] [-MF F] [-MT T]
+// phongc build SCENE.json... --out-dir DIR [--stage S]... [-j N] [--with-glsl|header|reflection|embed] [-MD]
+#include <map>
 #include <memory>
 
-#include "analyse/plan.h"
+#include "api/options.h"
+#include "cli/build.h"
 #include "cli/commands.h"
-#include "cli/support.h"
 #include "common/atomic_output.h"
-#include "emit/reflection.h"
-#include "emit/values_header.h"
-#include "load/load.h"
-#include "load/printable.h"
+#include "common/limits.h"
+#include "load/read_file.h"
 
 namespace phongc::cli {
 namespace {
 
-struct BuildArguments {
-  std::string scene;
-  std::string output;
-  std::string glsl;
-  std::string header;
-  std::string reflection;
-  std::string stage = "frag";
-  bool depfile = false;
-  std::string depfile_path;
-  BuildFlags flags;
-};
-
-std::string bytes_of(const std::vector<std::uint32_t>& words) {
-  return std::string(reinterpret_cast<const char*>(words.data()), words.size() * sizeof(std::uint32_t));
+// The combinations the options cannot express to CLI11, each refused
+// before anything is read or built.
+std::vector<Diagnostic> refusals(const BuildArguments& a) {
+  std::vector<Diagnostic> errors;
+  const bool stdin_scene = a.scenes.size() == 1 && a.scenes[0] == "-";
+  if (!a.name.empty() && !stdin_scene) errors.push_back(make<diag::NameWithoutStdin>());
+  if (!a.embed_name.empty() && !is_identifier(a.embed_name))
+    errors.push_back(make<diag::InvalidIdentifier>(a.embed_name));
+  if (!a.out_dir.empty()) {
+    const std::pair<bool, const char*> one_scene_only[] = {
+        {!a.output.empty(), "-o"}, {!a.glsl.empty(), "--glsl"}, {!a.header.empty(), "--header"},
+        {!a.reflection.empty(), "--reflection"}, {!a.embed.empty(), "--embed"},
+        {!a.depfile_path.empty(), "-MF"}, {!a.depfile_target.empty(), "-MT"}};
+    for (const auto& [given, flag] : one_scene_only)
+      if (given)
+        errors.push_back(make<diag::NotWithOutDir>(
+            flag, "the files are named DIR/<scene>.<stage>.spv and so on (--with-glsl, --with-header, "
+                  "--with-reflection, --with-embed, --MD)"));
+    for (const auto& scene : a.scenes)
+      if (scene == "-") errors.push_back(make<diag::NotWithOutDir>("- (standard input)", "scene files"));
+    std::map<std::string, std::string> by_stem;
+    for (const auto& scene : a.scenes) {
+      const std::string stem = std::filesystem::path(scene).stem().string();
+      if (auto [it, fresh] = by_stem.emplace(stem, scene); !fresh)
+        errors.push_back(make<diag::SameStem>(it->second, scene, (std::filesystem::path(a.out_dir) / stem).string()));
+    }
+    return errors;
+  }
+  if (a.scenes.size() > 1) errors.push_back(make<diag::NeedsOutDir>("several scenes", "one scene with -o FILE"));
+  if (a.stages.size() > 1) errors.push_back(make<diag::NeedsOutDir>("more than one --stage", "one with -o FILE"));
+  const std::pair<bool, const char*> many_scenes_only[] = {
+      {a.jobs != 0, "-j"}, {a.with_glsl, "--with-glsl"}, {a.with_header, "--with-header"},
+      {a.with_reflection, "--with-reflection"}, {a.with_embed, "--with-embed"}};
+  for (const auto& [given, flag] : many_scenes_only)
+    if (given)
+      errors.push_back(make<diag::NeedsOutDir>(flag, "with -o FILE, --glsl FILE, --header FILE, --reflection FILE "
+                                                     "and --embed FILE name each output"));
+  if (a.output.empty()) errors.push_back(make<diag::NoOutput>());
+  return errors;
 }
 
-// Make's syntax, as GNU Make and Ninja both read depfiles: spaces and '#'
-// escaped with a backslash, '$' doubled. A newline has no escape, and ':'
-// has one for Make (\:) that Ninja reads as two characters: both refused.
-Result<std::string> make_escaped(const std::string& path) {
-  if (path.find_first_of(std::string("\n\r:", 3)) != std::string::npos)
-    return make<diag::UnwritableDepfilePath>(load::printable(path));
-  std::string out;
-  for (char c : path) {
-    if (c == ' ' || c == '#') out += '\\';
-    if (c == '$') out += '$';
-    out += c;
+// The scene as the library takes it; standard input is read here, whole.
+Result<SceneSource> scene_source(const BuildArguments& args) {
+  if (args.scenes[0] != "-") return SceneSource::file(args.scenes[0]);
+  const std::string name = args.name.empty() ? "<stdin>" : args.name;
+  auto text = load::read_file("/dev/stdin", kMaxSceneFileBytes);
+  if (!text) {
+    std::vector<Diagnostic> errors = text.errors();
+    for (auto& e : errors) e.file = name;
+    return errors;
   }
-  return out;
+  return SceneSource::text(std::move(*text), name);
+}
+
+int build_one(const BuildArguments& args) {
+  auto source = scene_source(args);
+  if (!source) return fail(source.errors());
+  CompileOptions options = args.flags.compile_options();
+  if (!args.stages.empty()) options.stage = stage_of(args.stages[0]);
+  const CompileResult built = Compiler(cache_settings(args)).build(*source, options);
+  if (!built.ok()) return fail(api::diagnostics_of(built.diagnostics));
+  std::vector<OutputFile> outputs{{args.output, bytes_of(built.spirv), "-o"}};
+  if (!args.glsl.empty()) outputs.push_back({args.glsl, built.glsl, "--glsl"});
+  if (!args.header.empty()) outputs.push_back({args.header, built.values_header, "--header"});
+  if (!args.reflection.empty()) outputs.push_back({args.reflection, built.reflection, "--reflection"});
+  if (!args.embed.empty()) {
+    const std::string name = args.embed_name.empty() ? identifier_for(args.embed) : args.embed_name;
+    outputs.push_back({args.embed, embed_header(built.spirv, name), "--embed"});
+  }
+  // The shader depends on the scene alone: templates are compiled into phongc.
+  std::vector<std::filesystem::path> inputs;
+  if (args.scenes[0] != "-") inputs.push_back(args.scenes[0]);
+  if (args.depfile || !args.depfile_path.empty()) {
+    const std::string path = args.depfile_path.empty() ? args.output + ".d" : args.depfile_path;
+    auto text = depfile_text({args.depfile_target.empty() ? args.output : args.depfile_target}, inputs);
+    if (!text) return fail(text.errors());
+    outputs.push_back({path, *text, args.depfile_path.empty() ? "-MD" : "-MF"});
+  }
+  if (auto errors = write_outputs(outputs, inputs); !errors.empty()) return fail(errors);
+  return kSuccess;
 }
 
 int build(const BuildArguments& args) {
-  auto scene = load_scene_file(args.scene);
-  if (!scene) return fail(scene.errors());
-  auto plan = plan_for(*scene, args.flags);
-  if (!plan) return fail(plan.errors());
-  const ShaderStage stage = args.stage == "comp"   ? ShaderStage::Compute
-                           : args.stage == "vert" ? ShaderStage::Vertex
-                                                  : ShaderStage::Fragment;
-  auto shader = build_shader(*plan, stage, args.flags.options());
-  if (!shader) return fail(shader.errors());
-  std::vector<OutputFile> outputs{{args.output, bytes_of(shader->spirv), "-o"}};
-  if (!args.glsl.empty()) outputs.push_back({args.glsl, shader->glsl, "--glsl"});
-  if (!args.header.empty()) outputs.push_back({args.header, emit_values_header(*plan), "--header"});
-  if (!args.reflection.empty()) outputs.push_back({args.reflection, emit_reflection(*plan, stage), "--reflection"});
-  if (args.depfile || !args.depfile_path.empty()) {
-    // The shader depends on the scene alone: templates are compiled into phongc.
-    const std::string path = args.depfile_path.empty() ? args.output + ".d" : args.depfile_path;
-    auto target = make_escaped(args.output);
-    auto prerequisite = make_escaped(args.scene);
-    if (!target || !prerequisite) return fail(!target ? target.errors() : prerequisite.errors());
-    outputs.push_back({path, fmt::format("{}: {}\n", *target, *prerequisite), args.depfile_path.empty() ? "-MD" : "-MF"});
-  }
-  if (auto errors = write_outputs(outputs, {args.scene}); !errors.empty()) return fail(errors);
-  return kSuccess;
+  if (auto errors = refusals(args); !errors.empty()) return fail(errors);
+  return args.out_dir.empty() ? build_one(args) : build_many(args);
 }
 
 }  // namespace
 
 void add_build_command(CLI::App& app, int& status) {
   auto args = std::make_shared<BuildArguments>();
-  CLI::App* command = app.add_subcommand("build", "Generate, compile, optimise and validate one shader");
-  add_scene_argument(*command, args->scene);
-  command->add_option("-o,--output", args->output, "SPIR-V output file")->required();
-  command->add_option("--glsl", args->glsl, "Also write the generated GLSL here");
-  command->add_option("--stage", args->stage,
-                      "Which shader: frag (default), vert (the vertex shader that feeds it) or comp (the probe)")
+  CLI::App* command = app.add_subcommand(
+      "build", "Generate, compile, optimise and validate one shader (-o), or every scene x stage (--out-dir)");
+  command->add_option("scenes", args->scenes, "Scene files (JSON); - reads one from standard input")->required();
+  command->add_option("--name", args->name, "What diagnostics call the scene read from - (default <stdin>)");
+  command->add_option("-o,--output", args->output, "SPIR-V output file (- is standard output)");
+  command->add_option("--stage", args->stages,
+                      "Which shader: frag (default), vert (the vertex shader that feeds it) or comp (the probe); "
+                      "with --out-dir, repeat it for several")
       ->check(CLI::IsMember({"frag", "vert", "comp"}))
-      ->capture_default_str();
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command->add_option("--glsl", args->glsl, "Also write the generated GLSL here");
   command->add_option("--header", args->header, "Also write the C++ header of the run-time values block");
   command->add_option("--reflection", args->reflection,
                       "Also write the module's reflection as JSON: descriptors, values block, stage interface");
-  command->add_flag("--MD", args->depfile, "Write a Make depfile to OUTPUT.d (or -MF)");
+  CLI::Option* embed = command->add_option(
+      "--embed", args->embed, "Also write the module as a C++ header: inline constexpr std::uint32_t NAME[]");
+  command->add_option("--embed-name", args->embed_name, "The array's NAME (default: from the --embed file's name)")
+      ->needs(embed);
+  command->add_flag("--MD", args->depfile, "Write a Make depfile: to OUTPUT.d (or -MF); with --out-dir, DIR/<scene>.d");
   command->add_option("--MF", args->depfile_path, "Depfile path (implies -MD)");
+  command->add_option("--MT", args->depfile_target, "The depfile's target (default: the -o path)");
+  command->add_option("--out-dir", args->out_dir,
+                      "Build every scene x --stage into DIR: <scene>.<stage>.spv (and .glsl, .spv.h), "
+                      "<scene>.values.h, <scene>.reflection.json, <scene>.d");
+  command->add_option("-j,--jobs", args->jobs, "With --out-dir: threads (default: the hardware's)")
+      ->check(CLI::Range(1u, 1024u));
+  command->add_flag("--with-glsl", args->with_glsl, "With --out-dir: also DIR/<scene>.<stage>.glsl");
+  command->add_flag("--with-header", args->with_header, "With --out-dir: also DIR/<scene>.values.h");
+  command->add_flag("--with-reflection", args->with_reflection,
+                    "With --out-dir: also DIR/<scene>.reflection.json (the frag stage's, else the first stage's)");
+  command->add_flag("--with-embed", args->with_embed, "With --out-dir: also DIR/<scene>.<stage>.spv.h (as --embed)");
+  command->add_option("--cache-dir", args->cache_dir,
+                      "Keep built shaders here and reuse them (also PHONGC_CACHE_DIR): README \"The C++ library\"");
+  command->add_flag("--no-cache", args->no_cache, "Use no cache, whatever --cache-dir or PHONGC_CACHE_DIR say");
   args->flags.add_to(*command);
   command->callback([args, &status] { status = build(*args); });
 }

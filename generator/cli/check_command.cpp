@@ -1,13 +1,22 @@
 // phongc check SCENE.json...: build both shaders, run the probe over the
 // built-in spread, compare with the reference, then render the scene's
 // shaders on the sphere and the floor and check every pixel. One line per
-// scene.
+// scene, and on request the reports CI tools read (check_report.h).
+#include <fmt/chrono.h>
 #include <fmt/format.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <functional>
 #include <memory>
 
+#include "cli/check_report.h"
 #include "cli/commands.h"
 #include "cli/support.h"
+#include "common/atomic_output.h"
 #include "compare/spread.h"
 #include "load/load.h"
 #include "mesh/mesh.h"
@@ -16,99 +25,231 @@
 namespace phongc::cli {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+constexpr std::uint32_t kRenderSize = 64;  // Each render is 64x64: every pixel is checked.
+
 struct CheckArguments {
   std::vector<std::string> scenes;
   DeviceFlags device;
   BuildFlags flags;
   bool no_render = false;
+  std::string report_json, junit;  // Empty: not asked for.
 };
 
-// What the renders of one scene gave: 64x64, the sphere and the floor (a
-// grazing view from most cameras), every covered pixel against its bound.
-struct RenderSummary {
-  std::size_t sphere_pixels = 0, floor_pixels = 0, outside = 0;
-  double worst = 0;
-};
+// On a terminal's stderr, "[3/10] checking examples/studio.json: probe",
+// rewritten in place and cleared before anything else is printed. Nothing
+// when stderr is a pipe or a file: its reader wants the diagnostics alone.
+class Progress {
+ public:
+  explicit Progress(std::size_t scenes) : scenes_(scenes), enabled_(::isatty(STDERR_FILENO) == 1) {}
 
-Result<RenderSummary> check_renders(const Scene& scene, const Plan& plan, Renderer& renderer,
-                                    const BuildOptions& options) {
-  RenderSettings settings;
-  settings.width = settings.height = 64;
-  RenderSummary summary;
-  for (const bool floor : {false, true}) {
-    auto r = render_and_verify(scene, plan, floor ? floor_quad() : uv_sphere(), settings, renderer, options);
-    if (!r) return r.errors();
-    (floor ? summary.floor_pixels : summary.sphere_pixels) = r->pixels.size();
-    summary.outside += r->outside_bound;
-    summary.worst = std::max(summary.worst, r->worst_bound_ratio);
+  void show(std::size_t scene, const std::string& path, std::string_view check) {
+    if (!enabled_) return;
+    std::string line = fmt::format("[{}/{}] checking {}: {}", scene + 1, scenes_, path, check);
+    // One row at most: "\r" goes back to the start of the last row only.
+    // Bytes are at least columns, so the cut is safe; it keeps the end,
+    // moved to the start of a UTF-8 sequence.
+    const std::size_t width = std::max<std::size_t>(terminal_width(), 20) - 1;
+    if (line.size() > width) {
+      std::size_t cut = line.size() - (width - 3);
+      while (cut < line.size() && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) ++cut;
+      line = "..." + line.substr(cut);
+    }
+    clear();
+    std::fprintf(stderr, "\r%s", line.c_str());
+    shown_ = line.size();
   }
-  return summary;
-}
 
-// Returns the scene's status; prints its line.
-int check_one(const std::string& path, ProbeRunner& runner, Renderer* renderer, const BuildFlags& flags) {
-  const BuildOptions options = flags.options();
-  auto failed = [&](const std::vector<Diagnostic>& errors) {
-    // The scene's line says FAIL whatever went wrong; the diagnostics say what.
-    fmt::print("FAIL {}: {}\n", path, errors.empty() ? std::string() : format(errors.front()));
-    return fail(errors);
-  };
+  void clear() {
+    if (shown_ == 0) return;
+    std::fprintf(stderr, "\r%*s\r", static_cast<int>(shown_), "");
+    shown_ = 0;
+  }
+
+ private:
+  static std::size_t terminal_width() {
+    winsize size{};
+    return ::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0 ? size.ws_col : 80;
+  }
+  std::size_t scenes_;
+  bool enabled_;
+  std::size_t shown_ = 0;  // Bytes of the line on screen.
+};
+
+// What the build check hands to the others.
+struct Built {
+  Scene scene;
+  Plan plan;
+};
+
+Result<Built> build(const std::string& path, const BuildFlags& flags, const BuildOptions& options) {
   auto scene = load_scene_file(path);
-  if (!scene) return failed(scene.errors());
+  if (!scene) return scene.errors();
   auto plan = plan_for(*scene, flags);
-  if (!plan) return failed(plan.errors());
+  if (!plan) return plan.errors();
   // The vertex and fragment shaders are not run (the probe runs the same
   // function), but they must compile, link with each other and validate.
-  if (auto graphics = build_graphics_shaders(*plan, options); !graphics) return failed(graphics.errors());
-  auto result = verify(*scene, *plan, sample_spread(*scene), runner, options);
-  if (!result) return failed(result.errors());
-  std::optional<RenderSummary> rendered;
-  if (renderer != nullptr) {
-    auto summary = check_renders(*scene, *plan, *renderer, options);
-    if (!summary) return failed(summary.errors());
-    rendered = *summary;
+  if (auto graphics = build_graphics_shaders(*plan, options); !graphics) return graphics.errors();
+  return Built{std::move(*scene), std::move(*plan)};
+}
+
+// A sample passes within the stated tolerance and within its propagated bound.
+Result<Figures> check_probe(const Built& built, ProbeRunner& runner, const BuildOptions& options) {
+  auto v = verify(built.scene, built.plan, sample_spread(built.scene), runner, options);
+  if (!v) return v.errors();
+  const Comparison& c = v->comparison;
+  return Figures{c.samples, c.max_abs_error, c.max_rel_error, v->worst_bound_ratio, v->outside_bound,
+                 Figures::AgainstTolerance{c.worst_ratio, c.failures, c.non_finite, c.worst_sample}};
+}
+
+// A rendered pixel passes within its bound. The floor is a grazing view from most cameras.
+Result<Figures> check_render(const Built& built, const Mesh& mesh, Renderer& renderer, const BuildOptions& options) {
+  RenderSettings settings;
+  settings.width = settings.height = kRenderSize;
+  auto r = render_and_verify(built.scene, built.plan, mesh, settings, renderer, options);
+  if (!r) return r.errors();
+  return Figures{r->pixels.size(), r->max_abs_error, r->max_rel_error, r->worst_bound_ratio, r->outside_bound, {}};
+}
+
+// Runs every check of the scene at `path`, timing each; `progress` is told
+// which starts. After a failed build the other checks are skipped: they
+// would fail for the same reason, which the build's failure already says.
+SceneResult check_scene(const std::string& path, ProbeRunner& runner, Renderer* renderer, const BuildFlags& flags,
+                        const std::function<void(std::string_view)>& progress) {
+  const BuildOptions options = flags.options();
+  SceneResult result{path, {}};
+  auto run = [&](std::string_view name, const std::function<void(CheckResult&)>& body) {
+    progress(name);
+    CheckResult check;
+    check.name = name;
+    const auto start = Clock::now();
+    body(check);
+    check.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    result.checks.push_back(std::move(check));
+  };
+  auto record = [](CheckResult& check, Result<Figures> figures) {
+    if (figures) check.figures = *figures;
+    else check.diagnostics = figures.errors();
+  };
+  std::optional<Built> built;
+  run(kBuildCheck, [&](CheckResult& check) {
+    auto b = build(path, flags, options);
+    if (b) built = std::move(*b);
+    else check.diagnostics = b.errors();
+  });
+  std::vector<std::string_view> later{kProbeCheck};
+  if (renderer != nullptr) later.insert(later.end(), {kSphereCheck, kFloorCheck});
+  if (!built) {
+    for (const auto name : later) result.checks.push_back(CheckResult{std::string(name), 0, {}, {}, true});
+    return result;
   }
-  const Comparison& c = result->comparison;
-  // A sample passes within the stated tolerance and within its propagated
-  // bound; a rendered pixel within its bound.
-  const bool passed = c.passed() && result->outside_bound == 0 && (!rendered || rendered->outside == 0);
-  const std::string render_text =
-      rendered ? fmt::format("; rendered 64x64: sphere {} pixels, floor {} pixels, worst at {:.3g} of bound{}",
-                             rendered->sphere_pixels, rendered->floor_pixels, rendered->worst,
-                             rendered->outside == 0 ? "" : fmt::format(" ({} pixels outside)", rendered->outside))
-               : "";
-  fmt::print("{} {}: {} samples, max abs error {:.3g}, max rel error {:.3g}, worst at {:.3g} of tolerance, "
-             "{:.3g} of bound{}{}\n",
-             passed ? "PASS" : "FAIL", path, c.samples, c.max_abs_error, c.max_rel_error, c.worst_ratio,
-             result->worst_bound_ratio,
-             c.passed() && result->outside_bound == 0
-                 ? ""
-                 : fmt::format(" ({} out of tolerance, {} out of bound, {} not finite, worst sample {})", c.failures,
-                               result->outside_bound, c.non_finite, c.worst_sample),
-             render_text);
-  return passed ? kSuccess : kCheckFailed;
+  run(kProbeCheck, [&](CheckResult& check) { record(check, check_probe(*built, runner, options)); });
+  if (renderer == nullptr) return result;
+  run(kSphereCheck, [&](CheckResult& check) { record(check, check_render(*built, uv_sphere(), *renderer, options)); });
+  run(kFloorCheck, [&](CheckResult& check) { record(check, check_render(*built, floor_quad(), *renderer, options)); });
+  return result;
+}
+
+const Figures* figures_of(const SceneResult& scene, std::string_view check) {
+  for (const auto& c : scene.checks)
+    if (c.name == check) return c.figures ? &*c.figures : nullptr;
+  return nullptr;
+}
+
+// The scene's line: FAIL whatever went wrong. A check that could not run
+// gives its first diagnostic (all of them go to stderr), else the probe's
+// figures and the renders'.
+std::string scene_line(const SceneResult& scene) {
+  const auto diagnostics = scene.diagnostics();
+  if (!diagnostics.empty()) return fmt::format("FAIL {}: {}", scene.path, format(diagnostics.front()));
+  std::string line = fmt::format("{} {}: {}", scene.passed() ? "PASS" : "FAIL", scene.path,
+                                 describe(*figures_of(scene, kProbeCheck)));
+  const Figures* sphere = figures_of(scene, kSphereCheck);
+  const Figures* floor = figures_of(scene, kFloorCheck);
+  if (sphere == nullptr || floor == nullptr) return line;
+  const std::size_t outside = sphere->out_of_bound + floor->out_of_bound;
+  return line + fmt::format("; rendered {0}x{0}: sphere {1} pixels, floor {2} pixels, worst at {3:.3g} of bound{4}",
+                            kRenderSize, sphere->count, floor->count,
+                            std::max(sphere->worst_bound_ratio, floor->worst_bound_ratio),
+                            outside == 0 ? "" : fmt::format(" ({} pixels outside)", outside));
+}
+
+int status_of(const SceneResult& scene) {
+  const auto diagnostics = scene.diagnostics();
+  if (!diagnostics.empty()) return exit_status(diagnostics);
+  return scene.passed() ? kSuccess : kCheckFailed;
+}
+
+// The settings the reports state, as the command line names them.
+nlohmann::ordered_json options_json(const CheckArguments& args) {
+  const BuildFlags& f = args.flags;
+  auto or_null = [](const std::string& s) { return s.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s); };
+  return {{"device_filter", or_null(args.device.device)},
+          {"target_env", f.target_env},
+          {"optimisation", f.optimisation},
+          {"precision", or_null(f.precision)},
+          {"power", f.power},
+          {"normalize", f.normalize},
+          {"sum", f.sum},
+          {"uber", f.uber},
+          {"uber_directional", f.uber_limits.directional},
+          {"uber_point", f.uber_limits.point},
+          {"render", !args.no_render}};
+}
+
+// The reports asked for, with their contents once `run` is complete
+// (without one, empty: to check the destinations before anything runs).
+std::vector<OutputFile> report_files(const CheckArguments& args, const CheckRun* run) {
+  std::vector<OutputFile> files;
+  if (!args.report_json.empty()) files.push_back({args.report_json, run ? json_report(*run) : "", "--report-json"});
+  if (!args.junit.empty()) files.push_back({args.junit, run ? junit_report(*run) : "", "--junit"});
+  return files;
 }
 
 int check(const CheckArguments& args) {
-  auto runner = args.device.open();
-  if (!runner) return fail(runner.errors());
+  // Each scene's line as soon as it is known, also through a pipe (a CI
+  // log), where stdout would otherwise be fully buffered.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  // The reports' destinations are refused now, not after minutes of checks.
+  const std::vector<std::filesystem::path> inputs(args.scenes.begin(), args.scenes.end());
+  for (const auto& file : report_files(args, nullptr))
+    if (file.path == "-") return fail({make<diag::ReportOnStandardOutput>(file.role)});
+  if (auto refused = check_outputs(report_files(args, nullptr), inputs); !refused.empty()) return fail(refused);
+
+  // One Vulkan device for the probe and the renders: one start-up, one
+  // validation log.
   std::unique_ptr<Renderer> renderer;
   if (!args.no_render) {
     auto opened = args.device.open_renderer();
     if (!opened) return fail(opened.errors());
     renderer = std::move(*opened);
   }
+  auto runner = renderer ? renderer->probe_runner() : args.device.open();
+  if (!runner) return fail(runner.errors());
   fmt::print("device: {}{}\n", (*runner)->device_name(),
              (*runner)->validating() ? " (under VK_LAYER_KHRONOS_validation)" : "");
+  CheckRun run{PHONGC_VERSION, (*runner)->device_name(), (*runner)->validating(), options_json(args),
+               fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(std::time(nullptr))), 0, {}};
+  Progress progress(args.scenes.size());
+  const auto start = Clock::now();
   int worst = kSuccess, passed = 0;
-  for (const auto& path : args.scenes) {
-    const int status = check_one(path, **runner, renderer.get(), args.flags);
-    report_validation_warnings(**runner);
-    if (renderer) report_validation_warnings(*renderer);
-    if (status == kSuccess) ++passed;
-    worst = std::max(worst, status);
+  for (std::size_t i = 0; i < args.scenes.size(); ++i) {
+    const std::string& path = args.scenes[i];
+    SceneResult scene = check_scene(path, **runner, renderer.get(), args.flags,
+                                    [&](std::string_view check) { progress.show(i, path, check); });
+    progress.clear();
+    fmt::print("{}\n", scene_line(scene));
+    report(scene.diagnostics());
+    report_validation_warnings(**runner);  // The renderer's too: they share the device's log.
+    if (scene.passed()) ++passed;
+    worst = std::max(worst, status_of(scene));
+    run.scenes.push_back(std::move(scene));
   }
+  run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   fmt::print("{} passed, {} failed\n", passed, args.scenes.size() - passed);
+  if (auto errors = write_outputs(report_files(args, &run), inputs); !errors.empty())
+    worst = std::max(worst, fail(errors));
   return worst;
 }
 
@@ -121,6 +262,11 @@ void add_check_command(CLI::App& app, int& status) {
   command->add_flag("--no-render", args->no_render,
                     "Skip the rendered check (each scene drawn 64x64 on the sphere and the floor, every pixel "
                     "against its bound)");
+  command->add_option("--report-json", args->report_json,
+                      "Also write every scene's checks, figures and diagnostics as one JSON document");
+  command->add_option("--junit", args->junit,
+                      "Also write a JUnit XML report: a testcase per scene and check (build, probe, render-sphere, "
+                      "render-floor)");
   args->device.add_to(*command);
   args->flags.add_to(*command);
   command->callback([args, &status] { status = check(*args); });

@@ -1,6 +1,7 @@
 // phongc: Phong-lighting scenes in JSON -> specialised, validated Vulkan shaders.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <phongc/phongc.hpp>
 
 #include <string>
 #include <vector>
@@ -26,7 +27,8 @@ int usage_error(const CLI::App& app, const CLI::ParseError& e) {
 
 int main(int argc, char** argv) {
   CLI::App app{"phongc: turns a JSON scene (lights and a Phong material) into Vulkan shaders specialised for it"};
-  app.set_version_flag("--version", std::string("phongc ") + PHONGC_VERSION);
+  // Also the glslang, SPIRV-Tools and Vulkan header versions, as glslc --version does.
+  app.set_version_flag("--version", phongc::version());
   app.require_subcommand(1);
   // Global options may stand before or after the subcommand.
   app.fallthrough();
@@ -46,11 +48,11 @@ int main(int argc, char** argv) {
   phongc::cli::add_explain_command(app, status);
   phongc::cli::add_diagnostics_command(app, status);
   phongc::cli::add_render_command(app, status);
-  // glslc spells its depfile flags -MD and -MF; CLI11 allows only one letter
-  // after a single dash, so they are registered as --MD and --MF.
+  // glslc spells its depfile flags -MD, -MF and -MT; CLI11 allows only one
+  // letter after a single dash, so they are registered as --MD, --MF, --MT.
   std::vector<std::string> storage(argv, argv + argc);
   for (auto& arg : storage)
-    if (arg == "-MD" || arg == "-MF") arg = "-" + arg;
+    if (arg == "-MD" || arg == "-MF" || arg == "-MT") arg = "-" + arg;
   std::vector<char*> args;
   for (auto& arg : storage) args.push_back(arg.data());
   try {

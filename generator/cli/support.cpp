@@ -6,39 +6,16 @@
 #include <cstdio>
 #include <set>
 
+#include "api/options.h"
 #include "common/limits.h"
 #include "load/load.h"
 #include "values/values.h"
-#include "pipeline/choose.h"
 
 namespace phongc::cli {
 
 namespace {
 
 DiagnosticsFormat diagnostics_format = DiagnosticsFormat::Text;
-
-// The uber-shader's block must fit Vulkan's guaranteed minimum of
-// maxUniformBufferRange, so a build runs on every device; the light limit
-// that fits is derived from the layout itself.
-std::optional<Diagnostic> uber_block_refuses(const UberLimits& limits, Precision precision) {
-  auto size = [&](const UberLimits& l) { return uber_plan(l, precision).block.size; };
-  if (size(limits) <= kMinMaxUniformBufferRange) return std::nullopt;
-  // Blame the point lights if the block fits without them, else the
-  // directional ones (which then cannot fit even alone).
-  UberLimits without = limits;
-  const char* flag = "point";
-  std::size_t UberLimits::*count = &UberLimits::point;
-  without.point = 0;
-  if (size(without) > kMinMaxUniformBufferRange) {
-    without = UberLimits{0, 0};
-    flag = "directional";
-    count = &UberLimits::directional;
-  }
-  UberLimits one = without;
-  one.*count = 1;
-  const std::size_t fits = (kMinMaxUniformBufferRange - size(without)) / (size(one) - size(without));
-  return make<diag::UberLimitTooLarge>(flag, limits.*count, size(limits), fits, kMinMaxUniformBufferRange);
-}
 
 }  // namespace
 
@@ -58,26 +35,7 @@ int fail(const std::vector<Diagnostic>& diagnostics) {
 }
 
 Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags) {
-  const Precision precision =
-      parse_precision(flags.precision).value_or(scene.precision.value_or(Precision::Fp32));
-  if (flags.uber) {
-    if (auto refusal = uber_block_refuses(flags.uber_limits, precision)) return *refusal;
-    if (auto refusal = uber_refuses(scene, flags.uber_limits)) return *refusal;
-    return uber_plan(flags.uber_limits, precision);
-  }
-  if (scene.accuracy_goal && flags.precision.empty() && flags.power == "automatic" &&
-      flags.normalize == "scaled" && flags.sum == "plain")
-    return choose_plan(scene, *scene.accuracy_goal);
-  using Power = AnalysisOptions::PowerForm;
-  AnalysisOptions options;
-  options.precision = precision;
-  options.power = flags.power == "builtin" ? Power::Builtin
-                  : flags.power == "chain" ? Power::Chain
-                  : flags.power == "stable" ? Power::Stable
-                                            : Power::Automatic;
-  options.normalize = flags.normalize == "plain" ? NormalizeForm::Plain : NormalizeForm::Scaled;
-  options.sum = flags.sum == "compensated" ? SumForm::Compensated : SumForm::Plain;
-  return analyse(scene, options);
+  return api::plan_for(scene, flags.compile_options());
 }
 
 void DeviceFlags::add_to(CLI::App& command) {
@@ -165,13 +123,32 @@ void BuildFlags::add_to(CLI::App& command) {
       ->capture_default_str();
 }
 
-BuildOptions BuildFlags::options() const {
-  BuildOptions options;
-  options.target_env = parse_target_env(target_env).value_or(kDefaultTargetEnv);
-  options.optimisation = optimisation == "none"   ? OptimisationLevel::None
-                         : optimisation == "size" ? OptimisationLevel::Size
-                                                  : OptimisationLevel::Performance;
-  return options;
+CompileOptions BuildFlags::compile_options() const {
+  using O = CompileOptions;
+  O o;
+  o.target_env = target_env == "vulkan1.0"   ? O::TargetEnv::Vulkan1_0
+                 : target_env == "vulkan1.2" ? O::TargetEnv::Vulkan1_2
+                 : target_env == "vulkan1.3" ? O::TargetEnv::Vulkan1_3
+                                             : O::TargetEnv::Vulkan1_1;
+  o.optimisation = optimisation == "none"   ? O::Optimisation::None
+                   : optimisation == "size" ? O::Optimisation::Size
+                                            : O::Optimisation::Performance;
+  o.precision = precision == "fp16"   ? O::Precision::Fp16
+                : precision == "fp32" ? O::Precision::Fp32
+                : precision == "fp64" ? O::Precision::Fp64
+                                      : O::Precision::Scene;
+  o.power = power == "builtin" ? O::Power::Builtin
+            : power == "chain" ? O::Power::Chain
+            : power == "stable" ? O::Power::Stable
+                                : O::Power::Automatic;
+  o.normalize = normalize == "plain" ? O::Normalize::Plain : O::Normalize::Scaled;
+  o.sum = sum == "compensated" ? O::Sum::Compensated : O::Sum::Plain;
+  o.uber = uber;
+  o.uber_directional = uber_limits.directional;
+  o.uber_point = uber_limits.point;
+  return o;
 }
+
+BuildOptions BuildFlags::options() const { return api::build_options(compile_options()); }
 
 }  // namespace phongc::cli

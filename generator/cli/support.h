@@ -2,6 +2,7 @@
 // What every subcommand shares: exit statuses, diagnostics printed in the
 // chosen format, and options that mean the same everywhere.
 #include <CLI/CLI.hpp>
+#include <phongc/phongc.hpp>
 
 #include <string>
 #include <vector>
@@ -69,7 +70,9 @@ struct BuildFlags {
   std::string normalize = "scaled";
   std::string sum = "plain";
   void add_to(CLI::App& command);
-  BuildOptions options() const;  // Validated by the CLI11 checks in add_to.
+  // Validated by the CLI11 checks in add_to.
+  CompileOptions compile_options() const;  // The library's options (phongc/phongc.hpp).
+  BuildOptions options() const;            // The pipeline's.
 };
 
 }  // namespace phongc::cli

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -102,6 +103,27 @@ bool write_all(int fd, const std::string& contents) {
   return true;
 }
 
+// Whether the existing regular file `d` already holds exactly its new
+// contents: then it is left alone, timestamp and all, so a build step whose
+// output did not change makes nothing downstream of it rebuild.
+bool unchanged(const Destination& d) {
+  if (!d.mode) return false;  // A new file.
+  const int fd = ::open(d.target.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat st {};
+  bool same = ::fstat(fd, &st) == 0 && static_cast<std::size_t>(st.st_size) == d.file->contents.size();
+  char buffer[1 << 16];
+  for (std::size_t at = 0; same && at < d.file->contents.size();) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    const auto got = static_cast<std::size_t>(std::max<ssize_t>(n, 0));
+    same = n > 0 && d.file->contents.compare(at, got, buffer, got) == 0;
+    at += got;
+  }
+  ::close(fd);
+  return same;
+}
+
 // Creates a unique temporary file next to the target (same directory, so
 // the rename cannot cross a file system) holding the contents.
 std::optional<Diagnostic> write_temporary(const Destination& d, std::string& temporary) {
@@ -148,11 +170,10 @@ std::optional<Diagnostic> write_direct(const Destination& d) {
   return std::nullopt;
 }
 
-}  // namespace
-
-std::vector<Diagnostic> write_outputs(const std::vector<OutputFile>& files, const std::vector<fs::path>& inputs) {
-  // 1. Resolve and check every destination before touching any.
-  std::vector<Destination> destinations(files.size());
+// 1. Resolves and checks every destination, touching none.
+std::vector<Diagnostic> check_destinations(const std::vector<OutputFile>& files, const std::vector<fs::path>& inputs,
+                                           std::vector<Destination>& destinations) {
+  destinations.assign(files.size(), Destination{});
   std::vector<Diagnostic> errors;
   for (std::size_t i = 0; i < files.size(); ++i)
     if (auto error = resolve(files[i], destinations[i])) errors.push_back(std::move(*error));
@@ -169,7 +190,19 @@ std::vector<Diagnostic> write_outputs(const std::vector<OutputFile>& files, cons
       // /dev/null may take several outputs: each write goes nowhere, in order.
       if (same(destinations[i], destinations[j]) && !destinations[i].character_device)
         errors.push_back(make<diag::OutputTwice>(files[j].path.string(), role_of(files[i]), role_of(files[j])));
-  if (!errors.empty()) return errors;
+  return errors;
+}
+
+}  // namespace
+
+std::vector<Diagnostic> check_outputs(const std::vector<OutputFile>& files, const std::vector<fs::path>& inputs) {
+  std::vector<Destination> destinations;
+  return check_destinations(files, inputs, destinations);
+}
+
+std::vector<Diagnostic> write_outputs(const std::vector<OutputFile>& files, const std::vector<fs::path>& inputs) {
+  std::vector<Destination> destinations;
+  if (auto errors = check_destinations(files, inputs, destinations); !errors.empty()) return errors;
 
   // 2. Regular files through temporaries, renamed once all are written.
   std::vector<std::pair<const Destination*, std::string>> temporaries;
@@ -177,7 +210,7 @@ std::vector<Diagnostic> write_outputs(const std::vector<OutputFile>& files, cons
     for (const auto& [d, t] : temporaries) ::unlink(t.c_str());
   };
   for (const auto& d : destinations) {
-    if (d.kind != Kind::Regular) continue;
+    if (d.kind != Kind::Regular || unchanged(d)) continue;
     std::string temporary;
     if (auto error = write_temporary(d, temporary)) {
       discard();

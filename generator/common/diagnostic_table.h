@@ -92,6 +92,17 @@ PHONGC_DIAGNOSTIC(1307, Input, UnsupportedOutputKind,
                   "'{}' is {}; allowed: a regular file (or a symlink to one), a character device, a FIFO or - (stdout)")
 PHONGC_DIAGNOSTIC(1308, Input, UnknownMeshFormat,
                   "'{}' is not a mesh phongc reads; allowed: sphere, floor, or a .obj, .gltf or .glb file")
+PHONGC_DIAGNOSTIC(1309, Input, SameStem,
+                  "'{}' and '{}' would both write {}.*; allowed: scene files whose names differ before the extension")
+PHONGC_DIAGNOSTIC(1310, Input, NeedsOutDir, "{} needs --out-dir DIR; allowed: {}")
+PHONGC_DIAGNOSTIC(1311, Input, NotWithOutDir, "{} is not used with --out-dir; allowed: {}")
+PHONGC_DIAGNOSTIC(1312, Input, NoOutput, "build writes nothing; allowed: -o FILE (one scene) or --out-dir DIR")
+PHONGC_DIAGNOSTIC(1313, Input, NameWithoutStdin,
+                  "--name names the scene read from standard input; allowed: --name with the scene -")
+PHONGC_DIAGNOSTIC(1314, Input, InvalidIdentifier, "'{}' is not a C++ identifier; allowed: [A-Za-z_][A-Za-z0-9_]*")
+PHONGC_DIAGNOSTIC(1315, Input, UberLimitOutOfRange, "{} is {}; allowed: at most {} lights")
+PHONGC_DIAGNOSTIC(1320, Input, ReportOnStandardOutput,
+                  "{} cannot be '-': check prints its results there; allowed: a file path")
 
 // Writing outputs.
 PHONGC_DIAGNOSTIC(2001, Output, CannotWrite, "cannot write '{}': {}")

@@ -1,4 +1,6 @@
-# 8-bit images as PNG (libpng) and a bitmap font for text in them: what
-# `phongc render` writes and the report's plots use.
+# 8-bit images as PNG (libpng) and text in them (stb_easy_font, header only,
+# from Debian's libstb-dev): what `phongc render` writes.
 find_package(PNG REQUIRED)
-phongc_stage(image SOURCES png.cpp font.cpp heatmap.cpp DEPENDS phongc_common fmt::fmt PNG::PNG)
+find_path(STB_INCLUDE_DIR stb/stb_easy_font.h REQUIRED)
+phongc_stage(image SOURCES png.cpp heatmap.cpp DEPENDS phongc_common fmt::fmt PNG::PNG)
+target_include_directories(phongc_image PRIVATE ${STB_INCLUDE_DIR})

@@ -1,9 +1,11 @@
 #include "image/heatmap.h"
 
+#include <stb/stb_easy_font.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include "image/font.h"
+#include <string>
+#include <vector>
 
 namespace phongc::image {
 namespace {
@@ -23,8 +25,46 @@ constexpr std::array<std::uint8_t, 3> kLegendBackground{32, 32, 32};
 constexpr std::array<std::uint8_t, 3> kLegendText{240, 240, 240};
 
 int font_scale(std::uint32_t width) { return width >= 192 ? 2 : 1; }
+
+// Rows of stb_easy_font's digits and '>' (the legend's labels), from the top
+// of its line; letters with descenders reach 2 rows lower.
+constexpr int kLabelRows = 7;
+constexpr int kDescenderRows = 2;
+
+// stb_easy_font's quads for `text` at (0, 0), 4 vertices of (x, y, z, rgba)
+// each: axis-aligned rectangles on whole font pixels, corners 0 and 2 the
+// top left and bottom right. It reads only printable ASCII (32..126), so any
+// other byte becomes '?'.
+struct Quad {
+  int x0, y0, x1, y1;  // Font pixels, x1 and y1 exclusive.
+};
+std::vector<Quad> text_quads(std::string_view text) {
+  std::string printable(text);
+  for (char& c : printable)
+    if (c < 32 || c > 126) c = '?';
+  constexpr std::size_t kMaxQuadsPerChar = 11;  // The most any glyph of the table has ('X').
+  struct Vertex {
+    float x, y, z;
+    std::uint8_t rgba[4];
+  };
+  static_assert(sizeof(Vertex) == 16, "stb_easy_font's vertex layout");
+  std::vector<Vertex> vertices(4 * kMaxQuadsPerChar * printable.size());
+  const int n = stb_easy_font_print(0, 0, printable.data(), nullptr, vertices.data(),
+                                    static_cast<int>(vertices.size() * sizeof(Vertex)));
+  std::vector<Quad> quads;
+  for (int q = 0; q < n; ++q) {
+    const Vertex& a = vertices[4 * q];
+    const Vertex& b = vertices[4 * q + 2];
+    quads.push_back({static_cast<int>(a.x), static_cast<int>(a.y), static_cast<int>(b.x), static_cast<int>(b.y)});
+  }
+  return quads;
+}
+
+// Width of the text's ink, in image pixels.
 int text_width(std::string_view text, int scale) {
-  return text.empty() ? 0 : static_cast<int>(text.size()) * font::kAdvance * scale - scale;
+  int right = 0;
+  for (const Quad& q : text_quads(text)) right = std::max(right, q.x1);
+  return right * scale;
 }
 
 }  // namespace
@@ -55,20 +95,15 @@ std::array<std::uint8_t, 3> viridis(double t) {
 }
 
 void draw_text(Rgba8& image, int x, int y, std::string_view text, std::array<std::uint8_t, 3> rgb, int scale) {
-  for (const char c : text) {
-    const std::uint8_t* rows = font::glyph(c);
-    for (int gy = 0; gy < font::kGlyphHeight; ++gy)
-      for (int gx = 0; gx < font::kGlyphWidth; ++gx)
-        if ((rows[gy] >> (font::kGlyphWidth - 1 - gx)) & 1)
-          for (int sy = 0; sy < scale; ++sy)
-            for (int sx = 0; sx < scale; ++sx) image.set(x + gx * scale + sx, y + gy * scale + sy, rgb);
-    x += font::kAdvance * scale;
-  }
+  for (const Quad& q : text_quads(text))
+    for (int py = q.y0 * scale; py < q.y1 * scale; ++py)
+      for (int px = q.x0 * scale; px < q.x1 * scale; ++px) image.set(x + px, y + py, rgb);
 }
 
 std::uint32_t legend_height(std::uint32_t width) {
   const int scale = font_scale(width);
-  const int labels = width >= 32 ? 2 * scale + font::kGlyphHeight * scale : 0;
+  // Under the labels room for descenders too, so the strip has even margins.
+  const int labels = width >= 32 ? 2 * scale + (kLabelRows + kDescenderRows) * scale : 0;
   return static_cast<std::uint32_t>(3 + 8 * scale + labels + 3);
 }
 

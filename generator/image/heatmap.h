@@ -33,8 +33,9 @@ std::array<std::uint8_t, 3> viridis(double t);
 // Pixels outside their bound (a ratio above 1, or not finite).
 inline constexpr std::array<std::uint8_t, 3> kBeyondBound{255, 0, 255};
 
-// Text in the built-in font (font.h), `scale` pixels per font pixel; (x, y)
-// is the top left of the first glyph.
+// Text in stb_easy_font's bitmap font (Debian's libstb-dev), `scale` pixels
+// per font pixel; (x, y) is the top left of the first glyph. Printable ASCII;
+// any other byte shows as '?'.
 void draw_text(Rgba8& image, int x, int y, std::string_view text, std::array<std::uint8_t, 3> rgb, int scale = 1);
 
 // The heatmap: `ratios` has width * height entries, row by row from the top;

@@ -2,6 +2,7 @@
 // Stage 5, optimise and validate: SPIR-V -> SPIR-V with SPIRV-Tools, in
 // process. Every module phongc writes or runs has passed the validator.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/diagnostic.h"
@@ -11,8 +12,8 @@ namespace phongc {
 
 enum class OptimisationLevel {
   None,         // -O0: validate only.
-  Performance,  // -O: SPIRV-Tools' performance passes.
-  Size,         // -Os: SPIRV-Tools' size passes.
+  Performance,  // -O: SPIRV-Tools' performance passes, one exchanged (optimisation_passes).
+  Size,         // -Os: SPIRV-Tools' size passes, the same one exchanged.
 };
 
 // Validates the input, optimises it, and validates the result again, so a
@@ -20,6 +21,20 @@ enum class OptimisationLevel {
 Result<std::vector<std::uint32_t>> optimise_and_validate(const std::vector<std::uint32_t>& spirv,
                                                          OptimisationLevel level,
                                                          TargetEnv env = kDefaultTargetEnv);
+
+// Whose pass list: phongc's, or SPIRV-Tools' own (-O, -Os of spirv-opt),
+// which bench_optimise measures phongc's against.
+enum class PassList { Phongc, SpirvTools };
+
+// The passes `level` runs, in order, as spirv-opt flags: `spirv-opt FLAGS
+// in.spv -o out.spv` gives the module phongc gives. None for None.
+std::vector<std::string> optimisation_passes(OptimisationLevel level, PassList list = PassList::Phongc);
+
+// Runs `passes` (spirv-opt flags) over `spirv`, which must be valid: nothing
+// is validated, before or after. For timing a pass list, or one pass.
+Result<std::vector<std::uint32_t>> run_passes(const std::vector<std::uint32_t>& spirv,
+                                              const std::vector<std::string>& passes,
+                                              TargetEnv env = kDefaultTargetEnv);
 
 // The module as text (spirv-dis), for tests and `--disassemble`.
 Result<std::string> disassemble(const std::vector<std::uint32_t>& spirv, TargetEnv env = kDefaultTargetEnv);

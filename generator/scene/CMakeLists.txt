@@ -1,2 +1,2 @@
-add_library(phongc_scene INTERFACE)
-target_include_directories(phongc_scene INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# Header-only: the scene as the loader returns it.
+phongc_stage(scene)

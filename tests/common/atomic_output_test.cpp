@@ -6,8 +6,11 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
+
+#include "support/temp_dir.h"
 
 namespace phongc {
 namespace {
@@ -17,11 +20,10 @@ namespace fs = std::filesystem;
 class AtomicOutput : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("phongc_atomic_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    temp_.emplace();
+    dir_ = temp_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { temp_.reset(); }
   static std::string read(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     std::stringstream s;
@@ -29,6 +31,7 @@ class AtomicOutput : public ::testing::Test {
     return s.str();
   }
   std::size_t entries() const { return std::distance(fs::directory_iterator(dir_), fs::directory_iterator()); }
+  std::optional<testing_support::TempDir> temp_;
   fs::path dir_;
 };
 
@@ -126,6 +129,40 @@ TEST_F(AtomicOutput, AnInputIsNeverAnOutput) {
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].id, diag::OutputIsInput::def.id);
   EXPECT_EQ(read(dir_ / "mine.json"), "{}");
+}
+
+// Write-if-changed: an output whose bytes are already there keeps its
+// inode and timestamp, so nothing downstream of it rebuilds; one that
+// changed is still replaced through a rename (a new inode), never in place.
+TEST_F(AtomicOutput, UnchangedFileIsLeftUntouchedChangedOneReplaced) {
+  const fs::path same = dir_ / "same.h", changed = dir_ / "changed.h";
+  ASSERT_TRUE(write_outputs({{same, "contents"}, {changed, "old contents"}}).empty());
+  const struct timespec long_ago[2] = {{1000000000, 0}, {1000000000, 0}};
+  ASSERT_EQ(::utimensat(AT_FDCWD, same.c_str(), long_ago, 0), 0);
+  ASSERT_EQ(::utimensat(AT_FDCWD, changed.c_str(), long_ago, 0), 0);
+  struct stat same_before {}, changed_before {};
+  ASSERT_EQ(::stat(same.c_str(), &same_before), 0);
+  ASSERT_EQ(::stat(changed.c_str(), &changed_before), 0);
+
+  // Same length, other bytes: a size check alone would miss it.
+  ASSERT_TRUE(write_outputs({{same, "contents"}, {changed, "new contents"}}).empty());
+  struct stat same_after {}, changed_after {};
+  ASSERT_EQ(::stat(same.c_str(), &same_after), 0);
+  ASSERT_EQ(::stat(changed.c_str(), &changed_after), 0);
+  EXPECT_EQ(same_after.st_mtim.tv_sec, 1000000000);
+  EXPECT_EQ(same_after.st_ino, same_before.st_ino);
+  EXPECT_EQ(read(changed), "new contents");
+  EXPECT_NE(changed_after.st_mtim.tv_sec, 1000000000);
+  EXPECT_NE(changed_after.st_ino, changed_before.st_ino);  // Renamed into place.
+  EXPECT_EQ(entries(), 2u);
+}
+
+TEST_F(AtomicOutput, AFileThatIsAPrefixOrLongerIsReplaced) {
+  const fs::path f = dir_ / "f";
+  for (const std::string contents : {"abc", "abcdef", "abc", ""}) {
+    ASSERT_TRUE(write_outputs({{f, contents}}).empty());
+    EXPECT_EQ(read(f), contents);
+  }
 }
 
 }  // namespace

@@ -39,3 +39,17 @@ add_test(NAME spirv_val_generated
 add_test(NAME readme_diagnostics
   COMMAND ${CMAKE_COMMAND} -DPHONGC=$<TARGET_FILE:phongc> -DREADME=${PROJECT_SOURCE_DIR}/README.md -DMODE=check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_diagnostics.cmake)
+
+# check's JUnit and JSON reports: the writers from results made by hand
+# (failures the command line cannot cause), then the command end to end
+# (Python's XML parser, line-buffered stdout, progress on a terminal only).
+phongc_test(test_check_report SOURCES check_report_test.cpp ${PROJECT_SOURCE_DIR}/generator/cli/check_report.cpp
+  LIBS phongc_common nlohmann_json::nlohmann_json)
+add_test(NAME check_reports
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_report_test.py $<TARGET_FILE:phongc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(check_reports PROPERTIES ENVIRONMENT "PHONGC_VALIDATION=1")
+
+# phongc build: stdin, -MT, --embed, --version, --out-dir against single builds, the cache.
+phongc_test(test_cli_build SOURCES cli_build_test.cpp LIBS)
+target_include_directories(test_cli_build PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(test_cli_build phongc)

@@ -84,7 +84,8 @@ TEST_F(Cli, RunTakesTheCameraFromTheSamples) {
 
 TEST_F(Cli, CheckPassesEveryExampleAndSummarises) {
   std::string scenes;
-  for (const auto& e : fs::directory_iterator(fs::path(PHONGC_SOURCE_DIR) / "examples")) scenes += " " + e.path().string();
+  for (const auto& e : fs::directory_iterator(fs::path(PHONGC_SOURCE_DIR) / "examples"))
+    if (e.path().extension() == ".json") scenes += " " + e.path().string();
   auto o = phongc("check" + scenes);
   EXPECT_EQ(o.status, 0) << o.out << o.err;
   EXPECT_NE(o.out.find("device: "), std::string::npos);

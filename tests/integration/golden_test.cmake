@@ -20,4 +20,6 @@ foreach(name IN LISTS fresh)
   endif()
 endforeach()
 list(LENGTH fresh count)
+# Removed only when it matched: after a failure it is what to diff against generated/.
+file(REMOVE_RECURSE "${WORK_DIR}")
 message(STATUS "generated/: ${count} files identical")

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include "emit/reflection.h"
 #include "pipeline/pipeline.h"
 #include "support/example_plans.h"
+#include "support/temp_dir.h"
 
 namespace phongc {
 namespace {
@@ -207,13 +209,10 @@ class Reflection : public ::testing::Test {
   void SetUp() override {
     tool_ = spirv_cross();
     if (tool_.empty()) GTEST_SKIP() << "spirv-cross is not installed (Debian: apt-get install spirv-cross)";
-    dir_ = fs::temp_directory_path() / ("phongc_reflection_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    temp_.emplace();
+    dir_ = temp_->path();
   }
-  void TearDown() override {
-    std::error_code ignored;
-    if (!dir_.empty()) fs::remove_all(dir_, ignored);
-  }
+  void TearDown() override { temp_.reset(); }
 
   json reflect(const std::vector<std::uint32_t>& spirv) {
     const fs::path file = dir_ / "module.spv";
@@ -228,6 +227,7 @@ class Reflection : public ::testing::Test {
   }
 
   std::string tool_;
+  std::optional<testing_support::TempDir> temp_;
   fs::path dir_;
 };
 

@@ -59,7 +59,7 @@ TEST_F(Cli, RenderWritesThePictureTheRawPixelsAndTheHeatmap) {
   EXPECT_EQ(raw["width"], 64);
   EXPECT_EQ(raw["height"], 48);
   EXPECT_EQ(raw["precision"], "fp32");
-  EXPECT_NE(raw["device"].get<std::string>().find("llvmpipe"), std::string::npos);
+  EXPECT_FALSE(raw["device"].get<std::string>().empty()) << "names the device, whichever it is";
   ASSERT_GT(raw["pixels"].size(), 100u);
   std::size_t opaque = 0;
   for (std::size_t i = 0; i < picture.rgba.size(); i += 4) opaque += picture.rgba[i + 3] == 255;

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <set>
 
+#include "support/temp_dir.h"
+
 namespace phongc {
 namespace {
 
@@ -23,8 +25,8 @@ std::array<double, 3> face_normal(const Mesh& m, std::size_t t) {
   return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
 }
 
-std::filesystem::path temporary(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("phongc_mesh_test_" + name);
+std::filesystem::path write_file(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
+  const auto path = dir / name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -131,10 +133,10 @@ TEST(Mesh, RefusalsAreInputErrorsNamingTheFile) {
       {"not_json.gltf", "{ this is not json", diag::MeshParseFailed::def.id, "cannot load the mesh"},
       {"mesh.stl", "solid x\n", diag::UnknownMeshFormat::def.id, "allowed: sphere, floor"},
   };
+  const testing_support::TempDir temp;
   for (const Case& c : cases) {
-    const auto path = temporary(c.name, c.text);
+    const auto path = write_file(temp.path(), c.name, c.text);
     auto m = load_mesh_file(path);
-    std::filesystem::remove(path);
     ASSERT_FALSE(m.ok()) << c.name;
     EXPECT_EQ(m.errors()[0].id, c.id) << c.name << ": " << format(m.errors());
     EXPECT_EQ(exit_status(m.errors()), 2) << c.name;

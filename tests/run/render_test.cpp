@@ -1,6 +1,6 @@
-// The renderer with hand-written shaders on lavapipe: coverage, depth, the
-// captured varyings, textures sampled NEAREST, the values block, and what it
-// refuses before the driver sees it. Every test runs under the validation
+// The renderer with hand-written shaders on the first Vulkan device (lavapipe
+// in CI): coverage, depth, the captured varyings, textures sampled NEAREST,
+// the values block, and what it refuses before the driver sees it. Every test runs under the validation
 // layer (ctest sets PHONGC_VALIDATION=1), so every draw is also a check
 // that the renderer's Vulkan usage is valid.
 #include "run/render.h"
@@ -88,7 +88,9 @@ RenderJob job_for(const Mesh& mesh, const std::string& fragment = kFragment, std
 std::string errors_of(const Result<RenderedImage>& r) { return r.ok() ? "" : format(r.errors()); }
 
 TEST(Render, OpensWithGraphicsAndCompute) {
-  EXPECT_NE(test::renderer().device_name().find("llvmpipe"), std::string::npos);
+  // Any device with a graphics and compute queue (lavapipe in CI); which one, in the test's report.
+  EXPECT_FALSE(test::renderer().device_name().empty());
+  RecordProperty("device", test::renderer().device_name());
   EXPECT_GT(test::renderer().sub_texel_precision_bits(), 0u);
 }
 
@@ -272,7 +274,8 @@ void main() { color = vec4(a.xyz, 1.0); }
 
 TEST(Render, ABrokenPipelineFailsWithItsVuid) {
   // The vertex shader reads a_uv, but the job binds no uv attribute: lavapipe
-  // draws it anyway; the validation layer says it is invalid.
+  // draws it anyway (any driver may: it is undefined behaviour); the
+  // validation layer says it is invalid.
   auto opened = Renderer::open("", /*validation=*/true);
   ASSERT_TRUE(opened.ok()) << format(opened.errors());
   const Mesh mesh = quad(-1, -1, 1, 1, 0.5f, {0, 0, 1});

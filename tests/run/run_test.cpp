@@ -1,5 +1,5 @@
-// Runs hand-written probes that follow common/probe_abi.h on lavapipe and
-// checks the colours bit for bit: every input is chosen so the arithmetic is
+// Runs hand-written probes that follow common/probe_abi.h on the first Vulkan
+// device (lavapipe in CI) and checks the colours bit for bit: every input is chosen so the arithmetic is
 // exact in fp32 whether or not the driver fuses multiply-adds.
 #include <gtest/gtest.h>
 
@@ -92,6 +92,12 @@ Rgb linear(const Sample& s) {
 
 std::string errors_of(const auto& result) { return result.ok() ? std::string("(no error)") : phongc::format(result.errors()); }
 
+// The tests run on whichever Vulkan device comes first (lavapipe in CI).
+// What only lavapipe promises (its limits, the features it lacks, division
+// correctly rounded, running what the specification forbids) is checked
+// where lavapipe is the device, the reason next to each check.
+bool is_lavapipe(const std::string& device_name) { return device_name.find("llvmpipe") != std::string::npos; }
+
 // A std140 block of run-time values at probe_abi::kValuesBinding: two vec4.
 const std::string kScaleOffsetBlock =
     "layout(std140, set = 0, binding = 2) uniform Values { vec4 scale; vec4 offset; };\n";
@@ -129,9 +135,10 @@ std::vector<Sample> grid_samples(std::uint32_t count) {
 class RunTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    auto opened = ProbeRunner::open("llvmpipe");
+    auto opened = ProbeRunner::open();
     ASSERT_TRUE(opened.ok()) << phongc::format(opened.errors());
     runner_ = std::move(*opened).release();
+    std::printf("RunTest device: %s\n", runner_->device_name().c_str());
     linear_ = new std::vector<std::uint32_t>(compile(probe(kLinearBody)));
   }
   static void TearDownTestSuite() {
@@ -151,7 +158,10 @@ class RunTest : public ::testing::Test {
 ProbeRunner* RunTest::runner_ = nullptr;
 std::vector<std::uint32_t>* RunTest::linear_ = nullptr;
 
-TEST_F(RunTest, OpensLavapipe) { EXPECT_NE(runner_->device_name().find("llvmpipe"), std::string::npos); }
+TEST_F(RunTest, OpensADeviceAndNamesIt) {
+  EXPECT_FALSE(runner_->device_name().empty());
+  RecordProperty("device", runner_->device_name());
+}
 
 TEST_F(RunTest, ComputesExactColoursInOrder) {
   const std::vector<Sample> samples{
@@ -227,22 +237,34 @@ TEST_F(RunTest, SeveralShadersOnOneRunner) {
 }
 
 TEST_F(RunTest, RunsSpirvForEveryTargetEnv) {
-  // SPIR-V 1.0 (vulkan1.0) through 1.6 (vulkan1.3): lavapipe offers Vulkan 1.3.
+  // SPIR-V 1.0 (vulkan1.0) through 1.6 (vulkan1.3). Vulkan 1.1, which the
+  // runner needs, takes up to SPIR-V 1.3; a device of an older Vulkan than
+  // 1.3 may refuse the newer modules, by name (lavapipe offers Vulkan 1.3:
+  // there all run).
   const std::vector<Sample> samples{{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}};
   for (const TargetEnv env : {TargetEnv::Vulkan1_0, TargetEnv::Vulkan1_1, TargetEnv::Vulkan1_2, TargetEnv::Vulkan1_3}) {
     auto spirv = compile_glsl(probe(kLinearBody), ShaderStage::Compute, env);
     ASSERT_TRUE(spirv.ok()) << phongc::format(spirv.errors());
     auto colors = runner_->run(*spirv, samples);
+    const bool newer = env == TargetEnv::Vulkan1_2 || env == TargetEnv::Vulkan1_3;
+    if (!colors.ok() && newer && !is_lavapipe(runner_->device_name()) &&
+        errors_of(colors).find("needs a newer Vulkan than the device's") != std::string::npos) {
+      std::printf("%s: %s\n", name(env), errors_of(colors).c_str());
+      continue;
+    }
     ASSERT_TRUE(colors.ok()) << name(env) << ": " << phongc::format(colors.errors());
     EXPECT_EQ((*colors)[0], linear(samples[0])) << name(env);
   }
 }
 
 TEST_F(RunTest, DoublePrecisionProbe) {
-  // Float64 is enabled on the device when it has it (lavapipe does).
+  // Float64 is enabled on the device when it has it (lavapipe does; a device
+  // without it refuses the probe by name).
   const auto spirv = compile(probe("  dvec3 d = dvec3(s.position.xyz) * 0.5lf + 1.0lf; c = vec3((d - 1.0lf) * 2.0lf);"));
   const std::vector<Sample> samples{{{1, -2, 1024}, {0, 0, 1}, {1, 1, 1}}};
   auto colors = runner_->run(spirv, samples);
+  if (!colors.ok() && !is_lavapipe(runner_->device_name()) && colors.errors()[0].id == diag::MissingFeature::def.id)
+    GTEST_SKIP() << errors_of(colors);
   ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
   EXPECT_EQ((*colors)[0], (Rgb{1, -2, 1024}));
 }
@@ -368,21 +390,32 @@ TEST_F(RunTest, BakedProbesIgnoreValuesAndValuesProbesSeeZerosWithoutThem) {
 }
 
 TEST_F(RunTest, OversizedValuesAreAnError) {
-  // lavapipe's maxUniformBufferRange is 65536 bytes: that much fits, one more byte does not.
+  // The device's maxUniformBufferRange (lavapipe's: 65536 bytes), learnt
+  // from the error for 16 MiB of values: that much fits, one more byte does not.
   const auto spirv = compile(probe(kScaleOffsetBody, "local_size_x = 64", kScaleOffsetBlock));
   const std::vector<Sample> samples{{{1, 2, 3}, {}, {}}};
-  std::vector<std::byte> values(65536, std::byte{0});
+  constexpr std::size_t kHuge = std::size_t{1} << 24;
+  auto huge = runner_->run(spirv, samples, std::vector<std::byte>(kHuge));
+  if (huge.ok() && !is_lavapipe(runner_->device_name()))
+    GTEST_SKIP() << runner_->device_name() << " takes 16 MiB of values in one uniform buffer";
+  ASSERT_FALSE(huge.ok());
+  const std::string said = errors_of(huge);
+  const std::string intro = "maxUniformBufferRange is ";
+  ASSERT_NE(said.find(intro), std::string::npos) << said;
+  const std::size_t limit = std::stoull(said.substr(said.find(intro) + intro.size()));
+  if (is_lavapipe(runner_->device_name())) EXPECT_EQ(limit, 65536u);
+  std::vector<std::byte> values(limit, std::byte{0});
   const auto ones = bytes_of({1, 1, 1, 0, 0.5f, 0.5f, 0.5f, 0});
   std::copy(ones.begin(), ones.end(), values.begin());
   auto fits = runner_->run(spirv, samples, values);
   ASSERT_TRUE(fits.ok()) << phongc::format(fits.errors());
   EXPECT_EQ((*fits)[0], (Rgb{1.5f, 2.5f, 3.5f}));
 
-  for (const std::size_t size : {std::size_t{65537}, std::size_t{1} << 24}) {
+  for (const std::size_t size : {limit + 1, kHuge}) {
     values.resize(size);
     auto colors = runner_->run(spirv, samples, values);
     ASSERT_FALSE(colors.ok()) << size;
-    EXPECT_NE(errors_of(colors).find("maxUniformBufferRange is 65536 bytes"), std::string::npos) << errors_of(colors);
+    EXPECT_NE(errors_of(colors).find(intro + std::to_string(limit) + " bytes"), std::string::npos) << errors_of(colors);
     EXPECT_NE(errors_of(colors).find(std::to_string(size) + " bytes of run-time values"), std::string::npos)
         << errors_of(colors);
     auto timed = runner_->time_dispatches(spirv, samples, values, 0, 1);
@@ -505,9 +538,20 @@ std::vector<Sample> thirds_samples() {
   return samples;
 }
 
+// Vulkan lets x / y be off by 2.5 ulp in fp32, and fp64 division be no
+// better than that (its precision is "at least that of single precision").
+// lavapipe's divisions are correctly rounded in both (LLVM's IEEE fdiv): there
+// the results must be exact.
+double division_tolerance(const std::string& device_name, double quotient) {
+  if (is_lavapipe(device_name)) return 0;
+  const float q = std::fabs(static_cast<float>(quotient));
+  return 2.5 * (std::nextafter(q, INFINITY) - q);
+}
+
 TEST_F(RunTest, Float64ProbeReturnsTheExactDoubles) {
   // Division is correctly rounded in IEEE double, and lavapipe's fp64 division
-  // is: the results are compared bit for bit.
+  // is: the results are compared bit for bit there, elsewhere to Vulkan's
+  // precision (division_tolerance).
   const auto spirv = compile(probe64("  c = dvec3(s.position.xyz) / 3.0lf;"));
   const std::vector<Sample> samples = thirds_samples();
   auto colors = runner_->run(spirv, samples, {}, probe_abi::ColorFormat::Float64);
@@ -517,19 +561,23 @@ TEST_F(RunTest, Float64ProbeReturnsTheExactDoubles) {
   for (std::size_t i = 0; i < samples.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
       const double expected = double{samples[i].position[k]} / 3.0;
-      if ((*colors)[i][k] != expected && ++wrong <= 5) {
+      if (std::fabs((*colors)[i][k] - expected) > division_tolerance(runner_->device_name(), expected) &&
+          ++wrong <= 5) {
         ADD_FAILURE() << "sample " << i << "[" << k << "]: " << (*colors)[i][k] << " != " << expected;
       }
       if ((*colors)[i][k] != double{samples[i].position[k] / 3.0f}) ++unlike_fp32;
     }
   }
   EXPECT_EQ(wrong, 0u);
-  // Really fp64: most results are not the fp32 quotient (the rest are exact in both).
+  // Really fp64: most results are not the fp32 quotient (the rest are exact in
+  // both). Vulkan would allow doubles no better than floats, but a device
+  // giving them fails the fp64 tier's tolerances: this says why, sooner.
   EXPECT_GT(unlike_fp32, 3 * samples.size() / 2);
 }
 
 TEST_F(RunTest, Float32ProbeReturnsTheFloatResultWidened) {
-  // fp32 division on lavapipe is correctly rounded too (Vulkan allows 2.5 ulp).
+  // fp32 division on lavapipe is correctly rounded too (Vulkan allows 2.5 ulp:
+  // division_tolerance).
   const auto spirv = compile(probe("  c = s.position.xyz / 3.0;"));
   const std::vector<Sample> samples = thirds_samples();
   auto colors = runner_->run(spirv, samples);
@@ -539,7 +587,11 @@ TEST_F(RunTest, Float32ProbeReturnsTheFloatResultWidened) {
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auto& p = samples[i].position;
     const Rgb expected = widen({p[0] / 3.0f, p[1] / 3.0f, p[2] / 3.0f});
-    if ((*colors)[i] != expected && ++wrong <= 5) ADD_FAILURE() << "sample " << i;
+    bool within = true;
+    for (int k = 0; k < 3; ++k)
+      within = within &&
+               std::fabs((*colors)[i][k] - expected[k]) <= division_tolerance(runner_->device_name(), expected[k]);
+    if (!within && ++wrong <= 5) ADD_FAILURE() << "sample " << i;
     for (int k = 0; k < 3; ++k) unlike_fp64 += (*colors)[i][k] != double{p[k]} / 3.0;
   }
   EXPECT_EQ(wrong, 0u);
@@ -671,6 +723,9 @@ TEST(RunValidation, ABrokenPipelineFailsWithItsVuid) {
   auto fine = (*opened)->run(compile(probe(kLinearBody)), samples);
   EXPECT_TRUE(fine.ok()) << errors_of(fine);
   // Without validation, lavapipe runs the broken one: what the layer is for.
+  // Another driver may do anything with it (it is undefined behaviour), so
+  // only lavapipe is asked to.
+  if (!is_lavapipe((*opened)->device_name())) return;
   auto unchecked = ProbeRunner::open("", /*validation=*/false);
   ASSERT_TRUE(unchecked.ok());
   EXPECT_TRUE((*unchecked)->run(spirv, samples).ok());
@@ -679,7 +734,8 @@ TEST(RunValidation, ABrokenPipelineFailsWithItsVuid) {
 TEST_F(RunTest, CapabilityTheDeviceLacksIsAClearError) {
   // lavapipe offers every feature of run_detail::Feature but storageInputOutput16
   // (capability 4436, core SPIR-V from 1.3), so a compute probe declaring it
-  // (and using nothing of it: still valid SPIR-V) cannot run.
+  // (and using nothing of it: still valid SPIR-V) cannot run. A device that
+  // offers it runs the probe: this test then has no lack to show.
   auto compiled = compile_glsl(probe(kLinearBody), ShaderStage::Compute, TargetEnv::Vulkan1_1);
   ASSERT_TRUE(compiled.ok()) << phongc::format(compiled.errors());
   const auto spirv = with_capability(*compiled, 4436);
@@ -687,6 +743,8 @@ TEST_F(RunTest, CapabilityTheDeviceLacksIsAClearError) {
                                runner_->device_name() + "\" does not offer";
   const std::vector<Sample> samples{{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}};
   auto colors = runner_->run(spirv, samples);
+  if (colors.ok() && !is_lavapipe(runner_->device_name()))
+    GTEST_SKIP() << runner_->device_name() << " offers storageInputOutput16, the feature lavapipe lacks";
   ASSERT_FALSE(colors.ok());
   EXPECT_EQ(errors_of(colors).find("invalid probe SPIR-V"), std::string::npos) << errors_of(colors);
   EXPECT_NE(errors_of(colors).find(expected), std::string::npos) << errors_of(colors);
@@ -698,15 +756,20 @@ TEST_F(RunTest, CapabilityTheDeviceLacksIsAClearError) {
   ASSERT_FALSE(timed.ok());
   EXPECT_NE(errors_of(timed).find(expected), std::string::npos) << errors_of(timed);
 
-  // The same module with a capability lavapipe has (StorageBuffer16BitAccess) runs.
+  // The same module with a capability lavapipe has (StorageBuffer16BitAccess)
+  // runs; another device may lack that one too, and must then say so.
   auto fine = runner_->run(with_capability(*compiled, 4433), samples);
+  if (!fine.ok() && !is_lavapipe(runner_->device_name())) {
+    EXPECT_EQ(fine.errors()[0].id, diag::MissingFeature::def.id) << errors_of(fine);
+    return;
+  }
   ASSERT_TRUE(fine.ok()) << phongc::format(fine.errors());
   EXPECT_EQ((*fine)[0], linear(samples[0]));
 }
 
 TEST_F(RunTest, ProbesUsingEachOfferedFeatureRun) {
   // One probe per feature the runner enables, each using it for real; lavapipe
-  // offers all of these. The storage cases alias the samples buffer (binding 0)
+  // offers all of these, another device may refuse some (by name). The storage cases alias the samples buffer (binding 0)
   // or read the zero-filled values block (binding 2) with narrow types.
   const std::string extensions =
       "#extension GL_EXT_shader_explicit_arithmetic_types : require\n"
@@ -743,6 +806,10 @@ TEST_F(RunTest, ProbesUsingEachOfferedFeatureRun) {
     EXPECT_NE(std::find(capabilities->begin(), capabilities->end(), test.capability), capabilities->end())
         << test.body << " does not declare capability " << test.capability;
     auto colors = runner_->run(spirv, samples);
+    if (!colors.ok() && !is_lavapipe(runner_->device_name()) && colors.errors()[0].id == diag::MissingFeature::def.id) {
+      std::printf("not offered: %s\n", errors_of(colors).c_str());  // Refused by name, as it must be.
+      continue;
+    }
     ASSERT_TRUE(colors.ok()) << test.body << ": " << phongc::format(colors.errors());
     EXPECT_EQ((*colors)[0], test.expected) << test.body;
   }
@@ -780,7 +847,10 @@ TEST(RunOpenTest, FilterMatchingNothingListsDevices) {
   ASSERT_FALSE(opened.ok());
   const std::string message = phongc::format(opened.errors());
   EXPECT_NE(message.find("no-such-device-xyz"), std::string::npos) << message;
-  EXPECT_NE(message.find("llvmpipe"), std::string::npos) << message;
+  // Among the devices listed, the one an empty filter opens.
+  auto first = ProbeRunner::open();
+  ASSERT_TRUE(first.ok()) << phongc::format(first.errors());
+  EXPECT_NE(message.find((*first)->device_name()), std::string::npos) << message;
 }
 
 TEST(RunOpenTest, NoDriverGivesAClearError) {
@@ -799,7 +869,7 @@ TEST(RunOpenTest, NoDriverGivesAClearError) {
   EXPECT_NE(phongc::format(opened.errors()).find("no Vulkan device found; install mesa-vulkan-drivers for lavapipe"),
             std::string::npos)
       << phongc::format(opened.errors());
-  EXPECT_TRUE(ProbeRunner::open("llvmpipe").ok());
+  EXPECT_TRUE(ProbeRunner::open().ok()) << "the environment restored, the device is back";
 }
 
 TEST(RunOpenTest, EmptyFilterOpensTheFirstDevice) {
@@ -812,7 +882,7 @@ TEST(RunOpenTest, RunnersCanBeOpenedAndClosedRepeatedly) {
   const auto spirv = compile(probe(kLinearBody));
   const std::vector<Sample> samples{{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}};
   for (int i = 0; i < 3; ++i) {
-    auto opened = ProbeRunner::open("llvmpipe");
+    auto opened = ProbeRunner::open();
     ASSERT_TRUE(opened.ok()) << phongc::format(opened.errors());
     auto colors = (*opened)->run(spirv, samples);
     ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());

@@ -1,6 +1,7 @@
 #pragma once
 // Runs the phongc executable as a build step or a CI job would: a fixture
-// with its own temporary folder, and the exit status, stdout and stderr of
+// with its own temporary folder (the commands' working directory too, so a
+// relative output lands there), and the exit status, stdout and stderr of
 // each command.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -9,8 +10,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
+
+#include "support/temp_dir.h"
 
 namespace phongc::testing_support {
 
@@ -32,19 +36,18 @@ inline std::string read_file(const fs::path& p) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("phongc_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    temp_.emplace();
+    dir_ = temp_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { temp_.reset(); }
 
   // Runs phongc with `args` (already shell-quoted where needed), with
   // `environment` ("NAME=value ...") added to the test's own.
   Outcome phongc(const std::string& args, const std::string& environment = "") const {
     const fs::path err = dir_ / "stderr.txt";
-    const std::string command = (environment.empty() ? "" : "env " + environment + " ") + std::string(PHONGC_BINARY) +
-                                " " + args + " 2>" + err.string();
+    // TempDir's name has no quote (it is made of the test's name, sanitised).
+    const std::string command = "cd '" + dir_.string() + "' && " + (environment.empty() ? "" : "env " + environment + " ") +
+                                std::string(PHONGC_BINARY) + " " + args + " 2>" + err.string();
     Outcome o;
     FILE* pipe = ::popen(command.c_str(), "r");
     char buffer[4096];
@@ -65,6 +68,7 @@ class Cli : public ::testing::Test {
   std::size_t files_in_dir() const {
     return std::distance(fs::directory_iterator(dir_), fs::directory_iterator());
   }
+  std::optional<TempDir> temp_;
   fs::path dir_;
 };
 

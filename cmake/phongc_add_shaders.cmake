@@ -1,0 +1,117 @@
+# phongc_add_shaders(<target> SCENES <file>... [STAGES frag|vert|comp ...]
+#                    [OUTPUT_DIRECTORY <dir>] [HEADERS] [EMBED] [OPTIONS <option>...])
+#
+# Builds each scene's shaders with phongc at build time and makes <target>,
+# an INTERFACE library: linking it gives the output directory as an include
+# directory and builds the shaders before the linking target compiles.
+# Per scene (<stem>: the file name without its last extension) it writes
+#   <dir>/<stem>.<stage>.spv         for every stage (default: frag)
+#   <dir>/<stem>.values.h            HEADERS: the run-time values block as a C++ struct
+#   <dir>/<stem>.reflection.json     HEADERS: what a renderer binds
+#   <dir>/<stem>.<stage>.spv.h       EMBED: the SPIR-V as a C++ array
+# <dir> defaults to ${CMAKE_CURRENT_BINARY_DIR}/phongc; relative scene paths
+# are read from ${CMAKE_CURRENT_SOURCE_DIR}, a relative <dir> is under
+# ${CMAKE_CURRENT_BINARY_DIR}. OPTIONS go to `phongc build` as they are
+# (-Os, --precision fp16, ...).
+#
+# Works with both find_package(phongc) and add_subdirectory(phongc): either
+# defines phongc::phongc, the executable that runs here.
+
+# A function runs under the policies in force where it was defined: these,
+# not the caller's (CMP0116: CMake rewrites the depfile's paths for Ninja).
+cmake_policy(PUSH)
+cmake_policy(VERSION 3.20...3.25)
+function(phongc_add_shaders target)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "HEADERS;EMBED" "OUTPUT_DIRECTORY" "SCENES;STAGES;OPTIONS")
+  set(context "phongc_add_shaders(${target})")
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "${context}: unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
+  if(NOT ARG_SCENES)
+    message(FATAL_ERROR "${context}: no scenes: give SCENES <file>...")
+  endif()
+  if(NOT TARGET phongc::phongc)
+    message(FATAL_ERROR "${context}: no phongc::phongc here: find_package(phongc) or add_subdirectory(phongc) "
+                        "in this directory or one above it first")
+  endif()
+  if(NOT ARG_STAGES)
+    set(ARG_STAGES frag)
+  endif()
+  foreach(stage IN LISTS ARG_STAGES)
+    if(NOT stage MATCHES "^(frag|vert|comp)$")
+      message(FATAL_ERROR "${context}: unknown stage '${stage}': STAGES takes frag, vert and comp")
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES ARG_STAGES)
+  list(JOIN ARG_STAGES " " stage_names)
+  set(dir "${CMAKE_CURRENT_BINARY_DIR}/phongc")
+  if(ARG_OUTPUT_DIRECTORY)
+    cmake_path(ABSOLUTE_PATH ARG_OUTPUT_DIRECTORY BASE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" NORMALIZE
+               OUTPUT_VARIABLE dir)
+  endif()
+  file(MAKE_DIRECTORY "${dir}")
+
+  set(batch_flags)
+  foreach(stage IN LISTS ARG_STAGES)
+    list(APPEND batch_flags --stage ${stage})
+  endforeach()
+  if(ARG_HEADERS)
+    list(APPEND batch_flags --with-header --with-reflection)
+  endif()
+  if(ARG_EMBED)
+    list(APPEND batch_flags --with-embed)
+  endif()
+
+  set(all_outputs)
+  set(stems)
+  set(scenes)
+  foreach(scene IN LISTS ARG_SCENES)
+    cmake_path(ABSOLUTE_PATH scene BASE_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" NORMALIZE)
+    # Also catches a misspelt keyword, which cmake_parse_arguments leaves among the scenes.
+    get_source_file_property(generated "${scene}" GENERATED)
+    if(NOT EXISTS "${scene}" AND NOT generated)
+      message(FATAL_ERROR "${context}: no scene '${scene}'")
+    endif()
+    # The stem phongc names the outputs by (std::filesystem's stem): two
+    # scenes with one stem would write the same files.
+    cmake_path(GET scene STEM LAST_ONLY stem)
+    list(FIND stems "${stem}" seen)
+    if(seen GREATER_EQUAL 0)
+      list(GET scenes ${seen} first)
+      message(FATAL_ERROR "${context}: scenes '${first}' and '${scene}' have the same stem '${stem}': "
+                          "their outputs would be the same files (give one an OUTPUT_DIRECTORY of its own "
+                          "with a second phongc_add_shaders)")
+    endif()
+    list(APPEND stems "${stem}")
+    list(APPEND scenes "${scene}")
+
+    # One process per scene builds every stage and extra, with one depfile
+    # naming all of them. In phongc's order: Ninja wants the depfile's first
+    # target to be the command's first output.
+    set(outputs)
+    foreach(stage IN LISTS ARG_STAGES)
+      list(APPEND outputs "${dir}/${stem}.${stage}.spv")
+      if(ARG_EMBED)
+        list(APPEND outputs "${dir}/${stem}.${stage}.spv.h")
+      endif()
+    endforeach()
+    if(ARG_HEADERS)
+      list(APPEND outputs "${dir}/${stem}.values.h" "${dir}/${stem}.reflection.json")
+    endif()
+    add_custom_command(
+      OUTPUT ${outputs}
+      COMMAND phongc::phongc build "${scene}" --out-dir "${dir}" ${batch_flags} --MD ${ARG_OPTIONS}
+      DEPENDS "${scene}" phongc::phongc
+      DEPFILE "${dir}/${stem}.d"
+      COMMENT "phongc: ${stem} (${stage_names})"
+      VERBATIM)
+    list(APPEND all_outputs ${outputs})
+  endforeach()
+
+  # The outputs are the interface library's own sources (CMake 3.19+), so
+  # its custom commands belong to <target>; `cmake --build --target <target>`
+  # builds just the shaders.
+  add_library(${target} INTERFACE ${all_outputs})
+  target_include_directories(${target} INTERFACE "${dir}")
+endfunction()
+cmake_policy(POP)

@@ -1,0 +1,101 @@
+# `cmake --install BUILD --prefix P` writes
+#   P/bin/phongc
+#   P/include/phongc/phongc.hpp                the library's one public header
+#   P/lib/libphongc_*.a                        phongc_library and the stages it links
+#   P/share/phongc/schemas/*.json
+#   P/lib/cmake/phongc/                        phongcConfig.cmake and its version file,
+#                                              phongc::phongc, phongc::library, phongc_add_shaders
+# Included once every target exists (after generator/).
+include(CMakePackageConfigHelpers)
+
+set(PHONGC_CONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/phongc)
+set(PHONGC_SCHEMA_DIR ${CMAKE_INSTALL_DATADIR}/phongc/schemas)
+
+# The find_package arguments that define an imported target the exported
+# libraries link: the config finds exactly these packages, in this order.
+function(_phongc_package_of target out)
+  if(target MATCHES "^glslang::")
+    # Debian's glslang config uses Threads::Threads without finding it.
+    set(packages "Threads" "glslang CONFIG")
+  elseif(target STREQUAL "SPIRV-Tools-opt")
+    set(packages "SPIRV-Tools-opt CONFIG")
+  elseif(target MATCHES "^SPIRV-Tools")
+    set(packages "SPIRV-Tools CONFIG")
+  elseif(target MATCHES "^(fmt|nlohmann_json|tinyobjloader|TinyGLTF)::")
+    set(packages "${CMAKE_MATCH_1} CONFIG")
+  elseif(target MATCHES "^(Threads|Vulkan|PNG|Boost)::")
+    set(packages "${CMAKE_MATCH_1}")
+  else()
+    message(FATAL_ERROR "phongc's package links ${target}: say in ${CMAKE_CURRENT_FUNCTION_LIST_FILE} "
+                        "which package defines it")
+  endif()
+  set(${out} "${packages}" PARENT_SCOPE)
+endfunction()
+
+# Walks what `root` links: the project's targets (installed and exported
+# with it) and the find_dependency() lines for the imported ones.
+function(_phongc_link_closure root targets_out dependencies_out)
+  set(targets)
+  set(packages)
+  set(pending ${root})
+  while(pending)
+    list(POP_FRONT pending item)
+    # PRIVATE dependencies of a static library reach its link interface as $<LINK_ONLY:...>.
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")
+    if(item MATCHES "\\$<")
+      message(FATAL_ERROR "phongc's package cannot follow the link item ${item}")
+    endif()
+    if(NOT TARGET ${item} AND NOT item MATCHES "::")
+      continue()  # A plain library or flag: nothing to find.
+    endif()
+    # Imported targets are visible only below the directory that found
+    # them (PNG in generator/image, ...): a '::' name not visible here is one.
+    set(imported TRUE)
+    if(TARGET ${item})
+      get_target_property(aliased ${item} ALIASED_TARGET)
+      if(aliased)
+        set(item ${aliased})
+      endif()
+      get_target_property(imported ${item} IMPORTED)
+    endif()
+    if(imported)
+      _phongc_package_of(${item} needed)
+      list(APPEND packages ${needed})
+    elseif(NOT item IN_LIST targets)
+      list(APPEND targets ${item})
+      get_target_property(links ${item} INTERFACE_LINK_LIBRARIES)
+      if(links)
+        list(APPEND pending ${links})
+      endif()
+    endif()
+  endwhile()
+  list(REMOVE_DUPLICATES packages)
+  list(TRANSFORM packages PREPEND "find_dependency(")
+  list(TRANSFORM packages APPEND ")")
+  list(JOIN packages "\n" dependencies)
+  set(${targets_out} ${targets} PARENT_SCOPE)
+  set(${dependencies_out} "${dependencies}" PARENT_SCOPE)
+endfunction()
+
+set_target_properties(phongc_library PROPERTIES EXPORT_NAME library)
+_phongc_link_closure(phongc_library phongc_exported PHONGC_FIND_DEPENDENCIES)
+# phongc (the executable) joins the set in generator/cli.
+install(TARGETS ${phongc_exported} EXPORT phongcTargets)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/generator/api/include/ TYPE INCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/schemas/ DESTINATION ${PHONGC_SCHEMA_DIR} FILES_MATCHING PATTERN "*.json")
+install(EXPORT phongcTargets NAMESPACE phongc:: DESTINATION ${PHONGC_CONFIG_DIR})
+
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/phongcConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/phongcConfig.cmake
+                              INSTALL_DESTINATION ${PHONGC_CONFIG_DIR} PATH_VARS PHONGC_SCHEMA_DIR)
+# Before 1.0 a minor release may break the interface (semantic versioning's
+# 0.y.z): 0.1 then accepts 0.1.x only. From 1.0 on, the major version decides.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(compatibility SameMinorVersion)
+else()
+  set(compatibility SameMajorVersion)
+endif()
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/phongcConfigVersion.cmake COMPATIBILITY ${compatibility})
+install(FILES ${PROJECT_BINARY_DIR}/phongcConfig.cmake ${PROJECT_BINARY_DIR}/phongcConfigVersion.cmake
+              ${CMAKE_CURRENT_LIST_DIR}/phongc_add_shaders.cmake
+        DESTINATION ${PHONGC_CONFIG_DIR})

@@ -1,0 +1,80 @@
+#include <phongc/phongc.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "api/cache.h"
+#include "api/options.h"
+#include "emit/reflection.h"
+#include "emit/values_header.h"
+#include "load/load.h"
+
+namespace phongc {
+namespace {
+
+CompileResult failure(const std::vector<Diagnostic>& errors) {
+  CompileResult r;
+  for (const auto& e : errors) r.diagnostics.push_back(api::message_of(e));
+  return r;
+}
+
+Result<Scene> load(const SceneSource& source) {
+  return source.json ? load_scene(*source.json, source.name) : load_scene_file(source.name);
+}
+
+}  // namespace
+
+int CompileResult::exit_status() const { return phongc::exit_status(api::diagnostics_of(diagnostics)); }
+
+std::string CompileResult::diagnostics_text() const {
+  std::string out;
+  for (const auto& d : diagnostics) out += d.text + "\n";
+  return out;
+}
+
+struct Compiler::Impl {
+  std::optional<api::ShaderCache> cache;
+};
+
+Compiler::Compiler(std::optional<CacheSettings> cache) : impl_(std::make_unique<Impl>()) {
+  if (cache) impl_->cache.emplace(std::move(*cache));
+}
+
+Compiler::~Compiler() = default;
+
+CompileResult Compiler::build(const SceneSource& source, const CompileOptions& options) const {
+  auto scene = load(source);
+  if (!scene) return failure(scene.errors());
+  const auto key = impl_->cache ? api::cache_key(*scene, options) : std::nullopt;
+  if (key)
+    if (auto hit = impl_->cache->lookup(*key)) return std::move(*hit);
+  auto plan = api::plan_for(*scene, options);
+  if (!plan) return failure(plan.errors());
+  const ShaderStage stage = api::shader_stage(options.stage);
+  auto shader = build_shader(*plan, stage, api::build_options(options));
+  if (!shader) return failure(shader.errors());
+  CompileResult r{std::move(shader->spirv), std::move(shader->glsl), emit_reflection(*plan, stage),
+                  emit_values_header(*plan), {}};
+  if (key) impl_->cache->store(*key, r);
+  return r;
+}
+
+std::vector<CompileResult> Compiler::build_many(const std::vector<BuildRequest>& requests, unsigned threads) const {
+  std::vector<CompileResult> results(requests.size());
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, requests.size()));
+  // Each worker takes the next request until none is left: one slow scene
+  // does not hold up a fixed share of the others.
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < requests.size();)
+      results[i] = build(requests[i].scene, requests[i].options);
+  };
+  std::vector<std::jthread> workers;
+  for (unsigned t = 1; t < threads; ++t) workers.emplace_back(work);
+  work();
+  return results;
+}
+
+}  // namespace phongc

@@ -1,0 +1,157 @@
+#pragma once
+// phongc as a C++ library: a JSON scene (lights and a Phong material) in,
+// a specialised, optimised and validated Vulkan shader out, in process.
+//
+//   phongc::Compiler compiler;
+//   phongc::CompileResult r = compiler.build(phongc::SceneSource::file("studio.json"));
+//   if (!r.ok()) std::fputs(r.diagnostics_text().c_str(), stderr);
+//   else upload(r.spirv);
+//
+// The `phongc build` command is a thin layer over this header, which
+// includes only standard headers: an installed consumer needs nothing else
+// (CMake: find_package(phongc) and target_link_libraries(... phongc::library)).
+// Bad input never throws: it comes back as diagnostics, as the CLI prints them.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phongc {
+
+// "phongc 0.1.0" and, a line each, the glslang, SPIRV-Tools and Vulkan
+// header versions it was built with (`phongc --version`); no final newline.
+std::string version();
+
+// The scene to build: a file, or JSON text with the name its diagnostics
+// use. The name's stem is also the scene's default "name" (used in the
+// values header's namespace), as a file's stem is.
+struct SceneSource {
+  std::string name;                 // The file to read, or what the text is called ("<stdin>").
+  std::optional<std::string> json;  // The scene's text; absent: read the file `name`.
+
+  static SceneSource file(const std::filesystem::path& path) { return {path.string(), std::nullopt}; }
+  static SceneSource text(std::string json, std::string name = "<scene>") {
+    return {std::move(name), std::move(json)};
+  }
+};
+
+enum class Stage {
+  Fragment,  // The scene's fragment shader (default).
+  Vertex,    // The vertex shader that feeds it.
+  Compute,   // The probe: the fragment shader's lighting over a buffer of samples.
+};
+
+// The build options of `phongc build`, one member per flag (README "Command line").
+struct CompileOptions {
+  Stage stage = Stage::Fragment;  // --stage frag|vert|comp
+
+  enum class TargetEnv { Vulkan1_0, Vulkan1_1, Vulkan1_2, Vulkan1_3 };  // --target-env
+  TargetEnv target_env = TargetEnv::Vulkan1_1;
+
+  enum class Optimisation { Performance, Size, None };  // -O, -Os, -O0
+  Optimisation optimisation = Optimisation::Performance;
+
+  // --precision; Scene: the scene's "precision" (with "auto", the tier its
+  // tolerance picks), else fp32.
+  enum class Precision { Scene, Fp16, Fp32, Fp64 };
+  Precision precision = Precision::Scene;
+
+  // The variants (--power, --normalize, --sum). Any but the defaults also
+  // overrides a scene's "precision": "auto" choice, as --precision does.
+  enum class Power { Automatic, Builtin, Chain, Stable };
+  Power power = Power::Automatic;
+  enum class Normalize { Scaled, Plain };
+  Normalize normalize = Normalize::Scaled;
+  enum class Sum { Plain, Compensated };
+  Sum sum = Sum::Plain;
+
+  // --uber, --uber-directional N, --uber-point N: the general uber-shader.
+  bool uber = false;
+  std::size_t uber_directional = 8;
+  std::size_t uber_point = 32;
+
+  bool operator==(const CompileOptions&) const = default;
+};
+
+// One diagnostic, as `phongc build` prints it (README "Errors and exit status").
+struct DiagnosticMessage {
+  enum class Kind {
+    Input,     // The scene or the options are refused (the CLI exits 2).
+    Output,    // An output could not be written (1).
+    Device,    // The Vulkan device cannot run it (1).
+    Internal,  // A generated shader failed to compile or validate: a phongc bug (3).
+  };
+  std::string file;                    // Empty when it is about no input file.
+  int line = 0;                        // 1-based; 0 when unknown.
+  int column = 0;                      // 1-based, in bytes; 0 when unknown.
+  std::optional<std::string> pointer;  // JSON pointer of the value at fault ("" is the whole document).
+  int id = 0;                          // 1104 for P1104: stable forever.
+  std::string code;                    // "P1104"
+  Kind kind = Kind::Internal;
+  std::string name;     // The table's name: "Negative".
+  std::string message;  // "-1 is negative; allowed: a number >= 0"
+  std::string text;     // The whole line: "scene.json:3:28: error P1104: /material/diffuse: ..."
+};
+
+struct CompileResult {
+  std::vector<std::uint32_t> spirv;  // The validated module; empty on failure.
+  std::string glsl;                  // The GLSL it was compiled from.
+  std::string reflection;            // Its reflection JSON (`--reflection`).
+  std::string values_header;         // The C++ header of the run-time values block (`--header`).
+  std::vector<DiagnosticMessage> diagnostics;  // Empty exactly when the build succeeded.
+
+  bool ok() const { return diagnostics.empty(); }
+  // 0 on success, else the CLI's exit status: that of the most severe kind
+  // (internal 3, then input 2, then device and output 1).
+  int exit_status() const;
+  std::string diagnostics_text() const;  // Each diagnostic's `text`, one a line.
+};
+
+// Where built shaders are kept between runs, keyed by what decides their
+// bytes: the loaded scene's values (not its spelling: white space and key
+// order do not matter), the options, the stage and phongc's own build (its
+// version, the glslang and SPIRV-Tools versions and the bytes of the running
+// executable, so a rebuilt or upgraded phongc never reads an older entry).
+// A hit skips analysis, glslang and SPIRV-Tools. Entries are written to a
+// temporary file and renamed, so concurrent builds (threads or processes)
+// may share a directory; an unreadable, truncated or corrupt entry is a miss,
+// and a directory that cannot be used only means no caching, never an error.
+// When the entries exceed `max_bytes`, the least recently used are removed
+// until they take at most three quarters of it.
+struct CacheSettings {
+  std::filesystem::path directory;               // Created when missing.
+  std::uintmax_t max_bytes = std::uintmax_t{64} << 20;
+};
+
+struct BuildRequest {
+  SceneSource scene;
+  CompileOptions options;
+};
+
+// Builds shaders. glslang's process-wide tables are built once per process,
+// on the first build, and shared by every Compiler.
+//
+// Thread safety: build and build_many may be called on one Compiler from
+// several threads at once; each result is the same bytes a lone build gives.
+class Compiler {
+ public:
+  explicit Compiler(std::optional<CacheSettings> cache = std::nullopt);
+  ~Compiler();
+  Compiler(const Compiler&) = delete;
+  Compiler& operator=(const Compiler&) = delete;
+
+  CompileResult build(const SceneSource& scene, const CompileOptions& options = {}) const;
+
+  // Every request on `threads` threads (0: the hardware's), results in the
+  // requests' order.
+  std::vector<CompileResult> build_many(const std::vector<BuildRequest>& requests, unsigned threads = 0) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace phongc

@@ -1,0 +1,165 @@
+#include "api/options.h"
+
+#include "common/limits.h"
+#include "pipeline/choose.h"
+
+namespace phongc::api {
+namespace {
+
+static_assert(CompileOptions{}.uber_directional == UberLimits{}.directional &&
+                  CompileOptions{}.uber_point == UberLimits{}.point,
+              "phongc.hpp's uber-shader defaults are the analysis's");
+
+// The uber-shader's block must fit Vulkan's guaranteed minimum of
+// maxUniformBufferRange, so a build runs on every device; the light limit
+// that fits is derived from the layout itself.
+std::optional<Diagnostic> uber_block_refuses(const UberLimits& limits, Precision precision) {
+  auto size = [&](const UberLimits& l) { return uber_plan(l, precision).block.size; };
+  if (size(limits) <= kMinMaxUniformBufferRange) return std::nullopt;
+  // Blame the point lights if the block fits without them, else the
+  // directional ones (which then cannot fit even alone).
+  UberLimits without = limits;
+  const char* flag = "point";
+  std::size_t UberLimits::*count = &UberLimits::point;
+  without.point = 0;
+  if (size(without) > kMinMaxUniformBufferRange) {
+    without = UberLimits{0, 0};
+    flag = "directional";
+    count = &UberLimits::directional;
+  }
+  UberLimits one = without;
+  one.*count = 1;
+  const std::size_t fits = (kMinMaxUniformBufferRange - size(without)) / (size(one) - size(without));
+  return make<diag::UberLimitTooLarge>(flag, limits.*count, size(limits), fits, kMinMaxUniformBufferRange);
+}
+
+// The CLI's range check, for callers of the library: a limit is a light
+// list's length, and the block's layout is only computed for those.
+std::optional<Diagnostic> uber_limits_refuse(const UberLimits& limits) {
+  if (limits.directional > kMaxLightsPerList)
+    return make<diag::UberLimitOutOfRange>("uber_directional", limits.directional, kMaxLightsPerList);
+  if (limits.point > kMaxLightsPerList)
+    return make<diag::UberLimitOutOfRange>("uber_point", limits.point, kMaxLightsPerList);
+  return std::nullopt;
+}
+
+std::optional<Precision> precision_of(CompileOptions::Precision precision) {
+  switch (precision) {
+    case CompileOptions::Precision::Scene: return std::nullopt;
+    case CompileOptions::Precision::Fp16: return Precision::Fp16;
+    case CompileOptions::Precision::Fp32: return Precision::Fp32;
+    case CompileOptions::Precision::Fp64: return Precision::Fp64;
+  }
+  return std::nullopt;
+}
+
+AnalysisOptions::PowerForm power_of(CompileOptions::Power power) {
+  using Power = AnalysisOptions::PowerForm;
+  switch (power) {
+    case CompileOptions::Power::Automatic: return Power::Automatic;
+    case CompileOptions::Power::Builtin: return Power::Builtin;
+    case CompileOptions::Power::Chain: return Power::Chain;
+    case CompileOptions::Power::Stable: return Power::Stable;
+  }
+  return Power::Automatic;
+}
+
+TargetEnv target_env_of(CompileOptions::TargetEnv env) {
+  switch (env) {
+    case CompileOptions::TargetEnv::Vulkan1_0: return TargetEnv::Vulkan1_0;
+    case CompileOptions::TargetEnv::Vulkan1_1: return TargetEnv::Vulkan1_1;
+    case CompileOptions::TargetEnv::Vulkan1_2: return TargetEnv::Vulkan1_2;
+    case CompileOptions::TargetEnv::Vulkan1_3: return TargetEnv::Vulkan1_3;
+  }
+  return kDefaultTargetEnv;
+}
+
+OptimisationLevel optimisation_of(CompileOptions::Optimisation optimisation) {
+  switch (optimisation) {
+    case CompileOptions::Optimisation::Performance: return OptimisationLevel::Performance;
+    case CompileOptions::Optimisation::Size: return OptimisationLevel::Size;
+    case CompileOptions::Optimisation::None: return OptimisationLevel::None;
+  }
+  return OptimisationLevel::Performance;
+}
+
+DiagnosticMessage::Kind kind_of(DiagnosticKind kind) {
+  switch (kind) {
+    case DiagnosticKind::Input: return DiagnosticMessage::Kind::Input;
+    case DiagnosticKind::Output: return DiagnosticMessage::Kind::Output;
+    case DiagnosticKind::Device: return DiagnosticMessage::Kind::Device;
+    case DiagnosticKind::Internal: return DiagnosticMessage::Kind::Internal;
+  }
+  return DiagnosticMessage::Kind::Internal;
+}
+
+DiagnosticKind kind_of(DiagnosticMessage::Kind kind) {
+  switch (kind) {
+    case DiagnosticMessage::Kind::Input: return DiagnosticKind::Input;
+    case DiagnosticMessage::Kind::Output: return DiagnosticKind::Output;
+    case DiagnosticMessage::Kind::Device: return DiagnosticKind::Device;
+    case DiagnosticMessage::Kind::Internal: return DiagnosticKind::Internal;
+  }
+  return DiagnosticKind::Internal;
+}
+
+std::string_view name_of(std::uint16_t id) {
+  for (const DiagnosticDef& def : diagnostic_table())
+    if (def.id == id) return def.name;
+  return {};
+}
+
+}  // namespace
+
+ShaderStage shader_stage(Stage stage) {
+  switch (stage) {
+    case Stage::Fragment: return ShaderStage::Fragment;
+    case Stage::Vertex: return ShaderStage::Vertex;
+    case Stage::Compute: return ShaderStage::Compute;
+  }
+  return ShaderStage::Fragment;
+}
+
+BuildOptions build_options(const CompileOptions& options) {
+  return BuildOptions{target_env_of(options.target_env), optimisation_of(options.optimisation)};
+}
+
+Result<Plan> plan_for(const Scene& scene, const CompileOptions& options) {
+  const Precision precision = precision_of(options.precision).value_or(scene.precision.value_or(Precision::Fp32));
+  if (options.uber) {
+    const UberLimits limits{options.uber_directional, options.uber_point};
+    if (auto refusal = uber_limits_refuse(limits)) return *refusal;
+    if (auto refusal = uber_block_refuses(limits, precision)) return *refusal;
+    if (auto refusal = uber_refuses(scene, limits)) return *refusal;
+    return uber_plan(limits, precision);
+  }
+  const CompileOptions defaults;
+  if (scene.accuracy_goal && options.precision == defaults.precision && options.power == defaults.power &&
+      options.normalize == defaults.normalize && options.sum == defaults.sum)
+    return choose_plan(scene, *scene.accuracy_goal);
+  AnalysisOptions analysis;
+  analysis.precision = precision;
+  analysis.power = power_of(options.power);
+  analysis.normalize =
+      options.normalize == CompileOptions::Normalize::Plain ? NormalizeForm::Plain : NormalizeForm::Scaled;
+  analysis.sum = options.sum == CompileOptions::Sum::Compensated ? SumForm::Compensated : SumForm::Plain;
+  return analyse(scene, analysis);
+}
+
+DiagnosticMessage message_of(const Diagnostic& d) {
+  return DiagnosticMessage{d.file,  d.location.line,           d.location.column, d.pointer, d.id, code(d.id),
+                           kind_of(d.kind), std::string(name_of(d.id)), d.message, format(d)};
+}
+
+Diagnostic diagnostic_of(const DiagnosticMessage& m) {
+  const auto id = static_cast<std::uint16_t>(m.id);
+  return Diagnostic{id, kind_of(m.kind), m.message, m.file, {m.line, m.column}, m.pointer};
+}
+
+std::vector<Diagnostic> diagnostics_of(const std::vector<DiagnosticMessage>& messages) {
+  std::vector<Diagnostic> out;
+  for (const auto& m : messages) out.push_back(diagnostic_of(m));
+  return out;
+}
+
+}  // namespace phongc::api

@@ -1,0 +1,28 @@
+#pragma once
+// Between the library's public types (phongc/phongc.hpp) and the stages'
+// own: the one place each public option is given its meaning, shared by
+// the Compiler and by the CLI commands that take the build options.
+#include <phongc/phongc.hpp>
+
+#include "analyse/plan.h"
+#include "common/diagnostic.h"
+#include "common/shader_stage.h"
+#include "pipeline/pipeline.h"
+#include "scene/scene.h"
+
+namespace phongc::api {
+
+ShaderStage shader_stage(Stage stage);
+BuildOptions build_options(const CompileOptions& options);
+
+// The plan to build for `scene`: its own analysis (or, for "precision":
+// "auto" and no overriding option, the one its tolerance chooses), or with
+// `uber` the uber-shader's, if the scene and the limits fit it.
+Result<Plan> plan_for(const Scene& scene, const CompileOptions& options);
+
+DiagnosticMessage message_of(const Diagnostic& diagnostic);
+// The reverse, so the CLI prints what the library returns as it prints its own.
+Diagnostic diagnostic_of(const DiagnosticMessage& message);
+std::vector<Diagnostic> diagnostics_of(const std::vector<DiagnosticMessage>& messages);
+
+}  // namespace phongc::api

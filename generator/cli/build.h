@@ -1,0 +1,62 @@
+#pragma once
+// phongc build: one scene to the files named on the command line (-o,
+// --glsl, ...), or many scenes x stages into --out-dir, named after each
+// scene (build_many.cpp). Both are thin layers over phongc::Compiler.
+#include <phongc/phongc.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/support.h"
+#include "common/diagnostic.h"
+
+namespace phongc::cli {
+
+struct BuildArguments {
+  std::vector<std::string> scenes;  // "-" is standard input (one scene, -o only).
+  std::string name;                 // --name: what diagnostics call standard input.
+  std::vector<std::string> stages;  // --stage, in the order given; none: frag.
+  // One scene.
+  std::string output;
+  std::string glsl;
+  std::string header;
+  std::string reflection;
+  std::string embed;
+  std::string embed_name;
+  std::string depfile_path;    // -MF
+  std::string depfile_target;  // -MT
+  // Many scenes.
+  std::string out_dir;
+  unsigned jobs = 0;  // -j; 0: not given (the hardware's threads).
+  bool with_glsl = false;
+  bool with_header = false;
+  bool with_reflection = false;
+  bool with_embed = false;
+  // Both.
+  bool depfile = false;  // -MD
+  std::string cache_dir;
+  bool no_cache = false;
+  BuildFlags flags;
+};
+
+int build_many(const BuildArguments& args);  // With --out-dir.
+
+// What build_one and build_many share.
+Stage stage_of(const std::string& name);  // "frag", "vert", "comp"
+std::optional<CacheSettings> cache_settings(const BuildArguments& args);  // --cache-dir, PHONGC_CACHE_DIR, --no-cache
+std::string bytes_of(const std::vector<std::uint32_t>& words);
+// A Make/Ninja depfile: `targets: prerequisites`, escaped for both.
+Result<std::string> depfile_text(const std::vector<std::filesystem::path>& targets,
+                                 const std::vector<std::filesystem::path>& prerequisites);
+// --embed's header: the module as `inline constexpr std::uint32_t name[]`.
+std::string embed_header(const std::vector<std::uint32_t>& words, const std::string& name);
+// The array's name for `file`: its name without the last extension, every
+// character that cannot be in an identifier replaced by '_' (and '_' put
+// first if it starts with a digit): studio.frag.spv.h -> studio_frag_spv.
+std::string identifier_for(const std::filesystem::path& file);
+bool is_identifier(const std::string& name);
+
+}  // namespace phongc::cli

@@ -1,0 +1,91 @@
+// phongc build A.json B.json ... --out-dir DIR: every scene x stage on one
+// thread pool sharing one Compiler, each scene's outputs all or nothing,
+// diagnostics in scene order.
+#include <algorithm>
+
+#include "api/options.h"
+#include "cli/build.h"
+#include "common/atomic_output.h"
+
+namespace phongc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Each stage once, in the order given: a repeated one would be built twice into one file.
+std::vector<std::string> stages_of(const BuildArguments& args) {
+  std::vector<std::string> stages;
+  for (const auto& s : args.stages)
+    if (std::find(stages.begin(), stages.end(), s) == stages.end()) stages.push_back(s);
+  if (stages.empty()) stages.push_back("frag");
+  return stages;
+}
+
+// One scene's files, from the results of its stages (in `stages` order).
+Result<std::vector<OutputFile>> outputs_of(const BuildArguments& args, const std::string& scene,
+                                           const std::vector<std::string>& stages, const CompileResult* results) {
+  const fs::path base = fs::path(args.out_dir) / fs::path(scene).stem();
+  auto named = [&](const std::string& suffix) { return fs::path(base.string() + "." + suffix); };
+  std::vector<OutputFile> outputs;
+  for (std::size_t s = 0; s < stages.size(); ++s) {
+    const CompileResult& r = results[s];
+    outputs.push_back({named(stages[s] + ".spv"), bytes_of(r.spirv), "--out-dir"});
+    if (args.with_glsl) outputs.push_back({named(stages[s] + ".glsl"), r.glsl, "--with-glsl"});
+    if (args.with_embed) {
+      const fs::path path = named(stages[s] + ".spv.h");
+      outputs.push_back({path, embed_header(r.spirv, identifier_for(path)), "--with-embed"});
+    }
+  }
+  // The values block is the plan's, the same for every stage.
+  if (args.with_header) outputs.push_back({named("values.h"), results[0].values_header, "--with-header"});
+  if (args.with_reflection) {
+    const auto frag = std::find(stages.begin(), stages.end(), "frag");
+    const std::size_t chosen = frag == stages.end() ? 0 : static_cast<std::size_t>(frag - stages.begin());
+    outputs.push_back({named("reflection.json"), results[chosen].reflection, "--with-reflection"});
+  }
+  if (args.depfile) {
+    std::vector<fs::path> targets;
+    for (const auto& o : outputs) targets.push_back(o.path);
+    auto text = depfile_text(targets, {scene});
+    if (!text) return text.errors();
+    outputs.push_back({base.string() + ".d", *text, "--MD"});
+  }
+  return outputs;
+}
+
+}  // namespace
+
+int build_many(const BuildArguments& args) {
+  const std::vector<std::string> stages = stages_of(args);
+  std::vector<BuildRequest> requests;
+  CompileOptions options = args.flags.compile_options();
+  for (const auto& scene : args.scenes)
+    for (const auto& stage : stages) {
+      options.stage = stage_of(stage);
+      requests.push_back({SceneSource::file(scene), options});
+    }
+  const std::vector<CompileResult> results = Compiler(cache_settings(args)).build_many(requests, args.jobs);
+  std::error_code ignored;  // A directory that cannot be made fails each scene's write, which says why.
+  fs::create_directories(args.out_dir, ignored);
+  int status = kSuccess;
+  for (std::size_t i = 0; i < args.scenes.size(); ++i) {
+    const CompileResult* scene_results = &results[i * stages.size()];
+    // A refused scene is refused by every stage alike: say it once.
+    std::vector<Diagnostic> errors;
+    std::vector<std::string> seen;
+    for (std::size_t s = 0; s < stages.size(); ++s)
+      for (const auto& d : scene_results[s].diagnostics)
+        if (std::find(seen.begin(), seen.end(), d.text) == seen.end()) {
+          seen.push_back(d.text);
+          errors.push_back(api::diagnostic_of(d));
+        }
+    if (errors.empty()) {
+      auto outputs = outputs_of(args, args.scenes[i], stages, scene_results);
+      errors = outputs ? write_outputs(*outputs, {args.scenes[i]}) : outputs.errors();
+    }
+    if (!errors.empty()) status = std::max(status, fail(errors));
+  }
+  return status;
+}
+
+}  // namespace phongc::cli

@@ -1,0 +1,217 @@
+#include "cli/check_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace phongc::cli {
+namespace {
+
+// The length of the UTF-8 sequence at text[i] when it encodes an XML 1.0
+// Char, else 0: a stray or truncated byte, an overlong form, a surrogate,
+// beyond U+10FFFF, or a code point XML 1.0 excludes.
+std::size_t xml_char_length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  std::size_t length = 0;
+  char32_t point = 0;
+  if (lead < 0x80) {
+    length = 1, point = lead;
+  } else if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2, point = lead & 0x1F;
+  } else if ((lead & 0xF0) == 0xE0) {
+    length = 3, point = lead & 0x0F;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4, point = lead & 0x07;
+  } else {
+    return 0;
+  }
+  if (i + length > text.size()) return 0;
+  for (std::size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+    point = (point << 6) | (byte(i + k) & 0x3F);
+  }
+  constexpr char32_t kShortest[] = {0, 0, 0x80, 0x800, 0x10000};  // Below these a form is overlong.
+  if (point < kShortest[length] || point > 0x10FFFF) return 0;
+  const bool xml_char = point == 0x9 || point == 0xA || point == 0xD || (point >= 0x20 && point <= 0xD7FF) ||
+                        (point >= 0xE000 && point <= 0xFFFD) || point >= 0x10000;
+  return xml_char ? length : 0;
+}
+
+std::string attribute(std::string_view text) { return xml_escaped(text, true); }
+
+std::string seconds(double s) { return fmt::format("{:.3f}", s); }
+
+// Counts as a JUnit testsuite states them.
+struct Counts {
+  std::size_t tests = 0, failures = 0, errors = 0, skipped = 0;
+};
+
+Counts count(const CheckRun& run) {
+  Counts c;
+  for (const auto& scene : run.scenes)
+    for (const auto& check : scene.checks) {
+      ++c.tests;
+      if (check.skipped) ++c.skipped;
+      else if (check.errored()) ++c.errors;
+      else if (!check.passed()) ++c.failures;
+    }
+  return c;
+}
+
+// A failed check's <failure> or <error>: the message is its first
+// diagnostic, else its figures; the text, its figures and every diagnostic.
+std::string junit_outcome(const CheckResult& check) {
+  if (check.skipped) return "      <skipped message=\"not run: the build failed\"/>\n";
+  const char* element = check.errored() ? "error" : "failure";
+  std::string message, type, text;
+  if (check.figures) text += describe(*check.figures) + "\n";
+  for (const auto& d : check.diagnostics) text += format(d) + "\n";
+  if (!check.diagnostics.empty()) {
+    message = format(check.diagnostics.front());
+    if (check.diagnostics.size() > 1) message += fmt::format(" (and {} more)", check.diagnostics.size() - 1);
+    type = fmt::format(" type=\"{}\"", code(check.diagnostics.front().id));
+  } else {
+    message = describe(*check.figures);
+  }
+  return fmt::format("      <{0} message=\"{1}\"{2}>{3}</{0}>\n", element, attribute(message), type,
+                     xml_escaped(text, false));
+}
+
+nlohmann::ordered_json figures_json(const Figures& f) {
+  nlohmann::ordered_json out;
+  out[f.tolerance ? "samples" : "pixels"] = f.count;
+  out["max_abs_error"] = f.max_abs_error;
+  out["max_rel_error"] = f.max_rel_error;
+  if (f.tolerance) out["worst_tolerance_ratio"] = f.tolerance->worst_ratio;
+  out["worst_bound_ratio"] = f.worst_bound_ratio;
+  if (f.tolerance) out["out_of_tolerance"] = f.tolerance->outside;
+  out["out_of_bound"] = f.out_of_bound;
+  if (f.tolerance) {
+    out["not_finite"] = f.tolerance->non_finite;
+    out["worst_sample"] = f.tolerance->worst_sample;
+  }
+  return out;
+}
+
+nlohmann::ordered_json check_json(const CheckResult& check) {
+  nlohmann::ordered_json out;
+  out["name"] = check.name;
+  out["status"] = check.skipped ? "skipped" : check.passed() ? "passed" : "failed";
+  out["seconds"] = check.seconds;
+  out["figures"] = check.figures ? figures_json(*check.figures) : nlohmann::ordered_json(nullptr);
+  // The objects --diagnostics-format json prints, parsed back: one formatter.
+  out["diagnostics"] = nlohmann::ordered_json::array();
+  for (const auto& d : check.diagnostics) out["diagnostics"].push_back(nlohmann::ordered_json::parse(format_json(d)));
+  return out;
+}
+
+}  // namespace
+
+std::string describe(const Figures& f) {
+  std::string text = fmt::format("{} {}, max abs error {:.3g}, max rel error {:.3g}, worst at ", f.count,
+                                 f.tolerance ? "samples" : "pixels", f.max_abs_error, f.max_rel_error);
+  if (f.tolerance) text += fmt::format("{:.3g} of tolerance, ", f.tolerance->worst_ratio);
+  text += fmt::format("{:.3g} of bound", f.worst_bound_ratio);
+  if (f.passed()) return text;
+  if (!f.tolerance) return text + fmt::format(" ({} pixels outside)", f.out_of_bound);
+  return text + fmt::format(" ({} out of tolerance, {} out of bound, {} not finite, worst sample {})",
+                            f.tolerance->outside, f.out_of_bound, f.tolerance->non_finite, f.tolerance->worst_sample);
+}
+
+bool CheckResult::errored() const {
+  return std::any_of(diagnostics.begin(), diagnostics.end(),
+                     [](const Diagnostic& d) { return d.kind == DiagnosticKind::Device; });
+}
+
+bool SceneResult::passed() const {
+  return std::all_of(checks.begin(), checks.end(), [](const CheckResult& c) { return c.passed(); });
+}
+
+std::vector<Diagnostic> SceneResult::diagnostics() const {
+  std::vector<Diagnostic> all;
+  for (const auto& check : checks) all.insert(all.end(), check.diagnostics.begin(), check.diagnostics.end());
+  return all;
+}
+
+std::string xml_escaped(std::string_view text, bool in_attribute) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = xml_char_length(text, i);
+    if (length == 0) {
+      out += "\xEF\xBF\xBD";  // U+FFFD, for each byte that is not part of a Char.
+      ++i;
+      continue;
+    }
+    switch (text[i]) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;  // Also keeps "]]>" out of character data.
+      case '&': out += "&amp;"; break;
+      case '"': out += in_attribute ? "&quot;" : "\""; break;
+      case '\'': out += in_attribute ? "&apos;" : "'"; break;
+      case '\r': out += "&#13;"; break;  // A parser turns a literal one into a newline.
+      case '\t': out += in_attribute ? "&#9;" : "\t"; break;
+      case '\n': out += in_attribute ? "&#10;" : "\n"; break;
+      default: out.append(text.substr(i, length));
+    }
+    i += length;
+  }
+  return out;
+}
+
+std::string junit_report(const CheckRun& run) {
+  const Counts c = count(run);
+  const std::string totals =
+      fmt::format("tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"{}\" time=\"{}\" timestamp=\"{}\"", c.tests,
+                  c.failures, c.errors, c.skipped, seconds(run.seconds), attribute(run.started));
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += fmt::format("<testsuites name=\"phongc check\" {}>\n", totals);
+  out += fmt::format("  <testsuite name=\"phongc check\" {}>\n", totals);
+  out += "    <properties>\n";
+  auto property = [&](std::string_view name, std::string_view value) {
+    out += fmt::format("      <property name=\"{}\" value=\"{}\"/>\n", attribute(name), attribute(value));
+  };
+  property("phongc", run.phongc_version);
+  property("device", run.device);
+  property("validation", run.validation ? "true" : "false");
+  for (const auto& [name, value] : run.options.items())
+    property(name, value.is_string() ? value.get<std::string>() : value.dump());
+  out += "    </properties>\n";
+  for (const auto& scene : run.scenes)
+    for (const auto& check : scene.checks) {
+      out += fmt::format("    <testcase classname=\"{}\" name=\"{}\" time=\"{}\"", attribute(scene.path),
+                         attribute(check.name), seconds(check.seconds));
+      out += check.passed() ? "/>\n" : ">\n" + junit_outcome(check) + "    </testcase>\n";
+    }
+  out += "  </testsuite>\n</testsuites>\n";
+  return out;
+}
+
+std::string json_report(const CheckRun& run) {
+  nlohmann::ordered_json out;
+  out["phongc"] = run.phongc_version;
+  out["device"] = run.device;
+  out["validation"] = run.validation;
+  out["options"] = run.options;
+  out["started"] = run.started;
+  out["seconds"] = run.seconds;
+  const auto passed = std::count_if(run.scenes.begin(), run.scenes.end(), [](const SceneResult& s) { return s.passed(); });
+  out["passed"] = passed;
+  out["failed"] = static_cast<std::ptrdiff_t>(run.scenes.size()) - passed;
+  out["scenes"] = nlohmann::ordered_json::array();
+  for (const auto& scene : run.scenes) {
+    nlohmann::ordered_json s;
+    s["path"] = scene.path;
+    s["passed"] = scene.passed();
+    s["checks"] = nlohmann::ordered_json::array();
+    for (const auto& check : scene.checks) s["checks"].push_back(check_json(check));
+    out["scenes"].push_back(std::move(s));
+  }
+  // Paths may hold bytes that are not UTF-8: replaced, as format_json does.
+  // Numbers are the shortest text that reads back as the same double; an
+  // infinite ratio (an error where the bound allows none) is null.
+  return out.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
+
+}  // namespace phongc::cli

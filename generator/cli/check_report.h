@@ -1,0 +1,92 @@
+#pragma once
+// What `phongc check` found, scene by scene and check by check, and the two
+// reports CI tools read: a JUnit XML file (--junit) and a JSON document
+// (--report-json). Plain data: check_command.cpp fills it from the stages'
+// results, so the writers are tested without a device.
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/diagnostic.h"
+
+namespace phongc::cli {
+
+// The checks of each scene, in the order they run.
+inline constexpr std::string_view kBuildCheck = "build";  // Load, analyse, build and link the shaders.
+inline constexpr std::string_view kProbeCheck = "probe";  // The compute probe against the reference.
+inline constexpr std::string_view kSphereCheck = "render-sphere";
+inline constexpr std::string_view kFloorCheck = "render-floor";
+
+// What a check that ran to its end measured, over samples (the probe) or
+// covered pixels (a render).
+struct Figures {
+  std::size_t count = 0;
+  double max_abs_error = 0;
+  double max_rel_error = 0;      // Over channels whose reference is not 0.
+  double worst_bound_ratio = 0;  // The largest error / bound.
+  std::size_t out_of_bound = 0;
+  // The probe's stated tolerance (README "Tolerances"); a render is judged
+  // by its bound alone, a non-finite pixel being outside it.
+  struct AgainstTolerance {
+    double worst_ratio = 0;
+    std::size_t outside = 0;  // Samples out of tolerance or not finite.
+    std::size_t non_finite = 0;
+    std::size_t worst_sample = 0;
+  };
+  std::optional<AgainstTolerance> tolerance;
+
+  bool passed() const { return out_of_bound == 0 && (!tolerance || tolerance->outside == 0); }
+};
+
+// `640 samples, max abs error 1.2e-07, ..., 0.31 of bound`, with the counts
+// that failed when it did not pass: the figures of `check`'s line and of a
+// JUnit failure.
+std::string describe(const Figures& figures);
+
+struct CheckResult {
+  std::string name;  // One of the k...Check above.
+  double seconds = 0;
+  std::optional<Figures> figures;       // Absent when it did not run to its end.
+  std::vector<Diagnostic> diagnostics;  // Why it did not.
+  bool skipped = false;                 // Not run: the build it needs failed.
+
+  bool passed() const { return !skipped && diagnostics.empty() && (!figures || figures->passed()); }
+  // The device could not run it (a Device diagnostic): a JUnit <error>, not
+  // a verdict on the scene or its shaders.
+  bool errored() const;
+};
+
+struct SceneResult {
+  std::string path;
+  std::vector<CheckResult> checks;
+
+  // A skipped check follows a failed build, so a scene with one has failed.
+  bool passed() const;
+  std::vector<Diagnostic> diagnostics() const;  // Every check's, in order.
+};
+
+struct CheckRun {
+  std::string phongc_version;
+  std::string device;
+  bool validation = false;       // Under the Khronos validation layer.
+  nlohmann::ordered_json options;  // An object: the command line's settings, by name.
+  std::string started;           // Local time, ISO 8601 without a zone (JUnit's timestamp).
+  double seconds = 0;            // From the first scene to the last.
+  std::vector<SceneResult> scenes;
+};
+
+std::string junit_report(const CheckRun& run);
+std::string json_report(const CheckRun& run);
+
+// `text` as XML 1.0 character data (`in_attribute`: an attribute value):
+// markup characters as entities, and every byte sequence that is not UTF-8
+// or not an XML 1.0 character (most C0 controls, U+FFFE, U+FFFF) as U+FFFD.
+// An attribute's quotes become entities too, and its tabs and line ends
+// character references, which attribute-value normalisation keeps.
+std::string xml_escaped(std::string_view text, bool in_attribute);
+
+}  // namespace phongc::cli

@@ -1,0 +1,159 @@
+// phongc::Compiler: the same bytes as the pipeline's own build, diagnostics
+// as the CLI prints them, and the same bytes again from concurrent builds.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <phongc/phongc.hpp>
+
+#include <barrier>
+#include <filesystem>
+#include <thread>
+
+#include "example.h"
+#include "load/load.h"
+#include "load/read_file.h"
+#include "pipeline/pipeline.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using phongc::api_test::example;
+using phongc::CompileOptions;
+using phongc::CompileResult;
+using phongc::Compiler;
+using phongc::SceneSource;
+
+std::string text_of(const std::string& path) { return phongc::load::read_file(path, 1 << 20).value(); }
+
+TEST(Compiler, BuildsWhatThePipelineBuilds) {
+  const CompileResult r = Compiler().build(SceneSource::file(example("studio")));
+  ASSERT_TRUE(r.ok()) << r.diagnostics_text();
+  EXPECT_EQ(r.exit_status(), 0);
+  auto scene = phongc::load_scene_file(example("studio"));
+  auto plan = phongc::analyse(*scene);
+  auto shader = phongc::build_shader(*plan, phongc::ShaderStage::Fragment, {});
+  ASSERT_TRUE(shader.ok());
+  EXPECT_EQ(r.spirv, shader->spirv);
+  EXPECT_EQ(r.glsl, shader->glsl);
+  EXPECT_EQ(nlohmann::json::parse(r.reflection)["stage"], "frag");
+  EXPECT_NE(r.values_header.find("namespace phongc_studio"), std::string::npos) << r.values_header;
+}
+
+TEST(Compiler, TextBuildsAsItsFileDoes) {
+  Compiler compiler;
+  const CompileResult file = compiler.build(SceneSource::file(example("runtime_studio")));
+  const CompileResult text =
+      compiler.build(SceneSource::text(text_of(example("runtime_studio")), "runtime_studio.json"));
+  ASSERT_TRUE(file.ok() && text.ok()) << file.diagnostics_text() << text.diagnostics_text();
+  EXPECT_EQ(file.spirv, text.spirv);
+  EXPECT_EQ(file.values_header, text.values_header);
+}
+
+TEST(Compiler, EveryOptionReachesTheBuild) {
+  Compiler compiler;
+  const CompileResult base = compiler.build(SceneSource::file(example("studio")));
+  auto differs = [&](CompileOptions o) {
+    const CompileResult r = compiler.build(SceneSource::file(example("studio")), o);
+    EXPECT_TRUE(r.ok()) << r.diagnostics_text();
+    return r.spirv != base.spirv;
+  };
+  std::vector<CompileOptions> changed(7);
+  changed[0].stage = phongc::Stage::Vertex;
+  changed[1].stage = phongc::Stage::Compute;
+  changed[2].precision = CompileOptions::Precision::Fp16;
+  changed[3].optimisation = CompileOptions::Optimisation::None;
+  changed[4].target_env = CompileOptions::TargetEnv::Vulkan1_3;
+  changed[5].sum = CompileOptions::Sum::Compensated;
+  changed[6].uber = true;
+  for (std::size_t i = 0; i < changed.size(); ++i) EXPECT_TRUE(differs(changed[i])) << i;
+}
+
+TEST(Compiler, BadInputComesBackAsDiagnostics) {
+  const std::string scene = "{\n  \"camera\": [0, 0, 1],\n  \"material\": {\"diffuse\": -1}\n}\n";
+  const CompileResult r = Compiler().build(SceneSource::text(scene, "bad.json"));
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(r.spirv.empty());
+  EXPECT_EQ(r.exit_status(), 2);
+  ASSERT_EQ(r.diagnostics.size(), 1u) << r.diagnostics_text();
+  const phongc::DiagnosticMessage& d = r.diagnostics[0];
+  EXPECT_EQ(d.file, "bad.json");
+  EXPECT_EQ(d.line, 3);
+  EXPECT_EQ(d.column, 27);
+  EXPECT_EQ(d.pointer, "/material/diffuse");
+  EXPECT_EQ(d.id, 1104);
+  EXPECT_EQ(d.code, "P1104");
+  EXPECT_EQ(d.kind, phongc::DiagnosticMessage::Kind::Input);
+  EXPECT_EQ(d.name, "Negative");
+  EXPECT_EQ(d.message, "-1 is negative; allowed: a number >= 0");
+  EXPECT_EQ(d.text, "bad.json:3:27: error P1104: /material/diffuse: -1 is negative; allowed: a number >= 0");
+  EXPECT_EQ(r.diagnostics_text(), d.text + "\n");
+}
+
+TEST(Compiler, UnreadableTextAndOptionsAreDiagnosedToo) {
+  Compiler compiler;
+  const CompileResult missing = compiler.build(SceneSource::file("/nonexistent/scene.json"));
+  ASSERT_EQ(missing.diagnostics.size(), 1u);
+  EXPECT_EQ(missing.diagnostics[0].code, "P1001");
+  const CompileResult json = compiler.build(SceneSource::text("{", "broken.json"));
+  ASSERT_FALSE(json.ok());
+  EXPECT_EQ(json.diagnostics[0].code, "P1003");
+  CompileOptions uber;
+  uber.uber = true;
+  uber.uber_point = 100000;  // The CLI's range check stops this; the library says why too.
+  const CompileResult limit = compiler.build(SceneSource::file(example("studio")), uber);
+  ASSERT_EQ(limit.diagnostics.size(), 1u);
+  EXPECT_EQ(limit.diagnostics[0].text, "error P1315: uber_point is 100000; allowed: at most 256 lights");
+  EXPECT_EQ(limit.exit_status(), 2);
+}
+
+TEST(Compiler, ConcurrentBuildsGiveTheBytesOfALoneBuild) {
+  Compiler compiler;
+  const std::vector<std::string> scenes = {"studio", "textured", "lantern_row", "runtime_studio"};
+  std::vector<CompileResult> alone;
+  for (const auto& s : scenes) alone.push_back(Compiler().build(SceneSource::file(example(s))));
+  std::vector<std::vector<CompileResult>> threaded(2);
+  std::barrier start(2);
+  auto work = [&](std::size_t t) {
+    start.arrive_and_wait();  // Both threads inside glslang at once.
+    for (int round = 0; round < 3; ++round)
+      for (const auto& s : scenes) threaded[t].push_back(compiler.build(SceneSource::file(example(s))));
+  };
+  std::jthread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  for (const auto& results : threaded)
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      ASSERT_TRUE(results[i].ok()) << results[i].diagnostics_text();
+      EXPECT_EQ(results[i].spirv, alone[i % scenes.size()].spirv) << scenes[i % scenes.size()];
+      EXPECT_EQ(results[i].glsl, alone[i % scenes.size()].glsl);
+    }
+}
+
+TEST(Compiler, BuildManyKeepsTheRequestsOrder) {
+  Compiler compiler;
+  std::vector<phongc::BuildRequest> requests;
+  for (const auto& s : {"studio", "textured", "sun_diffuse"})
+    for (auto stage : {phongc::Stage::Fragment, phongc::Stage::Vertex}) {
+      CompileOptions o;
+      o.stage = stage;
+      requests.push_back({SceneSource::file(example(s)), o});
+    }
+  requests.push_back({SceneSource::text("{", "broken.json"), {}});
+  for (unsigned threads : {1u, 2u, 0u}) {
+    const auto results = compiler.build_many(requests, threads);
+    ASSERT_EQ(results.size(), requests.size());
+    for (std::size_t i = 0; i + 1 < requests.size(); ++i)
+      EXPECT_EQ(results[i].spirv, compiler.build(requests[i].scene, requests[i].options).spirv) << i;
+    EXPECT_EQ(results.back().diagnostics.at(0).code, "P1003");
+  }
+}
+
+TEST(Compiler, VersionNamesTheToolsItWasBuiltWith) {
+  const std::string v = phongc::version();
+  EXPECT_EQ(v.rfind("phongc ", 0), 0u) << v;
+  EXPECT_NE(v.find("\nglslang 1"), std::string::npos) << v;
+  EXPECT_NE(v.find("\nSPIRV-Tools "), std::string::npos) << v;
+  EXPECT_NE(v.find("\nVulkan headers 1."), std::string::npos) << v;
+  EXPECT_NE(v.back(), '\n');
+}
+
+}  // namespace

@@ -1,0 +1,169 @@
+# cmake -DSTEP=<step> ... -P consumer_test.cmake: the steps of tests/consumer.
+#   install   BINARY_DIR PREFIX: installs the build tree into a fresh PREFIX.
+#   consumer  SOURCE_DIR WORK MAKE_PROGRAM CXX [PREFIX] [BUILD]: configures
+#             tests/consumer/project in WORK against the package in PREFIX or,
+#             without PREFIX, with phongc's source tree as its subdirectory, and
+#             checks the build graph; with BUILD, builds it and checks what Ninja
+#             reruns when nothing, one scene or phongc changes.
+#   example   SOURCE_DIR WORK MAKE_PROGRAM CXX PREFIX: builds examples/api
+#             (phongc::library) against PREFIX and runs it.
+cmake_minimum_required(VERSION 3.25)
+
+# Runs a command; stops with its output when it fails.
+function(run out_var)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  if(NOT status EQUAL 0)
+    list(JOIN ARGN " " command)
+    message(FATAL_ERROR "failed (${status}): ${command}\n${output}")
+  endif()
+  set(${out_var} "${output}" PARENT_SCOPE)
+endfunction()
+
+# run(), saying how long it took.
+function(run_timed what out_var)
+  string(TIMESTAMP start "%s")
+  run(output ${ARGN})
+  string(TIMESTAMP end "%s")
+  math(EXPR seconds "${end} - ${start}")
+  message(STATUS "${what} in ${seconds} s")
+  set(${out_var} "${output}" PARENT_SCOPE)
+endfunction()
+
+# Configures the project in `source` into WORK/build with Ninja.
+function(configure source)
+  run_timed(configured output ${CMAKE_COMMAND} -S ${source} -B ${WORK}/build -G Ninja
+            -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM} -DCMAKE_CXX_COMPILER=${CXX} ${ARGN})
+endfunction()
+
+# Builds WORK/build; `ran` is the descriptions of the steps Ninja ran.
+function(build)
+  run_timed(built output ${MAKE_PROGRAM} -C ${WORK}/build)
+  string(REGEX MATCHALL "\\[[0-9]+/[0-9]+\\] [^\n]*" steps "${output}")
+  list(TRANSFORM steps REPLACE "^\\[[0-9]+/[0-9]+\\] " "")
+  message(STATUS "  ran: ${steps}")
+  set(ran "${steps}" PARENT_SCOPE)
+endfunction()
+
+# Fails unless every step that ran matches one of the regular expressions
+# given, and each of them matches a step.
+function(expect_ran what)
+  set(unexpected ${ran})
+  foreach(pattern IN LISTS ARGN)
+    list(FILTER unexpected EXCLUDE REGEX "${pattern}")
+    set(matched ${ran})
+    list(FILTER matched INCLUDE REGEX "${pattern}")
+    if(NOT matched)
+      message(FATAL_ERROR "${what}: nothing matching '${pattern}' ran; ran: ${ran}")
+    endif()
+  endforeach()
+  if(unexpected)
+    message(FATAL_ERROR "${what}: unexpected steps ran: ${unexpected}")
+  endif()
+endfunction()
+
+function(expect_no_work what)
+  run(output ${MAKE_PROGRAM} -C ${WORK}/build -n -d explain)
+  if(NOT output MATCHES "ninja: no work to do" OR output MATCHES "ninja explain:")
+    message(FATAL_ERROR "${what}: the next build is not a no-op:\n${output}")
+  endif()
+endfunction()
+
+if(STEP STREQUAL "install")
+  file(REMOVE_RECURSE ${PREFIX})
+  run(output ${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${PREFIX})
+  foreach(file bin/phongc include/phongc/phongc.hpp share/phongc/schemas/scene.schema.json
+               lib/cmake/phongc/phongcConfig.cmake lib/cmake/phongc/phongcConfigVersion.cmake)
+    if(NOT EXISTS ${PREFIX}/${file})
+      message(FATAL_ERROR "the install has no ${file}:\n${output}")
+    endif()
+  endforeach()
+  # The stage libraries' headers stay private.
+  file(GLOB_RECURSE headers RELATIVE ${PREFIX}/include ${PREFIX}/include/*)
+  if(NOT headers STREQUAL "phongc/phongc.hpp")
+    message(FATAL_ERROR "installed headers other than phongc/phongc.hpp: ${headers}")
+  endif()
+
+elseif(STEP STREQUAL "consumer")
+  file(REMOVE_RECURSE ${WORK})
+  # A copy of the project and its scenes, which the checks touch and edit.
+  file(COPY ${SOURCE_DIR}/tests/consumer/project/ DESTINATION ${WORK}/src)
+  file(COPY ${SOURCE_DIR}/examples/studio.json ${SOURCE_DIR}/examples/runtime_studio.json
+       DESTINATION ${WORK}/src/scenes)
+  if(PREFIX)
+    configure(${WORK}/src -DCMAKE_PREFIX_PATH=${PREFIX})
+  else()
+    # No build type: phongc as a subproject must keep the parent's (none),
+    # and leave out its tests and benchmarks.
+    configure(${WORK}/src -DPHONGC_SOURCE_DIR=${SOURCE_DIR})
+    file(STRINGS ${WORK}/build/CMakeCache.txt build_type REGEX "^CMAKE_BUILD_TYPE:")
+    if(NOT build_type STREQUAL "CMAKE_BUILD_TYPE:STRING=")
+      message(FATAL_ERROR "add_subdirectory(phongc) changed the parent's cache: ${build_type}")
+    endif()
+    file(STRINGS ${WORK}/build/CMakeCache.txt testing REGEX "^BUILD_TESTING:")
+    if(testing OR EXISTS ${WORK}/build/phongc-build/tests OR EXISTS ${WORK}/build/phongc-build/bench)
+      message(FATAL_ERROR "add_subdirectory(phongc) enabled its tests or benchmarks")
+    endif()
+  endif()
+  # The graph: each scene's command runs this phongc (DEPENDS phongc::phongc),
+  # and consumer's compile waits for both commands (linking `shaders`).
+  file(READ ${WORK}/build/phongc_path.txt phongc)
+  file(RELATIVE_PATH relative ${WORK}/build ${phongc})
+  if(relative MATCHES "^\\.\\./")
+    set(relative ${phongc})  # Ninja names a file by its path relative to the build tree, when inside it.
+  endif()
+  run(query ${MAKE_PROGRAM} -C ${WORK}/build -t query phongc/studio.frag.spv)
+  run(inputs ${MAKE_PROGRAM} -C ${WORK}/build -t inputs CMakeFiles/consumer.dir/main.cpp.o)
+  foreach(needed ${relative} ${WORK}/src/scenes/studio.json)
+    string(FIND "${query}" "    ${needed}\n" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "studio's command does not depend on ${needed}:\n${query}")
+    endif()
+  endforeach()
+  foreach(scene studio runtime_studio)
+    string(FIND "\n${inputs}" "\n${WORK}/src/scenes/${scene}.json\n" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "main.cpp compiles without waiting for ${scene}'s command:\n${inputs}")
+    endif()
+  endforeach()
+  if(NOT BUILD)
+    return()
+  endif()
+
+  build()
+  run(output ${WORK}/build/consumer)
+  expect_no_work("a second build")
+
+  file(TOUCH ${WORK}/src/scenes/studio.json)
+  build()
+  # Same bytes: phongc leaves the files as they were, so nothing recompiles.
+  expect_ran("studio.json touched" "^phongc: studio ")
+  expect_no_work("after touching studio.json")
+
+  file(TOUCH ${phongc})
+  build()
+  expect_ran("phongc touched" "^phongc: studio " "^phongc: runtime_studio ")
+  expect_no_work("after touching phongc")
+
+  file(READ ${WORK}/src/scenes/studio.json text)
+  string(REPLACE "\"shininess\": 32" "\"shininess\": 16" edited "${text}")
+  if(edited STREQUAL text)
+    message(FATAL_ERROR "studio.json has no shininess 32 to edit")
+  endif()
+  file(WRITE ${WORK}/src/scenes/studio.json "${edited}")
+  build()
+  # A new studio.frag.spv.h: main.cpp, which includes it, recompiles.
+  expect_ran("studio.json edited" "^phongc: studio " "main\\.cpp\\.o$" "^Linking CXX executable consumer$")
+  run(output ${WORK}/build/consumer)
+  expect_no_work("after editing studio.json")
+
+elseif(STEP STREQUAL "example")
+  file(REMOVE_RECURSE ${WORK})
+  configure(${SOURCE_DIR}/examples/api -DCMAKE_PREFIX_PATH=${PREFIX})
+  build()
+  run(output ${WORK}/build/phongc_api_example)
+  if(NOT output MATCHES "studio\\.json: [0-9]+ bytes of SPIR-V")
+    message(FATAL_ERROR "phongc_api_example built no shader:\n${output}")
+  endif()
+else()
+  message(FATAL_ERROR "unknown STEP '${STEP}'")
+endif()

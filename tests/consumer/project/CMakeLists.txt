@@ -1,0 +1,28 @@
+# A project using phongc as the README shows (tests/consumer drives it):
+# with PHONGC_SOURCE_DIR, phongc's source tree as a subproject; without, the
+# installed package found through CMAKE_PREFIX_PATH.
+cmake_minimum_required(VERSION 3.25)
+project(phongc_consumer LANGUAGES CXX)
+
+if(PHONGC_SOURCE_DIR)
+  add_subdirectory(${PHONGC_SOURCE_DIR} phongc-build EXCLUDE_FROM_ALL)
+else()
+  find_package(phongc 0.1 REQUIRED)
+  if(NOT EXISTS ${phongc_SCHEMA_DIR}/scene.schema.json)
+    message(FATAL_ERROR "phongc_SCHEMA_DIR (${phongc_SCHEMA_DIR}) has no scene.schema.json")
+  endif()
+endif()
+
+# OPTIONS reach phongc: main.cpp checks the modules are SPIR-V 1.5 (Vulkan 1.1's default is 1.3).
+set(options --target-env vulkan1.2)
+phongc_add_shaders(shaders SCENES scenes/studio.json STAGES frag vert HEADERS EMBED OPTIONS ${options})
+# A relative OUTPUT_DIRECTORY is under this binary directory.
+phongc_add_shaders(runtime_shaders SCENES scenes/runtime_studio.json STAGES vert frag OUTPUT_DIRECTORY runtime
+                   HEADERS EMBED OPTIONS ${options})
+add_executable(consumer main.cpp)
+target_compile_features(consumer PRIVATE cxx_std_17)
+target_link_libraries(consumer PRIVATE shaders runtime_shaders)
+target_compile_definitions(consumer PRIVATE SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/phongc"
+                                            RUNTIME_DIR="${CMAKE_CURRENT_BINARY_DIR}/runtime")
+# The driver touches the phongc that the shader commands run.
+file(GENERATE OUTPUT phongc_path.txt CONTENT "$<TARGET_FILE:phongc::phongc>")

@@ -1,0 +1,37 @@
+// Compiled against what phongc_add_shaders generated: the values headers are
+// checked at compile time; at run time each embedded module must be the
+// bytes of the .spv file beside it, built with the OPTIONS given.
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "runtime_studio.frag.spv.h"
+#include "runtime_studio.values.h"
+#include "runtime_studio.vert.spv.h"
+#include "studio.frag.spv.h"
+#include "studio.values.h"
+#include "studio.vert.spv.h"
+
+static_assert(!phongc_studio::kHasValues, "studio's values are constants");
+static_assert(phongc_runtime_studio::kHasValues, "runtime_studio's values are a uniform block");
+static_assert(sizeof(phongc_runtime_studio::PhongcValues) % 16 == 0, "std140 blocks are whole vec4s");
+
+template <std::size_t N>
+bool same_as_file(const std::uint32_t (&words)[N], const char* name) {
+  std::ifstream in(name, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const bool same = words[0] == 0x07230203u && file == std::string(reinterpret_cast<const char*>(words), sizeof words);
+  if (!same) std::fprintf(stderr, "%s: the embedded module is not the file\n", name);
+  const bool spirv_1_5 = N > 1 && words[1] == 0x00010500u;  // --target-env vulkan1.2
+  if (!spirv_1_5) std::fprintf(stderr, "%s: not SPIR-V 1.5: OPTIONS did not reach phongc\n", name);
+  return same && spirv_1_5;
+}
+
+int main() {
+  const bool ok = same_as_file(studio_frag_spv, SHADER_DIR "/studio.frag.spv") &
+                  same_as_file(studio_vert_spv, SHADER_DIR "/studio.vert.spv") &
+                  same_as_file(runtime_studio_frag_spv, RUNTIME_DIR "/runtime_studio.frag.spv") &
+                  same_as_file(runtime_studio_vert_spv, RUNTIME_DIR "/runtime_studio.vert.spv");
+  return ok ? 0 : 1;
+}

@@ -1,0 +1,170 @@
+// check's reports from results made by hand: the failures a real run cannot
+// be made to produce from the command line (a probe outside its bound, a
+// render with pixels outside, a device error), and escaping of what no file
+// name carries. The XML is also read by Python's parser, independent of the
+// writer; check_report_test.py runs the command end to end.
+#include "cli/check_report.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+namespace {
+
+using namespace phongc;
+using namespace phongc::cli;
+
+const std::string kReplacement = "\xEF\xBF\xBD";  // U+FFFD in UTF-8.
+
+std::string replacements(std::size_t n) {
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) out += kReplacement;
+  return out;
+}
+
+Figures probe_figures(std::size_t out_of_bound) {
+  return Figures{640, 1.5e-7, 2.5e-7, out_of_bound == 0 ? 0.25 : 3.0, out_of_bound,
+                 Figures::AgainstTolerance{0.0125, 0, 0, 17}};
+}
+
+Figures render_figures(std::size_t outside) { return Figures{2000, 1e-7, 3e-7, outside == 0 ? 0.5 : 2.0, outside, {}}; }
+
+CheckResult ran(std::string_view name, Figures figures) { return CheckResult{std::string(name), 0.25, figures, {}, false}; }
+
+// Four scenes: one passes, one's probe and sphere are outside their bounds,
+// one fails to load (its other checks skipped), one's probe meets a device
+// error.
+CheckRun sample_run() {
+  CheckRun run;
+  run.phongc_version = "1.0";
+  run.device = "llvmpipe <&>";
+  run.options = {{"precision", nullptr}, {"uber", false}, {"target_env", "vulkan1.1"}};
+  run.started = "2024-01-02T03:04:05";
+  run.seconds = 4.5;
+  run.scenes.push_back({"good.json",
+                        {CheckResult{"build", 0.25, {}, {}, false}, ran(kProbeCheck, probe_figures(0)), ran(kSphereCheck, render_figures(0)),
+                         ran(kFloorCheck, render_figures(0))}});
+  run.scenes.push_back({"outside.json",
+                        {CheckResult{"build", 0.125, {}, {}, false}, ran(kProbeCheck, probe_figures(3)),
+                         ran(kSphereCheck, render_figures(5)), ran(kFloorCheck, render_figures(0))}});
+  Diagnostic refused = make<diag::MissingKey>("material").in("bad<\x01>.json").at({1, 1}).about("");
+  run.scenes.push_back({"bad<\x01>.json",
+                        {CheckResult{"build", 0.001, {}, {refused}, false}, CheckResult{"probe", 0, {}, {}, true},
+                         CheckResult{"render-sphere", 0, {}, {}, true}, CheckResult{"render-floor", 0, {}, {}, true}}});
+  Diagnostic lost = make<diag::NoDevice>("device lost");
+  run.scenes.push_back({"lost.json", {CheckResult{"build", 0.1, {}, {}, false}, CheckResult{"probe", 0.2, {}, {lost}, false}}});
+  return run;
+}
+
+// Python's XML parser accepts `xml` (well-formed, valid UTF-8, XML 1.0 characters only).
+bool python_parses(const std::string& xml) {
+  const auto path = std::filesystem::temp_directory_path() / ("phongc_junit_" + std::to_string(::getpid()) + ".xml");
+  std::ofstream(path, std::ios::binary) << xml;
+  const int status =
+      std::system(("python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' " + path.string())
+                      .c_str());
+  std::filesystem::remove(path);
+  return status == 0;
+}
+
+TEST(XmlEscaped, EntitiesForMarkupAndReferencesForLineEndsInAttributes) {
+  EXPECT_EQ(xml_escaped("a<b>&\"c'", true), "a&lt;b&gt;&amp;&quot;c&apos;");
+  EXPECT_EQ(xml_escaped("a<b>&\"c'", false), "a&lt;b&gt;&amp;\"c'");
+  EXPECT_EQ(xml_escaped("]]>", false), "]]&gt;");
+  EXPECT_EQ(xml_escaped("1\t2\n3\r", true), "1&#9;2&#10;3&#13;");
+  EXPECT_EQ(xml_escaped("1\t2\n3\r", false), "1\t2\n3&#13;");
+}
+
+TEST(XmlEscaped, KeepsUtf8AndReplacesWhatIsNotAnXmlCharacter) {
+  EXPECT_EQ(xml_escaped("sc\xC3\xA8ne \xE2\x80\xA6 \xF0\x9F\x92\xA1", false), "sc\xC3\xA8ne \xE2\x80\xA6 \xF0\x9F\x92\xA1");
+  EXPECT_EQ(xml_escaped("a\x01" "b\x1F" "c\x7F", false), "a" + kReplacement + "b" + kReplacement + "c\x7F");
+  EXPECT_EQ(xml_escaped(std::string("a\0b", 3), false), "a" + kReplacement + "b");
+  EXPECT_EQ(xml_escaped("\xFF", false), kReplacement);                          // Never in UTF-8.
+  // One U+FFFD per byte of a sequence that is not a character.
+  EXPECT_EQ(xml_escaped("\xC0\xAF", false), replacements(2));          // Overlong '/'.
+  EXPECT_EQ(xml_escaped("\xED\xA0\x80", false), replacements(3));      // A surrogate.
+  EXPECT_EQ(xml_escaped("\xEF\xBF\xBE", false), replacements(3));      // U+FFFE.
+  EXPECT_EQ(xml_escaped("\xF4\x90\x80\x80", false), replacements(4));  // Beyond U+10FFFF.
+  EXPECT_EQ(xml_escaped("ab\xE2\x80", false), "ab" + replacements(2));  // Cut short.
+}
+
+TEST(Describe, StatesTheCountsThatFailed) {
+  EXPECT_EQ(describe(probe_figures(0)),
+            "640 samples, max abs error 1.5e-07, max rel error 2.5e-07, worst at 0.0125 of tolerance, 0.25 of bound");
+  EXPECT_EQ(describe(probe_figures(3)),
+            "640 samples, max abs error 1.5e-07, max rel error 2.5e-07, worst at 0.0125 of tolerance, 3 of bound "
+            "(0 out of tolerance, 3 out of bound, 0 not finite, worst sample 17)");
+  EXPECT_EQ(describe(render_figures(5)),
+            "2000 pixels, max abs error 1e-07, max rel error 3e-07, worst at 2 of bound (5 pixels outside)");
+}
+
+TEST(JunitReport, CountsEveryCaseAndStatesEachFailure) {
+  const std::string xml = junit_report(sample_run());
+  EXPECT_TRUE(python_parses(xml)) << xml;
+  const std::string totals = "tests=\"14\" failures=\"3\" errors=\"1\" skipped=\"3\" time=\"4.500\" "
+                             "timestamp=\"2024-01-02T03:04:05\"";
+  EXPECT_NE(xml.find("<testsuites name=\"phongc check\" " + totals + ">"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<testsuite name=\"phongc check\" " + totals + ">"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<property name=\"device\" value=\"llvmpipe &lt;&amp;&gt;\"/>"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<property name=\"precision\" value=\"null\"/>"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<testcase classname=\"good.json\" name=\"render-floor\" time=\"0.250\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("<testcase classname=\"outside.json\" name=\"probe\" time=\"0.250\">\n      <failure message=\"" +
+                     describe(probe_figures(3)) + "\">"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<failure message=\"" + describe(render_figures(5)) + "\">"), std::string::npos) << xml;
+  // The diagnostic, formatted as on stderr, its control character replaced.
+  EXPECT_NE(xml.find("<testcase classname=\"bad&lt;" + kReplacement + "&gt;.json\" name=\"build\" time=\"0.001\">\n" +
+                     "      <failure message=\"bad&lt;" + kReplacement + "&gt;.json:1:1: error P1103: (root): "),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("type=\"P1103\""), std::string::npos);
+  EXPECT_NE(xml.find("name=\"render-floor\" time=\"0.000\">\n      <skipped message=\"not run: the build failed\"/>"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<error message=\"error P3002: device lost\" type=\"P3002\">"), std::string::npos) << xml;
+}
+
+TEST(JsonReport, GivesEveryCheckItsFiguresAndDiagnostics) {
+  CheckRun run = sample_run();
+  run.scenes[1].checks[1].figures->worst_bound_ratio = std::numeric_limits<double>::infinity();
+  run.scenes[0].path = "g\xFFood.json";
+  const auto json = nlohmann::json::parse(json_report(run));
+  EXPECT_EQ(json["device"], "llvmpipe <&>");
+  EXPECT_EQ(json["options"]["target_env"], "vulkan1.1");
+  EXPECT_TRUE(json["options"]["precision"].is_null());
+  EXPECT_EQ(json["passed"], 1);
+  EXPECT_EQ(json["failed"], 3);
+  ASSERT_EQ(json["scenes"].size(), 4u);
+  const auto& good = json["scenes"][0];
+  EXPECT_EQ(good["path"], "g" + kReplacement + "ood.json");
+  EXPECT_TRUE(good["passed"].get<bool>());
+  EXPECT_TRUE(good["checks"][0]["figures"].is_null());
+  const auto& probe = good["checks"][1];
+  EXPECT_EQ(probe["name"], "probe");
+  EXPECT_EQ(probe["status"], "passed");
+  EXPECT_EQ(probe["figures"]["samples"], 640);
+  EXPECT_EQ(probe["figures"]["max_abs_error"].get<double>(), 1.5e-7);  // Exactly: shortest round-trip text.
+  EXPECT_EQ(probe["figures"]["worst_tolerance_ratio"].get<double>(), 0.0125);
+  EXPECT_EQ(probe["figures"]["not_finite"], 0);
+  EXPECT_EQ(probe["figures"]["worst_sample"], 17);
+  EXPECT_EQ(good["checks"][2]["figures"]["pixels"], 2000);
+  EXPECT_FALSE(good["checks"][2]["figures"].contains("out_of_tolerance"));
+  const auto& outside = json["scenes"][1]["checks"][1];
+  EXPECT_EQ(outside["status"], "failed");
+  EXPECT_EQ(outside["figures"]["out_of_bound"], 3);
+  EXPECT_TRUE(outside["figures"]["worst_bound_ratio"].is_null());  // JSON has no infinity.
+  const auto& bad = json["scenes"][2];
+  EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["id"], "P1103");
+  EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["kind"], "input");
+  EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["pointer"], "");
+  EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["file"], "bad<\x01>.json");
+  EXPECT_EQ(bad["checks"][3]["status"], "skipped");
+  EXPECT_EQ(json["scenes"][3]["checks"][1]["diagnostics"][0]["kind"], "device");
+}
+
+}  // namespace

@@ -1,1 +1,0 @@
-phongc_test(test_report SOURCES plot_test.cpp LIBS phongc_report)
