@@ -55,6 +55,10 @@ if(PROJECT_IS_TOP_LEVEL)
     add_subdirectory(tests)
   endif()
 
-  # Benchmarks: programs that print measurements (not tests).
-  add_subdirectory(bench)
+  # Benchmarks: programs that print measurements (not tests). The sanitizer
+  # build (scripts/sanitize.sh) leaves them out: they are not run there.
+  option(PHONGC_BENCHMARKS "Build the benchmark programs under bench/" ON)
+  if(PHONGC_BENCHMARKS)
+    add_subdirectory(bench)
+  endif()
 endif()
