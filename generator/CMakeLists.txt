@@ -1,10 +1,13 @@
 # One static library per stage (an INTERFACE library for a stage without
 # SOURCES). Each links only the stages whose output it consumes, so the
 # one-way data flow Scene -> Plan -> GLSL -> SPIR-V -> results is enforced by
-# the linker, not by convention. phongc::<name> is the stage's name both in
-# this tree (an ALIAS, for add_subdirectory(phongc)) and in the installed
-# package (its EXPORT_NAME). Stage headers are not installed: their include
-# directory is the source tree's alone.
+# the build, not by convention: a stage's headers live in <stage>/include/<stage>/
+# and that folder is the only include directory it exports, so a stage sees
+# the headers of exactly the stages it links (header-only ones included).
+# phongc::<name> is the stage's name both in this tree (an ALIAS, for
+# add_subdirectory(phongc)) and in the installed package (its EXPORT_NAME).
+# Stage headers are not installed: their include directory is the source
+# tree's alone.
 function(phongc_stage name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   if(ARG_SOURCES)
@@ -16,7 +19,7 @@ function(phongc_stage name)
   endif()
   add_library(phongc::${name} ALIAS phongc_${name})
   set_target_properties(phongc_${name} PROPERTIES EXPORT_NAME ${name})
-  target_include_directories(phongc_${name} ${scope} $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+  target_include_directories(phongc_${name} ${scope} $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
   target_link_libraries(phongc_${name} ${scope} ${ARG_DEPENDS})
 endfunction()
 

@@ -7,6 +7,10 @@ add_library(phongc_library STATIC compiler.cpp options.cpp canonical.cpp cache.c
 add_library(phongc::library ALIAS phongc_library)
 target_include_directories(phongc_library
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${XXHASH_INCLUDE_DIR})
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal ${XXHASH_INCLUDE_DIR})
+# bridge/api/options.h maps the public options onto the stages' types; the
+# CLI in this tree shares it (one meaning per option). It names stage headers,
+# so it is neither installed nor seen by a consumer of the package.
+target_include_directories(phongc_library PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/bridge>)
 target_link_libraries(phongc_library PRIVATE phongc_load phongc_pipeline fmt::fmt)
 target_compile_definitions(phongc_library PRIVATE PHONGC_VERSION="${PROJECT_VERSION}")
