@@ -2,9 +2,10 @@
 // what it buys. For every scene x tier (fp16, fp32, fp64) x variant it
 //   - runs the probe over the built-in spread (compare/spread.h) through
 //     verify(), and measures its error against the 113-bit oracle at the
-//     values the tier holds (compare/metrics.h), noting whether the tier's
-//     tolerance holds;
-//   - times it on the Vulkan device over N samples: warm-up, then the median
+//     values the tier holds (compare/metrics.h), with verify's verdict: the
+//     tier's tolerance and the propagated bound, as `phongc check` judges;
+//   - times the probe verify built, with the values it packed, on the Vulkan
+//     device over N samples: warm-up, then the median
 //     of R timed dispatches; that in P passes over all rows, reporting the
 //     lowest of the P medians. The machine this runs on is shared: another
 //     process busy on one of lavapipe's cores halves its throughput for as
@@ -33,15 +34,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <numbers>
 #include <optional>
-#include <set>
 #include <string>
-#include <thread>
+#include <variant>
 #include <vector>
 
+#include "bench_report.h"
 #include "bench_support.h"
 #include "analyse/plan.h"
 #include "compare/metrics.h"
@@ -57,10 +55,6 @@
 
 namespace phongc::bench {
 namespace {
-
-using bench::first_line;
-using bench::median;
-using bench::timing_samples;
 
 // 1M samples: on lavapipe (2 cores) the slowest probe here takes about 50 ms
 // a dispatch, so the default run of 45 rows stays well under a minute.
@@ -86,10 +80,6 @@ const std::vector<Variant>& variants() {
 
 constexpr std::array kTiers = {Precision::Fp16, Precision::Fp32, Precision::Fp64};
 
-Format format_of(Precision p) {
-  return p == Precision::Fp16 ? Format::Float16 : p == Precision::Fp32 ? Format::Float32 : Format::Float64;
-}
-
 const char* power_name(SpecularPower p) {
   switch (p) {
     case SpecularPower::One: return "one";
@@ -111,13 +101,13 @@ struct Row {
   std::optional<std::string> failure;  // Set when the row could not be measured.
   ErrorMetrics errors;
   Comparison comparison;
-  // What is timed, kept for the later passes.
+  Verdict verdict;
+  // What is timed: the probe verify() built and ran, and its values.
   std::vector<std::uint32_t> spirv;
   std::vector<std::byte> values;
   probe_abi::ColorFormat color_format = probe_abi::ColorFormat::Float32;
-  std::vector<double> pass_medians_s;  // One per pass.
-  double median_s = 0, min_s = 0, max_s = 0;  // The lowest pass median; extremes of every timed dispatch.
-  double ms_per_million = 0, samples_per_s = 0;
+  Timed passes;                // One median per pass; the lowest is reported.
+  double min_s = 0, max_s = 0;  // The extremes of every timed dispatch.
 };
 
 struct Options {
@@ -162,7 +152,7 @@ class Progress {
   bool tty_;
 };
 
-// Analyses, verifies and builds one row; a failure is recorded in it.
+// Analyses and verifies one row; a failure is recorded in it.
 Row prepare(const Scene& scene, Precision tier, const Variant& variant, const std::vector<Sample>& spread,
             ProbeRunner& runner) {
   Row row;
@@ -185,54 +175,98 @@ Row prepare(const Scene& scene, Precision tier, const Variant& variant, const st
   }
   row.errors = measure_errors(verification->colors, verification->reference, format_of(tier));
   row.comparison = verification->comparison;
-
-  auto shader = build_shader(*plan, ShaderStage::Compute, BuildOptions{});
-  if (!shader) {
-    row.failure = "build: " + first_line(shader.errors());
-    return row;
-  }
-  std::vector<std::byte> values;
-  if (!plan->block.empty()) {
-    auto packed = pack_values(plan->block, scene);
-    if (!packed) {
-      row.failure = "pack_values: " + first_line(packed.errors());
-      return row;
-    }
-    row.values = std::move(*packed);
-  }
-  row.spirv = std::move(shader->spirv);
-  row.color_format = tier == Precision::Fp64 ? probe_abi::ColorFormat::Float64 : probe_abi::ColorFormat::Float32;
+  row.verdict = verdict_of(*verification);
+  row.spirv = std::move(verification->probe.spirv);
+  row.values = std::move(verification->values);
+  row.color_format = verification->color_format;
   return row;
 }
 
-// One pass of timing for a prepared row.
-void time_row(Row& row, const std::vector<Sample>& timed, ProbeRunner& runner, const Options& options,
-              std::set<std::string>& clocks) {
+// One pass's timing of a prepared row: the median of its dispatches.
+Measurement time_pass(Row& row, const std::vector<Sample>& timed, ProbeRunner& runner, const Options& options,
+                      Clocks& clocks) {
   auto timing = runner.time_dispatches(row.spirv, timed, row.values, kWarmup, options.repetitions, row.color_format);
-  if (!timing) {
-    row.failure = "timing: " + first_line(timing.errors());
-    return;
-  }
-  clocks.insert(timing->clock);
-  const auto [lo, hi] = std::minmax_element(timing->seconds.begin(), timing->seconds.end());
-  const bool first = row.pass_medians_s.empty();
-  row.pass_medians_s.push_back(median(timing->seconds));
-  row.median_s = *std::min_element(row.pass_medians_s.begin(), row.pass_medians_s.end());
-  row.min_s = first ? *lo : std::min(row.min_s, *lo);
-  row.max_s = first ? *hi : std::max(row.max_s, *hi);
-  row.ms_per_million = row.median_s * 1e3 * 1e6 / static_cast<double>(timed.size());
-  row.samples_per_s = static_cast<double>(timed.size()) / row.median_s;
+  if (!timing) return "timing: " + first_line(timing.errors());
+  clocks.add(timing->clock);
+  const Spread spread = spread_of(timing->seconds);
+  const bool first = row.passes.seconds.empty();
+  row.min_s = first ? spread.min : std::min(row.min_s, spread.min);
+  row.max_s = first ? spread.max : std::max(row.max_s, spread.max);
+  return spread.median;
 }
 
-std::string check_cell(const Row& r) {
-  if (r.comparison.passed()) return fmt::format("pass ({:.2g}x)", r.comparison.worst_ratio);
-  return fmt::format("FAIL {}/{} ({:.3g}x)", r.comparison.failures, r.comparison.samples, r.comparison.worst_ratio);
+double best_s(const Row& r) { return r.passes.spread().min; }
+double ms_per_million(double seconds, std::size_t samples) {
+  return seconds * 1e9 / static_cast<double>(samples);
+}
+
+Table table_of(const std::vector<Row>& rows, std::size_t timed_samples) {
+  std::vector<Column> columns = {
+      {"scene", "scene"},
+      {"tier", "tier"},
+      {"variant", "variant"},
+      {"power", "power"},
+      {"max rel", "max_rel", Align::Right},
+      {"p99.9 rel", "p999_rel", Align::Right},
+      {"median rel", "median_rel", Align::Right},
+      {"max ulp", "max_ulp", Align::Right},
+      {"max lsb8", "max_lsb8", Align::Right},
+      {"off-by-one samples", "off_by_one_code", Align::Right},
+      {"non-finite", "non_finite", Align::Right},
+      {"", "spread_samples"},
+      {"", "tolerance_failures"},
+      {"worst of tolerance", "worst_ratio", Align::Right},
+      {"", "best_pass_median_ms"},
+      {"", "min_ms"},
+      {"", "max_ms"},
+      {"ms per 1M samples", "ms_per_1M", Align::Right},
+      {"samples/s", "samples_per_s", Align::Right},
+      {"", "pass_medians_ms"},
+  };
+  for (Column& c : verdict_columns()) columns.push_back(std::move(c));
+  columns.push_back({"", "status"});
+  const std::size_t column_count = columns.size();
+  Table table(std::move(columns));
+  for (const Row& r : rows) {
+    std::vector<Cell> cells = {r.scene, r.tier, r.variant, r.power};
+    if (r.failure) {
+      add_failure_cells(cells, *r.failure, column_count - cells.size() - 1);
+      cells.push_back(status_cell(r.failure));
+      table.add(std::move(cells));
+      continue;
+    }
+    const ErrorMetrics& e = r.errors;
+    const auto number = [](const char* shown, const char* csv, double v) {
+      return Cell(fmt::format(fmt::runtime(shown), v), fmt::format(fmt::runtime(csv), v));
+    };
+    cells.push_back(number("{:.2e}", "{:.6e}", e.max_rel));
+    cells.push_back(number("{:.2e}", "{:.6e}", e.p999_rel));
+    cells.push_back(number("{:.2e}", "{:.6e}", e.median_rel));
+    cells.push_back(number("{:.3g}", "{:.6g}", e.max_ulp));
+    cells.push_back(number("{:.3g}", "{:.6g}", e.max_lsb8));
+    cells.push_back(std::to_string(e.off_by_one_code));
+    cells.push_back(std::to_string(e.non_finite));
+    cells.push_back(std::to_string(e.samples));
+    cells.push_back(std::to_string(r.comparison.failures));
+    cells.push_back(number("{:.2g}", "{:.6g}", r.comparison.worst_ratio));
+    const double best = best_s(r);
+    std::string passes;
+    for (double t : r.passes.seconds) passes += fmt::format("{}{:.3f}", passes.empty() ? "" : " ", t * 1e3);
+    for (double ms : {best * 1e3, r.min_s * 1e3, r.max_s * 1e3}) cells.push_back(Cell("", fmt::format("{:.6f}", ms)));
+    cells.push_back(number("{:.1f}", "{:.6f}", ms_per_million(best, timed_samples)));
+    cells.push_back(number("{:.3e}", "{:.6e}", static_cast<double>(timed_samples) / best));
+    cells.push_back(Cell("", passes));
+    add_verdict_cells(cells, r.verdict);
+    // plot_accuracy.py leaves out rows whose status starts "failed": a row
+    // outside its bound was still measured, and is plotted.
+    cells.push_back(Cell("", r.verdict.passed ? "ok" : "check: " + describe(r.verdict)));
+    table.add(std::move(cells));
+  }
+  return table;
 }
 
 int run(const Options& options) {
-  const auto started = std::chrono::steady_clock::now();
-  const std::string load_at_start = load_average();
-
+  const RunRecord record;
   std::vector<std::string> files = options.scene_files;
   if (files.empty()) {
     for (const char* f : {"examples/studio.json", "examples/lantern_row.json", "examples/textured.json"})
@@ -259,151 +293,104 @@ int run(const Options& options) {
   }
   const std::vector<Sample> timed = timing_samples(options.samples);
 
-  // Warm the device (bench_variants measured the first dispatches after it
-  // opens as up to 1.6x slower): half a second of untimed dispatches.
+  // Half a second of untimed dispatches before anything is measured.
   if (auto plan = analyse(scenes.front())) {
-    if (auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{}); probe && plan->block.empty()) {
-      const auto start = std::chrono::steady_clock::now();
-      while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500))
-        if (!(*runner)->time_dispatches(probe->spirv, timed, {}, 0, 1)) break;
-    }
+    if (auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{}); probe && plan->block.empty())
+      warm_up(std::chrono::milliseconds(500),
+              [&] { return bool((*runner)->time_dispatches(probe->spirv, timed, {}, 0, 1)); });
   }
 
+  // Every row verified first; then the passes, each timing every row.
   std::vector<Row> rows;
-  std::set<std::string> clocks;
   std::size_t spread_samples = 0;
   const std::size_t row_count = scenes.size() * kTiers.size() * variants().size();
-  Progress progress(row_count * static_cast<std::size_t>(options.passes));
+  Progress progress(row_count * static_cast<std::size_t>(options.passes + 1));
   std::size_t done = 0;
-  // Pass 1 verifies and builds each row, then times it; later passes only time.
-  for (int pass = 1; pass <= options.passes; ++pass) {
-    std::size_t index = 0;
-    for (const Scene& scene : scenes) {
-      const std::vector<Sample> spread = pass == 1 ? sample_spread(scene) : std::vector<Sample>{};
-      spread_samples = std::max(spread_samples, spread.size());
-      for (Precision tier : kTiers) {
-        for (const Variant& v : variants()) {
-          const std::string what = fmt::format("pass {}/{} {} {} {}", pass, options.passes, scene.name, name(tier), v.name);
-          progress.show(done, what);
-          if (pass == 1) rows.push_back(prepare(scene, tier, v, spread, **runner));
-          Row& r = rows[index++];
-          if (!r.failure) {
-            time_row(r, timed, **runner, options, clocks);
-            if (r.failure) progress.message(fmt::format("  {}: FAILED: {}", what, *r.failure));
-          } else if (pass == 1) {
-            progress.message(fmt::format("  {}: FAILED: {}", what, *r.failure));
-          }
-          progress.row(++done, what,
-                       r.failure ? "failed"
-                                 : fmt::format("max rel {:.2e}, {:.1f} ms per 1M samples this pass, check {}",
-                                               r.errors.max_rel, r.pass_medians_s.back() * 1e9 /
-                                                   static_cast<double>(timed.size()), check_cell(r)));
-        }
+  for (const Scene& scene : scenes) {
+    const std::vector<Sample> spread = sample_spread(scene);
+    spread_samples = std::max(spread_samples, spread.size());
+    for (Precision tier : kTiers) {
+      for (const Variant& v : variants()) {
+        const std::string what = fmt::format("verify {} {} {}", scene.name, name(tier), v.name);
+        progress.show(done, what);
+        rows.push_back(prepare(scene, tier, v, spread, **runner));
+        const Row& r = rows.back();
+        if (r.failure) progress.message(fmt::format("  {}: FAILED: {}", what, *r.failure));
+        progress.row(++done, what,
+                     r.failure ? "failed"
+                               : fmt::format("max rel {:.2e}, check {}", r.errors.max_rel, describe(r.verdict)));
       }
     }
   }
+  std::vector<Timed*> entries;
+  for (Row& r : rows) {
+    if (r.failure) r.passes.failure = r.failure;
+    entries.push_back(&r.passes);
+  }
+  Clocks clocks;
+  time_interleaved(entries, options.passes, [&](std::size_t i, int pass) -> Measurement {
+    Row& r = rows[i];
+    const std::string what = fmt::format("pass {}/{} {} {} {}", pass + 1, options.passes, r.scene, r.tier, r.variant);
+    progress.show(done, what);
+    Measurement m = time_pass(r, timed, **runner, options, clocks);
+    if (const auto* failure = std::get_if<std::string>(&m)) {
+      r.failure = *failure;
+      progress.message(fmt::format("  {}: FAILED: {}", what, *failure));
+    }
+    progress.row(++done, what,
+                 r.failure ? "failed"
+                           : fmt::format("{:.1f} ms per 1M samples this pass",
+                                         ms_per_million(std::get<double>(m), timed.size())));
+    return m;
+  });
   progress.finish();
-  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  std::string clock;
-  for (const auto& c : clocks) clock += (clock.empty() ? "" : " / ") + c;
-  if (clock.empty()) clock = "none (nothing timed)";
   std::string md;
   md += fmt::format(
       "Device: {}; clock: {}; N = {} samples; warm-up {} dispatches, then the median of {} timed dispatches; "
       "{} passes over all rows, the lowest pass median reported\n",
-      (*runner)->device_name(), clock, options.samples, kWarmup, options.repetitions, options.passes);
-  md += fmt::format("Host: {} hardware threads; 1-minute load average {} at start, {} at end\n",
-                    std::thread::hardware_concurrency(), load_at_start, load_average());
+      (*runner)->device_name(), clocks.text(), options.samples, kWarmup, options.repetitions, options.passes);
+  md += record.host() + "\n";
   md += fmt::format(
       "Errors: the built-in spread (up to {} samples per scene) against the 113-bit oracle at the values each tier "
-      "holds; ulp in the tier's format; lsb8 = error on an 8-bit target in codes; check = verify's tolerance "
-      "(worst error / tolerance)\n\n",
+      "holds; ulp in the tier's format; lsb8 = error on an 8-bit target in codes; worst of tolerance = the largest "
+      "error / the tier's tolerance; check = verify's verdict, as `phongc check` judges: within the tolerance and "
+      "the propagated bound (worst of bound: the largest error / bound)\n\n",
       spread_samples);
-  md += "| scene | tier | variant | power | max rel | p99.9 rel | median rel | max ulp | max lsb8 | off-by-one "
-        "samples | non-finite | check | ms per 1M samples | samples/s |\n";
-  md += "|---|---|---|---|--:|--:|--:|--:|--:|--:|--:|---|--:|--:|\n";
-  bool any_failed = false;
-  for (const Row& r : rows) {
-    if (r.failure) {
-      any_failed = true;
-      md += fmt::format("| {} | {} | {} | {} | failed: {} | | | | | | | | | |\n", r.scene, r.tier, r.variant,
-                        r.power, *r.failure);
-      continue;
-    }
-    const ErrorMetrics& e = r.errors;
-    md += fmt::format("| {} | {} | {} | {} | {:.2e} | {:.2e} | {:.2e} | {:.3g} | {:.3g} | {} | {} | {} | {:.1f} | "
-                      "{:.3e} |\n",
-                      r.scene, r.tier, r.variant, r.power, e.max_rel, e.p999_rel, e.median_rel, e.max_ulp,
-                      e.max_lsb8, e.off_by_one_code, e.non_finite, check_cell(r), r.ms_per_million,
-                      r.samples_per_s);
-  }
+  const Table table = table_of(rows, timed.size());
+  md += table.markdown();
   const std::string script = (std::filesystem::path(PHONGC_SOURCE_DIR) / "bench" / "plot_accuracy.py").string();
   md += options.csv.empty()
             ? fmt::format("\nPlot and Pareto front: write the rows with --csv FILE, then python3 {} FILE PLOT.png\n",
                           script)
             : fmt::format("\nPlot and Pareto front: python3 {} {} PLOT.png\n", script, options.csv);
-  md += fmt::format("\nTotal run time: {:.1f} s\n", total_s);
+  md += "\n" + record.total() + "\n";
   fmt::print("{}", md);
 
-  int status = any_failed ? 1 : 0;
-  auto write = [&](const std::string& path, const std::string& bytes, std::ios::openmode mode) {
-    std::ofstream out(path, mode);
-    out << bytes;
-    if (!out) {
-      fmt::print(stderr, "bench_accuracy: could not write {}\n", path);
-      status = 1;
-    }
-  };
-  if (!options.markdown.empty()) write(options.markdown, md, std::ios::out);
-  if (!options.csv.empty()) {
-    std::string csv =
-        "scene,tier,variant,power,max_rel,p999_rel,median_rel,max_ulp,max_lsb8,off_by_one_code,non_finite,"
-        "spread_samples,tolerance_failures,worst_ratio,best_pass_median_ms,min_ms,max_ms,ms_per_1M,samples_per_s,pass_medians_ms,"
-        "status\n";
-    for (const Row& r : rows) {
-      const std::string head = fmt::format("{},{},{},{}", csv_field(r.scene), r.tier, r.variant, r.power);
-      if (r.failure) {
-        csv += head + ",,,,,,,,,,,,,,,," + csv_field("failed: " + *r.failure) + "\n";
-        continue;
-      }
-      const ErrorMetrics& e = r.errors;
-      std::string passes;
-      for (double t : r.pass_medians_s) passes += fmt::format("{}{:.3f}", passes.empty() ? "" : " ", t * 1e3);
-      csv += fmt::format("{},{:.6e},{:.6e},{:.6e},{:.6g},{:.6g},{},{},{},{},{:.6g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6e},"
-                         "{},{}\n",
-                         head, e.max_rel, e.p999_rel, e.median_rel, e.max_ulp, e.max_lsb8, e.off_by_one_code,
-                         e.non_finite, e.samples, r.comparison.failures, r.comparison.worst_ratio, r.median_s * 1e3,
-                         r.min_s * 1e3, r.max_s * 1e3, r.ms_per_million, r.samples_per_s, passes,
-                         r.comparison.passed() ? "ok" : "tolerance exceeded");
-    }
-    write(options.csv, csv, std::ios::out);
-  }
+  int status = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.failure.has_value(); }) ? 1 : 0;
+  if (!options.markdown.empty() && !write_file(options.markdown, md, "bench_accuracy")) status = 1;
+  if (!options.csv.empty() && !write_file(options.csv, table.csv(), "bench_accuracy")) status = 1;
   return status;
+}
+
+void add_options(CLI::App& app, Options& options) {
+  app.add_option("scenes", options.scene_files,
+                 "Scene files (default: examples/studio.json, lantern_row.json, textured.json)")
+      ->check(CLI::ExistingFile);
+  add_bounded(app, "--samples", options.samples, std::size_t{1}, std::size_t{1} << 26, "Samples per timed dispatch");
+  add_bounded(app, "--repetitions", options.repetitions, 5, 1000, "Timed dispatches; the median is reported");
+  add_csv_option(app, options.csv);
+  app.add_option("--markdown", options.markdown, "Also write the report (as printed) to this file");
+  add_bounded(app, "--passes", options.passes, 1, 100,
+              "Time every row this many times, interleaved, and report the lowest median (shared machines)");
+  add_device_option(app, options.device);
 }
 
 }  // namespace
 }  // namespace phongc::bench
 
 int main(int argc, char** argv) {
-  phongc::bench::Options options;
-  CLI::App app{"Accuracy against time of every precision tier and algorithm variant"};
-  app.add_option("scenes", options.scene_files,
-                 "Scene files (default: examples/studio.json, lantern_row.json, textured.json)")
-      ->check(CLI::ExistingFile);
-  app.add_option("--samples", options.samples, "Samples per timed dispatch")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 26))
-      ->capture_default_str();
-  app.add_option("--repetitions", options.repetitions, "Timed dispatches; the median is reported")
-      ->check(CLI::Range(5, 1000))
-      ->capture_default_str();
-  app.add_option("--csv", options.csv, "Also write the rows as CSV to this file");
-  app.add_option("--markdown", options.markdown, "Also write the report (as printed) to this file");
-  app.add_option("--passes", options.passes,
-                 "Time every row this many times, interleaved, and report the lowest median (shared machines)")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  app.add_option("--device", options.device, "Use the first Vulkan device whose name contains this");
-  CLI11_PARSE(app, argc, argv);
-  return phongc::bench::run(options);
+  return phongc::bench::bench_main(
+      argc, argv, "Accuracy against time of every precision tier and algorithm variant",
+      phongc::bench::add_options, phongc::bench::run);
 }

@@ -41,10 +41,10 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <variant>
 #include <vector>
 
+#include "bench_report.h"
 #include "bench_support.h"
 #include "support/random_scenes.h"
 
@@ -180,14 +180,13 @@ struct Mode {
   bool same_bytes_expected = true;
   std::function<std::optional<std::string>(const fs::path& out)> run;  // Timed.
   std::function<fs::path(const fs::path& out, const std::string& stem)> spirv;
-  // What the repetitions found.
-  std::vector<double> seconds = {};
-  std::optional<std::string> failure = {};
+  // What the repetitions found; a failure before them: not timed.
+  Timed timed = {};
   bool bytes_equal = true;
 };
 
 int run(const Options& options) {
-  const std::string load_at_start = load_average();
+  const RunRecord record;
   const fs::path phongc = PHONGC_EXECUTABLE;
   const fs::path glslang = on_path("glslangValidator"), opt = on_path("spirv-opt"), val = on_path("spirv-val");
   for (const auto& [tool, path] : {std::pair{"glslangValidator", glslang}, {"spirv-opt", opt}, {"spirv-val", val}})
@@ -264,46 +263,49 @@ int run(const Options& options) {
   modes.push_back({"batch process, warm --cache-dir, -j 2", "1", true, batch(2, true), batch_spirv});
 
   // Untimed: the library's first build (glslang's tables), and the cache's filling.
-  if (!compiler.build(SceneSource::file(scenes.json.front())).ok()) modes[4].failure = modes[5].failure = "warm-up build failed";
+  if (!compiler.build(SceneSource::file(scenes.json.front())).ok())
+    modes[4].timed.failure = modes[5].timed.failure = "warm-up build failed";
   fs::create_directories(temp / "fill");
-  if (auto failure = batch(2, true)(temp / "fill")) modes.back().failure = "filling the cache: " + *failure;
+  if (auto failure = batch(2, true)(temp / "fill")) modes.back().timed.failure = "filling the cache: " + *failure;
 
   std::vector<std::string> reference(scenes.json.size());  // Mode 1's bytes.
-  for (int rep = 0; rep < options.repetitions; ++rep) {
-    for (std::size_t m = 0; m < modes.size(); ++m) {
-      Mode& mode = modes[m];
-      if (mode.failure) continue;
-      const fs::path out = temp / fmt::format("mode{}", m + 1);
-      fs::remove_all(out);
-      fs::create_directories(out);
-      const auto start = std::chrono::steady_clock::now();
-      mode.failure = mode.run(out);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      for (std::size_t i = 0; i < scenes.stems.size() && !mode.failure; ++i) {
-        const std::optional<std::string> bytes = read_bytes(mode.spirv(out, scenes.stems[i]));
-        if (!bytes || bytes->empty()) {
-          mode.failure = "no SPIR-V for " + scenes.stems[i];
-        } else if (m == 0 && reference[i].empty()) {
-          reference[i] = *bytes;
-        } else if (mode.same_bytes_expected && *bytes != reference[i]) {
-          mode.bytes_equal = false;
-        }
+  std::vector<Timed*> entries;
+  for (Mode& mode : modes) entries.push_back(&mode.timed);
+  time_interleaved(entries, options.repetitions, [&](std::size_t m, int rep) -> Measurement {
+    Mode& mode = modes[m];
+    const fs::path out = temp / fmt::format("mode{}", m + 1);
+    fs::remove_all(out);
+    fs::create_directories(out);
+    const auto start = std::chrono::steady_clock::now();
+    std::optional<std::string> failure = mode.run(out);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (std::size_t i = 0; i < scenes.stems.size() && !failure; ++i) {
+      const std::optional<std::string> bytes = read_bytes(mode.spirv(out, scenes.stems[i]));
+      if (!bytes || bytes->empty()) {
+        failure = "no SPIR-V for " + scenes.stems[i];
+      } else if (m == 0 && reference[i].empty()) {
+        reference[i] = *bytes;
+      } else if (mode.same_bytes_expected && *bytes != reference[i]) {
+        mode.bytes_equal = false;
       }
-      if (!mode.failure) mode.seconds.push_back(seconds);
-      fmt::print(stderr, "repetition {}: {}: {}\n", rep + 1, mode.name,
-                 mode.failure ? "FAILED: " + *mode.failure : fmt::format("{:.2f} s", seconds));
     }
-  }
+    fmt::print(stderr, "repetition {}: {}: {}\n", rep + 1, mode.name,
+               failure ? "FAILED: " + *failure : fmt::format("{:.2f} s", seconds));
+    if (failure) return *failure;
+    return seconds;
+  });
   fs::remove_all(temp);
 
-  const auto rate = [&](const Mode& mode) { return static_cast<double>(scenes.json.size()) / median(mode.seconds); };
+  const auto rate = [&](const Mode& mode) {
+    return static_cast<double>(scenes.json.size()) / mode.timed.spread().median;
+  };
   const auto versus = [&](const Mode& mode) -> std::optional<double> {
-    if (mode.failure || modes.front().failure) return std::nullopt;
+    if (mode.timed.failure || modes.front().timed.failure) return std::nullopt;
     return rate(mode) / rate(modes.front());
   };
   const auto verdict = [&](const Mode& mode) -> std::string {
     if (!mode.same_bytes_expected) return "n/a (other tools)";
-    if (mode.failure || modes.front().failure) return "n/a (failed)";
+    if (mode.timed.failure || modes.front().timed.failure) return "n/a (failed)";
     return mode.bytes_equal ? "yes" : "no";
   };
   std::string tools = version();
@@ -313,62 +315,51 @@ int run(const Options& options) {
              "median of {} interleaved repetitions\n",
              scenes.json.size(), scenes.json.size() - scenes.random, scenes.random, options.seed, options.max_lights,
              scenes.skipped_seeds, options.repetitions);
-  fmt::print("Host: {} hardware threads; 1-minute load average {} at start, {} at end; {}\n\n",
-             std::thread::hardware_concurrency(), load_at_start, load_average(), tools);
-  fmt::print("| mode | processes | wall s (median) | min | max | variants/s | vs one process per scene |\n");
-  fmt::print("|---|--:|--:|--:|--:|--:|--:|\n");
+  fmt::print("{}; {}\n\n", record.host(), tools);
+  Table table({{"mode", "mode"},
+               {"processes", "processes", Align::Right},
+               {"wall s (median)", "median_s", Align::Right},
+               {"min", "min_s", Align::Right},
+               {"max", "max_s", Align::Right},
+               {"variants/s", "variants_per_s", Align::Right},
+               {"vs one process per scene", "vs_one_process_per_scene", Align::Right},
+               {"bytes equal single builds", "bytes_equal_single"},
+               {"", "status"}});
   for (const Mode& mode : modes) {
-    if (mode.failure) {
-      fmt::print("| {} | {} | failed: {} | | | | |\n", mode.name, mode.processes, *mode.failure);
-      continue;
+    std::vector<Cell> cells = {mode.name, mode.processes};
+    if (mode.timed.failure) {
+      add_failure_cells(cells, *mode.timed.failure, 5);
+    } else {
+      add_spread_cells(cells, mode.timed.spread(), 1, 3, 4);
+      cells.push_back({fmt::format("{:.1f}", rate(mode)), fmt::format("{:.2f}", rate(mode))});
+      const auto ratio = versus(mode);
+      cells.push_back(ratio ? Cell(fmt::format("{:.1f}x", *ratio), fmt::format("{:.3f}", *ratio)) : Cell("n/a", ""));
     }
-    const auto [lo, hi] = std::minmax_element(mode.seconds.begin(), mode.seconds.end());
-    const auto ratio = versus(mode);
-    fmt::print("| {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.1f} | {} |\n", mode.name, mode.processes,
-               median(mode.seconds), *lo, *hi, rate(mode), ratio ? fmt::format("{:.1f}x", *ratio) : "n/a");
+    cells.push_back(verdict(mode));
+    cells.push_back(status_cell(mode.timed.failure));
+    table.add(std::move(cells));
   }
-  fmt::print("\n");
-  for (const Mode& mode : modes) fmt::print("- {}: bytes equal single builds: {}\n", mode.name, verdict(mode));
+  fmt::print("{}", table.markdown());
 
   bool bad = false;
-  for (const Mode& mode : modes) bad = bad || mode.failure || !mode.bytes_equal;
-  if (!options.csv.empty()) {
-    std::ofstream csv(options.csv);
-    csv << "mode,processes,median_s,min_s,max_s,variants_per_s,vs_one_process_per_scene,bytes_equal_single,status\n";
-    for (const Mode& mode : modes) {
-      if (mode.failure) {
-        csv << fmt::format("{},{},,,,,,{},{}\n", csv_field(mode.name), mode.processes, csv_field(verdict(mode)),
-                           csv_field("failed: " + *mode.failure));
-        continue;
-      }
-      const auto [lo, hi] = std::minmax_element(mode.seconds.begin(), mode.seconds.end());
-      const auto ratio = versus(mode);
-      csv << fmt::format("{},{},{:.4f},{:.4f},{:.4f},{:.2f},{},{},ok\n", csv_field(mode.name), mode.processes,
-                         median(mode.seconds), *lo, *hi, rate(mode), ratio ? fmt::format("{:.3f}", *ratio) : "",
-                         csv_field(verdict(mode)));
-    }
-    if (!csv) {
-      fmt::print(stderr, "bench_builds: could not write {}\n", options.csv);
-      return 1;
-    }
-  }
+  for (const Mode& mode : modes) bad = bad || mode.timed.failure || !mode.bytes_equal;
+  if (!options.csv.empty() && !write_file(options.csv, table.csv(), "bench_builds")) return 1;
   return bad ? 1 : 0;
+}
+
+void add_options(CLI::App& app, Options& options) {
+  add_bounded(app, "--repetitions", options.repetitions, 1, 100,
+              "Timed runs of each mode, interleaved; the median is reported");
+  app.add_option("--seed", options.seed, "First seed of the random scenes")->capture_default_str();
+  add_bounded(app, "--max-lights", options.max_lights, 0, 256, "Most lights of each kind in a random scene");
+  add_csv_option(app, options.csv);
 }
 
 }  // namespace
 }  // namespace phongc::bench
 
 int main(int argc, char** argv) {
-  phongc::bench::Options options;
-  CLI::App app{"Times building 64 scenes: a process per scene, the stock tools, the batch, the library, the cache"};
-  app.add_option("--repetitions", options.repetitions, "Timed runs of each mode, interleaved; the median is reported")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  app.add_option("--seed", options.seed, "First seed of the random scenes")->capture_default_str();
-  app.add_option("--max-lights", options.max_lights, "Most lights of each kind in a random scene")
-      ->check(CLI::Range(0, 256))
-      ->capture_default_str();
-  app.add_option("--csv", options.csv, "Also write the table as CSV to this file");
-  CLI11_PARSE(app, argc, argv);
-  return phongc::bench::run(options);
+  return phongc::bench::bench_main(
+      argc, argv, "Times building 64 scenes: a process per scene, the stock tools, the batch, the library, the cache",
+      phongc::bench::add_options, phongc::bench::run);
 }

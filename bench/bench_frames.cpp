@@ -19,14 +19,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
-#include <fstream>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "analyse/plan.h"
+#include "bench_report.h"
 #include "bench_support.h"
 #include "mesh/mesh.h"
 #include "pipeline/pipeline.h"
@@ -47,11 +45,9 @@ struct Variant {
   std::string name;
   Plan plan;
   Scene values_scene;  // What fills the plan's block (the scene, or its run-time form).
-  std::optional<std::string> failure;
-  double worst_bound_ratio = 0;  // Of the 64 x 64 check.
-  std::size_t checked_pixels = 0;
+  std::optional<Verdict> verdict;  // Of the 64 x 64 check, when it ran.
   RenderJob job;
-  std::vector<double> seconds;
+  Timed frames;  // Its failure: why it was not (or no longer) timed.
 };
 
 // The variants of `scene`, each with its frame job ready, or why not.
@@ -62,7 +58,7 @@ std::vector<Variant> variants_of(const Scene& scene, const Mesh& sphere, const O
     v.name = std::move(name);
     v.values_scene = values_scene;
     if (!plan) {
-      v.failure = "analyse: " + first_line(plan.errors());
+      v.frames.failure = "analyse: " + first_line(plan.errors());
       out.push_back(std::move(v));
       return;
     }
@@ -81,15 +77,15 @@ std::vector<Variant> variants_of(const Scene& scene, const Mesh& sphere, const O
   RenderSettings frame;
   frame.width = frame.height = options.size;
   for (Variant& v : out) {
-    if (v.failure) continue;
+    if (v.frames.failure) continue;
     auto shaders = build_graphics_shaders(v.plan, BuildOptions{});
     if (!shaders) {
-      v.failure = "build: " + first_line(shaders.errors());
+      v.frames.failure = "build: " + first_line(shaders.errors());
       continue;
     }
     auto job = render_job(v.values_scene, v.plan, sphere, frame, *shaders, FragmentVariant::Plain);
     if (!job) {
-      v.failure = "render_job: " + first_line(job.errors());
+      v.frames.failure = "render_job: " + first_line(job.errors());
       continue;
     }
     v.job = std::move(*job);
@@ -98,131 +94,120 @@ std::vector<Variant> variants_of(const Scene& scene, const Mesh& sphere, const O
 }
 
 // The 64 x 64 check of every pixel against its bound.
-void verify(const Mesh& sphere, Renderer& renderer, Variant& v) {
+void check_pixels(const Mesh& sphere, Renderer& renderer, Variant& v) {
   RenderSettings check;
   check.width = check.height = 64;
   auto r = render_and_verify(v.values_scene, v.plan, sphere, check, renderer, BuildOptions{});
   if (!r) {
-    v.failure = "render: " + first_line(r.errors());
+    v.frames.failure = "render: " + first_line(r.errors());
     return;
   }
-  v.worst_bound_ratio = r->worst_bound_ratio;
-  v.checked_pixels = r->pixels.size();
-  if (!r->passed())
-    v.failure = fmt::format("{} of {} pixels outside their bound (worst at {:.3g} of it)", r->outside_bound,
-                            r->pixels.size(), r->worst_bound_ratio);
+  v.verdict = verdict_of(*r);
+  if (!v.verdict->passed) v.frames.failure = "check: " + describe(*v.verdict);
+}
+
+struct Line {
+  std::string scene, lights;
+  Variant variant;
+  std::optional<double> vs_uber;
+};
+
+Table table_of(const std::vector<Line>& lines) {
+  std::vector<Column> columns = {{"scene", "scene"},
+                                 {"lights", "lights"},
+                                 {"variant", "variant"},
+                                 {"frame ms (median)", "median_ms", Align::Right},
+                                 {"min", "min_ms", Align::Right},
+                                 {"max", "max_ms", Align::Right},
+                                 {"vs uber", "vs_uber", Align::Right}};
+  for (Column& c : verdict_columns()) columns.push_back(std::move(c));
+  columns.back().heading = "64x64 check: worst of bound";
+  columns.push_back({"", "status"});
+  Table table(std::move(columns));
+  for (const Line& l : lines) {
+    const Variant& v = l.variant;
+    std::vector<Cell> cells = {l.scene, l.lights, v.name};
+    if (v.frames.failure) {
+      add_failure_cells(cells, *v.frames.failure, 4);
+    } else {
+      add_spread_cells(cells, v.frames.spread(), 1e3, 2, 4);
+      cells.push_back(ratio_cell(l.vs_uber));
+    }
+    add_verdict_cells(cells, v.verdict);
+    cells.push_back(status_cell(v.frames.failure));
+    table.add(std::move(cells));
+  }
+  return table;
 }
 
 int run(const Options& options) {
-  const auto started = std::chrono::steady_clock::now();
-  const std::string load_at_start = load_average();
+  const RunRecord record;
   auto renderer = Renderer::open(options.device);
   if (!renderer) {
     fmt::print(stderr, "bench_frames: no Vulkan device: {}\n", format(renderer.errors()));
     return 1;
   }
   const Mesh sphere = uv_sphere();
-  std::string clock = "none (nothing timed)";
+  Clocks clocks;
   bool any_failed = false;
-  struct Line {
-    std::string scene, lights;
-    Variant variant;
-    std::optional<double> vs_uber;
-  };
   std::vector<Line> lines;
   for (const Scene& scene : ladder()) {
     fmt::print(stderr, "{} ({} directional, {} point)\n", scene.name, scene.directional_lights.size(),
                scene.point_lights.size());
     std::vector<Variant> variants = variants_of(scene, sphere, options);
-    for (Variant& v : variants)
-      if (!v.failure) verify(sphere, **renderer, v);
-    for (int round = 0; round < options.rounds; ++round) {
-      for (Variant& v : variants) {
-        if (v.failure) continue;
-        // Each call prepares a fresh frame, whose attachments' memory the
-        // first draw touches first (page faults: ~50 ms a 1024x1024 frame on
-        // lavapipe): one untimed draw each time, so a frame is a steady one.
-        auto timing = (*renderer)->time_draws(v.job, /*warmup=*/1, /*repetitions=*/1);
-        if (!timing) {
-          v.failure = "timing: " + first_line(timing.errors());
-          continue;
-        }
-        clock = timing->clock;
-        v.seconds.push_back(timing->seconds.front());
-      }
+    std::vector<Timed*> timed;
+    for (Variant& v : variants) {
+      if (!v.frames.failure) check_pixels(sphere, **renderer, v);
+      timed.push_back(&v.frames);
     }
+    time_interleaved(timed, options.rounds, [&](std::size_t i, int) -> Measurement {
+      // Each call prepares a fresh frame, whose attachments' memory the
+      // first draw touches first (page faults: ~50 ms a 1024x1024 frame on
+      // lavapipe): one untimed draw each time, so a frame is a steady one.
+      auto timing = (*renderer)->time_draws(variants[i].job, /*warmup=*/1, /*repetitions=*/1);
+      if (!timing) return "timing: " + first_line(timing.errors());
+      clocks.add(timing->clock);
+      return timing->seconds.front();
+    });
     const Variant& uber = variants.back();
     for (Variant& v : variants) {
       Line line{scene.name,
                 fmt::format("{}D + {}P", scene.directional_lights.size(), scene.point_lights.size()), v, {}};
-      if (v.failure) {
+      if (v.frames.failure) {
         any_failed = true;
-        fmt::print(stderr, "  {}: FAILED: {}\n", v.name, *v.failure);
+        fmt::print(stderr, "  {}: FAILED: {}\n", v.name, *v.frames.failure);
       } else {
-        fmt::print(stderr, "  {}: median {:.2f} ms; 64x64 check: {} pixels, worst at {:.3g} of bound\n", v.name,
-                   median(v.seconds) * 1e3, v.checked_pixels, v.worst_bound_ratio);
-        if (!uber.failure) line.vs_uber = median(uber.seconds) / median(v.seconds);
+        fmt::print(stderr, "  {}: median {:.2f} ms; 64x64 check: {}\n", v.name, v.frames.spread().median * 1e3,
+                   describe(*v.verdict));
+        if (!uber.frames.failure) line.vs_uber = uber.frames.spread().median / v.frames.spread().median;
       }
       lines.push_back(std::move(line));
     }
   }
-  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   fmt::print("Device: {}; clock: {}; {}x{} frame of the default sphere; median of {} interleaved rounds\n",
-             (*renderer)->device_name(), clock, options.size, options.size, options.rounds);
-  fmt::print("Host: {} hardware threads; 1-minute load average {} at start, {} at end\n\n",
-             std::thread::hardware_concurrency(), load_at_start, load_average());
-  fmt::print("| scene | lights | variant | frame ms (median) | min | max | vs uber | 64x64 check: worst of bound |\n");
-  fmt::print("|---|---|---|--:|--:|--:|--:|--:|\n");
-  for (const Line& l : lines) {
-    const Variant& v = l.variant;
-    if (v.failure) {
-      fmt::print("| {} | {} | {} | failed: {} | | | | |\n", l.scene, l.lights, v.name, *v.failure);
-      continue;
-    }
-    fmt::print("| {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {} | {:.3g} |\n", l.scene, l.lights, v.name,
-               median(v.seconds) * 1e3, *std::min_element(v.seconds.begin(), v.seconds.end()) * 1e3,
-               *std::max_element(v.seconds.begin(), v.seconds.end()) * 1e3,
-               l.vs_uber ? fmt::format("{:.2f}x", *l.vs_uber) : "n/a", v.worst_bound_ratio);
-  }
-  fmt::print("\nTotal run time: {:.1f} s\n", total_s);
-
-  if (!options.csv.empty()) {
-    std::ofstream csv(options.csv);
-    csv << "scene,lights,variant,median_ms,min_ms,max_ms,vs_uber,worst_bound_ratio,status\n";
-    for (const Line& l : lines) {
-      const Variant& v = l.variant;
-      if (v.failure) {
-        csv << fmt::format("{},{},{},,,,,,{}\n", csv_field(l.scene), l.lights, v.name, csv_field("failed: " + *v.failure));
-        continue;
-      }
-      csv << fmt::format("{},{},{},{:.4f},{:.4f},{:.4f},{},{:.4g},ok\n", csv_field(l.scene), l.lights, v.name,
-                         median(v.seconds) * 1e3, *std::min_element(v.seconds.begin(), v.seconds.end()) * 1e3,
-                         *std::max_element(v.seconds.begin(), v.seconds.end()) * 1e3,
-                         l.vs_uber ? fmt::format("{:.4f}", *l.vs_uber) : std::string(), v.worst_bound_ratio);
-    }
-    if (!csv) {
-      fmt::print(stderr, "bench_frames: could not write {}\n", options.csv);
-      return 1;
-    }
-  }
+             (*renderer)->device_name(), clocks.text(), options.size, options.size, options.rounds);
+  fmt::print("{}\n\n", record.host());
+  const Table table = table_of(lines);
+  fmt::print("{}", table.markdown());
+  fmt::print("\n{}\n", record.total());
+  if (!options.csv.empty() && !write_file(options.csv, table.csv(), "bench_frames")) return 1;
   return any_failed ? 1 : 0;
+}
+
+void add_options(CLI::App& app, Options& options) {
+  add_bounded(app, "--size", options.size, 16u, 4096u, "Frame width and height in pixels");
+  add_bounded(app, "--rounds", options.rounds, 1, 1000,
+              "Timed frames of each variant, interleaved; the median is reported");
+  add_device_option(app, options.device);
+  add_csv_option(app, options.csv);
 }
 
 }  // namespace
 }  // namespace phongc::bench
 
 int main(int argc, char** argv) {
-  phongc::bench::Options options;
-  CLI::App app{"Times a frame of each ladder scene through the graphics pipeline: baked, run-time values, uber"};
-  app.add_option("--size", options.size, "Frame width and height in pixels")
-      ->check(CLI::Range(16u, 4096u))
-      ->capture_default_str();
-  app.add_option("--rounds", options.rounds, "Timed frames of each variant, interleaved; the median is reported")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  app.add_option("--device", options.device, "Use the first Vulkan device whose name contains this");
-  app.add_option("--csv", options.csv, "Also write the table as CSV to this file");
-  CLI11_PARSE(app, argc, argv);
-  return phongc::bench::run(options);
+  return phongc::bench::bench_main(
+      argc, argv, "Times a frame of each ladder scene through the graphics pipeline: baked, run-time values, uber",
+      phongc::bench::add_options, phongc::bench::run);
 }

@@ -28,13 +28,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "bench_report.h"
 #include "bench_support.h"
 #include "analyse/plan.h"
 #include "compile/compile.h"
@@ -42,6 +42,7 @@
 #include "optimise/optimise.h"
 #include "run/run.h"
 #include "scene/scene.h"
+#include "spirv/module.h"
 
 namespace phongc::bench {
 namespace {
@@ -75,13 +76,6 @@ double cpu_seconds_of(F&& f) {
   return thread_cpu_seconds() - start;
 }
 
-struct Statistic {
-  double median = 0, min = 0, max = 0;
-};
-Statistic statistic(const std::vector<double>& v) {
-  return {median(v), *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
-}
-
 // The log-log slope between two sizes: 1 is linear, 2 quadratic.
 double slope(double t0, double t1, std::size_t n0, std::size_t n1) {
   return std::log(t1 / t0) / std::log(static_cast<double>(n1) / static_cast<double>(n0));
@@ -96,8 +90,8 @@ struct Size {
   std::size_t instructions_stock = 0;
   std::size_t instructions_phongc = 0;
   bool same_module = false;
-  Statistic stock, phongc;
-  Statistic stock_validate, phongc_validate;  // The input, once.
+  Spread stock, phongc;
+  Spread stock_validate, phongc_validate;  // The input, once.
   // By pass name (a pass that runs several times summed), per list.
   std::map<std::string, double> stock_passes, phongc_passes;
   std::map<std::string, int> stock_runs, phongc_runs;
@@ -107,12 +101,12 @@ const char* list_name(PassList list) { return list == PassList::Phongc ? "phongc
 
 // What phongc ran before: SPIRV-Tools' defaults throughout (the list, a
 // validator that names ids, Optimizer::Run validating the input again), for
-// phongc's default target, Vulkan 1.1.
+// phongc's default target (kDefaultTargetEnv), the one unoptimised() compiles for.
 Result<std::vector<std::uint32_t>> stock_optimise_and_validate(const std::vector<std::uint32_t>& spirv,
                                                                OptimisationLevel level) {
-  const spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_1);
+  const spvtools::SpirvTools tools(spirv::tools_env(kDefaultTargetEnv));
   if (!tools.Validate(spirv)) return make<diag::InvalidSpirv>("the compiled module", "");
-  spvtools::Optimizer optimizer(SPV_ENV_VULKAN_1_1);
+  spvtools::Optimizer optimizer(spirv::tools_env(kDefaultTargetEnv));
   if (level == OptimisationLevel::Performance) optimizer.RegisterPerformancePasses();
   else optimizer.RegisterSizePasses();
   std::vector<std::uint32_t> optimised;
@@ -122,7 +116,7 @@ Result<std::vector<std::uint32_t>> stock_optimise_and_validate(const std::vector
 }
 
 bool stock_validate(const std::vector<std::uint32_t>& spirv) {
-  return spvtools::SpirvTools(SPV_ENV_VULKAN_1_1).Validate(spirv);
+  return spvtools::SpirvTools(spirv::tools_env(kDefaultTargetEnv)).Validate(spirv);
 }
 
 // One repetition of every pass of `passes` alone, in order; adds each pass's
@@ -208,10 +202,10 @@ bool measure(const Options& options, std::size_t n, Precision precision, ShaderS
         !(time_passes(*spirv, stock_list, stock_passes) && time_passes(*spirv, phongc_list, phongc_passes)))
       return false;
   }
-  size.stock = statistic(stock);
-  size.phongc = statistic(phongc);
-  size.stock_validate = statistic(stock_validate_s);
-  size.phongc_validate = statistic(phongc_validate_s);
+  size.stock = spread_of(stock);
+  size.phongc = spread_of(phongc);
+  size.stock_validate = spread_of(stock_validate_s);
+  size.phongc_validate = spread_of(phongc_validate_s);
   if (options.passes) {
     size.stock_passes = medians(stock_passes);
     size.phongc_passes = medians(phongc_passes);
@@ -223,7 +217,7 @@ bool measure(const Options& options, std::size_t n, Precision precision, ShaderS
   return true;
 }
 
-std::string ms(const Statistic& s) {
+std::string ms(const Spread& s) {
   return fmt::format("{:.1f} ({:.1f}–{:.1f})", s.median * 1e3, s.min * 1e3, s.max * 1e3);
 }
 
@@ -331,20 +325,13 @@ int run_probes(const Options& options, OptimisationLevel level) {
         into->push_back(median(timing->seconds));
       }
     }
-    const Statistic sa = statistic(a), sb = statistic(b);
+    const Spread sa = spread_of(a), sb = spread_of(b);
     const double count = static_cast<double>(samples.size());
     fmt::print("| {} | {} | {} / {} | {} | {} | {:.3e} | {:.3e} |\n", lights_label(n), *stock == *phongc ? "yes" : "NO",
                instruction_count(*stock), instruction_count(*phongc), ms(sa), ms(sb), count / sa.median,
                count / sb.median);
   }
   return 0;
-}
-
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one;
-  if (!(in >> one)) return "unknown";
-  return one;
 }
 
 int run(const Options& options) {
@@ -380,16 +367,14 @@ int run(const Options& options) {
   return options.run ? run_probes(options, level) : 0;
 }
 
-}  // namespace
-}  // namespace phongc::bench
-
-int main(int argc, char** argv) {
-  phongc::bench::Options options;
-  CLI::App app{"Times SPIRV-Tools' optimisation of phongc's shaders against the light count"};
-  app.add_option("--lights", options.lights, "N for the scenes of N directional + N point lights")
-      ->delimiter(',')
-      ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
-      ->capture_default_str();
+void add_options(CLI::App& app, Options& options) {
+  const auto light_counts = [&](const std::string& name, std::vector<std::size_t>& counts, const std::string& help) {
+    app.add_option(name, counts, help)
+        ->delimiter(',')
+        ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
+        ->capture_default_str();
+  };
+  light_counts("--lights", options.lights, "N for the scenes of N directional + N point lights");
   app.add_option("--precision", options.precisions, "Tiers to measure")
       ->delimiter(',')
       ->check(CLI::IsMember({"fp16", "fp32", "fp64"}))
@@ -400,22 +385,22 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--shininess", options.shininess, "The material's shininess (an integer: the multiplication chain)")
       ->capture_default_str();
-  app.add_option("--warmup", options.warmup, "Untimed repetitions first")->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  app.add_option("--repetitions", options.repetitions, "Timed repetitions; the median is reported")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+  add_bounded(app, "--warmup", options.warmup, 1, 100, "Untimed repetitions first");
+  add_bounded(app, "--repetitions", options.repetitions, 1, 1000, "Timed repetitions; the median is reported");
   app.add_flag("--passes", options.passes, "Also time every pass of both lists alone");
   app.add_option("--top", options.top, "With --passes: how many passes to list")->capture_default_str();
   app.add_flag("--run", options.run, "Also time both lists' compute probes on the Vulkan device");
-  app.add_option("--run-lights", options.run_lights, "With --run: N for the probes")
-      ->delimiter(',')
-      ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
-      ->capture_default_str();
-  app.add_option("--samples", options.samples, "With --run: samples per dispatch")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 26))
-      ->capture_default_str();
-  app.add_option("--device", options.device, "With --run: the first Vulkan device whose name contains this");
-  CLI11_PARSE(app, argc, argv);
-  return phongc::bench::run(options);
+  light_counts("--run-lights", options.run_lights, "With --run: N for the probes");
+  add_bounded(app, "--samples", options.samples, std::size_t{1}, std::size_t{1} << 26,
+              "With --run: samples per dispatch");
+  add_device_option(app, options.device, "With --run: ");
+}
+
+}  // namespace
+}  // namespace phongc::bench
+
+int main(int argc, char** argv) {
+  return phongc::bench::bench_main(
+      argc, argv, "Times SPIRV-Tools' optimisation of phongc's shaders against the light count",
+      phongc::bench::add_options, phongc::bench::run);
 }

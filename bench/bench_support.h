@@ -1,16 +1,17 @@
 #pragma once
-// What the benchmark programs share: scenes, the timed samples and small statistics.
+// What the benchmark programs share: scenes and the timed samples (bench_report.h: what they report with).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <fstream>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "common/diagnostic.h"
 #include "scene/scene.h"
+#include "spirv/module.h"
 
 namespace phongc::bench {
 
@@ -95,16 +96,16 @@ inline Scene sparse_diffuse() {
   return s;
 }
 
-// 2. One directional light, diffuse and specular, integer shininess, scalar material.
+// 2. The same light, diffuse and specular, integer shininess, scalar material.
 inline Scene sparse_specular() {
-  Scene s;
+  Scene s = sparse_diffuse();
   s.name = "sparse_specular";
-  s.camera = {0, 0, 5};
   s.material.diffuse = scalar(0.7);
   s.material.specular = scalar(0.4);
   s.material.shininess = 16;
   s.material.color = Rgb{0.8, 0.8, 0.9};
-  s.directional_lights.push_back({{1, -2, -1}, {0, 0, 0}, {0.9, 0.9, 0.9}, {1, 1, 1}});
+  s.directional_lights.front().diffuse = {0.9, 0.9, 0.9};
+  s.directional_lights.front().specular = {1, 1, 1};
   return s;
 }
 
@@ -113,42 +114,13 @@ inline std::vector<Scene> ladder() {
           lit("dense_40", 8, 32, 37.3)};
 }
 
-// A CSV field, quoted where it must be.
-inline std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
-// The 1-minute load average, where the system says (Linux); timings on a
-// shared CPU driver are only as quiet as the machine.
-inline std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one;
-  if (!(in >> one)) return "unknown";
-  return one;
-}
-
-// The instructions of a SPIR-V module (after its 5-word header).
+// The instructions of a SPIR-V module (spirv/module.h reads it). The modules
+// counted are phongc's and the stock tools' validated output: one that does
+// not read is a bug, so it stops the benchmark rather than count as zero.
 inline std::size_t instruction_count(const std::vector<std::uint32_t>& words) {
-  std::size_t count = 0;
-  for (std::size_t i = 5; i < words.size();) {
-    const std::uint32_t word_count = words[i] >> 16;
-    if (word_count == 0) break;  // Malformed; cannot happen after validation.
-    ++count;
-    i += word_count;
-  }
-  return count;
-}
-
-inline double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 == 1 ? v[m] : (v[m - 1] + v[m]) / 2;
+  const auto module = spirv::read_module(words);
+  if (!module) throw std::runtime_error(format(module.errors()));
+  return module->instructions.size();
 }
 
 inline std::string first_line(const std::vector<Diagnostic>& errors) {

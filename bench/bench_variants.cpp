@@ -7,8 +7,12 @@
 //            picks; then runtime-loop or runtime-unrolled, the other form;
 //   uber     the general uber-shader (uber_plan(UberLimits{})), every value and
 //            the light counts from the block, loops and branches at run time.
-// Each probe is first checked against the double reference; a row whose
-// shader disagrees is not timed.
+// Each probe goes through verify() (pipeline/pipeline.h) first, on the
+// built-in spread and a strided subset of the timed samples: judged against
+// the 113-bit oracle within the stated tolerance and the propagated bound,
+// as `phongc check` judges it. The verdict is printed next to the time; a
+// row that fails is not timed. What is timed is the probe verify built and
+// the values it packed.
 //
 // bench_variants [--samples N] [--warmup W] [--repetitions R] [--csv FILE] [--device NAME] [--glsl-dir DIR]
 //                [--scene FILE]...
@@ -28,23 +32,19 @@
 #include <fstream>
 #include <numbers>
 #include <optional>
-#include <set>
 #include <string>
-#include <thread>
 #include <vector>
 #if defined(__SSE__) || defined(__x86_64__)
 #include <xmmintrin.h>
 #define PHONGC_BENCH_HAS_MXCSR 1
 #endif
 
+#include "bench_report.h"
 #include "bench_support.h"
 #include "analyse/plan.h"
-#include "compare/compare.h"
 #include "compare/spread.h"
-#include "compare/tolerance.h"
 #include "load/load.h"
 #include "pipeline/pipeline.h"
-#include "reference/reference.h"
 #include "run/run.h"
 #include "scene/scene.h"
 #include "values/values.h"
@@ -52,21 +52,13 @@
 namespace phongc::bench {
 namespace {
 
-using bench::first_line;
-using bench::instruction_count;
-using bench::lit;
-using bench::median;
-using bench::timing_samples;
-
-// ---------------------------------------------------------------------------
-// Scenes: ladder() and its helpers in bench_support.h.
-
-
-
-// ---------------------------------------------------------------------------
-
-
-
+// The timed samples checked too, at most, on top of the built-in spread
+// (the degenerate points, about 3,100): a stride through them covers the rest
+// of the sphere. verify() evaluates the 113-bit oracle at each: with 4,096
+// here, dense_40's 7,202 samples took 7 to 11 s a variant on a loaded 2-core
+// host, the whole ladder's checks a minute; its time per variant is printed
+// to stderr.
+constexpr std::size_t kCheckedTimedSamples = 1024;
 
 struct Row {
   std::string scene;
@@ -74,13 +66,11 @@ struct Row {
   std::size_t point = 0;
   std::string variant;
   std::optional<std::string> failure;  // Set when the row was not timed.
+  std::optional<Verdict> verdict;      // Of verify(), when it ran.
   std::size_t instructions = 0;
-  double median_s = 0;
-  double min_s = 0;
-  double max_s = 0;
+  Spread seconds;
   double samples_per_s = 0;
   std::optional<double> vs_uber;  // uber's median / this median: > 1 is faster than uber.
-  double worst_ratio = 0;         // Of the verification: error / tolerance.
 };
 
 struct Options {
@@ -95,63 +85,51 @@ struct Options {
   bool verbose = false;
 };
 
-// Builds, verifies and times one variant.
-Row measure(const Scene& scene, const std::string& variant, const Plan& plan, const Scene& values_scene,
-            const std::vector<Sample>& bench_samples, ProbeRunner& runner, const Options& options,
-            std::set<std::string>& clocks) {
+Row row_of(const Scene& scene, const std::string& variant) {
   Row row;
   row.scene = scene.name;
   row.directional = scene.directional_lights.size();
   row.point = scene.point_lights.size();
   row.variant = variant;
+  return row;
+}
+
+// Verifies and times one variant. `values_scene` is what verify() is given:
+// the scene, or its run-time form, whose values fill the block.
+Row measure(const Scene& scene, const std::string& variant, const Plan& plan, const Scene& values_scene,
+            const std::vector<Sample>& bench_samples, ProbeRunner& runner, const Options& options, Clocks& clocks) {
+  Row row = row_of(scene, variant);
   auto fail = [&](std::string why) {
     fmt::print(stderr, "  {} {}: FAILED: {}\n", scene.name, variant, why);
     row.failure = std::move(why);
     return row;
   };
 
-  auto shader = build_shader(plan, ShaderStage::Compute, BuildOptions{});
-  if (!shader) return fail("build: " + first_line(shader.errors()));
-  row.instructions = instruction_count(shader->spirv);
+  std::vector<Sample> check = sample_spread(scene);
+  const std::size_t stride = std::max<std::size_t>(1, bench_samples.size() / kCheckedTimedSamples);
+  for (std::size_t i = 0; i < bench_samples.size(); i += stride) check.push_back(bench_samples[i]);
+  const auto check_started = std::chrono::steady_clock::now();
+  auto verification = verify(values_scene, plan, check, runner, BuildOptions{});
+  if (!verification) return fail("verify: " + first_line(verification.errors()));
+  const double check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - check_started).count();
+  const BuiltShader& probe = verification->probe;
+  row.instructions = instruction_count(probe.spirv);
   if (!options.glsl_dir.empty()) {
     std::ofstream(std::filesystem::path(options.glsl_dir) / fmt::format("{}.{}.comp", scene.name, variant))
-        << shader->glsl;
+        << probe.glsl;
   }
+  row.verdict = verdict_of(*verification);
+  if (!row.verdict->passed) return fail("check: " + describe(*row.verdict));
 
-  std::vector<std::byte> values;
-  if (!plan.block.empty()) {
-    auto packed = pack_values(plan.block, values_scene);
-    if (!packed) return fail("pack_values: " + first_line(packed.errors()));
-    values = std::move(*packed);
-  }
-
-  // Check against the reference: the built-in spread (degenerate points
-  // included) plus a strided subset of the samples that are timed.
-  std::vector<Sample> check = sample_spread(scene);
-  const std::size_t stride = std::max<std::size_t>(1, bench_samples.size() / 4096);
-  for (std::size_t i = 0; i < bench_samples.size(); i += stride) check.push_back(bench_samples[i]);
-  auto colors = runner.run(shader->spirv, check, values);
-  if (!colors) return fail("run: " + first_line(colors.errors()));
-  const auto expected = reference::shade_all<double>(rounded_to_float(scene), check);
-  const Comparison comparison = compare(*colors, expected, fp32_tolerance(scene));
-  row.worst_ratio = comparison.worst_ratio;
-  if (!comparison.passed()) {
-    return fail(fmt::format("disagrees with the reference on {} of {} samples (worst: sample {}, {:.3g}x its "
-                            "tolerance, max abs error {:.3g})",
-                            comparison.failures, comparison.samples, comparison.worst_sample,
-                            comparison.worst_ratio, comparison.max_abs_error));
-  }
-
-  auto timing = runner.time_dispatches(shader->spirv, bench_samples, values, options.warmup, options.repetitions);
+  auto timing = runner.time_dispatches(probe.spirv, bench_samples, verification->values, options.warmup,
+                                       options.repetitions, verification->color_format);
   if (!timing) return fail("timing: " + first_line(timing.errors()));
-  clocks.insert(timing->clock);
-  row.median_s = median(timing->seconds);
-  row.min_s = *std::min_element(timing->seconds.begin(), timing->seconds.end());
-  row.max_s = *std::max_element(timing->seconds.begin(), timing->seconds.end());
-  row.samples_per_s = static_cast<double>(bench_samples.size()) / row.median_s;
-  fmt::print(stderr, "  {} {}: {} instructions, median {:.3f} ms (min {:.3f}, max {:.3f}), check {:.2g}x tol\n",
-             scene.name, variant, row.instructions, row.median_s * 1e3, row.min_s * 1e3, row.max_s * 1e3,
-             row.worst_ratio);
+  clocks.add(timing->clock);
+  row.seconds = spread_of(timing->seconds);
+  row.samples_per_s = static_cast<double>(bench_samples.size()) / row.seconds.median;
+  fmt::print(stderr, "  {} {}: {} instructions, median {:.3f} ms (min {:.3f}, max {:.3f}); check ({:.2f} s): {}\n",
+             scene.name, variant, row.instructions, row.seconds.median * 1e3, row.seconds.min * 1e3,
+             row.seconds.max * 1e3, check_s, describe(*row.verdict));
   if (options.verbose) {
     std::string all;
     for (double t : timing->seconds) all += fmt::format(" {:.3f}", t * 1e3);
@@ -160,11 +138,44 @@ Row measure(const Scene& scene, const std::string& variant, const Plan& plan, co
   return row;
 }
 
-std::string lights_of(const Row& r) { return fmt::format("{}D + {}P", r.directional, r.point); }
+Table table_of(const std::vector<Row>& rows) {
+  std::vector<Column> columns = {{"scene", "scene"},
+                                 {"lights", ""},
+                                 {"", "directional"},
+                                 {"", "point"},
+                                 {"variant", "variant"},
+                                 {"SPIR-V instructions", "spirv_instructions", Align::Right},
+                                 {"median ms", "median_ms", Align::Right},
+                                 {"min", "min_ms", Align::Right},
+                                 {"max", "max_ms", Align::Right},
+                                 {"samples/s", "samples_per_s", Align::Right},
+                                 {"vs uber", "vs_uber", Align::Right}};
+  for (Column& c : verdict_columns()) columns.push_back(std::move(c));
+  columns.push_back({"", "status"});
+  Table table(std::move(columns));
+  for (const Row& r : rows) {
+    std::vector<Cell> cells = {r.scene,
+                               Cell(fmt::format("{}D + {}P", r.directional, r.point), ""),
+                               std::to_string(r.directional),
+                               std::to_string(r.point),
+                               r.variant,
+                               r.instructions ? std::to_string(r.instructions) : ""};
+    if (r.failure) {
+      add_failure_cells(cells, *r.failure, 5);
+    } else {
+      add_spread_cells(cells, r.seconds, 1e3, 3, 6);
+      cells.push_back({fmt::format("{:.3e}", r.samples_per_s), fmt::format("{:.6e}", r.samples_per_s)});
+      cells.push_back(ratio_cell(r.vs_uber));
+    }
+    add_verdict_cells(cells, r.verdict);
+    cells.push_back(status_cell(r.failure));
+    table.add(std::move(cells));
+  }
+  return table;
+}
 
 int run(const Options& options) {
-  const auto started = std::chrono::steady_clock::now();
-  const std::string load_at_start = load_average();
+  const RunRecord record;
 #ifdef PHONGC_BENCH_HAS_MXCSR
   const unsigned mxcsr = _mm_getcsr();
   // Threads inherit the floating-point environment of their creator (POSIX),
@@ -209,33 +220,23 @@ int run(const Options& options) {
   const std::vector<Sample> samples = timing_samples(options.samples);
   const UberLimits limits{};
   const Plan uber = uber_plan(limits);
-  // The first dispatches after the device opens run up to 1.6x slower (buffers
-  // first touched, thread pool and clocks ramping up): measured as a slow
-  // first third of the first variant's repetitions. Half a second of untimed
-  // uber dispatches before anything is measured removes that.
+  // Half a second of untimed uber dispatches before anything is measured.
   if (auto probe = build_shader(uber, ShaderStage::Compute, BuildOptions{})) {
-    if (auto values = pack_values(uber.block, scenes.front())) {
-      const auto start = std::chrono::steady_clock::now();
-      while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500))
-        if (!(*runner)->time_dispatches(probe->spirv, samples, *values, 0, 1)) break;
-    }
+    if (auto values = pack_values(uber.block, scenes.front()))
+      warm_up(std::chrono::milliseconds(500),
+              [&] { return bool((*runner)->time_dispatches(probe->spirv, samples, *values, 0, 1)); });
   }
 
   std::vector<Row> rows;
-  std::set<std::string> clocks;
+  Clocks clocks;
   for (const Scene& scene : scenes) {
     fmt::print(stderr, "{} ({} directional, {} point)\n", scene.name, scene.directional_lights.size(),
                scene.point_lights.size());
     std::vector<Row> scene_rows;
     auto failed = [&](const std::string& variant, std::string why) {
       fmt::print(stderr, "  {} {}: FAILED: {}\n", scene.name, variant, why);
-      Row r;
-      r.scene = scene.name;
-      r.directional = scene.directional_lights.size();
-      r.point = scene.point_lights.size();
-      r.variant = variant;
-      r.failure = std::move(why);
-      scene_rows.push_back(std::move(r));
+      scene_rows.push_back(row_of(scene, variant));
+      scene_rows.back().failure = std::move(why);
     };
 
     if (auto plan = analyse(scene)) {
@@ -268,33 +269,21 @@ int run(const Options& options) {
 
     const Row& uber_row = scene_rows.back();
     for (Row& r : scene_rows) {
-      if (!r.failure && !uber_row.failure && uber_row.variant == "uber") r.vs_uber = uber_row.median_s / r.median_s;
+      if (!r.failure && !uber_row.failure && uber_row.variant == "uber")
+        r.vs_uber = uber_row.seconds.median / r.seconds.median;
     }
     rows.insert(rows.end(), scene_rows.begin(), scene_rows.end());
   }
-  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  std::string clock;
-  for (const auto& c : clocks) clock += (clock.empty() ? "" : " / ") + c;
-  if (clock.empty()) clock = "none (nothing timed)";
   fmt::print("Device: {}; clock: {}; N = {} samples; warm-up {} dispatches; median of {} timed dispatches{}\n",
-             (*runner)->device_name(), clock, options.samples, options.warmup, options.repetitions,
+             (*runner)->device_name(), clocks.text(), options.samples, options.warmup, options.repetitions,
              options.denormals_zero ? "; denormals flushed (FTZ/DAZ)" : "");
-  fmt::print("Host: {} hardware threads; 1-minute load average {} at start, {} at end\n\n",
-             std::thread::hardware_concurrency(), load_at_start, load_average());
-  fmt::print("| scene | lights | variant | SPIR-V instructions | median ms | samples/s | vs uber |\n");
-  fmt::print("|---|---|---|--:|--:|--:|--:|\n");
-  bool any_failed = false;
-  for (const Row& r : rows) {
-    if (r.failure) {
-      any_failed = true;
-      fmt::print("| {} | {} | {} | {} | failed: {} | | |\n", r.scene, lights_of(r), r.variant,
-                 r.instructions ? fmt::format("{}", r.instructions) : std::string(), r.failure->c_str());
-      continue;
-    }
-    fmt::print("| {} | {} | {} | {} | {:.3f} | {:.3e} | {} |\n", r.scene, lights_of(r), r.variant, r.instructions,
-               r.median_s * 1e3, r.samples_per_s, r.vs_uber ? fmt::format("{:.2f}x", *r.vs_uber) : "n/a");
-  }
+  fmt::print("Check: verify() on the built-in spread and {} of the timed samples, against the 113-bit oracle within "
+             "the stated tolerance and the propagated bound (worst of bound: the largest error / bound)\n",
+             std::min(options.samples, kCheckedTimedSamples));
+  fmt::print("{}\n\n", record.host());
+  const Table table = table_of(rows);
+  fmt::print("{}", table.markdown());
   fmt::print("\nSpeed-up over the uber-shader (uber median / variant median):\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (i > 0 && rows[i].scene == rows[i - 1].scene) continue;
@@ -306,48 +295,19 @@ int run(const Options& options) {
     }
     fmt::print("{}\n", line);
   }
-  fmt::print("\nTotal run time: {:.1f} s\n", total_s);
+  fmt::print("\n{}\n", record.total());
 
-  if (!options.csv.empty()) {
-    std::ofstream csv(options.csv);
-    csv << "scene,directional,point,variant,spirv_instructions,median_ms,min_ms,max_ms,samples_per_s,vs_uber,"
-           "status\n";
-    for (const Row& r : rows) {
-      if (r.failure) {
-        csv << fmt::format("{},{},{},{},{},,,,,,{}\n", csv_field(r.scene), r.directional, r.point, r.variant,
-                           r.instructions ? fmt::format("{}", r.instructions) : std::string(),
-                           csv_field("failed: " + *r.failure));
-        continue;
-      }
-      csv << fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6e},{},ok\n", csv_field(r.scene), r.directional,
-                         r.point, r.variant, r.instructions, r.median_s * 1e3, r.min_s * 1e3, r.max_s * 1e3,
-                         r.samples_per_s, r.vs_uber ? fmt::format("{:.4f}", *r.vs_uber) : std::string());
-    }
-    if (!csv) {
-      fmt::print(stderr, "bench_variants: could not write {}\n", options.csv);
-      return 1;
-    }
-  }
+  bool any_failed = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.failure.has_value(); });
+  if (!options.csv.empty() && !write_file(options.csv, table.csv(), "bench_variants")) any_failed = true;
   return any_failed ? 1 : 0;
 }
 
-}  // namespace
-}  // namespace phongc::bench
-
-int main(int argc, char** argv) {
-  phongc::bench::Options options;
-  CLI::App app{"Times baked, runtime-value and uber-shader probes over a ladder of scenes"};
-  app.add_option("--samples", options.samples, "Samples per dispatch")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 26))
-      ->capture_default_str();
-  app.add_option("--warmup", options.warmup, "Untimed dispatches before the timed ones")
-      ->check(CLI::Range(0, 1000))
-      ->capture_default_str();
-  app.add_option("--repetitions", options.repetitions, "Timed dispatches; the median is reported")
-      ->check(CLI::Range(5, 1000))
-      ->capture_default_str();
-  app.add_option("--csv", options.csv, "Also write the table as CSV to this file");
-  app.add_option("--device", options.device, "Use the first Vulkan device whose name contains this");
+void add_options(CLI::App& app, Options& options) {
+  add_bounded(app, "--samples", options.samples, std::size_t{1}, std::size_t{1} << 26, "Samples per dispatch");
+  add_bounded(app, "--warmup", options.warmup, 0, 1000, "Untimed dispatches before the timed ones");
+  add_bounded(app, "--repetitions", options.repetitions, 5, 1000, "Timed dispatches; the median is reported");
+  add_csv_option(app, options.csv);
+  add_device_option(app, options.device);
   app.add_option("--glsl-dir", options.glsl_dir, "Write each variant's generated GLSL probe into this folder");
   app.add_option("--scene", options.scene_files, "Benchmark the scene of this JSON file instead of the built-in ladder "
                  "(repeatable)")
@@ -356,6 +316,13 @@ int main(int argc, char** argv) {
                "Diagnostic: set FTZ/DAZ before opening the device, so a CPU driver's threads (lavapipe) flush "
                "denormals");
   app.add_flag("-v,--verbose", options.verbose, "Print every timed repetition to stderr");
-  CLI11_PARSE(app, argc, argv);
-  return phongc::bench::run(options);
+}
+
+}  // namespace
+}  // namespace phongc::bench
+
+int main(int argc, char** argv) {
+  return phongc::bench::bench_main(
+      argc, argv, "Times baked, runtime-value and uber-shader probes over a ladder of scenes",
+      phongc::bench::add_options, phongc::bench::run);
 }

@@ -67,12 +67,13 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 0
     {
         vec3 d = vec3(1.5, 1.0, 1.5) - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.8925, 0.196, 0.126);
         lit += phongc_specular(S, N, SN, V) * vec3(0.51, 0.12, 0.09);
-        I += lit / max(dot(d, d), 1.0);
+        I += lit / max(r2, 1.0);
     }
 
     return I;

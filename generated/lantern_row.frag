@@ -44,42 +44,46 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 0
     {
         vec3 d = vec3(-3.0, 1.0, 1.0) - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(1.8, 0.5, 0.2);
         lit += phongc_specular(S, N, SN, V) * vec3(0.3, 0.15, 0.06);
-        I += lit / max(dot(d, d), 1.0);
+        I += lit / max(r2, 1.0);
     }
     // point light 1
     {
         vec3 d = vec3(-1.0, 1.5, 1.0) - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.6, 1.5, 0.2);
         lit += phongc_specular(S, N, SN, V) * vec3(0.15, 0.3, 0.06);
-        I += lit / max(dot(d, d), 1.0);
+        I += lit / max(r2, 1.0);
     }
     // point light 2
     {
         vec3 d = vec3(1.0, 1.5, 1.0) - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.3, 0.5, 1.2);
         lit += phongc_specular(S, N, SN, V) * vec3(0.06, 0.15, 0.3);
-        I += lit / max(dot(d, d), 1.0);
+        I += lit / max(r2, 1.0);
     }
     // point light 3
     {
         vec3 d = vec3(3.0, 1.0, 1.0) - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(1.2, 1.0, 0.8);
         lit += phongc_specular(S, N, SN, V) * vec3(0.3);
-        I += lit / max(dot(d, d), 1.0);
+        I += lit / max(r2, 1.0);
     }
 
     return I;

@@ -50,12 +50,13 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 0
     {
         vec3 d = vec3(0.0, 3.0, 0.0) - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.2, 0.6, 0.9);
         lit += vec3(0.01, 0.03, 0.045);
-        I += lit / max(dot(d, d), 1.0);
+        I += lit / max(r2, 1.0);
     }
 
     return I;

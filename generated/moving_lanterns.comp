@@ -95,6 +95,7 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 0
     {
         vec3 d = values.point[0].position.xyz - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
@@ -108,6 +109,7 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 1
     {
         vec3 d = values.point[1].position.xyz - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
@@ -121,6 +123,7 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 2
     {
         vec3 d = values.point[2].position.xyz - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
@@ -134,6 +137,7 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 3
     {
         vec3 d = values.point[3].position.xyz - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
@@ -147,6 +151,7 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 4
     {
         vec3 d = values.point[4].position.xyz - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
@@ -160,6 +165,7 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 5
     {
         vec3 d = values.point[5].position.xyz - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);

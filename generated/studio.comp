@@ -75,12 +75,13 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 0
     {
         vec3 d = vec3(2.0) - position;
+        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(2.8, 2.4, 2.0);
         lit += phongc_specular(S, N, SN, V) * vec3(1.0);
-        I += lit / max(dot(d, d), 1.0);
+        I += lit / max(r2, 1.0);
     }
 
     return I;

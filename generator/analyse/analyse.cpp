@@ -1,10 +1,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 
 #include "analyse/plan.h"
+#include "common/float_format.h"
 #include "common/limits.h"
 
 namespace phongc {
@@ -64,6 +64,7 @@ class Analysis {
       for (std::size_t i = 0; i < scene_.point_lights.size(); ++i) add_point(i);
     }
     choose_attenuation();
+    prove_plain_lengths();
     if (!material_at_run_time_) check_vector_fits("/camera", scene_.camera);
     plan_.camera_in_block = material_at_run_time_ && plan_.needs_view();
     choose_scalar_arithmetic();
@@ -107,14 +108,27 @@ class Analysis {
   Rgb folded_color() const { return plan_.color_source == ColorSource::Folded ? plan_.color : Rgb{1, 1, 1}; }
 
   double unit_roundoff() const {
-    return plan_.precision == Precision::Fp16 ? 0x1p-11 : plan_.precision == Precision::Fp64 ? 0x1p-53 : 0x1p-24;
+    return format_of(plan_.precision).u;
+  }
+
+  // x = R.V near 1 carries about one rounding u of absolute error, and x^alpha
+  // multiplies its relative error by alpha: the chain or pow loses about
+  // alpha u near the highlight (measured: 3% at alpha = 1e6 in fp32, 1e-10 in
+  // fp64), where h = |R - V|^2 / 2 = 1 - R.V has no such cancellation. The
+  // loss is large once it is kStableRoundoffs of the tier's own roundings
+  // (alpha >= 128 in every tier: the rest of the shader costs tens of u), or
+  // once it reaches 2^-17 absolute (fp16: any alpha above 0.016, where the
+  // tier's 2^-11 leaves no margin at all).
+  bool cancellation_is_large(double alpha) const {
+    const double loss = alpha * unit_roundoff();
+    return loss >= std::min(kStableRoundoffs * unit_roundoff(), 0x1p-17);
   }
 
   void choose_specular_power() {
     const double alpha = plan_.shininess;
     // fp16 computes the power in half: the exponent itself must be a half.
-    if (plan_.precision == Precision::Fp16 && has(scene_.material.specular) && alpha > kLargestHalf)
-      fail("/material/shininess", make<diag::ShininessTooLarge>(fmt::format("{:.9g}", alpha), "fp16", kLargestHalf));
+    if (plan_.precision == Precision::Fp16 && has(scene_.material.specular) && alpha > kBinary16.max)
+      fail("/material/shininess", make<diag::ShininessTooLarge>(fmt::format("{:.9g}", alpha), "fp16", kBinary16.max));
     if (!has(scene_.material.specular)) {
       decide("specular", "dropped",
              material_at_run_time_ ? "the material has no specular key: no specular term, no pow"
@@ -133,10 +147,7 @@ class Analysis {
       plan_.specular_power = SpecularPower::Stable;
       decide("specular power", "exp/log1p",
              fmt::format("shininess {:.9g}: exp(alpha log1p(-h)) with 1 - R.V = |R - V|^2 / 2, as asked", alpha));
-    } else if (options_.power == AnalysisOptions::PowerForm::Automatic && alpha * unit_roundoff() >= 0x1p-17) {
-      // x = R.V near 1 carries about one rounding of absolute error, and x^alpha
-      // multiplies its relative error by alpha (measured: 3% at alpha = 1e6 in
-      // fp32); h = |R - V|^2 / 2 = 1 - R.V has no such cancellation.
+    } else if (options_.power == AnalysisOptions::PowerForm::Automatic && cancellation_is_large(alpha)) {
       plan_.specular_power = SpecularPower::Stable;
       decide("specular power", "exp/log1p",
              fmt::format("shininess {:.9g} is large for {}: 1 - R.V would cancel near the highlight (relative error "
@@ -272,7 +283,7 @@ class Analysis {
   // is within 2^30 of the format's largest value (or unknown: run-time values).
   void choose_attenuation() {
     if (plan_.point.empty() && !plan_.runtime_point) return;
-    const double largest_finite = plan_.precision == Precision::Fp64 ? DBL_MAX : FLT_MAX;
+    const double largest_finite = constants_format_of(plan_.precision).max;
     double largest_term = 0;
     for (const auto& l : plan_.point)
       for (const auto* t : {&l.diffuse, &l.specular})
@@ -285,6 +296,43 @@ class Analysis {
            plan_.runtime_point ? "run-time intensities may be large: r^2 must not overflow"
                                : fmt::format("a point light's term reaches {:.3g}: beyond r ~ 1.8e19, r^2 overflows "
                                              "while the light still contributes", largest_term));
+  }
+
+  // fp64 normalises vectors whose components are fp32 values (normals,
+  // run-time values) or differences of one and a baked double: a nonzero
+  // component is then at least the gap from the double to the nearest other
+  // fp32 value (2^-149 from one that is a float), and at most its magnitude
+  // plus fp32's largest. When every such square lies well inside
+  // plain_normalize_range, l2 = dot(v, v) is 0 or in range: no scaling needed.
+  // fp16 and fp32 compute in the inputs' own format, whose squares over- and
+  // underflow.
+  void prove_plain_lengths() {
+    if (plan_.precision != Precision::Fp64) return;
+    const SquaredLengthRange range = plain_normalize_range(plan_.precision);
+    const double largest_float = kBinary32.max;
+    auto in_range = [&](const Vec3& baked) {
+      for (double c : baked) {
+        const auto f = static_cast<float>(c);  // Nearest, or +-inf beyond fp32's range.
+        double gap = kBinary32.min_subnormal;
+        if (static_cast<double>(f) != c) {
+          const float other = static_cast<double>(f) < c ? std::nextafter(f, HUGE_VALF) : std::nextafter(f, -HUGE_VALF);
+          gap = std::min(std::abs(c - static_cast<double>(f)), std::abs(c - static_cast<double>(other)));
+        }
+        const double largest = std::abs(c) + largest_float;
+        // Margins of 2 for the dot's rounding, far more than its 3 u.
+        if (gap * gap < 2 * range.low || 3 * largest * largest > range.high / 2) return false;
+      }
+      return true;
+    };
+    const Vec3 origin{0, 0, 0};  // A normal, or a difference of fp32 values.
+    bool proved = in_range(origin);
+    if (plan_.needs_view() && !material_at_run_time_) proved = proved && in_range(scene_.camera);
+    for (const auto& l : plan_.point) proved = proved && in_range(l.position);
+    if (!proved) return;
+    plan_.plain_lengths_in_range = true;
+    decide("normalisation", "plain, proved safe",
+           "every normalised vector has fp32 components or baked ones of moderate size: dot(v, v) in double is 0 or "
+           "inside its normal range, so v * inversesqrt(dot(v, v)) needs no scaling");
   }
 
   // One float instead of a vec3 when every term is grey and nothing is
@@ -305,13 +353,13 @@ class Analysis {
   bool constants_in_fp32() const { return plan_.precision != Precision::Fp64; }
 
   void check_fits(const std::string& pointer, const Rgb& value, const char* what) {
-    if (constants_in_fp32() && largest(value) > FLT_MAX)
-      fail(pointer, make<diag::ConstantOverflow>(what, describe(value), FLT_MAX));
+    if (constants_in_fp32() && largest(value) > kBinary32.max)
+      fail(pointer, make<diag::ConstantOverflow>(what, describe(value), kBinary32.max));
   }
 
   void check_vector_fits(const std::string& pointer, const Vec3& value) {
-    if (constants_in_fp32() && largest(value) > FLT_MAX)
-      fail(pointer, make<diag::VectorOverflow>(describe(value), FLT_MAX));
+    if (constants_in_fp32() && largest(value) > kBinary32.max)
+      fail(pointer, make<diag::VectorOverflow>(describe(value), kBinary32.max));
   }
 
   // Every factor the constants meet in the shader (S.N, the specular power,
@@ -324,8 +372,8 @@ class Analysis {
     };
     std::for_each(plan_.directional.begin(), plan_.directional.end(), add);
     std::for_each(plan_.point.begin(), plan_.point.end(), add);
-    if (constants_in_fp32() && largest(bound) > FLT_MAX)
-      fail("", make<diag::LightingOverflow>(describe(bound), FLT_MAX));
+    if (constants_in_fp32() && largest(bound) > kBinary32.max)
+      fail("", make<diag::LightingOverflow>(describe(bound), kBinary32.max));
   }
 
   const Scene& scene_;
@@ -399,6 +447,8 @@ Plan uber_plan(const UberLimits& limits, Precision precision) {
   plan.specular_flagged = true;
   // Any values: r^2 must not overflow (as the run-time plans decide).
   plan.stable_attenuation = precision != Precision::Fp64;
+  // fp64 normalises only fp32 values from the block and the samples (prove_plain_lengths).
+  plan.plain_lengths_in_range = precision == Precision::Fp64;
   for (auto [lights, count] : {std::pair{&plan.runtime_directional, limits.directional},
                                std::pair{&plan.runtime_point, limits.point}}) {
     *lights = RuntimeLights{count, true, true, from_block, from_block};

@@ -55,8 +55,11 @@ CompileResult Compiler::build(const SceneSource& source, const CompileOptions& o
   auto shader = build_shader(*plan, stage, api::build_options(options));
   if (!shader) return failure(shader.errors());
   CompileResult r{std::move(shader->spirv), std::move(shader->glsl), emit_reflection(*plan, stage),
-                  emit_values_header(*plan), {}};
-  if (key) impl_->cache->store(*key, r);
+                  emit_values_header(*plan), {}, {}};
+  for (const auto& w : plan->warnings) r.warnings.push_back(api::message_of(w));
+  // An entry holds no warnings: only a build without any is kept, so a hit
+  // is what a fresh build would say in full.
+  if (key && r.warnings.empty()) impl_->cache->store(*key, r);
   return r;
 }
 

@@ -89,6 +89,7 @@ DiagnosticMessage::Kind kind_of(DiagnosticKind kind) {
     case DiagnosticKind::Output: return DiagnosticMessage::Kind::Output;
     case DiagnosticKind::Device: return DiagnosticMessage::Kind::Device;
     case DiagnosticKind::Internal: return DiagnosticMessage::Kind::Internal;
+    case DiagnosticKind::Warning: return DiagnosticMessage::Kind::Warning;
   }
   return DiagnosticMessage::Kind::Internal;
 }
@@ -99,6 +100,7 @@ DiagnosticKind kind_of(DiagnosticMessage::Kind kind) {
     case DiagnosticMessage::Kind::Output: return DiagnosticKind::Output;
     case DiagnosticMessage::Kind::Device: return DiagnosticKind::Device;
     case DiagnosticMessage::Kind::Internal: return DiagnosticKind::Internal;
+    case DiagnosticMessage::Kind::Warning: return DiagnosticKind::Warning;
   }
   return DiagnosticKind::Internal;
 }
@@ -124,7 +126,9 @@ BuildOptions build_options(const CompileOptions& options) {
   return BuildOptions{target_env_of(options.target_env), optimisation_of(options.optimisation)};
 }
 
-Result<Plan> plan_for(const Scene& scene, const CompileOptions& options) {
+namespace {
+
+Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
   const Precision precision = precision_of(options.precision).value_or(scene.precision.value_or(Precision::Fp32));
   if (options.uber) {
     const UberLimits limits{options.uber_directional, options.uber_point};
@@ -144,6 +148,18 @@ Result<Plan> plan_for(const Scene& scene, const CompileOptions& options) {
       options.normalize == CompileOptions::Normalize::Plain ? NormalizeForm::Plain : NormalizeForm::Scaled;
   analysis.sum = options.sum == CompileOptions::Sum::Compensated ? SumForm::Compensated : SumForm::Plain;
   return analyse(scene, analysis);
+}
+
+}  // namespace
+
+Result<Plan> plan_for(const Scene& scene, const CompileOptions& options) {
+  auto plan = analysed_plan(scene, options);
+  if (!plan || options.uber) return plan;
+  if (auto warning = bound_warning(scene, *plan)) {
+    if (options.warnings_as_errors) return std::move(*warning).as_error();
+    plan->warnings.push_back(std::move(*warning));
+  }
+  return plan;
 }
 
 DiagnosticMessage message_of(const Diagnostic& d) {

@@ -1,9 +1,9 @@
 #include "bound/bound.h"
 
+#include "common/float_format.h"
 #include "scene/ambient.h"
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <limits>
 
@@ -12,17 +12,10 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// One floating-point format: unit roundoff u (half an ULP, relative) and the
-// smallest normal, below which lavapipe may flush to zero.
-struct Format {
-  double u;
-  double min_normal;
-  double max;
-  bool half;
-};
-constexpr Format kHalf{0x1p-11, 0x1p-14, 65504, true};
-constexpr Format kFloat{0x1p-24, 0x1p-126, FLT_MAX, false};
-constexpr Format kDouble{0x1p-53, 0x1p-1022, DBL_MAX, false};
+// A floating-point format's unit roundoff u (half an ULP, relative), its
+// smallest normal, below which lavapipe may flush to zero, and its largest
+// finite number: common/float_format.h.
+using Format = FloatFormat;
 
 // A value computed exactly (in double, at the held inputs) and a bound on how
 // far the shader's value may be from it.
@@ -56,7 +49,9 @@ Approx dot(const Vec& a, const Vec& b, const Format& f) {
   s = add(s, mul(a[1], b[1], f), f);
   return add(s, mul(a[2], b[2], f), f);
 }
-Approx convert(Approx a, const Format& to) { return to.half ? rounded(a.v, a.e, to) : a; }
+// Converting to `to` rounds only into binary16, narrower than every other
+// format a shader holds; widening is exact.
+Approx convert(Approx a, const Format& to) { return to == kBinary16 ? rounded(a.v, a.e, to) : a; }
 Vec sub(const Vec& a, const Vec& b, const Format& f) {
   return {sub(a[0], b[0], f), sub(a[1], b[1], f), sub(a[2], b[2], f)};
 }
@@ -75,10 +70,8 @@ class Bounds {
   Bounds(const Plan& plan, const Scene& scene)
       : plan_(plan),
         scene_(scene),
-        geometry_(plan.precision == Precision::Fp16   ? kHalf
-                  : plan.precision == Precision::Fp64 ? kDouble
-                                                      : kFloat),
-        position_(plan.precision == Precision::Fp64 ? kDouble : kFloat),
+        geometry_(format_of(plan.precision)),
+        position_(constants_format_of(plan.precision)),
         sums_(position_) {}
 
   std::array<double, 3> at(const Sample& s) const {
@@ -151,17 +144,24 @@ class Bounds {
     Vec unit;
     for (int c = 0; c < 3; ++c) unit[c] = {v[c].v / length, input / length};
     double rounding;
-    if (plan_.normalize == NormalizeForm::Plain) {
+    if (plan_.normalizes_plainly()) {
       const double l2 = length * length;
       if (l2 > position_.max || l2 < position_.min_normal) return {Approx{0, kInfinity}, Approx{0, kInfinity},
                                                                    Approx{0, kInfinity}};
-      // dot (3 u), inversesqrt (4 u), multiply (u), conversion.
+      // dot (3 u, and inside plain_normalize_range, which a proved plan's l2
+      // is in, under 5/4 u more from a flush to zero; both halved by the
+      // root), inversesqrt (4 u), multiply (u): 7.1 u, taken as 8 u; conversion.
       rounding = 8 * position_.u + geometry_.u;
     } else {
       // v / m (5 u), conversion, dot(u, u) (3 u of at most 3), inversesqrt (4 u), multiply (u).
       rounding = 5 * position_.u + geometry_.u + 3 * 3 * geometry_.u + 4 * geometry_.u + geometry_.u;
     }
-    for (int c = 0; c < 3; ++c) unit[c].e += rounding + geometry_.min_normal;
+    // Every rounding above is relative: of a component (v / m, the conversion,
+    // the last multiply) or of a factor common to all three (the dot, the
+    // inversesqrt). So each component errs by `rounding` of its own size,
+    // which a direction near an axis (an ordinary normal) makes far smaller
+    // than `rounding` absolute in its other components.
+    for (int c = 0; c < 3; ++c) unit[c].e += rounding * std::abs(unit[c].v) + geometry_.min_normal;
     return unit;
   }
 
@@ -192,16 +192,25 @@ class Bounds {
         return {r, power_input_error(x, alpha, x_max) + pow_error(x.v, alpha, r)};
       }
       case SpecularPower::Stable: {
-        // h = |R - V|^2 / 2 = 1 - R.V for unit vectors: its error is that of x
-        // (the vectors' errors), plus the rounding of D, the dot and the half.
+        // h = |D|^2 / 2 with D = R - V; for the exact unit vectors that is
+        // 1 - R.V. The shader's D is the exact one plus an error dD (the
+        // vectors' errors and the subtraction's rounding), so its
+        // |D + dD|^2 / 2 - |D|^2 / 2 = D.dD + |dD|^2 / 2: the vectors' errors
+        // enter scaled by |D| = sqrt(2h), which is small just where alpha
+        // magnifies them (x = R.V instead carries them whole). Then dot(D, D)
+        // rounds (3 u of |D|^2 = 2h) and the half is exact.
         const double r = std::pow(x.v, alpha);
-        const Approx through_h{x.v, x.e + 8 * f.u};
+        const Approx through_h{x.v, h_error(sub(R, V, f), f)};
         if (x.v == 0) return {0, power_input_error(through_h, alpha, x_max)};
         const double y = alpha * std::log1p(-(1 - x.v));
         // log1p: the series below |z| = 1/16 (a few u relative), else log(u) z /
         // (u - 1) with log's absolute error; then exp's.
         const double z = x.v - 1;
-        const double log_error = plan_.precision == Precision::Fp64 ? 8 * f.u
+        // fp64's phongc_log64 of u = 1 + z is relative to its result (m - 1
+        // is exact, the series and its sum round a few times), and so is
+        // Goldberg's correction: 8 u of log1p(z), not 8 u absolute, which near
+        // the highlight (|z| ~ 1/alpha) was alpha times too wide.
+        const double log_error = plan_.precision == Precision::Fp64 ? 8 * f.u * std::abs(std::log1p(z))
                                  : std::abs(z) < 0.0625         ? 12 * f.u * std::abs(std::log1p(z))
                                                                 : log_absolute_error(x.v);
         const double e_y = alpha * (log_error + 4 * f.u * std::abs(1 - x.v));
@@ -209,6 +218,18 @@ class Bounds {
       }
     }
     return {0, kInfinity};
+  }
+
+  // The error of h = dot(D, D) / 2, D computed (its components' errors
+  // bounded by their e), against |D|^2 / 2 at the exact values.
+  static double h_error(const Vec& D, const Format& f) {
+    double length2 = 0, error2 = 0;
+    for (const Approx& c : D) {
+      length2 += c.v * c.v;
+      error2 += c.e * c.e;
+    }
+    const double length = std::sqrt(length2), error = std::sqrt(error2);
+    return length * error + error2 / 2 + 3 * f.u * length2 + f.min_normal;
   }
 
   double log_absolute_error(double x) const {

@@ -73,6 +73,7 @@ int build_one(const BuildArguments& args) {
   CompileOptions options = args.flags.compile_options();
   if (!args.stages.empty()) options.stage = stage_of(args.stages[0]);
   const CompileResult built = Compiler(cache_settings(args)).build(*source, options);
+  report(api::diagnostics_of(built.warnings));
   if (!built.ok()) return fail(api::diagnostics_of(built.diagnostics));
   std::vector<OutputFile> outputs{{args.output, bytes_of(built.spirv), "-o"}};
   if (!args.glsl.empty()) outputs.push_back({args.glsl, built.glsl, "--glsl"});

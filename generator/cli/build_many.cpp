@@ -2,6 +2,7 @@
 // thread pool sharing one Compiler, each scene's outputs all or nothing,
 // diagnostics in scene order.
 #include <algorithm>
+#include <span>
 
 #include "api/options.h"
 #include "cli/build.h"
@@ -53,6 +54,20 @@ Result<std::vector<OutputFile>> outputs_of(const BuildArguments& args, const std
   return outputs;
 }
 
+// A scene is refused (or warned of) by every stage alike: each message once.
+std::vector<Diagnostic> once_each(std::span<const CompileResult> results,
+                                  std::vector<DiagnosticMessage> CompileResult::*messages) {
+  std::vector<Diagnostic> out;
+  std::vector<std::string> seen;
+  for (const CompileResult& r : results)
+    for (const auto& d : r.*messages)
+      if (std::find(seen.begin(), seen.end(), d.text) == seen.end()) {
+        seen.push_back(d.text);
+        out.push_back(api::diagnostic_of(d));
+      }
+  return out;
+}
+
 }  // namespace
 
 int build_many(const BuildArguments& args) {
@@ -69,18 +84,11 @@ int build_many(const BuildArguments& args) {
   fs::create_directories(args.out_dir, ignored);
   int status = kSuccess;
   for (std::size_t i = 0; i < args.scenes.size(); ++i) {
-    const CompileResult* scene_results = &results[i * stages.size()];
-    // A refused scene is refused by every stage alike: say it once.
-    std::vector<Diagnostic> errors;
-    std::vector<std::string> seen;
-    for (std::size_t s = 0; s < stages.size(); ++s)
-      for (const auto& d : scene_results[s].diagnostics)
-        if (std::find(seen.begin(), seen.end(), d.text) == seen.end()) {
-          seen.push_back(d.text);
-          errors.push_back(api::diagnostic_of(d));
-        }
+    const std::span<const CompileResult> scene_results(&results[i * stages.size()], stages.size());
+    report(once_each(scene_results, &CompileResult::warnings));
+    std::vector<Diagnostic> errors = once_each(scene_results, &CompileResult::diagnostics);
     if (errors.empty()) {
-      auto outputs = outputs_of(args, args.scenes[i], stages, scene_results);
+      auto outputs = outputs_of(args, args.scenes[i], stages, scene_results.data());
       errors = outputs ? write_outputs(*outputs, {args.scenes[i]}) : outputs.errors();
     }
     if (!errors.empty()) status = std::max(status, fail(errors));

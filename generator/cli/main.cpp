@@ -48,11 +48,12 @@ int main(int argc, char** argv) {
   phongc::cli::add_explain_command(app, status);
   phongc::cli::add_diagnostics_command(app, status);
   phongc::cli::add_render_command(app, status);
-  // glslc spells its depfile flags -MD, -MF and -MT; CLI11 allows only one
-  // letter after a single dash, so they are registered as --MD, --MF, --MT.
+  // glslc spells its depfile flags -MD, -MF and -MT, and compilers -Werror;
+  // CLI11 allows only one letter after a single dash, so they are registered
+  // as --MD, --MF, --MT and --Werror.
   std::vector<std::string> storage(argv, argv + argc);
   for (auto& arg : storage)
-    if (arg == "-MD" || arg == "-MF" || arg == "-MT") arg = "-" + arg;
+    if (arg == "-MD" || arg == "-MF" || arg == "-MT" || arg == "-Werror") arg = "-" + arg;
   std::vector<char*> args;
   for (auto& arg : storage) args.push_back(arg.data());
   try {

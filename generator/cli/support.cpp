@@ -35,7 +35,10 @@ int fail(const std::vector<Diagnostic>& diagnostics) {
 }
 
 Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags) {
-  return api::plan_for(scene, flags.compile_options());
+  // Every command that plans says the plan's warnings, once, before its own output.
+  auto plan = api::plan_for(scene, flags.compile_options());
+  if (plan) report(plan->warnings);
+  return plan;
 }
 
 void DeviceFlags::add_to(CLI::App& command) {
@@ -113,6 +116,8 @@ void BuildFlags::add_to(CLI::App& command) {
   command.add_flag("--uber", uber,
                    "The general uber-shader instead of the scene's own: every value from the block, loops and "
                    "branches at run time");
+  command.add_flag("--Werror", warnings_as_errors,
+                   "-Werror: a warning (the tier's error bound promises nothing, P1401) refuses the build (exit 2)");
   // At most a list's limit each; the block they make is checked against
   // Vulkan's minimum maxUniformBufferRange when the plan is made.
   command.add_option("--uber-directional", uber_limits.directional, "Directional lights the uber-shader handles")
@@ -144,6 +149,7 @@ CompileOptions BuildFlags::compile_options() const {
   o.normalize = normalize == "plain" ? O::Normalize::Plain : O::Normalize::Scaled;
   o.sum = sum == "compensated" ? O::Sum::Compensated : O::Sum::Plain;
   o.uber = uber;
+  o.warnings_as_errors = warnings_as_errors;
   o.uber_directional = uber_limits.directional;
   o.uber_point = uber_limits.point;
   return o;

@@ -31,6 +31,7 @@ int exit_status(DiagnosticKind kind) {
     case DiagnosticKind::Output:
     case DiagnosticKind::Device: return 1;
     case DiagnosticKind::Internal: return 3;
+    case DiagnosticKind::Warning: return 0;
   }
   return 3;
 }
@@ -41,6 +42,7 @@ std::string_view name(DiagnosticKind kind) {
     case DiagnosticKind::Output: return "output";
     case DiagnosticKind::Device: return "device";
     case DiagnosticKind::Internal: return "internal";
+    case DiagnosticKind::Warning: return "warning";
   }
   return "internal";
 }
@@ -56,7 +58,7 @@ std::string format(const Diagnostic& d) {
     if (d.location.line > 0) out += fmt::format(":{}:{}", d.location.line, d.location.column);
     out += ": ";
   }
-  out += fmt::format("error {}: ", code(d.id));
+  out += fmt::format("{} {}: ", d.kind == DiagnosticKind::Warning ? "warning" : "error", code(d.id));
   if (d.pointer) out += (d.pointer->empty() ? std::string("(root)") : *d.pointer) + ": ";
   out += d.message;
   return out;

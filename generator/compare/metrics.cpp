@@ -9,21 +9,6 @@
 namespace phongc {
 namespace {
 
-struct FormatInfo {
-  int digits;        // Significant bits, the leading one included.
-  int min_exponent;  // e of the smallest normal 2^e.
-  int max_exponent;  // e of the top binade [2^e, 2^(e+1)).
-};
-
-FormatInfo info(Format format) {
-  switch (format) {
-    case Format::Float16: return {11, -14, 15};
-    case Format::Float32: return {24, -126, 127};
-    case Format::Float64: return {53, -1022, 1023};
-  }
-  throw std::invalid_argument("unknown Format");
-}
-
 double unit_clamp(double x) { return std::clamp(x, 0.0, 1.0); }
 double code8(double x) { return std::round(unit_clamp(x) * 255); }
 
@@ -37,19 +22,18 @@ double nearest_rank(const std::vector<double>& sorted, std::size_t per_mille) {
 
 }  // namespace
 
-double ulp_of(double x, Format format) {
+double ulp_of(double x, const FloatFormat& f) {
   if (!std::isfinite(x)) return std::numeric_limits<double>::quiet_NaN();
-  const FormatInfo f = info(format);
   int e = 0;
   // |x| = m 2^e with m in [0.5, 1), so |x| lies in [2^(e-1), 2^e); 0 gives e = 0,
   // which the clamp to the subnormal range below covers.
   (void)std::frexp(x, &e);
   const int binade = x == 0 ? f.min_exponent : std::clamp(e - 1, f.min_exponent, f.max_exponent);
-  return std::ldexp(1.0, binade - (f.digits - 1));
+  return std::ldexp(1.0, binade - (f.significand_bits - 1));
 }
 
 ErrorMetrics measure_errors(const std::vector<std::array<double, 3>>& actual,
-                            const std::vector<std::array<double, 3>>& oracle, Format format) {
+                            const std::vector<std::array<double, 3>>& oracle, const FloatFormat& format) {
   if (actual.size() != oracle.size())
     throw std::invalid_argument("measure_errors: " + std::to_string(actual.size()) + " actual colours but " +
                                 std::to_string(oracle.size()) + " oracle colours");

@@ -3,20 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/float_format.h"
 #include "compare/spread.h"
 #include "reference/half.h"
+#include "scene/ambient.h"
 
 namespace phongc {
-namespace {
-
-// Machine epsilon of the arithmetic the geometry (dot products, the power)
-// is done in, and of the constants and sums.
-double geometry_epsilon(Precision p) {
-  return p == Precision::Fp16 ? 0x1p-10 : p == Precision::Fp64 ? 0x1p-52 : 0x1p-23;
-}
-double sums_epsilon(Precision p) { return p == Precision::Fp64 ? 0x1p-52 : 0x1p-23; }
-
-}  // namespace
 
 Tolerance tolerance_for(const Scene& scene, Precision precision) {
   // B[c]: the sum of every term's constant (m_a a, m_d l_d, m_s l_s, times C),
@@ -24,17 +16,16 @@ Tolerance tolerance_for(const Scene& scene, Precision precision) {
   // and texels of the spread are too.
   const Material& m = scene.material;
   const bool folds_color = !m.any_rgb() && !m.textured();
+  const Rgb ambient = total_ambient(scene);
   std::array<double, 3> bound{};
   for (int c = 0; c < 3; ++c) {
-    double ambient = scene.ambient[c];
     double direct = 0;
     auto add = [&](const auto& light) {
-      ambient += light.ambient[c];
       direct += m.diffuse.value[c] * light.diffuse[c] + m.specular.value[c] * light.specular[c];
     };
     std::for_each(scene.directional_lights.begin(), scene.directional_lights.end(), add);
     std::for_each(scene.point_lights.begin(), scene.point_lights.end(), add);
-    bound[c] = (m.ambient.value[c] * ambient + direct) * (folds_color ? std::get<Rgb>(m.color)[c] : 1.0);
+    bound[c] = (m.ambient.value[c] * ambient[c] + direct) * (folds_color ? std::get<Rgb>(m.color)[c] : 1.0);
   }
   // Unit vectors carry a few ulp of error, so S.N and R.V are off by at most
   // ~8 epsilon absolute; x^alpha multiplies that by alpha, and pow adds about
@@ -43,9 +34,9 @@ Tolerance tolerance_for(const Scene& scene, Precision precision) {
   // of B, epsilon being the geometry's; the relative part, 128 epsilon of the
   // sums, covers the rounding of the folded constants and of the sums.
   const double alpha = m.shininess;
-  const double absolute = (8 + 4 * alpha) * 8 * geometry_epsilon(precision);
+  const double absolute = (8 + 4 * alpha) * 8 * format_of(precision).epsilon;
   Tolerance t;
-  t.relative = 128 * sums_epsilon(precision);
+  t.relative = 128 * constants_format_of(precision).epsilon;
   for (int c = 0; c < 3; ++c) t.absolute[c] = absolute * bound[c];
   return t;
 }

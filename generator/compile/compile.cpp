@@ -17,26 +17,17 @@ void initialise_glslang_once() {
   std::call_once(once, [] { glslang::InitializeProcess(); });
 }
 
+// glslang spells versions as Vulkan and SPIR-V do (EShTargetVulkan_1_1 is
+// VK_MAKE_API_VERSION(0, 1, 1, 0), EShTargetSpv_1_3 is 1 << 16 | 3 << 8), so
+// common/target_env.h's map gives them.
 glslang::EShTargetClientVersion client_version(TargetEnv env) {
-  switch (env) {
-    case TargetEnv::Vulkan1_0: return glslang::EShTargetVulkan_1_0;
-    case TargetEnv::Vulkan1_1: return glslang::EShTargetVulkan_1_1;
-    case TargetEnv::Vulkan1_2: return glslang::EShTargetVulkan_1_2;
-    case TargetEnv::Vulkan1_3: return glslang::EShTargetVulkan_1_3;
-  }
-  return glslang::EShTargetVulkan_1_1;
+  return static_cast<glslang::EShTargetClientVersion>(vulkan_api_version(env));
 }
-
-// The SPIR-V version each Vulkan version guarantees (glslc's defaults).
-glslang::EShTargetLanguageVersion spirv_version(TargetEnv env) {
-  switch (env) {
-    case TargetEnv::Vulkan1_0: return glslang::EShTargetSpv_1_0;
-    case TargetEnv::Vulkan1_1: return glslang::EShTargetSpv_1_3;
-    case TargetEnv::Vulkan1_2: return glslang::EShTargetSpv_1_5;
-    case TargetEnv::Vulkan1_3: return glslang::EShTargetSpv_1_6;
-  }
-  return glslang::EShTargetSpv_1_3;
+glslang::EShTargetLanguageVersion target_spirv_version(TargetEnv env) {
+  return static_cast<glslang::EShTargetLanguageVersion>(spirv_version(env));
 }
+static_assert(glslang::EShTargetVulkan_1_3 == ((1 << 22) | (3 << 12)), "glslang's Vulkan versions changed encoding");
+static_assert(glslang::EShTargetSpv_1_6 == ((1 << 16) | (6 << 8)), "glslang's SPIR-V versions changed encoding");
 
 EShLanguage language_of(ShaderStage stage) {
   switch (stage) {
@@ -74,7 +65,7 @@ Result<bool> parse_and_link(const std::vector<StageSource>& sources, TargetEnv e
     shader->setStringsWithLengthsAndNames(&unit.text, nullptr, &unit.name_text, 1);
     shader->setEnvInput(glslang::EShSourceGlsl, language, glslang::EShClientVulkan, 100);
     shader->setEnvClient(glslang::EShClientVulkan, client_version(env));
-    shader->setEnvTarget(glslang::EShTargetSpv, spirv_version(env));
+    shader->setEnvTarget(glslang::EShTargetSpv, target_spirv_version(env));
     if (!shader->parse(GetDefaultResources(), 450, ENoProfile, false, false, kMessages))
       return make<diag::GlslDoesNotCompile>(shader->getInfoLog());
     program.addShader(shader);

@@ -49,7 +49,13 @@ class Emitter {
       root.set(fmt::format("c{}", k), glsl_literal((k % 2 == 0 ? -1.0 : 1.0) / k, geometry_));
     root.set("log", fp64 ? "phongc_log64" : "log");
     root.set("r1", glsl_literal(1, geometry_));
-    root.set("plain_normalize", plan_.normalize == NormalizeForm::Plain);
+    root.set("plain_normalize", plan_.normalizes_plainly());
+    root.set("lengths_in_range", plan_.plain_lengths_in_range);
+    const SquaredLengthRange plain_range = plain_normalize_range(plan_.precision);
+    root.set("safe_low", glsl_literal(plain_range.low, position_));
+    root.set("safe_high", glsl_literal(plain_range.high, position_));
+    // A point light's r^2 = dot(d, d) once: the plain form normalises d from it too.
+    root.set("direction_of_d", plan_.normalizes_plainly() ? "phongc_direction(d, r2)" : "phongc_normalize(d)");
     root.set("stable_attenuation", plan_.stable_attenuation);
     const bool compensated = plan_.sum == SumForm::Compensated;
     root.set("compensated", compensated);

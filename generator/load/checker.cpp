@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/json_pointer.h"
 #include "load/printable.h"
 #include "load/suggest.h"
 
@@ -17,8 +18,8 @@ Checker::Checker(const LocatedJson& document, std::string_view text, std::string
 
 void Checker::add(const std::unordered_map<std::string, std::size_t>& offsets, const std::string& pointer,
                   Diagnostic d) {
-  auto found = offsets.find(pointer);
-  errors_.push_back({found == offsets.end() ? 0 : found->second, std::move(d).about(pointer)});
+  const std::size_t* offset = nearest_place(offsets, pointer);
+  errors_.push_back({offset == nullptr ? 0 : *offset, std::move(d).about(pointer)});
 }
 
 std::map<std::string, SourceLocation> Checker::value_locations() const {

@@ -62,9 +62,7 @@ Result<SampleSet> load_samples(std::string_view text, const std::string& file_na
 }
 
 Result<SampleSet> load_samples_file(const std::filesystem::path& path) {
-  Result<std::string> text = load::read_file(path, kMaxSamplesFileBytes);
-  if (!text) return text.errors();
-  return load_samples(*text, path.string());
+  return load::parse_file(path, kMaxSamplesFileBytes, load_samples);
 }
 
 }  // namespace phongc

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/float_format.h"
 #include "common/limits.h"
 #include "common/probe_abi.h"
 #include "load/checker.h"
@@ -274,9 +275,9 @@ void check_tier_and_bindings(Checker& c, const Scene& scene) {
       texture != nullptr && scene.runtime.any() && texture->binding == probe_abi::kValuesBinding)
     c.error<diag::BindingCollides>("/material/color/texture", texture->binding, probe_abi::kValuesBinding,
                                    kMaxTextureBinding);
-  if (scene.precision == Precision::Fp16 && scene.material.shininess > kLargestHalf)
+  if (scene.precision == Precision::Fp16 && scene.material.shininess > kBinary16.max)
     c.error<diag::ShininessTooLarge>("/material/shininess", fmt::format("{}", scene.material.shininess), "fp16",
-                                     kLargestHalf);
+                                     kBinary16.max);
 }
 
 }  // namespace
@@ -320,9 +321,7 @@ Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
 }
 
 Result<Scene> load_scene_file(const std::filesystem::path& path) {
-  Result<std::string> text = load::read_file(path, kMaxSceneFileBytes);
-  if (!text) return text.errors();
-  return load_scene(*text, path.string());
+  return load::parse_file(path, kMaxSceneFileBytes, load_scene);
 }
 
 }  // namespace phongc

@@ -6,18 +6,10 @@
 #include <cstddef>
 #include <string>
 
+#include "spirv/module.h"
+
 namespace phongc {
 namespace {
-
-spv_target_env spirv_tools_env(TargetEnv env) {
-  switch (env) {
-    case TargetEnv::Vulkan1_0: return SPV_ENV_VULKAN_1_0;
-    case TargetEnv::Vulkan1_1: return SPV_ENV_VULKAN_1_1;
-    case TargetEnv::Vulkan1_2: return SPV_ENV_VULKAN_1_2;
-    case TargetEnv::Vulkan1_3: return SPV_ENV_VULKAN_1_3;
-  }
-  return SPV_ENV_VULKAN_1_1;
-}
 
 // SPIRV-Tools reports through one message consumer; this one keeps the text
 // of every message so a failure carries all of them.
@@ -77,7 +69,7 @@ std::vector<std::string> optimisation_passes(OptimisationLevel level, PassList l
 Result<std::vector<std::uint32_t>> run_passes(const std::vector<std::uint32_t>& spirv,
                                               const std::vector<std::string>& passes, TargetEnv env) {
   std::string log;
-  spvtools::Optimizer optimizer(spirv_tools_env(env));
+  spvtools::Optimizer optimizer(spirv::tools_env(env));
   optimizer.SetMessageConsumer(collect_into(log));
   if (!optimizer.RegisterPassesFromFlags(passes)) return make<diag::OptimiserFailed>(log);
   // The callers validate the input themselves, so Run does not again.
@@ -91,7 +83,7 @@ Result<std::vector<std::uint32_t>> run_passes(const std::vector<std::uint32_t>& 
 Result<std::vector<std::uint32_t>> optimise_and_validate(const std::vector<std::uint32_t>& spirv,
                                                          OptimisationLevel level, TargetEnv env) {
   std::string log;
-  spvtools::SpirvTools tools(spirv_tools_env(env));
+  spvtools::SpirvTools tools(spirv::tools_env(env));
   tools.SetMessageConsumer(collect_into(log));
   if (auto ok = validate(tools, spirv, log, "the compiled module"); !ok) return ok.errors();
   if (level == OptimisationLevel::None) return spirv;
@@ -113,7 +105,7 @@ Result<std::vector<std::uint32_t>> optimise_and_validate(const std::vector<std::
 
 Result<std::string> disassemble(const std::vector<std::uint32_t>& spirv, TargetEnv env) {
   std::string log;
-  spvtools::SpirvTools tools(spirv_tools_env(env));
+  spvtools::SpirvTools tools(spirv::tools_env(env));
   tools.SetMessageConsumer(collect_into(log));
   std::string text;
   if (!tools.Disassemble(spirv, &text,

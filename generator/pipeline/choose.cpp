@@ -54,4 +54,21 @@ Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal) {
   return scene.located(make<diag::NoTierMeetsTolerance>(wanted, fmt::join(rejected, "; ")), "/tolerance");
 }
 
+std::optional<Diagnostic> bound_warning(const Scene& scene, const Plan& plan) {
+  const auto samples = sample_spread(scene);
+  const double reached = summarise_bound(scene, plan, samples).max_relative;
+  if (reached <= kLargestMeaningfulRelativeBound) return std::nullopt;
+  std::string instead = "no tier bounds it below 1";
+  for (const auto& candidate : candidates()) {
+    auto other = analyse(scene, candidate.options);
+    if (!other) continue;
+    const double bound = summarise_bound(scene, *other, samples).max_relative;
+    if (bound <= kLargestMeaningfulRelativeBound) {
+      instead = fmt::format("{} bounds it by {:.3g}", candidate.label, bound);
+      break;
+    }
+  }
+  return scene.located(make<diag::BoundPromisesNothing>(name(plan.precision), reached, instead), "/precision");
+}
+
 }  // namespace phongc

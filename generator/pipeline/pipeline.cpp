@@ -69,6 +69,25 @@ double bound_ratio(double error, double bound) {
   return error / bound;
 }
 
+namespace {
+
+// README's rules fix the output exactly at these samples (a zero normal:
+// ambient only; the camera on the point: no specular; a point light on it:
+// no diffuse or specular from it), and check enforces each one's own bound
+// there; a scene-wide figure taken over them would describe the rules'
+// edge, not the shading.
+bool defined_by_rule(const Scene& held, const Sample& s) {
+  const auto at = [&](const std::array<double, 3>& p) {
+    return p[0] == s.position[0] && p[1] == s.position[1] && p[2] == s.position[2];
+  };
+  if (s.normal[0] == 0 && s.normal[1] == 0 && s.normal[2] == 0) return true;
+  if (at(held.camera)) return true;
+  return std::any_of(held.point_lights.begin(), held.point_lights.end(),
+                     [&](const PointLight& l) { return at(l.position); });
+}
+
+}  // namespace
+
 BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples) {
   const Scene held = held_by(scene, plan);
   const auto values = reference::shade_all<double>(held, samples);
@@ -76,10 +95,15 @@ BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::ve
   double largest = 0;
   for (const auto& v : values) largest = std::max({largest, std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
   BoundSummary summary;
+  summary.relative_floor = kRelativeFloor * largest;
   for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (defined_by_rule(held, samples[i])) {
+      ++summary.defined_by_rule;
+      continue;
+    }
     for (int c = 0; c < 3; ++c) {
       summary.max_absolute = std::max(summary.max_absolute, bounds[i][c]);
-      if (std::abs(values[i][c]) > 1e-3 * largest)
+      if (std::abs(values[i][c]) > summary.relative_floor)
         summary.max_relative = std::max(summary.max_relative, bounds[i][c] / std::abs(values[i][c]));
       // Clamping to [0, 1] cannot widen a difference: at most bound * 255.
       summary.max_lsb8 = std::max(summary.max_lsb8, std::min(bounds[i][c], 1.0) * 255);
@@ -90,29 +114,33 @@ BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::ve
 
 Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
                             ProbeRunner& runner, const BuildOptions& options) {
-  const auto format =
+  Verification v;
+  v.color_format =
       plan.precision == Precision::Fp64 ? probe_abi::ColorFormat::Float64 : probe_abi::ColorFormat::Float32;
   auto probe = build_shader(plan, ShaderStage::Compute, options);
   if (!probe) return probe.errors();
-  std::vector<std::byte> values;
+  v.probe = std::move(*probe);
   if (!plan.block.empty()) {
     auto packed = pack_values(plan.block, scene);
     if (!packed) return packed.errors();
-    values = std::move(*packed);
+    v.values = std::move(*packed);
   }
-  auto colors = runner.run(probe->spirv, samples, values, format);
+  auto colors = runner.run(v.probe.spirv, samples, v.values, v.color_format);
   if (!colors) return colors.errors();
 
-  Verification v;
   v.colors = std::move(*colors);
   const Scene held = held_by(scene, plan);
   v.reference = reference::oracle_colors(held, samples);
   v.bounds = error_bounds(plan, held, samples);
+  v.errors.resize(samples.size());
+  v.bound_ratios.resize(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     bool outside = false;
     for (int c = 0; c < 3; ++c) {
       const double error = std::abs(v.colors[i][c] - v.reference[i][c]);
       const double bound = v.bounds[i][c];
+      v.errors[i][c] = error;
+      v.bound_ratios[i] = std::max(v.bound_ratios[i], bound_ratio(error, bound));
       v.largest_bound = std::max(v.largest_bound, bound);
       if (!(error <= bound)) outside = true;
       if (bound > 0) v.worst_bound_ratio = std::max(v.worst_bound_ratio, error / bound);

@@ -4,14 +4,22 @@
 #include <cmath>
 #include <limits>
 
+#include "common/float_format.h"
 #include "scene/each_value.h"
 
 namespace phongc {
 namespace {
 
-constexpr int kHalfDigits = 11;       // Significand bits, the leading one included.
-constexpr int kHalfMinExponent = -14; // The smallest normal is 2^-14.
-constexpr double kHalfOverflow = 65520;  // 65504 + half its spacing of 32.
+// binary16's facts (its bits and exponent range) are common/float_format.h's;
+// how to round to it is this file's own: the reference evaluator implements
+// binary16 rounding itself, sharing no code with what it judges.
+constexpr int kHalfDigits = kBinary16.significand_bits;
+constexpr int kHalfMinExponent = kBinary16.min_exponent;
+// The rounding's overflow threshold: the largest half plus half its spacing
+// (2^(15 - 10) = 32); a tie there rounds to the next power of two, 65536,
+// which is out of range.
+constexpr double kHalfOverflow = 65520;
+static_assert(kHalfOverflow == kBinary16.max + 0.5 * kBinary16.epsilon * 0x1p15);
 
 }  // namespace
 

@@ -150,47 +150,47 @@ struct FeatureRequest {
   }
 };
 
-// Records one feature's `offered` or `enabled` flag, from the feature
-// structure of any Vulkan version that has the members.
+// The groups of feature flags a shader may need, each the same members in
+// the feature structure of any Vulkan version that has them (the 1.1
+// extension structures and Vulkan11/12Features alike). One list per group
+// serves reading a structure's flags and copying them into the request.
+// `visit(feature, member)` is called for each member, in the group's order.
+constexpr auto kCoreFeatures = [](auto& f, auto&& visit) {
+  visit(Feature::ShaderFloat64, f.shaderFloat64);
+  visit(Feature::ShaderInt64, f.shaderInt64);
+  visit(Feature::ShaderInt16, f.shaderInt16);
+};
+constexpr auto k16BitStorage = [](auto& f, auto&& visit) {
+  visit(Feature::StorageBuffer16BitAccess, f.storageBuffer16BitAccess);
+  visit(Feature::UniformAndStorageBuffer16BitAccess, f.uniformAndStorageBuffer16BitAccess);
+  visit(Feature::StoragePushConstant16, f.storagePushConstant16);
+  visit(Feature::StorageInputOutput16, f.storageInputOutput16);
+};
+constexpr auto kFloat16Int8 = [](auto& f, auto&& visit) {
+  visit(Feature::ShaderFloat16, f.shaderFloat16);
+  visit(Feature::ShaderInt8, f.shaderInt8);
+};
+constexpr auto k8BitStorage = [](auto& f, auto&& visit) {
+  visit(Feature::StorageBuffer8BitAccess, f.storageBuffer8BitAccess);
+  visit(Feature::UniformAndStorageBuffer8BitAccess, f.uniformAndStorageBuffer8BitAccess);
+  visit(Feature::StoragePushConstant8, f.storagePushConstant8);
+};
+
+// Records each of the group's features as offered or enabled, from `f`.
 using Flag = bool FeatureState::*;
 constexpr Flag kOffered = &FeatureState::offered;
 constexpr Flag kEnabled = &FeatureState::enabled;
-void note(ShaderSupport& s, Flag flag, Feature feature, vk::Bool32 value) { s[feature].*flag = value == VK_TRUE; }
-void note_core(ShaderSupport& s, Flag flag, const vk::PhysicalDeviceFeatures& f) {
-  note(s, flag, Feature::ShaderFloat64, f.shaderFloat64);
-  note(s, flag, Feature::ShaderInt64, f.shaderInt64);
-  note(s, flag, Feature::ShaderInt16, f.shaderInt16);
+template <class Group, class F>
+void note(ShaderSupport& s, Flag flag, Group group, const F& f) {
+  group(f, [&](Feature feature, vk::Bool32 value) { s[feature].*flag = value == VK_TRUE; });
 }
-template <class F>
-void note_16bit_storage(ShaderSupport& s, Flag flag, const F& f) {
-  note(s, flag, Feature::StorageBuffer16BitAccess, f.storageBuffer16BitAccess);
-  note(s, flag, Feature::UniformAndStorageBuffer16BitAccess, f.uniformAndStorageBuffer16BitAccess);
-  note(s, flag, Feature::StoragePushConstant16, f.storagePushConstant16);
-  note(s, flag, Feature::StorageInputOutput16, f.storageInputOutput16);
-}
-template <class F>
-void note_float16_int8(ShaderSupport& s, Flag flag, const F& f) {
-  note(s, flag, Feature::ShaderFloat16, f.shaderFloat16);
-  note(s, flag, Feature::ShaderInt8, f.shaderInt8);
-}
-template <class F>
-void note_8bit_storage(ShaderSupport& s, Flag flag, const F& f) {
-  note(s, flag, Feature::StorageBuffer8BitAccess, f.storageBuffer8BitAccess);
-  note(s, flag, Feature::UniformAndStorageBuffer8BitAccess, f.uniformAndStorageBuffer8BitAccess);
-  note(s, flag, Feature::StoragePushConstant8, f.storagePushConstant8);
-}
-template <class To, class From>
-void copy_16bit_storage(To& to, const From& from) {
-  to.storageBuffer16BitAccess = from.storageBuffer16BitAccess;
-  to.uniformAndStorageBuffer16BitAccess = from.uniformAndStorageBuffer16BitAccess;
-  to.storagePushConstant16 = from.storagePushConstant16;
-  to.storageInputOutput16 = from.storageInputOutput16;
-}
-template <class To, class From>
-void copy_8bit_storage(To& to, const From& from) {
-  to.storageBuffer8BitAccess = from.storageBuffer8BitAccess;
-  to.uniformAndStorageBuffer8BitAccess = from.uniformAndStorageBuffer8BitAccess;
-  to.storagePushConstant8 = from.storagePushConstant8;
+// Turns on in `to` each of the group's members that `from` has on.
+template <class Group, class To, class From>
+void copy(Group group, To& to, const From& from) {
+  std::vector<vk::Bool32> values;  // In the group's order.
+  group(from, [&](Feature, vk::Bool32 value) { values.push_back(value); });
+  std::size_t next = 0;
+  group(to, [&](Feature, vk::Bool32& member) { member = values[next++]; });
 }
 
 // From 1.2 on the features live in Vulkan11/12Features (which the
@@ -204,13 +204,12 @@ void request_vulkan12(Device& d, QueueUse use, FeatureRequest& r) {
                                                         vk::PhysicalDeviceVulkan12Features>();
   const auto& v11 = supported.get<vk::PhysicalDeviceVulkan11Features>();
   const auto& v12 = supported.get<vk::PhysicalDeviceVulkan12Features>();
-  note_16bit_storage(support, kOffered, v11);
-  note_float16_int8(support, kOffered, v12);
-  note_8bit_storage(support, kOffered, v12);
-  copy_16bit_storage(r.vulkan11, v11);
-  r.vulkan12.shaderFloat16 = v12.shaderFloat16;
-  r.vulkan12.shaderInt8 = v12.shaderInt8;
-  copy_8bit_storage(r.vulkan12, v12);
+  note(support, kOffered, k16BitStorage, v11);
+  note(support, kOffered, kFloat16Int8, v12);
+  note(support, kOffered, k8BitStorage, v12);
+  copy(k16BitStorage, r.vulkan11, v11);
+  copy(kFloat16Int8, r.vulkan12, v12);
+  copy(k8BitStorage, r.vulkan12, v12);
   r.link(r.vulkan11);
   r.link(r.vulkan12);
   if (support.vulkan_version < VK_API_VERSION_1_3) return;
@@ -230,24 +229,23 @@ void request_vulkan11(Device& d, const std::vector<vk::ExtensionProperties>& ext
   const auto supported =
       d.physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDevice16BitStorageFeatures>();
   const auto& f16 = supported.get<vk::PhysicalDevice16BitStorageFeatures>();
-  note_16bit_storage(support, kOffered, f16);
-  copy_16bit_storage(r.storage16, f16);
+  note(support, kOffered, k16BitStorage, f16);
+  copy(k16BitStorage, r.storage16, f16);
   r.link(r.storage16);
   if (has_extension(extensions, VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME)) {
     const auto ext =
         d.physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceShaderFloat16Int8Features>();
     const auto& f = ext.get<vk::PhysicalDeviceShaderFloat16Int8Features>();
-    note_float16_int8(support, kOffered, f);
-    r.float16_int8.shaderFloat16 = f.shaderFloat16;
-    r.float16_int8.shaderInt8 = f.shaderInt8;
+    note(support, kOffered, kFloat16Int8, f);
+    copy(kFloat16Int8, r.float16_int8, f);
     r.extensions.push_back(VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME);
     r.link(r.float16_int8);
   }
   if (has_extension(extensions, VK_KHR_8BIT_STORAGE_EXTENSION_NAME)) {
     const auto ext = d.physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDevice8BitStorageFeatures>();
     const auto& f = ext.get<vk::PhysicalDevice8BitStorageFeatures>();
-    note_8bit_storage(support, kOffered, f);
-    copy_8bit_storage(r.storage8, f);
+    note(support, kOffered, k8BitStorage, f);
+    copy(k8BitStorage, r.storage8, f);
     r.extensions.push_back(VK_KHR_8BIT_STORAGE_EXTENSION_NAME);
     r.link(r.storage8);
   }
@@ -266,24 +264,22 @@ void request_features(Device& d, QueueUse use, FeatureRequest& r) {
 
   ShaderSupport& support = d.shader_support;
   const vk::PhysicalDeviceFeatures available = d.physical_device.getFeatures();
-  note_core(support, kOffered, available);
-  r.core.shaderFloat64 = available.shaderFloat64;
-  r.core.shaderInt64 = available.shaderInt64;
-  r.core.shaderInt16 = available.shaderInt16;
+  note(support, kOffered, kCoreFeatures, available);
+  copy(kCoreFeatures, r.core, available);
   if (support.vulkan_version >= VK_API_VERSION_1_2) {
     request_vulkan12(d, use, r);
   } else if (support.vulkan_version >= VK_API_VERSION_1_1) {
     request_vulkan11(d, extensions, r);
   }
-  note_core(support, kEnabled, r.core);
+  note(support, kEnabled, kCoreFeatures, r.core);
   if (support.vulkan_version >= VK_API_VERSION_1_2) {
-    note_16bit_storage(support, kEnabled, r.vulkan11);
-    note_float16_int8(support, kEnabled, r.vulkan12);
-    note_8bit_storage(support, kEnabled, r.vulkan12);
+    note(support, kEnabled, k16BitStorage, r.vulkan11);
+    note(support, kEnabled, kFloat16Int8, r.vulkan12);
+    note(support, kEnabled, k8BitStorage, r.vulkan12);
   } else {
-    note_16bit_storage(support, kEnabled, r.storage16);
-    note_float16_int8(support, kEnabled, r.float16_int8);
-    note_8bit_storage(support, kEnabled, r.storage8);
+    note(support, kEnabled, k16BitStorage, r.storage16);
+    note(support, kEnabled, kFloat16Int8, r.float16_int8);
+    note(support, kEnabled, k8BitStorage, r.storage8);
   }
 }
 

@@ -11,63 +11,39 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <string_view>
 #include <utility>
 
 #include "common/probe_abi.h"
+#include "common/target_env.h"
+#include "spirv/module.h"
 
 namespace phongc::run_detail {
 namespace {
 
-// The few SPIR-V enumerants the walk needs (SPIR-V 1.6 spec, section 3),
-// spelled out so the run stage does not depend on a compiler's headers.
-constexpr std::uint32_t kMagic = 0x07230203;
-constexpr std::uint32_t kHeaderWords = 5;
-constexpr std::uint32_t kOpCapability = 17;
-constexpr std::uint32_t kOpEntryPoint = 15;
-constexpr std::uint32_t kOpExecutionMode = 16;
-constexpr std::uint32_t kOpExecutionModeId = 331;
-constexpr std::uint32_t kOpDecorate = 71;
-constexpr std::uint32_t kOpConstant = 43;
-constexpr std::uint32_t kOpConstantComposite = 44;
-constexpr std::uint32_t kOpSpecConstant = 50;
-constexpr std::uint32_t kOpSpecConstantComposite = 51;
-constexpr std::uint32_t kOpTypeFloat = 22;
-constexpr std::uint32_t kOpTypeVector = 23;
-constexpr std::uint32_t kOpTypeSampledImage = 27;
-constexpr std::uint32_t kOpTypeRuntimeArray = 29;
-constexpr std::uint32_t kOpTypeStruct = 30;
-constexpr std::uint32_t kOpTypePointer = 32;
-constexpr std::uint32_t kOpVariable = 59;
-constexpr std::uint32_t kExecutionModelVertex = 0;
-constexpr std::uint32_t kExecutionModelFragment = 4;
-constexpr std::uint32_t kExecutionModelGLCompute = 5;
-constexpr std::uint32_t kExecutionModeLocalSize = 17;
-constexpr std::uint32_t kExecutionModeLocalSizeId = 38;
-constexpr std::uint32_t kDecorationBuiltIn = 11;
-constexpr std::uint32_t kBuiltInWorkgroupSize = 25;
-constexpr std::uint32_t kDecorationBufferBlock = 3;
-constexpr std::uint32_t kDecorationBinding = 33;
-constexpr std::uint32_t kDecorationDescriptorSet = 34;
-constexpr std::uint32_t kStorageClassUniformConstant = 0;
-constexpr std::uint32_t kStorageClassUniform = 2;
-constexpr std::uint32_t kStorageClassStorageBuffer = 12;
+// A SPIR-V capability that needs a device feature.
+struct CapabilityFeature {
+  spv::Capability capability;
+  const char* name;  // For messages: spirv-headers has no names, SPIRV-Tools none public.
+  Feature feature;
+};
 
-// Capabilities that need a device feature (SPIR-V spec 3.31 for the numbers,
-// the Vulkan spec's SPIR-V environment appendix for the features).
+// Capabilities that need a device feature (the Vulkan spec's SPIR-V
+// environment appendix).
 constexpr std::array<CapabilityFeature, kFeatureCount> kCapabilityFeatures{{
-    {9, "Float16", Feature::ShaderFloat16},
-    {10, "Float64", Feature::ShaderFloat64},
-    {11, "Int64", Feature::ShaderInt64},
-    {22, "Int16", Feature::ShaderInt16},
-    {39, "Int8", Feature::ShaderInt8},
-    {4433, "StorageBuffer16BitAccess", Feature::StorageBuffer16BitAccess},
-    {4434, "UniformAndStorageBuffer16BitAccess", Feature::UniformAndStorageBuffer16BitAccess},
-    {4435, "StoragePushConstant16", Feature::StoragePushConstant16},
-    {4436, "StorageInputOutput16", Feature::StorageInputOutput16},
-    {4448, "StorageBuffer8BitAccess", Feature::StorageBuffer8BitAccess},
-    {4449, "UniformAndStorageBuffer8BitAccess", Feature::UniformAndStorageBuffer8BitAccess},
-    {4450, "StoragePushConstant8", Feature::StoragePushConstant8},
+    {spv::Capability::Float16, "Float16", Feature::ShaderFloat16},
+    {spv::Capability::Float64, "Float64", Feature::ShaderFloat64},
+    {spv::Capability::Int64, "Int64", Feature::ShaderInt64},
+    {spv::Capability::Int16, "Int16", Feature::ShaderInt16},
+    {spv::Capability::Int8, "Int8", Feature::ShaderInt8},
+    {spv::Capability::StorageBuffer16BitAccess, "StorageBuffer16BitAccess", Feature::StorageBuffer16BitAccess},
+    {spv::Capability::UniformAndStorageBuffer16BitAccess, "UniformAndStorageBuffer16BitAccess",
+     Feature::UniformAndStorageBuffer16BitAccess},
+    {spv::Capability::StoragePushConstant16, "StoragePushConstant16", Feature::StoragePushConstant16},
+    {spv::Capability::StorageInputOutput16, "StorageInputOutput16", Feature::StorageInputOutput16},
+    {spv::Capability::StorageBuffer8BitAccess, "StorageBuffer8BitAccess", Feature::StorageBuffer8BitAccess},
+    {spv::Capability::UniformAndStorageBuffer8BitAccess, "UniformAndStorageBuffer8BitAccess",
+     Feature::UniformAndStorageBuffer8BitAccess},
+    {spv::Capability::StoragePushConstant8, "StoragePushConstant8", Feature::StoragePushConstant8},
 }};
 // Each feature once, so every one is reachable from a capability.
 static_assert([] {
@@ -80,38 +56,10 @@ static_assert([] {
 }());
 
 // How a module is refused: ProbeSpirvInvalid, or GraphicsSpirvInvalid naming the stage.
-using Invalid = std::function<Diagnostic(const std::string&)>;
-
-// A literal string starting at words[first], bounded by `end` (exclusive).
-std::optional<std::string> literal_string(const std::vector<std::uint32_t>& words, std::size_t first,
-                                          std::size_t end) {
-  std::string text;
-  for (std::size_t i = first; i < end; ++i) {
-    for (int byte = 0; byte < 4; ++byte) {
-      const char c = static_cast<char>((words[i] >> (8 * byte)) & 0xffu);
-      if (c == '\0') return text;
-      text.push_back(c);
-    }
-  }
-  return std::nullopt;  // Not terminated inside the instruction.
-}
-
-// Highest SPIR-V version (major << 16 | minor << 8) each Vulkan version accepts
-// without extensions, and the validator environment for it.
-std::pair<std::uint32_t, spv_target_env> spirv_for_vulkan(std::uint32_t vulkan_version) {
-  const std::uint32_t minor = VK_API_VERSION_MINOR(vulkan_version);
-  if (VK_API_VERSION_MAJOR(vulkan_version) > 1 || minor >= 3) return {0x00010600, SPV_ENV_VULKAN_1_3};
-  if (minor == 2) return {0x00010500, SPV_ENV_VULKAN_1_2};
-  if (minor == 1) return {0x00010300, SPV_ENV_VULKAN_1_1};
-  return {0x00010000, SPV_ENV_VULKAN_1_0};
-}
-
-std::string version_text(std::uint32_t spirv_version) {
-  return fmt::format("{}.{}", (spirv_version >> 16) & 0xffu, (spirv_version >> 8) & 0xffu);
-}
+using Invalid = spirv::Refusal;
 
 struct EntryPoint {
-  std::uint32_t model = 0;  // SPIR-V execution model.
+  spv::ExecutionModel model{};
   std::uint32_t id = 0;
   std::string name;
 };
@@ -119,12 +67,13 @@ struct EntryPoint {
 // A module-scope variable in a storage class that descriptors back.
 struct ResourceVariable {
   std::uint32_t id = 0;
-  std::uint32_t storage_class = 0;
+  spv::StorageClass storage_class{};
   std::uint32_t pointer_type = 0;
 };
 
-// What one walk over the instruction stream collects for the checks.
+// What one pass over the instructions collects for the checks.
 struct ModuleFacts {
+  std::uint32_t version = 0;  // The header's SPIR-V version, as spirv::Module has it.
   std::vector<EntryPoint> entry_points;
   std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> local_sizes;     // entry id -> size
   std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> local_size_ids;  // entry id -> ids
@@ -133,7 +82,7 @@ struct ModuleFacts {
   std::map<std::uint32_t, std::vector<std::uint32_t>> composite_constants;  // id -> constituent ids
   std::vector<std::uint32_t> capabilities;
   std::map<std::uint32_t, std::uint32_t> descriptor_sets, bindings;  // variable id -> decoration value
-  std::map<std::uint32_t, std::vector<std::uint32_t>> decorations;   // id -> decorations without operands
+  std::map<std::uint32_t, std::vector<spv::Decoration>> decorations;  // id -> decorations without operands
   std::map<std::uint32_t, std::uint32_t> pointee;                    // pointer type id -> pointee type id
   std::map<std::uint32_t, std::vector<std::uint32_t>> structs;       // struct type id -> member type ids
   std::map<std::uint32_t, std::uint32_t> runtime_arrays;             // type id -> element type id
@@ -148,113 +97,105 @@ struct ModuleFacts {
     if (it == scalar_constants.end()) return std::nullopt;
     return it->second;
   }
-  bool has_decoration(std::uint32_t id, std::uint32_t decoration) const {
+  bool has_decoration(std::uint32_t id, spv::Decoration decoration) const {
     const auto it = decorations.find(id);
     return it != decorations.end() && std::find(it->second.begin(), it->second.end(), decoration) != it->second.end();
   }
 };
 
-std::vector<std::uint32_t> operands(const std::vector<std::uint32_t>& words, std::size_t first, std::size_t end) {
-  return {words.begin() + static_cast<std::ptrdiff_t>(first), words.begin() + static_cast<std::ptrdiff_t>(end)};
-}
-
-// Records what the checks need of one instruction, the `count` words at `at`.
-std::optional<std::string> record_execution(ModuleFacts& f, const std::vector<std::uint32_t>& w, std::size_t at,
-                                            std::uint32_t opcode, std::uint32_t count) {
-  const std::size_t end = at + count;
-  if (opcode == kOpCapability && count >= 2) {
-    f.capabilities.push_back(w[at + 1]);
-  } else if (opcode == kOpEntryPoint && count >= 4) {
-    auto name = literal_string(w, at + 3, end);
-    if (!name) return fmt::format("the OpEntryPoint at word {} has an unterminated name", at);
-    f.entry_points.push_back({w[at + 1], w[at + 2], std::move(*name)});
-  } else if ((opcode == kOpExecutionMode || opcode == kOpExecutionModeId) && count == 6) {
-    const std::array<std::uint32_t, 3> sizes{w[at + 3], w[at + 4], w[at + 5]};
-    if (opcode == kOpExecutionMode && w[at + 2] == kExecutionModeLocalSize) f.local_sizes.push_back({w[at + 1], sizes});
-    if (opcode == kOpExecutionModeId && w[at + 2] == kExecutionModeLocalSizeId)
-      f.local_size_ids.push_back({w[at + 1], sizes});
-  } else if (opcode == kOpDecorate && count >= 4 && w[at + 2] == kDecorationBuiltIn &&
-             w[at + 3] == kBuiltInWorkgroupSize) {
-    f.workgroup_size_id = w[at + 1];
-  } else if (opcode == kOpDecorate && count >= 3) {
-    const std::uint32_t target = w[at + 1], decoration = w[at + 2];
-    if (decoration == kDecorationDescriptorSet && count >= 4) f.descriptor_sets[target] = w[at + 3];
-    if (decoration == kDecorationBinding && count >= 4) f.bindings[target] = w[at + 3];
-    if (count == 3) f.decorations[target].push_back(decoration);
-  } else if ((opcode == kOpConstant || opcode == kOpSpecConstant) && count == 4) {
-    f.scalar_constants[w[at + 2]] = w[at + 3];  // Spec constants: the runner specialises nothing.
-  } else if ((opcode == kOpConstantComposite || opcode == kOpSpecConstantComposite) && count >= 3) {
-    f.composite_constants[w[at + 2]] = operands(w, at + 3, end);
-  }
-  return std::nullopt;
-}
-
-void record_type(ModuleFacts& f, const std::vector<std::uint32_t>& w, std::size_t at, std::uint32_t opcode,
-                 std::uint32_t count) {
-  if (opcode == kOpTypeStruct && count >= 2) {
-    f.structs[w[at + 1]] = operands(w, at + 2, at + count);
-  } else if (opcode == kOpTypeRuntimeArray && count == 3) {
-    f.runtime_arrays[w[at + 1]] = w[at + 2];
-  } else if (opcode == kOpTypeVector && count == 4) {
-    f.vectors[w[at + 1]] = {w[at + 2], w[at + 3]};
-  } else if (opcode == kOpTypeFloat && count >= 3) {
-    f.float_widths[w[at + 1]] = w[at + 2];
-  } else if (opcode == kOpTypeSampledImage && count == 3) {
-    f.sampled_images.insert(w[at + 1]);
-  } else if (opcode == kOpTypePointer && count == 4) {
-    f.pointee[w[at + 1]] = w[at + 3];
-  } else if (opcode == kOpVariable && count >= 4) {
-    const std::uint32_t storage_class = w[at + 3];
-    if (storage_class == kStorageClassUniformConstant || storage_class == kStorageClassUniform ||
-        storage_class == kStorageClassStorageBuffer) {
-      f.resources.push_back({w[at + 2], storage_class, w[at + 1]});
+// Records what the checks need of the entry points, execution modes,
+// decorations and constants. Operand indices count the result type and id
+// (SPIR-V spec, section 3.32, each instruction's operand list).
+void record_execution(ModuleFacts& f, const spirv::Instruction& in) {
+  const std::size_t n = in.operands.size();
+  switch (in.opcode) {
+    case spv::Op::OpCapability: f.capabilities.push_back(in.word(0)); break;
+    case spv::Op::OpEntryPoint:
+      f.entry_points.push_back({static_cast<spv::ExecutionModel>(in.word(0)), in.word(1), in.string(2)});
+      break;
+    case spv::Op::OpExecutionMode:
+    case spv::Op::OpExecutionModeId: {
+      if (n != 5) break;  // Entry, mode and three sizes: LocalSize or LocalSizeId.
+      const std::array<std::uint32_t, 3> sizes{in.word(2), in.word(3), in.word(4)};
+      const auto mode = static_cast<spv::ExecutionMode>(in.word(1));
+      if (in.opcode == spv::Op::OpExecutionMode && mode == spv::ExecutionMode::LocalSize)
+        f.local_sizes.push_back({in.word(0), sizes});
+      if (in.opcode == spv::Op::OpExecutionModeId && mode == spv::ExecutionMode::LocalSizeId)
+        f.local_size_ids.push_back({in.word(0), sizes});
+      break;
     }
+    case spv::Op::OpDecorate: {
+      const std::uint32_t target = in.word(0);
+      const auto decoration = static_cast<spv::Decoration>(in.word(1));
+      if (decoration == spv::Decoration::BuiltIn && n >= 3 &&
+          static_cast<spv::BuiltIn>(in.word(2)) == spv::BuiltIn::WorkgroupSize) {
+        f.workgroup_size_id = target;
+      } else {
+        if (decoration == spv::Decoration::DescriptorSet && n >= 3) f.descriptor_sets[target] = in.word(2);
+        if (decoration == spv::Decoration::Binding && n >= 3) f.bindings[target] = in.word(2);
+        if (n == 2) f.decorations[target].push_back(decoration);
+      }
+      break;
+    }
+    case spv::Op::OpConstant:
+    case spv::Op::OpSpecConstant:
+      // 32-bit ones only; spec constants keep their defaults: the runner specialises nothing.
+      if (in.operands.at(2).word_count == 1) f.scalar_constants[in.word(1)] = in.word(2);
+      break;
+    case spv::Op::OpConstantComposite:
+    case spv::Op::OpSpecConstantComposite: f.composite_constants[in.word(1)] = in.words_from(2); break;
+    default: break;
   }
 }
 
-// The header's checks, then one walk over the instruction stream.
+void record_type(ModuleFacts& f, const spirv::Instruction& in) {
+  switch (in.opcode) {
+    case spv::Op::OpTypeStruct: f.structs[in.word(0)] = in.words_from(1); break;
+    case spv::Op::OpTypeRuntimeArray: f.runtime_arrays[in.word(0)] = in.word(1); break;
+    case spv::Op::OpTypeVector: f.vectors[in.word(0)] = {in.word(1), in.word(2)}; break;
+    case spv::Op::OpTypeFloat: f.float_widths[in.word(0)] = in.word(1); break;
+    case spv::Op::OpTypeSampledImage: f.sampled_images.insert(in.word(0)); break;
+    case spv::Op::OpTypePointer: f.pointee[in.word(0)] = in.word(2); break;
+    case spv::Op::OpVariable: {
+      const auto storage_class = static_cast<spv::StorageClass>(in.word(2));
+      if (storage_class == spv::StorageClass::UniformConstant || storage_class == spv::StorageClass::Uniform ||
+          storage_class == spv::StorageClass::StorageBuffer) {
+        f.resources.push_back({in.word(1), storage_class, in.word(0)});
+      }
+      break;
+    }
+    default: break;
+  }
+}
+
+// The module read (spirv/module.h: header, word counts, operands), then one
+// pass over its instructions.
 Result<ModuleFacts> walk(const std::vector<std::uint32_t>& spirv, const Invalid& invalid) {
-  if (spirv.empty()) return invalid("the module is empty");
-  if (spirv[0] != kMagic) {
-    return invalid(fmt::format("word 0 is {:#010x}, not the SPIR-V magic number {:#010x}{}", spirv[0], kMagic,
-                               spirv[0] == 0x03022307 ? " (the module is byte-swapped)" : ""));
-  }
-  if (spirv.size() <= kHeaderWords) {
-    return invalid(fmt::format("{} words is too short: the header alone is {} words and a module needs instructions",
-                               spirv.size(), kHeaderWords));
-  }
+  const auto module = spirv::read_module(spirv, invalid);
+  if (!module) return module.errors();
   ModuleFacts facts;
-  for (std::size_t at = kHeaderWords; at < spirv.size();) {
-    const std::uint32_t opcode = spirv[at] & 0xffffu;
-    const std::uint32_t count = spirv[at] >> 16;
-    if (count == 0 || count > spirv.size() - at) {
-      return invalid(fmt::format("the instruction at word {} (opcode {}) has word count {}, but {} words remain", at,
-                                 opcode, count, spirv.size() - at));
-    }
-    if (auto error = record_execution(facts, spirv, at, opcode, count)) return invalid(*error);
-    record_type(facts, spirv, at, opcode, count);
-    at += count;
+  facts.version = module->version;
+  for (const spirv::Instruction& instruction : module->instructions) {
+    record_execution(facts, instruction);
+    record_type(facts, instruction);
   }
   return facts;
 }
 
-// Version: the device must accept it (this is also the validator's
-// environment); then full validation, so nothing malformed reaches the
+// Version (well-formed: the reader refuses one that is not): the device must
+// accept it (this is also the validator's environment); then full validation, so nothing malformed reaches the
 // driver's compiler.
-std::optional<Diagnostic> check_version_and_validate(const std::vector<std::uint32_t>& spirv,
+std::optional<Diagnostic> check_version_and_validate(const std::vector<std::uint32_t>& spirv, std::uint32_t version,
                                                      const ShaderSupport& support, const Invalid& invalid) {
-  const std::uint32_t version = spirv[1];
-  const auto [max_version, env] = spirv_for_vulkan(support.vulkan_version);
-  if ((version & 0xff0000ffu) != 0 || version < 0x00010000) {
-    return invalid(fmt::format("word 1 ({:#010x}) is not a SPIR-V version", version));
-  }
+  const TargetEnv env = newest_target_env(support.vulkan_version);
+  const std::uint32_t max_version = spirv_version(env);
   if (version > max_version) {
     return invalid(fmt::format("SPIR-V {} needs a newer Vulkan than the device's {}.{}, which takes SPIR-V {} at most",
-                               version_text(version), VK_API_VERSION_MAJOR(support.vulkan_version),
-                               VK_API_VERSION_MINOR(support.vulkan_version), version_text(max_version)));
+                               spirv::version_text(version), VK_API_VERSION_MAJOR(support.vulkan_version),
+                               VK_API_VERSION_MINOR(support.vulkan_version), spirv::version_text(max_version)));
   }
   std::vector<std::string> messages;
-  spvtools::SpirvTools tools(env);
+  spvtools::SpirvTools tools(spirv::tools_env(env));
   tools.SetMessageConsumer([&messages](spv_message_level_t level, const char*, const spv_position_t& position,
                                        const char* message) {
     if (level <= SPV_MSG_ERROR && messages.size() < 5) {
@@ -270,7 +211,7 @@ std::optional<Diagnostic> check_version_and_validate(const std::vector<std::uint
 }
 
 // The entry point of `model` ("main" when there are several); null if none.
-const EntryPoint* find_entry_point(const ModuleFacts& facts, std::uint32_t model) {
+const EntryPoint* find_entry_point(const ModuleFacts& facts, spv::ExecutionModel model) {
   const EntryPoint* entry = nullptr;
   for (const auto& e : facts.entry_points) {
     if (e.model != model) continue;
@@ -321,8 +262,10 @@ std::optional<Diagnostic> check_workgroup(const ModuleFacts& facts, const EntryP
 std::optional<Diagnostic> check_capabilities(const std::vector<std::uint32_t>& capabilities,
                                              const ShaderSupport& support) {
   for (const std::uint32_t capability : capabilities) {
-    const auto known = std::find_if(kCapabilityFeatures.begin(), kCapabilityFeatures.end(),
-                                    [capability](const CapabilityFeature& c) { return c.capability == capability; });
+    const auto known =
+        std::find_if(kCapabilityFeatures.begin(), kCapabilityFeatures.end(), [capability](const CapabilityFeature& c) {
+          return c.capability == static_cast<spv::Capability>(capability);
+        });
     if (known == kCapabilityFeatures.end()) continue;
     const FeatureState state = support[known->feature];
     if (!state.offered) {
@@ -369,13 +312,13 @@ std::vector<FoundDescriptor> descriptors_of(const ModuleFacts& facts) {
     // The block is the pointee itself; an array of blocks is several descriptors.
     const auto type = facts.pointee.find(variable.pointer_type);
     const bool block = type != facts.pointee.end() && facts.structs.count(type->second) != 0;
-    if (variable.storage_class == kStorageClassUniformConstant) {
+    if (variable.storage_class == spv::StorageClass::UniformConstant) {
       // An array of images points at an OpTypeArray: a kind no layout here has.
       const bool sampled = type != facts.pointee.end() && facts.sampled_images.count(type->second) != 0;
       d.kind = sampled ? DescriptorKind::CombinedImageSampler : DescriptorKind::Other;
     } else {
-      const bool buffer_block = type != facts.pointee.end() && facts.has_decoration(type->second, kDecorationBufferBlock);
-      d.kind = variable.storage_class == kStorageClassStorageBuffer || buffer_block ? DescriptorKind::StorageBuffer
+      const bool buffer_block = type != facts.pointee.end() && facts.has_decoration(type->second, spv::Decoration::BufferBlock);
+      d.kind = variable.storage_class == spv::StorageClass::StorageBuffer || buffer_block ? DescriptorKind::StorageBuffer
                                                                                    : DescriptorKind::UniformBuffer;
       d.array = !block;
       if (block) d.block = type->second;
@@ -472,29 +415,15 @@ const char* feature_name(Feature feature) {
 }
 
 
-const std::array<CapabilityFeature, kFeatureCount>& capability_features() { return kCapabilityFeatures; }
-
-std::optional<std::vector<std::uint32_t>> declared_capabilities(const std::vector<std::uint32_t>& spirv) {
-  if (spirv.size() < kHeaderWords || spirv[0] != kMagic) return std::nullopt;
-  std::vector<std::uint32_t> capabilities;
-  for (std::size_t at = kHeaderWords; at < spirv.size();) {
-    const std::uint32_t count = spirv[at] >> 16;
-    if (count == 0 || count > spirv.size() - at) return std::nullopt;
-    if ((spirv[at] & 0xffffu) == kOpCapability && count >= 2) capabilities.push_back(spirv[at + 1]);
-    at += count;
-  }
-  return capabilities;
-}
-
 Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support,
                                       probe_abi::ColorFormat format) {
   const Invalid invalid = [](const std::string& message) { return make<diag::ProbeSpirvInvalid>(message); };
   auto facts = walk(spirv, invalid);
   if (!facts) return facts.errors();
-  if (auto error = check_version_and_validate(spirv, support, invalid)) return *error;
+  if (auto error = check_version_and_validate(spirv, facts->version, support, invalid)) return *error;
   // The ABI: one GLCompute entry point ("main" when there are several) whose
   // workgroup is kWorkgroupSize x 1 x 1.
-  const EntryPoint* entry = find_entry_point(*facts, kExecutionModelGLCompute);
+  const EntryPoint* entry = find_entry_point(*facts, spv::ExecutionModel::GLCompute);
   if (entry == nullptr) return invalid("no GLCompute entry point (is this a compute shader?)");
   if (auto error = check_workgroup(*facts, *entry, support, invalid)) return *error;
   if (auto error = check_capabilities(facts->capabilities, support)) return *error;
@@ -517,8 +446,9 @@ Result<GraphicsShader> check_graphics_spirv(const std::vector<std::uint32_t>& sp
   };
   auto facts = walk(spirv, invalid);
   if (!facts) return facts.errors();
-  if (auto error = check_version_and_validate(spirv, support, invalid)) return *error;
-  const std::uint32_t model = stage == GraphicsStage::Vertex ? kExecutionModelVertex : kExecutionModelFragment;
+  if (auto error = check_version_and_validate(spirv, facts->version, support, invalid)) return *error;
+  const spv::ExecutionModel model =
+      stage == GraphicsStage::Vertex ? spv::ExecutionModel::Vertex : spv::ExecutionModel::Fragment;
   const EntryPoint* entry = find_entry_point(*facts, model);
   if (entry == nullptr) return invalid(fmt::format("no {} entry point (is this a {} shader?)",
                                                    stage == GraphicsStage::Vertex ? "Vertex" : "Fragment", stage_text));

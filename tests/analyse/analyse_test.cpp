@@ -99,5 +99,25 @@ TEST(Analyse, RefusesScenesWhoseSumCanOverflowFp32) {
   EXPECT_NE(format(plan.errors()).find("beyond fp32"), std::string::npos) << format(plan.errors());
 }
 
+// The chain or pow loses about alpha u near the highlight: the stable form
+// takes over at 128 of the tier's roundings in every tier (fp64 included),
+// and in fp16 already at 2^-17 absolute.
+TEST(Analyse, TheStablePowerStartsWhereTheCancellationIsLargeInEveryTier) {
+  auto form = [](double alpha, Precision precision) {
+    Scene s = test::one_directional_light();
+    s.material.shininess = alpha;
+    auto plan = analyse(s, {.precision = precision});
+    EXPECT_TRUE(plan.ok()) << format(plan.errors());
+    return plan->specular_power;
+  };
+  for (Precision tier : {Precision::Fp32, Precision::Fp64}) {
+    EXPECT_EQ(form(127, tier), SpecularPower::Chain) << name(tier);
+    EXPECT_EQ(form(128, tier), SpecularPower::Stable) << name(tier);
+    EXPECT_EQ(form(1e6, tier), SpecularPower::Stable) << name(tier);
+  }
+  EXPECT_EQ(form(2, Precision::Fp16), SpecularPower::Stable);
+  EXPECT_EQ(form(0x1p-7, Precision::Fp16), SpecularPower::Pow);  // alpha u = 2^-18.
+}
+
 }  // namespace
 }  // namespace phongc

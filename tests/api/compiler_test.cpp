@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <phongc/phongc.hpp>
 
+#include <unistd.h>
+
 #include <barrier>
 #include <filesystem>
 #include <thread>
@@ -65,6 +67,43 @@ TEST(Compiler, EveryOptionReachesTheBuild) {
   changed[5].sum = CompileOptions::Sum::Compensated;
   changed[6].uber = true;
   for (std::size_t i = 0; i < changed.size(); ++i) EXPECT_TRUE(differs(changed[i])) << i;
+}
+
+// A sharp highlight in fp16 (shininess 1e4): the tier's bound promises
+// nothing. The build succeeds with a warning that names a tier that does;
+// warnings_as_errors refuses it; the cache keeps no warned build, so a
+// second build warns again.
+TEST(Compiler, ATierWhoseBoundPromisesNothingWarnsOrWithWerrorFails) {
+  const std::string sharp = R"({"camera": [0, 0, 5], "material": {"specular": 1, "shininess": 10000},
+      "directional_lights": [{"direction": [0, 0, -1], "specular": [1, 1, 1]}]})";
+  CompileOptions fp16;
+  fp16.precision = CompileOptions::Precision::Fp16;
+  const fs::path cache = fs::temp_directory_path() / ("phongc_warn_cache_" + std::to_string(::getpid()));
+  const Compiler compiler(phongc::CacheSettings{cache});
+  for (int pass = 0; pass < 2; ++pass) {
+    const CompileResult warned = compiler.build(SceneSource::text(sharp, "sharp.json"), fp16);
+    ASSERT_TRUE(warned.ok()) << warned.diagnostics_text();
+    EXPECT_FALSE(warned.spirv.empty());
+    ASSERT_EQ(warned.warnings.size(), 1u) << pass;
+    EXPECT_EQ(warned.warnings[0].kind, phongc::DiagnosticMessage::Kind::Warning);
+    EXPECT_EQ(warned.warnings[0].code, "P1401");
+    EXPECT_NE(warned.warnings[0].text.find("sharp.json:1:1: warning P1401: /precision: the fp16 shader's error bound"),
+              std::string::npos) << warned.warnings[0].text;
+    EXPECT_NE(warned.warnings[0].message.find("; fp32 bounds it by "), std::string::npos) << warned.warnings[0].message;
+  }
+  EXPECT_FALSE(fs::exists(cache) && !fs::is_empty(cache));
+  fs::remove_all(cache);
+
+  fp16.warnings_as_errors = true;
+  const CompileResult refused = Compiler().build(SceneSource::text(sharp, "sharp.json"), fp16);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_TRUE(refused.spirv.empty());
+  EXPECT_EQ(refused.exit_status(), 2);
+  ASSERT_EQ(refused.diagnostics.size(), 1u);
+  EXPECT_EQ(refused.diagnostics[0].kind, phongc::DiagnosticMessage::Kind::Input);
+  // The same scene in fp32 promises something: no warning.
+  const CompileResult fp32 = Compiler().build(SceneSource::text(sharp, "sharp.json"));
+  EXPECT_TRUE(fp32.ok() && fp32.warnings.empty()) << fp32.diagnostics_text();
 }
 
 TEST(Compiler, BadInputComesBackAsDiagnostics) {

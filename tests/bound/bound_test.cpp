@@ -48,12 +48,16 @@ TEST(Bound, OrderedByPrecision) {
   EXPECT_GT(single, 1e6 * twice);
 }
 
+// In one form: pow's loss near the highlight grows with alpha. (The
+// automatic choice turns stable at 128, whose bound scales the vectors'
+// errors by |R - V| and is the smaller at 1000.5.)
 TEST(Bound, GrowsWithShininess) {
   Scene s = lit_scene();
   const auto samples = sample_spread(s);
-  const double low = largest_bound(s, {}, samples);
+  const AnalysisOptions pow{.power = AnalysisOptions::PowerForm::Builtin};
+  const double low = largest_bound(s, pow, samples);
   s.material.shininess = 1000.5;
-  EXPECT_GT(largest_bound(s, {}, samples), low);
+  EXPECT_GT(largest_bound(s, pow, samples), low);
 }
 
 TEST(Bound, PlainNormalisationPromisesNothingWhereDotOverflows) {

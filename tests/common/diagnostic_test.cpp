@@ -31,6 +31,17 @@ TEST(Diagnostic, KindGivesTheExitStatus) {
   EXPECT_EQ(exit_status(std::vector<Diagnostic>{}), 0);
 }
 
+TEST(Diagnostic, AWarningSaysSoExitsZeroAndBecomesAnInputErrorUnderWerror) {
+  Diagnostic w = make<diag::BoundPromisesNothing>("fp16", 3.5, "fp32 bounds it by 0.001").in("s.json").about("/precision");
+  EXPECT_EQ(format(w), "s.json: warning P1401: /precision: the fp16 shader's error bound over the built-in spread is "
+                       "3.5 relative, above 1: it promises no correct digit; fp32 bounds it by 0.001");
+  EXPECT_EQ(exit_status(std::vector<Diagnostic>{w}), 0);
+  EXPECT_NE(format_json(w).find(R"("kind":"warning")"), std::string::npos) << format_json(w);
+  const Diagnostic error = Diagnostic(w).as_error();
+  EXPECT_EQ(exit_status(error.kind), 2);
+  EXPECT_EQ(format(error).find("s.json: error P1401: "), 0u);
+}
+
 TEST(Diagnostic, JsonSplitsTheAllowedPart) {
   const auto line = format_json(make<diag::Negative>(-1).in("s.json").at({2, 5}).about("/ambient/0"));
   const auto j = nlohmann::json::parse(line);

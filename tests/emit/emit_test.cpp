@@ -77,6 +77,32 @@ TEST(Emit, NoPointLightCodeWithoutPointLights) {
   EXPECT_EQ(glsl.find("dot(d, d)"), std::string::npos) << glsl;
 }
 
+// fp64 normalises fp32 inputs and moderate baked positions: the analysis
+// proves every squared length 0 or in range, and the shader takes the plain
+// form, normalising a point light's d from the r^2 it attenuates by. fp32
+// keeps the scaled form; so does fp64 with a baked position whose square
+// leaves double's range.
+TEST(Emit, Fp64NormalisesPlainlyWhereTheAnalysisProvesItSafe) {
+  AnalysisOptions fp64;
+  fp64.precision = Precision::Fp64;
+  const std::string proved = emit_ok(rich_scene(), ShaderStage::Compute, fp64);
+  EXPECT_NE(proved.find("double r2 = dot(d, d);"), std::string::npos) << proved;
+  EXPECT_NE(proved.find("dvec3 S = phongc_direction(d, r2);"), std::string::npos) << proved;
+  EXPECT_NE(proved.find("I += lit / max(r2, 1.0LF);"), std::string::npos) << proved;
+  EXPECT_EQ(proved.find("max(max(abs("), std::string::npos) << proved;
+  expect_valid_spirv(proved, ShaderStage::Compute);
+
+  const std::string fp32 = emit_ok(rich_scene(), ShaderStage::Compute);
+  EXPECT_NE(fp32.find("vec3 S = phongc_normalize(d);"), std::string::npos) << fp32;
+  EXPECT_NE(fp32.find("max(max(abs("), std::string::npos) << fp32;
+
+  Scene far = rich_scene();
+  far.point_lights.front().position = {1e300, 0, 0};
+  const std::string unproved = emit_ok(far, ShaderStage::Compute, fp64);
+  EXPECT_NE(unproved.find("dvec3 S = phongc_normalize(d);"), std::string::npos) << unproved;
+  EXPECT_NE(unproved.find("max(max(abs("), std::string::npos) << unproved;
+}
+
 TEST(Emit, SceneTextNeverReachesTheGlsl) {
   Scene s = rich_scene();
   s.name = "*/ #error injected";

@@ -56,6 +56,20 @@ TEST(Highlight, TheAutomaticChoiceIsAccurateInFp32) {
   for (double alpha : {128.0, 2048.0, 1e4, 1e6}) EXPECT_LT(relative_error(highlight(alpha), {}), 5e-7) << alpha;
 }
 
+// fp64 too. Measured on lavapipe, relative error at the highlight: the chain
+// 2.9e-15 at 128 and 8.6e-14 at 1e4, pow (past the chain's limit) 1.2e-10 at
+// 1e6; the stable form the analysis now picks 1.8e-16, 0 and 1.8e-16.
+TEST(Highlight, TheAutomaticChoiceIsAccurateInFp64) {
+  for (double alpha : {1e4, 1e6}) {
+    auto plan = analyse(highlight(alpha), {.precision = Precision::Fp64});
+    ASSERT_TRUE(plan.ok());
+    EXPECT_EQ(plan->specular_power, SpecularPower::Stable) << alpha;
+    EXPECT_LT(relative_error(highlight(alpha), {.precision = Precision::Fp64}), 2e-14) << alpha;
+  }
+  using Power = AnalysisOptions::PowerForm;
+  EXPECT_GT(relative_error(highlight(1e6), {.precision = Precision::Fp64, .power = Power::Chain}), 1e-12);
+}
+
 TEST(Highlight, TheAnalysisPicksTheStableFormOnlyWhereTheHazardIsReached) {
   auto small = analyse(highlight(32.5));
   auto large = analyse(highlight(2048));

@@ -13,11 +13,10 @@ phongc_test(test_render_integration SOURCES render_test.cpp
 target_include_directories(test_render_integration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The vertex and fragment shaders link, and their SPIR-V interfaces agree
-# (read with SPIRV-Tools' parser and the spirv-headers enumerants).
-find_path(SPIRV_HEADERS_INCLUDE_DIR spirv/unified1/spirv.hpp REQUIRED)
+# (read with the SPIR-V reader, generator/spirv).
 phongc_test(test_stage_interface SOURCES stage_interface_test.cpp
-  LIBS phongc_load phongc_pipeline phongc_compile SPIRV-Tools-static)
-target_include_directories(test_stage_interface PRIVATE ${PROJECT_SOURCE_DIR}/tests ${SPIRV_HEADERS_INCLUDE_DIR})
+  LIBS phongc_load phongc_pipeline phongc_compile phongc_spirv)
+target_include_directories(test_stage_interface PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The reflection JSON against spirv-cross's reading of each module; skipped
 # (GTEST_SKIP) only where spirv-cross is not installed.

@@ -43,6 +43,24 @@ TEST(ChoosePrecision, TheChosenShaderMeetsTheGoalOnTheDevice) {
   EXPECT_EQ(v->outside_bound, 0u);
 }
 
+// A sharp highlight (shininess 1e4, specular only) at 1e-3 relative: fp32
+// with the stable power bounds it by 9.6e-4, where the bound once took the
+// vectors' errors into x = R.V whole (7.6e-2) and sent "auto" to fp64.
+TEST(ChoosePrecision, ASharpHighlightAtOneThousandthStaysInFp32) {
+  auto scene = load_scene(R"({"camera": [0, 0, 5], "precision": "auto", "tolerance": {"relative": 1e-3},
+      "material": {"specular": 1, "shininess": 10000},
+      "directional_lights": [{"direction": [0, 0, -1], "specular": [1, 1, 1]}]})",
+                          "sharp.json");
+  ASSERT_TRUE(scene.ok()) << format(scene.errors());
+  auto plan = choose_plan(*scene, *scene->accuracy_goal);
+  ASSERT_TRUE(plan.ok()) << format(plan.errors());
+  EXPECT_EQ(plan->precision, Precision::Fp32);
+  EXPECT_EQ(plan->specular_power, SpecularPower::Stable);
+  auto v = verify(*scene, *plan, sample_spread(*scene), test::runner(), BuildOptions{});
+  ASSERT_TRUE(v.ok()) << format(v.errors());
+  EXPECT_EQ(v->outside_bound, 0u);
+}
+
 TEST(ChoosePrecision, AnUnreachableGoalIsALocatedError) {
   const Scene impossible = with_goal(R"({"relative": 1e-30})");
   auto plan = choose_plan(impossible, *impossible.accuracy_goal);

@@ -184,6 +184,36 @@ TEST_F(CliBuild, CombinationsThatCannotWorkAreRefusedBeforeAnything) {
   EXPECT_FALSE(fs::exists(dir_ / "x.spv") || fs::exists(fs::current_path() / "x.spv"));
 }
 
+// P1401 on the command line: build, run and check print the warning and go
+// on (exit 0); -Werror (or --Werror) refuses, writing nothing (exit 2).
+TEST_F(CliBuild, AMeaninglessBoundWarnsAndWerrorRefuses) {
+  const fs::path sharp = write("sharp.json", R"({"camera": [0, 0, 5], "material": {"specular": 1, "shininess": 10000},
+      "directional_lights": [{"direction": [0, 0, -1], "specular": [1, 1, 1]}]})");
+  const fs::path spv = dir_ / "sharp.spv";
+  auto warned = phongc("build " + sharp.string() + " --precision fp16 -o " + spv.string());
+  EXPECT_EQ(warned.status, 0) << warned.err;
+  EXPECT_NE(warned.err.find("sharp.json:1:1: warning P1401: /precision: the fp16 shader's error bound"), std::string::npos)
+      << warned.err;
+  EXPECT_TRUE(fs::exists(spv));
+  fs::remove(spv);
+  for (const std::string werror : {"-Werror", "--Werror"}) {
+    auto refused = phongc("build " + sharp.string() + " --precision fp16 " + werror + " -o " + spv.string());
+    EXPECT_EQ(refused.status, 2) << werror;
+    EXPECT_NE(refused.err.find("error P1401: "), std::string::npos) << refused.err;
+    EXPECT_FALSE(fs::exists(spv));
+  }
+  auto many = phongc("build " + sharp.string() + " --precision fp16 --out-dir " + (dir_ / "many").string());
+  EXPECT_EQ(many.status, 0) << many.err;
+  EXPECT_NE(many.err.find("warning P1401"), std::string::npos) << many.err;
+  auto run = phongc("run " + sharp.string() + " --precision fp16 -Werror");
+  EXPECT_EQ(run.status, 2) << run.err;
+  auto check = phongc("check " + sharp.string() + " --precision fp16");
+  EXPECT_NE(check.err.find("warning P1401"), std::string::npos) << check.err;
+  auto fp32 = phongc("build " + sharp.string() + " -Werror -o " + spv.string());
+  EXPECT_EQ(fp32.status, 0) << fp32.err;
+  EXPECT_EQ(fp32.err, "");
+}
+
 TEST_F(CliBuild, TheCacheGivesTheSameBytes) {
   const fs::path cache = dir_ / "cache";
   const std::string expected = built(example("studio"), "-o");

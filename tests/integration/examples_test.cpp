@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "compare/spread.h"
@@ -42,6 +43,19 @@ TEST_P(Example, ProbeMatchesReferenceOnTheSpread) {
                           << c.worst_ratio << " of its tolerance";
   RecordProperty("max_abs_error", std::to_string(c.max_abs_error));
   RecordProperty("worst_ratio", std::to_string(c.worst_ratio));
+  // What verify built, packed and measured is what a benchmark then times:
+  // the same bytes a build of its own would give, errors and ratios per sample.
+  auto built = build_shader(*plan, ShaderStage::Compute, BuildOptions{});
+  ASSERT_TRUE(built.ok());
+  EXPECT_EQ(result->probe.spirv, built->spirv);
+  EXPECT_EQ(result->values.empty(), plan->block.empty());
+  ASSERT_EQ(result->errors.size(), result->colors.size());
+  ASSERT_EQ(result->bound_ratios.size(), result->colors.size());
+  for (std::size_t i = 0; i < result->colors.size(); ++i) {
+    EXPECT_EQ(result->errors[i][0], std::abs(result->colors[i][0] - result->reference[i][0])) << i;
+    EXPECT_LE(result->bound_ratios[i], 1) << i;
+  }
+  EXPECT_EQ(result->passed(), c.passed() && result->outside_bound == 0);
 }
 
 TEST_P(Example, EveryOptimisationLevelAndTargetAgrees) {
@@ -75,6 +89,24 @@ TEST_P(Example, EveryPrecisionTierMatchesTheOracle) {
     EXPECT_TRUE(c.passed()) << name(precision) << ": " << c.failures << " failures, worst " << c.worst_ratio;
     EXPECT_EQ(c.non_finite, 0u) << name(precision);
     EXPECT_EQ(result->outside_bound, 0u) << name(precision) << ": worst " << result->worst_bound_ratio << " of bound";
+    // The scene-wide bound (summarise_bound) against the worst measured
+    // error: 4.5 to 85 on lavapipe (README "The oracle, the metrics and the
+    // bound"). The bound takes the specification's precision of each
+    // operation (inversesqrt 2 ULP, division 2.5) where lavapipe rounds
+    // nearly correctly, and aligns every rounding the worst way; 100 keeps
+    // it from loosening unnoticed.
+    double measured = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      for (int k = 0; k < 3; ++k)
+        measured = std::max(measured, std::abs(result->colors[i][k] - result->reference[i][k]));
+    const double scene_bound = summarise_bound(*scene, *plan, samples).max_absolute;
+    if (measured > 0) {
+      const double ratio = scene_bound / measured;
+      RecordProperty(std::string(name(precision)) + "_bound_over_measured", std::to_string(ratio));
+      std::printf("%s %s: scene-wide bound %.3g, worst measured %.3g, ratio %.1f\n", GetParam().c_str(),
+                  std::string(name(precision)).c_str(), scene_bound, measured, ratio);
+      EXPECT_LE(ratio, 100) << name(precision);
+    }
     if (precision == Precision::Fp64) {
       // An ordinary scene in double agrees with the 113-bit oracle to 1e-9
       // relative wherever the value is not tiny (1e-6 of the largest).

@@ -23,6 +23,7 @@
 #include "run/render.h"
 #include "run/run.h"
 #include "run/spirv_check.h"
+#include "spirv/module.h"
 
 namespace phongc {
 namespace {
@@ -249,7 +250,7 @@ TEST_F(RunTest, RunsSpirvForEveryTargetEnv) {
     const bool newer = env == TargetEnv::Vulkan1_2 || env == TargetEnv::Vulkan1_3;
     if (!colors.ok() && newer && !is_lavapipe(runner_->device_name()) &&
         errors_of(colors).find("needs a newer Vulkan than the device's") != std::string::npos) {
-      std::printf("%s: %s\n", name(env), errors_of(colors).c_str());
+      std::printf("%s: %s\n", std::string(name(env)).c_str(), errors_of(colors).c_str());
       continue;
     }
     ASSERT_TRUE(colors.ok()) << name(env) << ": " << phongc::format(colors.errors());
@@ -273,9 +274,9 @@ TEST_F(RunTest, InvalidSpirvIsAnErrorAndTheRunnerStaysUsable) {
   const std::vector<Sample> samples(3);
   const std::vector<std::vector<std::uint32_t>> bad{
       {},
-      {0x07230203, 0},
+      {spv::MagicNumber, 0},
       {0xdeadbeef, 0x00010000, 0, 1, 0, 0x00020011},
-      {0x07230203, 0x00010300, 0, 100, 0, 0xffff0011},  // Word count past the end.
+      {spv::MagicNumber, 0x00010300, 0, 100, 0, 0xffff0011},  // Word count past the end.
   };
   for (const auto& spirv : bad) {
     auto colors = runner_->run(spirv, samples);
@@ -403,7 +404,9 @@ TEST_F(RunTest, OversizedValuesAreAnError) {
   const std::string intro = "maxUniformBufferRange is ";
   ASSERT_NE(said.find(intro), std::string::npos) << said;
   const std::size_t limit = std::stoull(said.substr(said.find(intro) + intro.size()));
-  if (is_lavapipe(runner_->device_name())) EXPECT_EQ(limit, 65536u);
+  if (is_lavapipe(runner_->device_name())) {
+    EXPECT_EQ(limit, 65536u);
+  }
   std::vector<std::byte> values(limit, std::byte{0});
   const auto ones = bytes_of({1, 1, 1, 0, 0.5f, 0.5f, 0.5f, 0});
   std::copy(ones.begin(), ones.end(), values.begin());
@@ -519,7 +522,7 @@ TEST_F(RunTest, TimingArgumentsAreChecked) {
   auto no_samples = runner_->time_dispatches(*linear_, {}, {}, 0, 1);
   ASSERT_FALSE(no_samples.ok());
   EXPECT_NE(errors_of(no_samples).find("at least one sample"), std::string::npos) << errors_of(no_samples);
-  auto bad_spirv = runner_->time_dispatches({0x07230203, 0}, samples, {}, 0, 1);
+  auto bad_spirv = runner_->time_dispatches({spv::MagicNumber, 0}, samples, {}, 0, 1);
   ASSERT_FALSE(bad_spirv.ok());
   EXPECT_NE(errors_of(bad_spirv).find("invalid probe SPIR-V"), std::string::npos) << errors_of(bad_spirv);
   auto colors = runner_->run(*linear_, samples);
@@ -676,9 +679,11 @@ TEST_F(RunTest, Float16ArithmeticProbeWritesVec4) {
                                  "  c = vec3(h * float16_t(0.5) - float16_t(1.0) + f16vec3(s.normal.xyz));")
                                .substr(std::string("#version 450\n").size());
   const auto spirv = compile(glsl);
-  const auto capabilities = run_detail::declared_capabilities(spirv);
-  ASSERT_TRUE(capabilities.has_value());
-  EXPECT_NE(std::find(capabilities->begin(), capabilities->end(), 9u), capabilities->end()) << "no Float16";
+  const auto module = spirv::read_module(spirv);
+  ASSERT_TRUE(module.ok()) << phongc::format(module.errors());
+  const auto capabilities = module->capabilities();
+  EXPECT_NE(std::find(capabilities.begin(), capabilities.end(), spv::Capability::Float16), capabilities.end())
+      << "no Float16";
   const std::vector<Sample> samples{
       {{1, -2.5f, 2049}, {0, 0, 0}, {}},                     // 2049 is 2048 in fp16.
       {{4, 4, 4}, {0.0004f, 0.0004f, 0.0004f}, {}},          // 1 + 0.0004 is 1 in fp16.
@@ -693,10 +698,18 @@ TEST_F(RunTest, Float16ArithmeticProbeWritesVec4) {
 }
 
 // Inserts `OpCapability capability` after the module's first instruction
-// (OpCapability Shader in glslang's output).
-std::vector<std::uint32_t> with_capability(std::vector<std::uint32_t> spirv, std::uint32_t capability) {
-  EXPECT_EQ(spirv.at(5), (2u << 16) | 17u) << "the first instruction is not an OpCapability";
-  spirv.insert(spirv.begin() + 7, {(2u << 16) | 17u, capability});
+// (OpCapability Shader in glslang's output): capabilities come first in a
+// module, so the result is still well-formed.
+std::vector<std::uint32_t> with_capability(std::vector<std::uint32_t> spirv, spv::Capability capability) {
+  const auto module = spirv::read_module(spirv);
+  EXPECT_TRUE(module.ok()) << phongc::format(module.errors());
+  if (!module.ok()) return spirv;
+  const spirv::Instruction& first = module->instructions.at(0);
+  EXPECT_EQ(first.opcode, spv::Op::OpCapability) << "the first instruction is not an OpCapability";
+  constexpr std::uint32_t kWordCount = 2;  // The opcode word and the capability.
+  const auto after_first = spirv.begin() + static_cast<std::ptrdiff_t>(first.word_index + first.words.size());
+  spirv.insert(after_first, {kWordCount << spv::WordCountShift | static_cast<std::uint32_t>(spv::Op::OpCapability),
+                             static_cast<std::uint32_t>(capability)});
   return spirv;
 }
 
@@ -733,12 +746,12 @@ TEST(RunValidation, ABrokenPipelineFailsWithItsVuid) {
 
 TEST_F(RunTest, CapabilityTheDeviceLacksIsAClearError) {
   // lavapipe offers every feature of run_detail::Feature but storageInputOutput16
-  // (capability 4436, core SPIR-V from 1.3), so a compute probe declaring it
+  // (capability StorageInputOutput16, core SPIR-V from 1.3), so a compute probe declaring it
   // (and using nothing of it: still valid SPIR-V) cannot run. A device that
   // offers it runs the probe: this test then has no lack to show.
   auto compiled = compile_glsl(probe(kLinearBody), ShaderStage::Compute, TargetEnv::Vulkan1_1);
   ASSERT_TRUE(compiled.ok()) << phongc::format(compiled.errors());
-  const auto spirv = with_capability(*compiled, 4436);
+  const auto spirv = with_capability(*compiled, spv::Capability::StorageInputOutput16);
   const std::string expected = "the shader needs storageInputOutput16 (SPIR-V capability StorageInputOutput16), which \"" +
                                runner_->device_name() + "\" does not offer";
   const std::vector<Sample> samples{{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}};
@@ -758,7 +771,7 @@ TEST_F(RunTest, CapabilityTheDeviceLacksIsAClearError) {
 
   // The same module with a capability lavapipe has (StorageBuffer16BitAccess)
   // runs; another device may lack that one too, and must then say so.
-  auto fine = runner_->run(with_capability(*compiled, 4433), samples);
+  auto fine = runner_->run(with_capability(*compiled, spv::Capability::StorageBuffer16BitAccess), samples);
   if (!fine.ok() && !is_lavapipe(runner_->device_name())) {
     EXPECT_EQ(fine.errors()[0].id, diag::MissingFeature::def.id) << errors_of(fine);
     return;
@@ -780,31 +793,32 @@ TEST_F(RunTest, ProbesUsingEachOfferedFeatureRun) {
   };
   const std::vector<Sample> samples{{{3, -2, 100}, {}, {}}};  // 3.0f is 0x40400000.
   struct Case {
-    std::uint32_t capability;  // One the probe must declare.
+    spv::Capability capability;  // One the probe must declare.
     std::string declarations, body;
     Rgb expected;
   };
   const std::vector<Case> cases{
-      {11, "", "  i64vec3 v = i64vec3(s.position.xyz) * 4294967296l; c = vec3(v >> 32);", {3, -2, 100}},
-      {22, "", "  i16vec3 v = i16vec3(s.position.xyz) * int16_t(300); c = vec3(v);", {900, -600, 30000}},
-      {39, "", "  i8vec3 v = i8vec3(s.position.xyz) + int8_t(20); c = vec3(v);", {23, 18, 120}},
-      {10, "", "  dvec3 v = dvec3(s.position.xyz) / 3.0lf; c = vec3(v * 3.0lf);", {3, -2, 100}},
-      {9, "", "  f16vec3 v = f16vec3(s.position.xyz) * float16_t(0.25); c = vec3(v);", {0.75, -0.5, 25}},
-      {4433, "layout(std430, set = 0, binding = 0) readonly buffer S16 { uint16_t halves[]; };\n",
+      {spv::Capability::Int64, "", "  i64vec3 v = i64vec3(s.position.xyz) * 4294967296l; c = vec3(v >> 32);", {3, -2, 100}},
+      {spv::Capability::Int16, "", "  i16vec3 v = i16vec3(s.position.xyz) * int16_t(300); c = vec3(v);", {900, -600, 30000}},
+      {spv::Capability::Int8, "", "  i8vec3 v = i8vec3(s.position.xyz) + int8_t(20); c = vec3(v);", {23, 18, 120}},
+      {spv::Capability::Float64, "", "  dvec3 v = dvec3(s.position.xyz) / 3.0lf; c = vec3(v * 3.0lf);", {3, -2, 100}},
+      {spv::Capability::Float16, "", "  f16vec3 v = f16vec3(s.position.xyz) * float16_t(0.25); c = vec3(v);", {0.75, -0.5, 25}},
+      {spv::Capability::StorageBuffer16BitAccess, "layout(std430, set = 0, binding = 0) readonly buffer S16 { uint16_t halves[]; };\n",
        "  c = vec3(float(halves[1]), float(halves[0]), 0.0);", {0x4040, 0, 0}},
-      {4448, "layout(std430, set = 0, binding = 0) readonly buffer S8 { uint8_t bytes[]; };\n",
+      {spv::Capability::StorageBuffer8BitAccess, "layout(std430, set = 0, binding = 0) readonly buffer S8 { uint8_t bytes[]; };\n",
        "  c = vec3(float(bytes[3]), float(bytes[2]), float(bytes[1]));", {0x40, 0x40, 0}},
-      {4434, "layout(std140, set = 0, binding = 2) uniform V16 { f16vec4 h; };\n",
+      {spv::Capability::UniformAndStorageBuffer16BitAccess, "layout(std140, set = 0, binding = 2) uniform V16 { f16vec4 h; };\n",
        "  c = s.position.xyz + vec3(h.xyz);", {3, -2, 100}},
-      {4449, "layout(std140, set = 0, binding = 2) uniform V8 { i8vec4 b; };\n",
+      {spv::Capability::UniformAndStorageBuffer8BitAccess, "layout(std140, set = 0, binding = 2) uniform V8 { i8vec4 b; };\n",
        "  c = s.position.xyz + vec3(b.xyz);", {3, -2, 100}},
   };
   for (const Case& test : cases) {
     const auto spirv = compile(with_extensions(probe(test.body, "local_size_x = 64", test.declarations)));
-    const auto capabilities = run_detail::declared_capabilities(spirv);
-    ASSERT_TRUE(capabilities.has_value()) << test.body;
-    EXPECT_NE(std::find(capabilities->begin(), capabilities->end(), test.capability), capabilities->end())
-        << test.body << " does not declare capability " << test.capability;
+    const auto module = spirv::read_module(spirv);
+    ASSERT_TRUE(module.ok()) << test.body << ": " << phongc::format(module.errors());
+    const auto capabilities = module->capabilities();
+    EXPECT_NE(std::find(capabilities.begin(), capabilities.end(), test.capability), capabilities.end())
+        << test.body << " does not declare capability " << static_cast<std::uint32_t>(test.capability);
     auto colors = runner_->run(spirv, samples);
     if (!colors.ok() && !is_lavapipe(runner_->device_name()) && colors.errors()[0].id == diag::MissingFeature::def.id) {
       std::printf("not offered: %s\n", errors_of(colors).c_str());  // Refused by name, as it must be.
@@ -815,13 +829,37 @@ TEST_F(RunTest, ProbesUsingEachOfferedFeatureRun) {
   }
 }
 
+// The version the check compares is the header's, as the reader has it: a
+// Vulkan 1.1 module (SPIR-V 1.3) on a Vulkan 1.0 device, and a word 1 whose
+// reserved bytes are set, are both refused with what is wrong.
+TEST(SpirvCheckTest, VersionTheDeviceCannotTakeIsNamed) {
+  auto spirv = compile_glsl(probe(kLinearBody), ShaderStage::Compute, TargetEnv::Vulkan1_1);
+  ASSERT_TRUE(spirv.ok()) << phongc::format(spirv.errors());
+  run_detail::ShaderSupport support;
+  support.device_name = "Test Device";
+  support.vulkan_version = vulkan_api_version(TargetEnv::Vulkan1_0);
+  auto too_new = run_detail::check_probe_spirv(*spirv, support);
+  ASSERT_FALSE(too_new.ok());
+  EXPECT_EQ(too_new.errors()[0].id, diag::ProbeSpirvInvalid::def.id);
+  EXPECT_NE(errors_of(too_new).find("SPIR-V 1.3 needs a newer Vulkan than the device's 1.0, which takes SPIR-V 1.0 at most"),
+            std::string::npos)
+      << errors_of(too_new);
+  support.vulkan_version = vulkan_api_version(TargetEnv::Vulkan1_1);
+  auto reserved = *spirv;
+  reserved.at(1) |= 0xffu;  // The byte below the minor version, which must be 0.
+  auto not_a_version = run_detail::check_probe_spirv(reserved, support);
+  ASSERT_FALSE(not_a_version.ok());
+  EXPECT_NE(errors_of(not_a_version).find("word 1 (0x000103ff) is not a SPIR-V version"), std::string::npos)
+      << errors_of(not_a_version);
+}
+
 TEST(SpirvCheckTest, FeatureNotOfferedOrNotEnabledIsNamed) {
   auto spirv = compile_glsl(probe("  c = vec3(dvec3(s.position.xyz) * 2.0lf);"), ShaderStage::Compute,
                             TargetEnv::Vulkan1_1);
   ASSERT_TRUE(spirv.ok()) << phongc::format(spirv.errors());
   run_detail::ShaderSupport support;
   support.device_name = "Test Device";
-  support.vulkan_version = (1u << 22) | (1u << 12);  // VK_API_VERSION_1_1.
+  support.vulkan_version = vulkan_api_version(TargetEnv::Vulkan1_1);
   auto missing = run_detail::check_probe_spirv(*spirv, support);
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(errors_of(missing).find(
@@ -837,9 +875,15 @@ TEST(SpirvCheckTest, FeatureNotOfferedOrNotEnabledIsNamed) {
   support[run_detail::Feature::ShaderFloat64].enabled = true;
   auto fine = run_detail::check_probe_spirv(*spirv, support);
   ASSERT_TRUE(fine.ok()) << errors_of(fine);
-  EXPECT_NE(std::find(fine->capabilities.begin(), fine->capabilities.end(), 10u), fine->capabilities.end());
-  // Every feature has one capability, and a name.
-  for (const auto& c : run_detail::capability_features()) EXPECT_STRNE(run_detail::feature_name(c.feature), "");
+  EXPECT_NE(std::find(fine->capabilities.begin(), fine->capabilities.end(),
+                      static_cast<std::uint32_t>(spv::Capability::Float64)),
+            fine->capabilities.end());
+  // Every feature has a name (spirv_check.cpp's static_assert: each has one capability).
+  for (std::size_t f = 0; f < run_detail::kFeatureCount; ++f) {
+    const char* feature = run_detail::feature_name(static_cast<run_detail::Feature>(f));
+    EXPECT_STRNE(feature, "");
+    EXPECT_STRNE(feature, "(unknown feature)");
+  }
 }
 
 TEST(RunOpenTest, FilterMatchingNothingListsDevices) {

@@ -1,12 +1,9 @@
 #pragma once
-// A SPIR-V module's stage interface, read with SPIRV-Tools' spvBinaryParse
-// and the enumerants of spirv-headers: every Input and Output variable with
+// A SPIR-V module's stage interface, read with spirv/module.h (SPIRV-Tools'
+// spvBinaryParse, the enumerants of spirv-headers): every Input and Output variable with
 // its location, type and interpolation decorations; and the comparison a
 // Vulkan pipeline needs between one stage's outputs and the next one's inputs.
 // For tests: independent of how phongc emitted the modules.
-#include <spirv-tools/libspirv.h>
-#include <spirv/unified1/spirv.hpp>
-
 #include <algorithm>
 #include <cstdint>
 #include <map>
@@ -14,6 +11,8 @@
 #include <set>
 #include <string>
 #include <vector>
+
+#include "spirv/module.h"
 
 namespace phongc::test {
 
@@ -63,24 +62,24 @@ struct Reader {
     if (it == types.end() || depth > 16) return "?" + std::to_string(id);
     const auto& [op, w] = it->second;
     switch (op) {
-      case spv::OpTypeBool: return "bool";
-      case spv::OpTypeFloat: return "f" + std::to_string(w.at(0));
-      case spv::OpTypeInt: return (w.at(1) ? "i" : "u") + std::to_string(w.at(0));
-      case spv::OpTypeVector: return "vec" + std::to_string(w.at(1)) + "<" + describe(w.at(0), depth + 1) + ">";
-      case spv::OpTypeMatrix: return "mat" + std::to_string(w.at(1)) + "<" + describe(w.at(0), depth + 1) + ">";
-      case spv::OpTypeArray: {
+      case spv::Op::OpTypeBool: return "bool";
+      case spv::Op::OpTypeFloat: return "f" + std::to_string(w.at(0));
+      case spv::Op::OpTypeInt: return (w.at(1) ? "i" : "u") + std::to_string(w.at(0));
+      case spv::Op::OpTypeVector: return "vec" + std::to_string(w.at(1)) + "<" + describe(w.at(0), depth + 1) + ">";
+      case spv::Op::OpTypeMatrix: return "mat" + std::to_string(w.at(1)) + "<" + describe(w.at(0), depth + 1) + ">";
+      case spv::Op::OpTypeArray: {
         const auto length = constants.find(w.at(1));
         return describe(w.at(0), depth + 1) + "[" +
                (length == constants.end() ? "?" : std::to_string(length->second)) + "]";
       }
-      case spv::OpTypeRuntimeArray: return describe(w.at(0), depth + 1) + "[]";
-      case spv::OpTypeStruct: {
+      case spv::Op::OpTypeRuntimeArray: return describe(w.at(0), depth + 1) + "[]";
+      case spv::Op::OpTypeStruct: {
         std::string out = "struct{";
         for (std::size_t i = 0; i < w.size(); ++i) out += (i ? "," : "") + describe(w[i], depth + 1);
         return out + "}";
       }
-      case spv::OpTypePointer: return describe(w.at(1), depth + 1);
-      default: return "op" + std::to_string(op);
+      case spv::Op::OpTypePointer: return describe(w.at(1), depth + 1);
+      default: return "op" + std::to_string(static_cast<std::uint32_t>(op));
     }
   }
 
@@ -90,50 +89,44 @@ struct Reader {
       const auto it = types.find(id);
       if (it == types.end()) return id;
       const auto& [op, w] = it->second;
-      if (op == spv::OpTypePointer) id = w.at(1);
-      else if (op == spv::OpTypeArray || op == spv::OpTypeRuntimeArray) id = w.at(0);
+      if (op == spv::Op::OpTypePointer) id = w.at(1);
+      else if (op == spv::Op::OpTypeArray || op == spv::Op::OpTypeRuntimeArray) id = w.at(0);
       else return id;
     }
     return id;
   }
 };
 
-inline spv_result_t on_instruction(void* user, const spv_parsed_instruction_t* inst) {
-  auto& r = *static_cast<Reader*>(user);
-  const std::uint32_t* w = inst->words;
-  const auto op = static_cast<spv::Op>(inst->opcode);
-  switch (op) {
-    case spv::OpName: r.names[w[1]] = reinterpret_cast<const char*>(w + 2); break;
-    case spv::OpDecorate:
-      r.decorations[w[1]].push_back(
-          {static_cast<spv::Decoration>(w[2]), std::vector<std::uint32_t>(w + 3, w + inst->num_words)});
+// Records one instruction; the operand numbers count the result type and id.
+inline void record(Reader& r, const spirv::Instruction& in) {
+  switch (in.opcode) {
+    case spv::Op::OpName: r.names[in.word(0)] = in.string(1); break;
+    case spv::Op::OpDecorate:
+      r.decorations[in.word(0)].push_back({static_cast<spv::Decoration>(in.word(1)), in.words_from(2)});
       break;
-    case spv::OpMemberDecorate:
-      if (static_cast<spv::Decoration>(w[3]) == spv::DecorationBuiltIn) r.structs_with_builtins.insert(w[1]);
+    case spv::Op::OpMemberDecorate:
+      if (static_cast<spv::Decoration>(in.word(2)) == spv::Decoration::BuiltIn) r.structs_with_builtins.insert(in.word(0));
       break;
-    case spv::OpTypeBool:
-    case spv::OpTypeFloat:
-    case spv::OpTypeInt:
-    case spv::OpTypeVector:
-    case spv::OpTypeMatrix:
-    case spv::OpTypeArray:
-    case spv::OpTypeRuntimeArray:
-    case spv::OpTypeStruct:
-    case spv::OpTypePointer:
-      r.types[w[1]] = {op, std::vector<std::uint32_t>(w + 2, w + inst->num_words)};
+    case spv::Op::OpTypeBool:
+    case spv::Op::OpTypeFloat:
+    case spv::Op::OpTypeInt:
+    case spv::Op::OpTypeVector:
+    case spv::Op::OpTypeMatrix:
+    case spv::Op::OpTypeArray:
+    case spv::Op::OpTypeRuntimeArray:
+    case spv::Op::OpTypeStruct:
+    case spv::Op::OpTypePointer: r.types[in.word(0)] = {in.opcode, in.words_from(1)}; break;
+    case spv::Op::OpConstant:
+      if (in.operands.at(2).word_count == 1) r.constants[in.word(1)] = in.word(2);
       break;
-    case spv::OpConstant:
-      if (inst->num_words == 4) r.constants[w[2]] = w[3];
-      break;
-    case spv::OpVariable: {
-      const auto storage = static_cast<spv::StorageClass>(w[3]);
-      if (storage == spv::StorageClassInput || storage == spv::StorageClassOutput)
-        r.variables.push_back({w[2], {w[1], storage}});
+    case spv::Op::OpVariable: {
+      const auto storage = static_cast<spv::StorageClass>(in.word(2));
+      if (storage == spv::StorageClass::Input || storage == spv::StorageClass::Output)
+        r.variables.push_back({in.word(1), {in.word(0), storage}});
       break;
     }
     default: break;
   }
-  return SPV_SUCCESS;
 }
 
 }  // namespace detail
@@ -141,14 +134,12 @@ inline spv_result_t on_instruction(void* user, const spv_parsed_instruction_t* i
 inline ModuleInterface read_interface(const std::vector<std::uint32_t>& spirv) {
   detail::Reader reader;
   ModuleInterface out;
-  spv_context context = spvContextCreate(SPV_ENV_VULKAN_1_1);
-  spv_diagnostic diagnostic = nullptr;
-  const spv_result_t status = spvBinaryParse(context, &reader, spirv.data(), spirv.size(), nullptr,
-                                             &detail::on_instruction, &diagnostic);
-  if (status != SPV_SUCCESS) out.error = diagnostic ? diagnostic->error : "spvBinaryParse failed";
-  spvDiagnosticDestroy(diagnostic);
-  spvContextDestroy(context);
-  if (!out.error.empty()) return out;
+  const auto module = spirv::read_module(spirv);
+  if (!module) {
+    out.error = format(module.errors());
+    return out;
+  }
+  for (const spirv::Instruction& instruction : module->instructions) detail::record(reader, instruction);
 
   for (const auto& [id, info] : reader.variables) {
     const auto& [pointer, storage] = info;
@@ -160,14 +151,14 @@ inline ModuleInterface read_interface(const std::vector<std::uint32_t>& spirv) {
     if (const auto d = reader.decorations.find(id); d != reader.decorations.end()) {
       for (const auto& [decoration, literals] : d->second) {
         switch (decoration) {
-          case spv::DecorationLocation: location = literals.at(0); break;
-          case spv::DecorationComponent: v.component = literals.at(0); break;
-          case spv::DecorationFlat: v.flat = true; break;
-          case spv::DecorationNoPerspective: v.no_perspective = true; break;
-          case spv::DecorationCentroid: v.centroid = true; break;
-          case spv::DecorationSample: v.sample = true; break;
-          case spv::DecorationPatch: v.patch = true; break;
-          case spv::DecorationBuiltIn: builtin = true; break;
+          case spv::Decoration::Location: location = literals.at(0); break;
+          case spv::Decoration::Component: v.component = literals.at(0); break;
+          case spv::Decoration::Flat: v.flat = true; break;
+          case spv::Decoration::NoPerspective: v.no_perspective = true; break;
+          case spv::Decoration::Centroid: v.centroid = true; break;
+          case spv::Decoration::Sample: v.sample = true; break;
+          case spv::Decoration::Patch: v.patch = true; break;
+          case spv::Decoration::BuiltIn: builtin = true; break;
           default: break;
         }
       }
@@ -181,7 +172,7 @@ inline ModuleInterface read_interface(const std::vector<std::uint32_t>& spirv) {
       continue;
     }
     v.location = *location;
-    (storage == spv::StorageClassInput ? out.inputs : out.outputs).push_back(v);
+    (storage == spv::StorageClass::Input ? out.inputs : out.outputs).push_back(v);
   }
   auto by_location = [](const InterfaceVariable& a, const InterfaceVariable& b) {
     return a.location != b.location ? a.location < b.location : a.component < b.component;

@@ -11,6 +11,7 @@
 
 #include "analyse/uniform_layout.h"
 #include "common/diagnostic.h"
+#include "common/float_format.h"
 #include "common/precision.h"
 #include "scene/scene.h"
 
@@ -85,6 +86,20 @@ inline double chain_cutoff_exponent(Precision precision) {
   return precision == Precision::Fp16 ? 14 : precision == Precision::Fp64 ? 1000 : 100;
 }
 
+// The squared lengths l2 = dot(v, v), in the positions' format (binary64
+// for fp64, binary32 for fp16 and fp32), for which v * inversesqrt(l2) needs
+// no scaling: from 4/u smallest normals (u the unit roundoff), so that
+// flushing the dot's three products and two sums to zero loses under 5/4 u
+// of l2, up to the largest finite value (an overflowed dot is inf, outside).
+struct SquaredLengthRange {
+  double low = 0;
+  double high = 0;
+};
+inline SquaredLengthRange plain_normalize_range(Precision precision) {
+  const FloatFormat& f = constants_format_of(precision);
+  return {4 * f.min_normal / f.u, f.max};
+}
+
 // One decision and why, in words a user reads (`phongc explain`).
 struct Decision {
   std::string subject;  // "specular", "directional light 0", ...
@@ -111,14 +126,24 @@ struct Plan {
   // an intensity is so large that a light beyond r^2's overflow (r ~ 1.8e19
   // in fp32) still contributes.
   bool stable_attenuation = false;
+  // Every vector the shader normalises was proved to have a squared length
+  // of 0 or inside plain_normalize_range (fp64: its inputs are fp32 values,
+  // its baked positions of moderate size), so the plain form is exact to its
+  // rounding there and no scaling is needed; the zero rule stays.
+  bool plain_lengths_in_range = false;
   std::vector<BakedDirectional> directional;
   std::vector<BakedPoint> point;
   std::optional<RuntimeLights> runtime_directional;
   std::optional<RuntimeLights> runtime_point;
   UniformBlock block;                  // Empty when nothing is read at run time.
   std::vector<Decision> decisions;
+  // Built as asked, but suspect (pipeline/choose.h bound_warning): every
+  // command prints these; -Werror refuses the plan instead.
+  std::vector<Diagnostic> warnings;
 
   bool needs_view() const;  // Some specular term needs V.
+  // v * inversesqrt(dot(v, v)) (with the zero rule), asked for or proved safe.
+  bool normalizes_plainly() const { return normalize == NormalizeForm::Plain || plain_lengths_in_range; }
   // The shaders take a texel: the fragment shader samples the colour texture
   // at the uv the vertex shader passes on (Texture, and the uber-shader's
   // Flagged, whose flags may ask for it); the probe reads it from the sample.
@@ -128,8 +153,9 @@ struct Plan {
 // Choices a user (or a benchmark) may force; the defaults are the analysis's.
 struct AnalysisOptions {
   Precision precision = Precision::Fp32;
-  // The specular power: Automatic picks (0: 1; alpha u >= 2^-17, u the tier's
-  // unit roundoff (alpha >= 128 in fp32, > 0.016 in fp16): stable; 1: linear;
+  // The specular power: Automatic picks (0: 1; alpha u >= min(128 u, 2^-17),
+  // u the tier's unit roundoff (alpha >= 128 in fp32 and fp64, > 0.016 in
+  // fp16): stable; 1: linear;
   // integer: chain; else pow); Builtin always pow; Chain where shininess is an integer;
   // Stable the exp/log1p form. Shininess 0 is the constant 1 in every form.
   enum class PowerForm { Automatic, Builtin, Chain, Stable } power = PowerForm::Automatic;
@@ -138,6 +164,10 @@ struct AnalysisOptions {
   // Run-time light lists: unrolled up to kLargestUnrolledList lights, a loop beyond.
   enum class ListForm { Automatic, Unrolled, Loop } list_form = ListForm::Automatic;
 };
+
+// The automatic specular power turns stable once the chain's or pow's loss
+// near the highlight, alpha u, is this many of the tier's roundings u.
+inline constexpr double kStableRoundoffs = 128;
 
 // Run-time light lists up to this many lights are unrolled by default; longer
 // ones loop (README "Loops or unrolling" has the measurements).

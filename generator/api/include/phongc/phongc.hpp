@@ -70,6 +70,8 @@ struct CompileOptions {
 
   // --uber, --uber-directional N, --uber-point N: the general uber-shader.
   bool uber = false;
+  // -Werror: a warning (P14xx) refuses the build, as an input error.
+  bool warnings_as_errors = false;
   std::size_t uber_directional = 8;
   std::size_t uber_point = 32;
 
@@ -83,6 +85,7 @@ struct DiagnosticMessage {
     Output,    // An output could not be written (1).
     Device,    // The Vulkan device cannot run it (1).
     Internal,  // A generated shader failed to compile or validate: a phongc bug (3).
+    Warning,   // Built, but suspect (0; CompileResult::warnings).
   };
   std::string file;                    // Empty when it is about no input file.
   int line = 0;                        // 1-based; 0 when unknown.
@@ -102,6 +105,9 @@ struct CompileResult {
   std::string reflection;            // Its reflection JSON (`--reflection`).
   std::string values_header;         // The C++ header of the run-time values block (`--header`).
   std::vector<DiagnosticMessage> diagnostics;  // Empty exactly when the build succeeded.
+  // A successful build's warnings (the tier's error bound promises nothing,
+  // say); with warnings_as_errors they are diagnostics and the build fails.
+  std::vector<DiagnosticMessage> warnings;
 
   bool ok() const { return diagnostics.empty(); }
   // 0 on success, else the CLI's exit status: that of the most severe kind

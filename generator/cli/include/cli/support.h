@@ -64,6 +64,7 @@ struct BuildFlags {
   std::string target_env = "vulkan1.1";
   std::string optimisation = "performance";
   bool uber = false;
+  bool warnings_as_errors = false;  // -Werror
   UberLimits uber_limits;
   std::string precision;  // Empty: the scene's "precision", else fp32.
   std::string power = "automatic";

@@ -23,10 +23,11 @@ enum class DiagnosticKind {
   Output,    // An output could not be written (exit 1).
   Device,    // The Vulkan device cannot run it: no device, a missing feature or limit (exit 1).
   Internal,  // A generated shader failed to compile or validate: a phongc bug (exit 3).
+  Warning,   // Built as asked, but the result is suspect (exit 0; -Werror refuses it: exit 2).
 };
 
 int exit_status(DiagnosticKind kind);
-std::string_view name(DiagnosticKind kind);  // "input", "output", "device", "internal"
+std::string_view name(DiagnosticKind kind);  // "input", "output", "device", "internal", "warning"
 
 // One entry of diagnostic_table.h.
 struct DiagnosticDef {
@@ -79,6 +80,11 @@ struct Diagnostic {
     pointer = std::move(p);
     return std::move(*this);
   }
+  // A warning made an error (-Werror): the input is refused, nothing written.
+  Diagnostic&& as_error() && {
+    if (kind == DiagnosticKind::Warning) kind = DiagnosticKind::Input;
+    return std::move(*this);
+  }
 };
 
 // A diagnostic of table entry D, its message formatted from `args`.
@@ -89,7 +95,8 @@ Diagnostic make(Args&&... args) {
 
 std::string code(std::uint16_t id);  // "P1104"
 
-// `file:line:col: error P1104: pointer: message`, omitting the parts that are unknown.
+// `file:line:col: error P1104: pointer: message` ("warning P1401" for a
+// warning), omitting the parts that are unknown.
 std::string format(const Diagnostic& diagnostic);
 std::string format(const std::vector<Diagnostic>& diagnostics);
 // One JSON object per line: file, line, column, pointer, id, kind, name,
@@ -97,7 +104,7 @@ std::string format(const std::vector<Diagnostic>& diagnostics);
 std::string format_json(const Diagnostic& diagnostic);
 
 // The exit status of a failure: that of its most severe kind (internal over
-// input over device and output).
+// input over device and output; a warning is 0).
 int exit_status(const std::vector<Diagnostic>& diagnostics);
 
 // A value or the diagnostics that explain why there is none (Amber's Result,

@@ -6,10 +6,11 @@
 // - id: stable forever; printed as P<id> ("error P1104: ..."). Never reuse or
 //   renumber one: tools and people search for them. Ranges: 10xx the text of
 //   an input file, 11xx scene and samples values, 12xx what the analysis or
-//   the run-time values refuse, 13xx the command line, 20xx outputs, 30xx the
-//   Vulkan device, 90xx phongc's own bugs.
+//   the run-time values refuse, 13xx the command line, 14xx warnings, 20xx
+//   outputs, 30xx the Vulkan device, 90xx phongc's own bugs.
 // - kind: Input (exit 2: nothing was written), Output (exit 1), Device
-//   (exit 1), Internal (exit 3: a phongc bug). The exit status is read from
+//   (exit 1), Internal (exit 3: a phongc bug), Warning (printed, exit 0;
+//   -Werror makes it an Input error). The exit status is read from
 //   the kind (diagnostic.h exit_status), never inferred from the message.
 // - format: fmt syntax, checked at compile time against each call's
 //   arguments. A refusal ends with "; allowed: ..." where there is a rule to
@@ -103,6 +104,11 @@ PHONGC_DIAGNOSTIC(1314, Input, InvalidIdentifier, "'{}' is not a C++ identifier;
 PHONGC_DIAGNOSTIC(1315, Input, UberLimitOutOfRange, "{} is {}; allowed: at most {} lights")
 PHONGC_DIAGNOSTIC(1320, Input, ReportOnStandardOutput,
                   "{} cannot be '-': check prints its results there; allowed: a file path")
+
+// Warnings: built as asked, but suspect.
+PHONGC_DIAGNOSTIC(1401, Warning, BoundPromisesNothing,
+                  "the {} shader's error bound over the built-in spread is {:.3g} relative, above 1: it promises no "
+                  "correct digit; {}")
 
 // Writing outputs.
 PHONGC_DIAGNOSTIC(2001, Output, CannotWrite, "cannot write '{}': {}")

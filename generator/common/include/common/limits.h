@@ -3,9 +3,10 @@
 // reason for its value. Beyond a limit the input is refused with a located
 // error (diagnostic_table.h), never an allocation failure, a hang or exit 3.
 // README "Limits" states them with the cost measured at each.
-#include <cfloat>
 #include <cstddef>
 #include <cstdint>
+
+#include "common/float_format.h"
 
 namespace phongc {
 
@@ -31,9 +32,8 @@ inline constexpr std::uint32_t kMaxTextureBinding = 31;
 
 // The specular exponent must be a number of the tier that computes the
 // power: fp32 for fp32 and fp64 scenes (as the fp32 block holds it), half
-// for fp16.
-inline constexpr double kMaxShininess = FLT_MAX;
-inline constexpr double kLargestHalf = 65504;
+// for fp16 (at most kBinary16.max, refused where the tier is known).
+inline constexpr double kMaxShininess = kBinary32.max;
 
 // Meshes for `phongc render`. A mesh file is read with this cap (a 64 MiB
 // OBJ is some 2 million triangles). Vertices and triangles are bounded so

@@ -7,10 +7,9 @@
 #include <cstddef>
 #include <vector>
 
-namespace phongc {
+#include "common/float_format.h"
 
-// The floating-point format a shader computes in: IEEE binary16, binary32, binary64.
-enum class Format { Float16, Float32, Float64 };
+namespace phongc {
 
 struct ErrorMetrics {
   std::size_t samples = 0;  // Samples measured: all of them, the non-finite included.
@@ -39,7 +38,7 @@ struct ErrorMetrics {
 // Throws std::invalid_argument when the two lists differ in length.
 // Deterministic: the same inputs give the same metrics, bit for bit.
 ErrorMetrics measure_errors(const std::vector<std::array<double, 3>>& actual,
-                            const std::vector<std::array<double, 3>>& oracle, Format format);
+                            const std::vector<std::array<double, 3>>& oracle, const FloatFormat& format);
 
 // The spacing of the format's numbers in the binade of |x|: for
 // 2^e <= |x| < 2^(e+1), ulp = 2^(e - p + 1) with p = 11, 24, 53 significant
@@ -48,6 +47,6 @@ ErrorMetrics measure_errors(const std::vector<std::array<double, 3>>& actual,
 // 2^-126, 2^-1022), 0 included, it is the smallest subnormal (2^-24, 2^-149,
 // 2^-1074); above the largest finite number it stays that of the top binade
 // (2^5 = 32, 2^104, 2^971). NaN for NaN or Inf.
-double ulp_of(double x, Format format);
+double ulp_of(double x, const FloatFormat& format);
 
 }  // namespace phongc

@@ -22,7 +22,9 @@ class Checker {
   // that its consumer applies.
   Checker(const LocatedJson& document, std::string_view text, std::string file_name, bool float32 = false);
 
-  // A diagnostic of table entry D (common/diagnostic_table.h) about `pointer`.
+  // A diagnostic of table entry D (common/diagnostic_table.h) about `pointer`,
+  // placed at the nearest enclosing value (or key) the file has where it has
+  // none for `pointer` itself (common/json_pointer.h).
   template <class D, class... Args>
   void error(const std::string& pointer, Args&&... args) {  // Located at the value.
     add(document_.value_offsets, pointer, make<D>(std::forward<Args>(args)...));

@@ -1,6 +1,8 @@
 #pragma once
 // "precision": "auto": the cheapest tier and variant whose propagated error
 // bound over the built-in spread meets the scene's tolerance.
+#include <optional>
+
 #include "analyse/plan.h"
 #include "common/diagnostic.h"
 #include "scene/scene.h"
@@ -12,5 +14,15 @@ namespace phongc {
 // power, then fp64, then fp16 (software half on lavapipe, ~7x fp32). The
 // plan's decisions say which was chosen and why the cheaper ones were not.
 Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal);
+
+// Above this relative error bound a shader promises no correct digit.
+inline constexpr double kLargestMeaningfulRelativeBound = 1;
+
+// P1401 (a warning, at /precision) when `plan`'s error bound over the
+// built-in spread (summarise_bound) is above kLargestMeaningfulRelativeBound,
+// naming the cheapest of the candidates above whose bound is not, or saying
+// that none is; nothing otherwise. For a plan analysed from `scene` (the
+// uber-shader's bound is no one scene's).
+std::optional<Diagnostic> bound_warning(const Scene& scene, const Plan& plan);
 
 }  // namespace phongc

@@ -2,6 +2,7 @@
 // The stages chained: what the CLI, the tests and the benchmarks call, so
 // none of them wires the stages differently.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -48,27 +49,53 @@ struct GraphicsShaders {
 Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options,
                                                FragmentVariant variant = FragmentVariant::Plain);
 
-// What running the probe on some samples gave, next to the reference.
+// What running the probe on some samples gave, next to the reference, and
+// what was run: a caller that goes on to time the probe (a benchmark) runs
+// the very shader and values that were judged, without building them again.
 struct Verification {
+  BuiltShader probe;               // The compute probe, built with the caller's BuildOptions.
+  std::vector<std::byte> values;   // The packed run-time block (empty when the plan has none).
+  probe_abi::ColorFormat color_format = probe_abi::ColorFormat::Float32;  // How the probe writes colours.
   std::vector<std::array<double, 3>> colors;  // As run() returns them: fp32 widened exactly.
   std::vector<std::array<double, 3>> reference;
+  std::vector<std::array<double, 3>> errors;  // |colour - reference| per sample and channel.
   Tolerance tolerance;
   Comparison comparison;
   // The propagated error bound of each sample and channel (bound/bound.h).
   std::vector<std::array<double, 3>> bounds;
+  // Per sample, its channels' largest error / bound (bound_ratio: +inf where
+  // a channel errs with a bound of 0, or is NaN).
+  std::vector<double> bound_ratios;
   std::size_t outside_bound = 0;  // Samples with a channel whose error exceeds its bound.
-  double worst_bound_ratio = 0;   // The largest error / bound over all samples and channels.
+  // The largest error / bound over all samples and channels whose bound is
+  // above 0 (a channel that errs with a bound of 0 is counted in
+  // outside_bound, and would make this +inf, saying nothing of the others).
+  double worst_bound_ratio = 0;
   double largest_bound = 0;       // The scene's bound over the samples: the largest per-sample bound.
+
+  // The verdict of `phongc check`'s probe check: every sample within the
+  // stated tolerance and within its propagated bound.
+  bool passed() const { return comparison.passed() && outside_bound == 0; }
 };
 
-// The propagated error bound of `plan` over `samples`, without running
-// anything: the largest absolute bound, the largest relative one (over
-// channels whose value is above 1e-3 of the largest value, below which a
-// relative figure says nothing), and the 8-bit display error it allows.
+// The propagated error bound of `plan` over the samples that matter,
+// without running anything: the samples whose output README's rules define
+// exactly (zero normal, camera or a point light on the point) are left out
+// and counted, and relative error is stated only for outputs above
+// kRelativeFloor of the largest: a display resolves 1/255 of its brightest
+// value, and relative to nearly nothing a figure says nothing (measured: at
+// 2^-24 of the largest, a grazing diffuse term's few roundings of S.N make
+// sun_diffuse's fp32 figure 3.5e-2 instead of 6.8e-4, with every absolute
+// bound the same). Fields: the largest absolute bound, the largest relative
+// one, and the 8-bit display error it allows. check still enforces each
+// sample's own bound, these included.
+inline constexpr double kRelativeFloor = 1e-3;
 struct BoundSummary {
   double max_absolute = 0;
   double max_relative = 0;
   double max_lsb8 = 0;
+  double relative_floor = 0;        // kRelativeFloor times the largest output.
+  std::size_t defined_by_rule = 0;  // Samples left out.
 };
 BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples);
 

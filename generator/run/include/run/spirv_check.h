@@ -38,16 +38,6 @@ static_assert(static_cast<std::size_t>(Feature::StoragePushConstant8) + 1 == kFe
 // The Vulkan member name, e.g. "shaderFloat64".
 const char* feature_name(Feature feature);
 
-// A SPIR-V capability that needs a device feature.
-struct CapabilityFeature {
-  std::uint32_t capability;  // SPIR-V enumerant, e.g. 10.
-  const char* name;          // e.g. "Float64".
-  Feature feature;
-};
-// Every capability the check knows to need a feature; the others need none
-// that the runner can enable (Shader, ...) or are left to the validator.
-const std::array<CapabilityFeature, kFeatureCount>& capability_features();
-
 // Whether the device has a feature, and whether the runner turned it on when
 // it created the logical device (it turns on every one the device has).
 struct FeatureState {
@@ -87,12 +77,8 @@ struct LayoutDescriptor {
 
 enum class GraphicsStage { Vertex, Fragment };
 
-// The operands of the module's OpCapability instructions, in order; nullopt
-// when the instruction stream is malformed (check_probe_spirv says how).
-std::optional<std::vector<std::uint32_t>> declared_capabilities(const std::vector<std::uint32_t>& spirv);
-
-// Structural walk (header, instruction stream, entry point, local size),
-// SPIRV-Tools validation for the Vulkan version in `support`, the device
+// The module read (spirv/module.h: header, instruction stream), the entry
+// point and local size, SPIRV-Tools validation for the Vulkan version in `support`, the device
 // features the declared capabilities need (offered and enabled), then the
 // descriptors: only those of the ABI's set 0 layout (storage buffers at
 // bindings 0 and 1, the values' uniform buffer at 2), with the colours' element
@@ -100,7 +86,7 @@ std::optional<std::vector<std::uint32_t>> declared_capabilities(const std::vecto
 Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support,
                                       probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
 
-// The same checks for a graphics stage: header and instruction stream,
+// The same checks for a graphics stage: the module read,
 // SPIRV-Tools validation, a Vertex or Fragment entry point ("main" when there
 // are several), the capabilities' features, and every descriptor one of
 // `layout`'s, of its kind, one descriptor each. Refusals are

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/diagnostic.h"
+#include "common/json_pointer.h"
 #include "common/precision.h"
 
 namespace phongc {
@@ -94,15 +95,7 @@ struct Scene {
   // line and column. A pointer the file does not have (a key left out, a
   // value given on the command line) gets the nearest enclosing value's place.
   Diagnostic located(Diagnostic d, std::string pointer) const {
-    for (std::string at = pointer;;) {
-      if (auto it = locations.find(at); it != locations.end()) {
-        d.location = it->second;
-        break;
-      }
-      if (at.empty()) break;
-      const std::size_t slash = at.rfind('/');
-      at.resize(slash == std::string::npos ? 0 : slash);
-    }
+    if (const SourceLocation* place = nearest_place(locations, pointer)) d.location = *place;
     d.file = file;
     d.pointer = std::move(pointer);
     return d;
