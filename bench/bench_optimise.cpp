@@ -37,9 +37,11 @@
 #include "bench_report.h"
 #include "bench_support.h"
 #include "analyse/plan.h"
+#include "compare/spread.h"
 #include "compile/compile.h"
 #include "emit/emit.h"
 #include "optimise/optimise.h"
+#include "pipeline/pipeline.h"
 #include "run/run.h"
 #include "scene/scene.h"
 #include "spirv/module.h"
@@ -289,7 +291,9 @@ void print_passes(const std::vector<Size>& sizes, PassList list, std::size_t top
 }
 
 // --run: both lists' compute probes timed on the device, alternating, each
-// round a warm-up dispatch and the median of three.
+// round a warm-up dispatch and the median of three; each module first judged
+// on the built-in spread against the oracle and its bound (verify_probe),
+// its verdict printed beside its time.
 int run_probes(const Options& options, OptimisationLevel level) {
   auto runner = ProbeRunner::open(options.device);
   if (!runner) {
@@ -301,9 +305,11 @@ int run_probes(const Options& options, OptimisationLevel level) {
              "median of 3 dispatches, the lists alternating:\n\n",
              (*runner)->device_name(), options.samples, options.repetitions);
   fmt::print("| lights | same module | instructions: SPIRV-Tools / phongc | SPIRV-Tools ms | phongc ms | "
-             "SPIRV-Tools samples/s | phongc samples/s |\n|---|---|--:|--:|--:|--:|--:|\n");
+             "SPIRV-Tools samples/s | phongc samples/s | check: SPIRV-Tools / phongc |\n"
+             "|---|---|--:|--:|--:|--:|--:|---|\n");
   for (std::size_t n : options.run_lights) {
-    auto spirv = unoptimised(lit(lights_label(n), n, n, options.shininess), Precision::Fp32, ShaderStage::Compute);
+    const Scene scene = lit(lights_label(n), n, n, options.shininess);
+    auto spirv = unoptimised(scene, Precision::Fp32, ShaderStage::Compute);
     if (!spirv) {
       fmt::print(stderr, "bench_optimise: {}: {}\n", lights_label(n), first_line(spirv.errors()));
       return 1;
@@ -313,6 +319,17 @@ int run_probes(const Options& options, OptimisationLevel level) {
     if (!stock || !phongc) {
       fmt::print(stderr, "bench_optimise: {}: {}\n", lights_label(n), first_line((!stock ? stock : phongc).errors()));
       return 1;
+    }
+    const auto plan = analyse(scene, AnalysisOptions{.precision = Precision::Fp32});
+    std::vector<std::string> verdicts;
+    for (const auto* module : {&*stock, &*phongc}) {
+      auto v = verify_probe(scene, *plan, BuiltShader{ShaderStage::Compute, {}, *module}, sample_spread(scene),
+                            **runner);
+      if (!v) {
+        fmt::print(stderr, "bench_optimise: check: {}\n", first_line(v.errors()));
+        return 1;
+      }
+      verdicts.push_back(describe(verdict_of(*v)));
     }
     std::vector<double> a, b;
     for (int r = 0; r < options.repetitions; ++r) {
@@ -327,9 +344,9 @@ int run_probes(const Options& options, OptimisationLevel level) {
     }
     const Spread sa = spread_of(a), sb = spread_of(b);
     const double count = static_cast<double>(samples.size());
-    fmt::print("| {} | {} | {} / {} | {} | {} | {:.3e} | {:.3e} |\n", lights_label(n), *stock == *phongc ? "yes" : "NO",
-               instruction_count(*stock), instruction_count(*phongc), ms(sa), ms(sb), count / sa.median,
-               count / sb.median);
+    fmt::print("| {} | {} | {} / {} | {} | {} | {:.3e} | {:.3e} | {} / {} |\n", lights_label(n),
+               *stock == *phongc ? "yes" : "NO", instruction_count(*stock), instruction_count(*phongc), ms(sa), ms(sb),
+               count / sa.median, count / sb.median, verdicts[0], verdicts[1]);
   }
   return 0;
 }

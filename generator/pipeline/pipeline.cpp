@@ -114,12 +114,17 @@ BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::ve
 
 Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
                             ProbeRunner& runner, const BuildOptions& options) {
+  auto probe = build_shader(plan, ShaderStage::Compute, options);
+  if (!probe) return probe.errors();
+  return verify_probe(scene, plan, std::move(*probe), samples, runner);
+}
+
+Result<Verification> verify_probe(const Scene& scene, const Plan& plan, BuiltShader probe,
+                                  const std::vector<Sample>& samples, ProbeRunner& runner) {
   Verification v;
   v.color_format =
       plan.precision == Precision::Fp64 ? probe_abi::ColorFormat::Float64 : probe_abi::ColorFormat::Float32;
-  auto probe = build_shader(plan, ShaderStage::Compute, options);
-  if (!probe) return probe.errors();
-  v.probe = std::move(*probe);
+  v.probe = std::move(probe);
   if (!plan.block.empty()) {
     auto packed = pack_values(plan.block, scene);
     if (!packed) return packed.errors();

@@ -116,4 +116,9 @@ double bound_ratio(double error, double bound);
 Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
                             ProbeRunner& runner, const BuildOptions& options);
 
+// The same judgement of a probe built elsewhere from `plan` (a benchmark's
+// own pass list, say): run, compared with the oracle and the bound.
+Result<Verification> verify_probe(const Scene& scene, const Plan& plan, BuiltShader probe,
+                                  const std::vector<Sample>& samples, ProbeRunner& runner);
+
 }  // namespace phongc
