@@ -117,7 +117,7 @@ class Analysis {
   // fp64), where h = |R - V|^2 / 2 = 1 - R.V has no such cancellation. The
   // loss is large once it is kStableRoundoffs of the tier's own roundings
   // (alpha >= 128 in every tier: the rest of the shader costs tens of u), or
-  // once it reaches 2^-17 absolute (fp16: any alpha above 0.016, where the
+  // once it reaches 2^-17 absolute (fp16: any alpha from 2^-6 = 0.0156, where the
   // tier's 2^-11 leaves no margin at all).
   bool cancellation_is_large(double alpha) const {
     const double loss = alpha * unit_roundoff();

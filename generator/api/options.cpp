@@ -128,6 +128,13 @@ BuildOptions build_options(const CompileOptions& options) {
 
 namespace {
 
+// "precision": "auto" decides, unless an option overrides its choice.
+bool auto_chooses(const Scene& scene, const CompileOptions& options) {
+  const CompileOptions defaults;
+  return scene.accuracy_goal && options.precision == defaults.precision && options.power == defaults.power &&
+         options.normalize == defaults.normalize && options.sum == defaults.sum;
+}
+
 Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
   const Precision precision = precision_of(options.precision).value_or(scene.precision.value_or(Precision::Fp32));
   if (options.uber) {
@@ -137,10 +144,7 @@ Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
     if (auto refusal = uber_refuses(scene, limits)) return *refusal;
     return uber_plan(limits, precision);
   }
-  const CompileOptions defaults;
-  if (scene.accuracy_goal && options.precision == defaults.precision && options.power == defaults.power &&
-      options.normalize == defaults.normalize && options.sum == defaults.sum)
-    return choose_plan(scene, *scene.accuracy_goal);
+  if (auto_chooses(scene, options)) return choose_plan(scene, *scene.accuracy_goal);
   AnalysisOptions analysis;
   analysis.precision = precision;
   analysis.power = power_of(options.power);
@@ -154,7 +158,13 @@ Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
 
 Result<Plan> plan_for(const Scene& scene, const CompileOptions& options) {
   auto plan = analysed_plan(scene, options);
-  if (!plan || options.uber) return plan;
+  // Judged where it can say something: not the uber-shader (its bound is no
+  // one scene's), not the vertex shader (it computes no lighting), and not a
+  // plan "auto" chose for a relative goal of at most 1, whose bound meets it.
+  const bool met_by_choice = auto_chooses(scene, options) &&
+                             scene.accuracy_goal->measure == Scene::AccuracyGoal::Measure::Relative &&
+                             scene.accuracy_goal->value <= kLargestMeaningfulRelativeBound;
+  if (!plan || options.uber || options.stage == Stage::Vertex || met_by_choice) return plan;
   if (auto warning = bound_warning(scene, *plan)) {
     if (options.warnings_as_errors) return std::move(*warning).as_error();
     plan->warnings.push_back(std::move(*warning));

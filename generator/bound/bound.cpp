@@ -145,12 +145,15 @@ class Bounds {
     for (int c = 0; c < 3; ++c) unit[c] = {v[c].v / length, input / length};
     double rounding;
     if (plan_.normalizes_plainly()) {
+      // Outside plain_normalize_range the dot over- or underflows, or its
+      // products flush to zero by more than a few u of l2 (3 min_normal / l2):
+      // no promise there, for a plan asked to be plain (a proved one never is).
       const double l2 = length * length;
-      if (l2 > position_.max || l2 < position_.min_normal) return {Approx{0, kInfinity}, Approx{0, kInfinity},
-                                                                   Approx{0, kInfinity}};
-      // dot (3 u, and inside plain_normalize_range, which a proved plan's l2
-      // is in, under 5/4 u more from a flush to zero; both halved by the
-      // root), inversesqrt (4 u), multiply (u): 7.1 u, taken as 8 u; conversion.
+      const SquaredLengthRange safe = plain_normalize_range(plan_.precision);
+      if (l2 > safe.high || l2 < safe.low) return {Approx{0, kInfinity}, Approx{0, kInfinity}, Approx{0, kInfinity}};
+      // dot (3 u, and inside the range under 5/4 u more from a flush to zero;
+      // both halved by the root), inversesqrt (4 u), multiply (u): 7.1 u,
+      // taken as 8 u; conversion.
       rounding = 8 * position_.u + geometry_.u;
     } else {
       // v / m (5 u), conversion, dot(u, u) (3 u of at most 3), inversesqrt (4 u), multiply (u).

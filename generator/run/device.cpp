@@ -184,7 +184,7 @@ template <class Group, class F>
 void note(ShaderSupport& s, Flag flag, Group group, const F& f) {
   group(f, [&](Feature feature, vk::Bool32 value) { s[feature].*flag = value == VK_TRUE; });
 }
-// Turns on in `to` each of the group's members that `from` has on.
+// Sets each of the group's members in `to` to its value in `from`.
 template <class Group, class To, class From>
 void copy(Group group, To& to, const From& from) {
   std::vector<vk::Bool32> values;  // In the group's order.

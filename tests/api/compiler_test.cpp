@@ -4,8 +4,6 @@
 #include <nlohmann/json.hpp>
 #include <phongc/phongc.hpp>
 
-#include <unistd.h>
-
 #include <barrier>
 #include <filesystem>
 #include <thread>
@@ -14,6 +12,7 @@
 #include "load/load.h"
 #include "load/read_file.h"
 #include "pipeline/pipeline.h"
+#include "support/temp_dir.h"
 
 namespace {
 
@@ -78,7 +77,8 @@ TEST(Compiler, ATierWhoseBoundPromisesNothingWarnsOrWithWerrorFails) {
       "directional_lights": [{"direction": [0, 0, -1], "specular": [1, 1, 1]}]})";
   CompileOptions fp16;
   fp16.precision = CompileOptions::Precision::Fp16;
-  const fs::path cache = fs::temp_directory_path() / ("phongc_warn_cache_" + std::to_string(::getpid()));
+  const phongc::testing_support::TempDir dir;
+  const fs::path cache = dir.path() / "cache";
   const Compiler compiler(phongc::CacheSettings{cache});
   for (int pass = 0; pass < 2; ++pass) {
     const CompileResult warned = compiler.build(SceneSource::text(sharp, "sharp.json"), fp16);
@@ -92,7 +92,6 @@ TEST(Compiler, ATierWhoseBoundPromisesNothingWarnsOrWithWerrorFails) {
     EXPECT_NE(warned.warnings[0].message.find("; fp32 bounds it by "), std::string::npos) << warned.warnings[0].message;
   }
   EXPECT_FALSE(fs::exists(cache) && !fs::is_empty(cache));
-  fs::remove_all(cache);
 
   fp16.warnings_as_errors = true;
   const CompileResult refused = Compiler().build(SceneSource::text(sharp, "sharp.json"), fp16);

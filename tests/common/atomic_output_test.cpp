@@ -37,7 +37,7 @@ class AtomicOutput : public ::testing::Test {
 
 TEST_F(AtomicOutput, WritesEveryFileVerbatim) {
   std::string binary("a\0b\xff", 4);
-  EXPECT_TRUE(write_outputs({{dir_ / "x.spv", binary}, {dir_ / "x.glsl", "text"}}).empty());
+  EXPECT_TRUE(write_outputs({{dir_ / "x.spv", binary, "-o"}, {dir_ / "x.glsl", "text", "--glsl"}}).empty());
   EXPECT_EQ(read(dir_ / "x.spv"), binary);
   EXPECT_EQ(read(dir_ / "x.glsl"), "text");
   EXPECT_EQ(entries(), 2u);  // No temporary left behind.
@@ -45,7 +45,7 @@ TEST_F(AtomicOutput, WritesEveryFileVerbatim) {
 
 TEST_F(AtomicOutput, FailureTouchesNoDestinationAndLeavesNoTemporary) {
   std::ofstream(dir_ / "old.spv") << "old";
-  auto errors = write_outputs({{dir_ / "old.spv", "new"}, {dir_ / "missing" / "x.glsl", "text"}});
+  auto errors = write_outputs({{dir_ / "old.spv", "new", "-o"}, {dir_ / "missing" / "x.glsl", "text", "--glsl"}});
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].message.find("missing/x.glsl"), std::string::npos) << errors[0].message;
   EXPECT_EQ(read(dir_ / "old.spv"), "old");
@@ -55,7 +55,7 @@ TEST_F(AtomicOutput, FailureTouchesNoDestinationAndLeavesNoTemporary) {
 TEST_F(AtomicOutput, SymlinkStaysALinkAndItsTargetIsReplaced) {
   std::ofstream(dir_ / "target.spv") << "old";
   fs::create_symlink("target.spv", dir_ / "link.spv");
-  EXPECT_TRUE(write_outputs({{dir_ / "link.spv", "new"}}).empty());
+  EXPECT_TRUE(write_outputs({{dir_ / "link.spv", "new", "-o"}}).empty());
   EXPECT_TRUE(fs::is_symlink(dir_ / "link.spv"));
   EXPECT_EQ(read(dir_ / "target.spv"), "new");
   EXPECT_EQ(entries(), 2u);
@@ -63,7 +63,7 @@ TEST_F(AtomicOutput, SymlinkStaysALinkAndItsTargetIsReplaced) {
 
 TEST_F(AtomicOutput, DanglingSymlinkCreatesItsTarget) {
   fs::create_symlink("made.spv", dir_ / "link.spv");
-  EXPECT_TRUE(write_outputs({{dir_ / "link.spv", "new"}}).empty());
+  EXPECT_TRUE(write_outputs({{dir_ / "link.spv", "new", "-o"}}).empty());
   EXPECT_TRUE(fs::is_symlink(dir_ / "link.spv"));
   EXPECT_EQ(read(dir_ / "made.spv"), "new");
 }
@@ -71,7 +71,7 @@ TEST_F(AtomicOutput, DanglingSymlinkCreatesItsTarget) {
 TEST_F(AtomicOutput, ExistingFileKeepsItsMode) {
   std::ofstream(dir_ / "x.spv") << "old";
   fs::permissions(dir_ / "x.spv", fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
-  EXPECT_TRUE(write_outputs({{dir_ / "x.spv", "new"}}).empty());
+  EXPECT_TRUE(write_outputs({{dir_ / "x.spv", "new", "-o"}}).empty());
   EXPECT_EQ(fs::status(dir_ / "x.spv").permissions(),
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
 }
@@ -87,7 +87,7 @@ TEST_F(AtomicOutput, FifoIsWrittenNotReplaced) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   std::string received;
   std::thread reader([&] { received = read(fifo); });
-  EXPECT_TRUE(write_outputs({{fifo, "through the pipe"}}).empty());
+  EXPECT_TRUE(write_outputs({{fifo, "through the pipe", "-o"}}).empty());
   reader.join();
   EXPECT_EQ(received, "through the pipe");
   EXPECT_TRUE(fs::is_fifo(fifo));
@@ -95,7 +95,7 @@ TEST_F(AtomicOutput, FifoIsWrittenNotReplaced) {
 
 TEST_F(AtomicOutput, DashIsStandardOutput) {
   ::testing::internal::CaptureStdout();
-  const auto errors = write_outputs({{"-", std::string("a\0b", 3)}});
+  const auto errors = write_outputs({{"-", std::string("a\0b", 3), "-o"}});
   EXPECT_EQ(::testing::internal::GetCapturedStdout(), std::string("a\0b", 3));
   EXPECT_TRUE(errors.empty());
 }
@@ -118,14 +118,14 @@ TEST_F(AtomicOutput, SamePathTwiceIsRefusedAfterResolvingLinks) {
   EXPECT_EQ(errors[0].id, diag::OutputTwice::def.id);
   EXPECT_NE(errors[0].message.find("-o and as --glsl"), std::string::npos) << errors[0].message;
   EXPECT_FALSE(fs::exists(dir_ / "same.spv"));
-  errors = write_outputs({{dir_ / "x", "a"}, {dir_ / "." / "x", "b"}});
+  errors = write_outputs({{dir_ / "x", "a", "-o"}, {dir_ / "." / "x", "b", "--glsl"}});
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_FALSE(fs::exists(dir_ / "x"));
 }
 
 TEST_F(AtomicOutput, AnInputIsNeverAnOutput) {
   std::ofstream(dir_ / "mine.json") << "{}";
-  auto errors = write_outputs({{dir_ / "mine.json", "spirv"}}, {dir_ / "mine.json"});
+  auto errors = write_outputs({{dir_ / "mine.json", "spirv", "-o"}}, {dir_ / "mine.json"});
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].id, diag::OutputIsInput::def.id);
   EXPECT_EQ(read(dir_ / "mine.json"), "{}");
@@ -136,7 +136,7 @@ TEST_F(AtomicOutput, AnInputIsNeverAnOutput) {
 // changed is still replaced through a rename (a new inode), never in place.
 TEST_F(AtomicOutput, UnchangedFileIsLeftUntouchedChangedOneReplaced) {
   const fs::path same = dir_ / "same.h", changed = dir_ / "changed.h";
-  ASSERT_TRUE(write_outputs({{same, "contents"}, {changed, "old contents"}}).empty());
+  ASSERT_TRUE(write_outputs({{same, "contents", "-o"}, {changed, "old contents", "--glsl"}}).empty());
   const struct timespec long_ago[2] = {{1000000000, 0}, {1000000000, 0}};
   ASSERT_EQ(::utimensat(AT_FDCWD, same.c_str(), long_ago, 0), 0);
   ASSERT_EQ(::utimensat(AT_FDCWD, changed.c_str(), long_ago, 0), 0);
@@ -145,7 +145,7 @@ TEST_F(AtomicOutput, UnchangedFileIsLeftUntouchedChangedOneReplaced) {
   ASSERT_EQ(::stat(changed.c_str(), &changed_before), 0);
 
   // Same length, other bytes: a size check alone would miss it.
-  ASSERT_TRUE(write_outputs({{same, "contents"}, {changed, "new contents"}}).empty());
+  ASSERT_TRUE(write_outputs({{same, "contents", "-o"}, {changed, "new contents", "--glsl"}}).empty());
   struct stat same_after {}, changed_after {};
   ASSERT_EQ(::stat(same.c_str(), &same_after), 0);
   ASSERT_EQ(::stat(changed.c_str(), &changed_after), 0);
@@ -160,7 +160,7 @@ TEST_F(AtomicOutput, UnchangedFileIsLeftUntouchedChangedOneReplaced) {
 TEST_F(AtomicOutput, AFileThatIsAPrefixOrLongerIsReplaced) {
   const fs::path f = dir_ / "f";
   for (const std::string contents : {"abc", "abcdef", "abc", ""}) {
-    ASSERT_TRUE(write_outputs({{f, contents}}).empty());
+    ASSERT_TRUE(write_outputs({{f, contents, "-o"}}).empty());
     EXPECT_EQ(read(f), contents);
   }
 }

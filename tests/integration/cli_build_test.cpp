@@ -202,9 +202,13 @@ TEST_F(CliBuild, AMeaninglessBoundWarnsAndWerrorRefuses) {
     EXPECT_NE(refused.err.find("error P1401: "), std::string::npos) << refused.err;
     EXPECT_FALSE(fs::exists(spv));
   }
-  auto many = phongc("build " + sharp.string() + " --precision fp16 --out-dir " + (dir_ / "many").string());
+  // Said once a scene, not once a stage; the vertex shader computes no lighting and is not judged.
+  auto many = phongc("build " + sharp.string() + " --precision fp16 --stage frag --stage vert --stage comp --out-dir " +
+                     (dir_ / "many").string());
   EXPECT_EQ(many.status, 0) << many.err;
-  EXPECT_NE(many.err.find("warning P1401"), std::string::npos) << many.err;
+  const auto first = many.err.find("warning P1401");
+  EXPECT_NE(first, std::string::npos) << many.err;
+  EXPECT_EQ(many.err.find("warning P1401", first + 1), std::string::npos) << many.err;
   auto run = phongc("run " + sharp.string() + " --precision fp16 -Werror");
   EXPECT_EQ(run.status, 2) << run.err;
   auto check = phongc("check " + sharp.string() + " --precision fp16");

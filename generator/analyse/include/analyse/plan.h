@@ -154,7 +154,7 @@ struct Plan {
 struct AnalysisOptions {
   Precision precision = Precision::Fp32;
   // The specular power: Automatic picks (0: 1; alpha u >= min(128 u, 2^-17),
-  // u the tier's unit roundoff (alpha >= 128 in fp32 and fp64, > 0.016 in
+  // u the tier's unit roundoff (alpha >= 128 in fp32 and fp64, >= 2^-6 = 0.0156 in
   // fp16): stable; 1: linear;
   // integer: chain; else pow); Builtin always pow; Chain where shininess is an integer;
   // Stable the exp/log1p form. Shininess 0 is the constant 1 in every form.

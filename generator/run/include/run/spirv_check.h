@@ -1,5 +1,5 @@
 #pragma once
-// Private to the run stage: checks that a SPIR-V module is a probe the runner
+// The run stage's own check (the runners call it; tests exercise it): that a SPIR-V module is a probe the runner
 // can dispatch (probe_abi.h), or a vertex or fragment shader the renderer can
 // bind (render.h), before any of it reaches the driver. Drivers are
 // not required to survive malformed SPIR-V, so this is what turns "invalid
