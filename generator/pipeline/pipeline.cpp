@@ -94,16 +94,13 @@ BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::ve
   const auto bounds = error_bounds(plan, held, samples);
   double largest = 0;
   for (const auto& v : values) largest = std::max({largest, std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+  const double relative_floor = kRelativeFloor * largest;
   BoundSummary summary;
-  summary.relative_floor = kRelativeFloor * largest;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (defined_by_rule(held, samples[i])) {
-      ++summary.defined_by_rule;
-      continue;
-    }
+    if (defined_by_rule(held, samples[i])) continue;
     for (int c = 0; c < 3; ++c) {
       summary.max_absolute = std::max(summary.max_absolute, bounds[i][c]);
-      if (std::abs(values[i][c]) > summary.relative_floor)
+      if (std::abs(values[i][c]) > relative_floor)
         summary.max_relative = std::max(summary.max_relative, bounds[i][c] / std::abs(values[i][c]));
       // Clamping to [0, 1] cannot widen a difference: at most bound * 255.
       summary.max_lsb8 = std::max(summary.max_lsb8, std::min(bounds[i][c], 1.0) * 255);

@@ -80,8 +80,8 @@ struct Verification {
 
 // The propagated error bound of `plan` over the samples that matter,
 // without running anything: the samples whose output README's rules define
-// exactly (zero normal, camera or a point light on the point) are left out
-// and counted, and relative error is stated only for outputs above
+// exactly (zero normal, camera or a point light on the point) are left
+// out, and relative error is stated only for outputs above
 // kRelativeFloor of the largest: a display resolves 1/255 of its brightest
 // value, and relative to nearly nothing a figure says nothing (measured: at
 // 2^-24 of the largest, a grazing diffuse term's few roundings of S.N make
@@ -94,8 +94,6 @@ struct BoundSummary {
   double max_absolute = 0;
   double max_relative = 0;
   double max_lsb8 = 0;
-  double relative_floor = 0;        // kRelativeFloor times the largest output.
-  std::size_t defined_by_rule = 0;  // Samples left out.
 };
 BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples);
 
