@@ -26,19 +26,16 @@ vec3 phongc_normalize(vec3 v) {
 // I, the illumination, before the surface colour.
 vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.36, 0.315, 0.27);
-
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
         return I;
     }
-
     return I;
 }
 
 vec3 phongc_lighting(vec3 position, vec3 normal) {
     vec3 I = phongc_illumination(position, normal);
-
     return I;
 }
 

@@ -49,7 +49,6 @@ float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
 // I, the illumination, before the surface colour.
 vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.0136, 0.0032, 0.003);
-
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
@@ -63,7 +62,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         I += max(SN, 0.0) * vec3(0.5355, 0.126, 0.08925);
         I += phongc_specular(S, N, SN, V) * vec3(0.51, 0.12, 0.09);
     }
-
     // point light 0
     {
         vec3 d = vec3(1.5, 1.0, 1.5) - position;
@@ -75,13 +73,11 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         lit += phongc_specular(S, N, SN, V) * vec3(0.51, 0.12, 0.09);
         I += lit / max(r2, 1.0);
     }
-
     return I;
 }
 
 vec3 phongc_lighting(vec3 position, vec3 normal) {
     vec3 I = phongc_illumination(position, normal);
-
     return I;
 }
 

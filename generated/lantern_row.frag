@@ -33,14 +33,12 @@ float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
 // I, the illumination, before the surface colour.
 vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.003, 0.002, 0.008);
-
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
         return I;
     }
     vec3 V = phongc_normalize(vec3(0.0, 2.0, 6.0) - position);
-
     // point light 0
     {
         vec3 d = vec3(-3.0, 1.0, 1.0) - position;
@@ -85,13 +83,11 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         lit += phongc_specular(S, N, SN, V) * vec3(0.3);
         I += lit / max(r2, 1.0);
     }
-
     return I;
 }
 
 vec3 phongc_lighting(vec3 position, vec3 normal) {
     vec3 I = phongc_illumination(position, normal);
-
     return I;
 }
 

@@ -42,13 +42,11 @@ vec3 phongc_normalize(vec3 v) {
 // I, the illumination, before the surface colour.
 vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.007, 0.021, 0.0315);
-
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
         return I;
     }
-
     // directional light 0
     {
         const vec3 S = vec3(-0.0, -0.0, 1.0);
@@ -62,7 +60,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         float SN = dot(S, N);
         I += max(SN, 0.0) * vec3(0.03, 0.09, 0.135);
     }
-
     // point light 0
     {
         vec3 d = vec3(0.0, 3.0, 0.0) - position;
@@ -74,13 +71,11 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         lit += vec3(0.01, 0.03, 0.045);
         I += lit / max(r2, 1.0);
     }
-
     return I;
 }
 
 vec3 phongc_lighting(vec3 position, vec3 normal) {
     vec3 I = phongc_illumination(position, normal);
-
     return I;
 }
 

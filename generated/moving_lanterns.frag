@@ -62,7 +62,6 @@ float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
 // I, the illumination, before the surface colour.
 vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.45, 0.375, 0.3) * values.ambient.rgb;
-
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
@@ -75,7 +74,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         float SN = dot(S, N);
         I += max(SN, 0.0) * vec3(0.144, 0.12, 0.12);
     }
-
     // point light 0
     {
         vec3 d = values.point[0].position.xyz - position;
@@ -85,7 +83,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[0].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[0].specular.rgb;
-
         // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
         float r = phongc_length(d);
         I += r > 1.0 ? (lit / r) / r : lit;
@@ -99,7 +96,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[1].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[1].specular.rgb;
-
         // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
         float r = phongc_length(d);
         I += r > 1.0 ? (lit / r) / r : lit;
@@ -113,7 +109,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[2].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[2].specular.rgb;
-
         // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
         float r = phongc_length(d);
         I += r > 1.0 ? (lit / r) / r : lit;
@@ -127,7 +122,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[3].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[3].specular.rgb;
-
         // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
         float r = phongc_length(d);
         I += r > 1.0 ? (lit / r) / r : lit;
@@ -141,7 +135,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[4].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[4].specular.rgb;
-
         // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
         float r = phongc_length(d);
         I += r > 1.0 ? (lit / r) / r : lit;
@@ -155,18 +148,15 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * vec3(0.72, 0.6, 0.48) * values.point[5].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * vec3(0.27, 0.225, 0.18) * values.point[5].specular.rgb;
-
         // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
         float r = phongc_length(d);
         I += r > 1.0 ? (lit / r) / r : lit;
     }
-
     return I;
 }
 
 vec3 phongc_lighting(vec3 position, vec3 normal) {
     vec3 I = phongc_illumination(position, normal);
-
     return I;
 }
 

@@ -67,7 +67,6 @@ float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
 // I, the illumination, before the surface colour.
 vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = values.material_ambient.rgb * values.ambient.rgb;
-
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
@@ -81,7 +80,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         I += max(SN, 0.0) * values.material_diffuse.rgb * values.directional[0].diffuse.rgb;
         I += phongc_specular(S, N, SN, V) * values.material_specular.rgb * values.directional[0].specular.rgb;
     }
-
     // point light 0
     {
         vec3 d = values.point[0].position.xyz - position;
@@ -91,18 +89,15 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * values.material_diffuse.rgb * values.point[0].diffuse.rgb;
         lit += phongc_specular(S, N, SN, V) * values.material_specular.rgb * values.point[0].specular.rgb;
-
         // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
         float r = phongc_length(d);
         I += r > 1.0 ? (lit / r) / r : lit;
     }
-
     return I;
 }
 
 vec3 phongc_lighting(vec3 position, vec3 normal) {
     vec3 I = phongc_illumination(position, normal);
-
     return I;
 }
 

@@ -57,7 +57,6 @@ float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
 // I, the illumination, before the surface colour.
 vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.012);
-
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
@@ -71,7 +70,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         I += max(SN, 0.0) * vec3(0.7, 0.6, 0.5);
         I += phongc_specular(S, N, SN, V) * vec3(0.5);
     }
-
     // point light 0
     {
         vec3 d = vec3(2.0) - position;
@@ -83,13 +81,11 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         lit += phongc_specular(S, N, SN, V) * vec3(1.0);
         I += lit / max(r2, 1.0);
     }
-
     return I;
 }
 
 vec3 phongc_lighting(vec3 position, vec3 normal) {
     vec3 I = phongc_illumination(position, normal);
-
     return I;
 }
 

@@ -26,26 +26,22 @@ vec3 phongc_normalize(vec3 v) {
 // I, the illumination, before the surface colour.
 vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.0);
-
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
         return I;
     }
-
     // directional light 0
     {
         const vec3 S = vec3(-0.4082483, 0.8164966, 0.4082483);
         float SN = dot(S, N);
         I += max(SN, 0.0) * vec3(0.72, 0.5985, 0.486);
     }
-
     return I;
 }
 
 vec3 phongc_lighting(vec3 position, vec3 normal) {
     vec3 I = phongc_illumination(position, normal);
-
     return I;
 }
 

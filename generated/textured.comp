@@ -56,7 +56,6 @@ float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
 // I, the illumination, before the surface colour.
 vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = vec3(0.03, 0.03, 0.036);
-
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
@@ -70,7 +69,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         I += max(SN, 0.0) * vec3(0.72, 0.68, 0.64);
         I += phongc_specular(S, N, SN, V) * vec3(0.25);
     }
-
     // point light 0
     {
         vec3 d = vec3(-1.5, 0.5, 1.5) - position;
@@ -82,7 +80,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         lit += phongc_specular(S, N, SN, V) * vec3(0.25, 0.2, 0.125);
         I += lit / max(r2, 1.0);
     }
-
     return I;
 }
 

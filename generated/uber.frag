@@ -74,14 +74,12 @@ float phongc_specular(vec3 S, vec3 N, float SN, vec3 V) {
 // I, the illumination, before the surface colour.
 vec3 phongc_illumination(vec3 position, vec3 normal) {
     vec3 I = values.material_ambient.rgb * values.ambient.rgb;
-
     vec3 N = phongc_normalize(normal);
     // A zero normal has no orientation: it receives ambient light only.
     if (N == vec3(0.0)) {
         return I;
     }
     vec3 V = phongc_normalize(values.camera.xyz - position);
-
     // directional lights, values from the block
     for (uint i = 0u; i < values.directional_count; ++i) {
         vec3 S = -phongc_normalize(values.directional[i].direction.xyz);
@@ -89,7 +87,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         I += max(SN, 0.0) * values.material_diffuse.rgb * values.directional[i].diffuse.rgb;
         if ((values.flags & 4u) != 0u) I += phongc_specular(S, N, SN, V) * values.material_specular.rgb * values.directional[i].specular.rgb;
     }
-
     // point lights, values from the block
     for (uint i = 0u; i < values.point_count; ++i) {
         vec3 d = values.point[i].position.xyz - position;
@@ -99,7 +96,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
         vec3 lit = vec3(0.0);
         lit += max(SN, 0.0) * values.material_diffuse.rgb * values.point[i].diffuse.rgb;
         if ((values.flags & 4u) != 0u) lit += phongc_specular(S, N, SN, V) * values.material_specular.rgb * values.point[i].specular.rgb;
-
         // r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not.
         float r = phongc_length(d);
         I += r > 1.0 ? (lit / r) / r : lit;
@@ -109,7 +105,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
 
 vec3 phongc_lighting(vec3 position, vec3 normal, vec3 texel) {
     vec3 I = phongc_illumination(position, normal);
-
     if ((values.flags & 2u) != 0u) {
         return I * texel;
     }

@@ -1,1 +1,1 @@
-phongc_stage(bound SOURCES bound.cpp DEPENDS phongc_analyse phongc_scene)
+phongc_stage(bound SOURCES bound.cpp DEPENDS phongc_analyse phongc_graph phongc_scene)

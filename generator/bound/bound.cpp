@@ -1,303 +1,583 @@
 #include "bound/bound.h"
 
-#include "common/float_format.h"
-#include "scene/ambient.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+
+#include "common/float_format.h"
+#include "graph/lower.h"
+#include "scene/ambient.h"
 
 namespace phongc {
 namespace {
 
+// The walker reads every kind of the graph's vocabulary.
+using namespace graph;
+
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// A floating-point format's unit roundoff u (half an ULP, relative), its
-// smallest normal, below which lavapipe may flush to zero, and its largest
-// finite number: common/float_format.h.
-using Format = FloatFormat;
-
-// A value computed exactly (in double, at the held inputs) and a bound on how
-// far the shader's value may be from it.
-struct Approx {
-  double v = 0;
-  double e = 0;
+// One component: v, the model's exact value at the held inputs (in double),
+// and [lo, hi], every value the shader may hold for it. The bound is the
+// larger distance from v to an end.
+struct Interval {
+  double v = 0, lo = 0, hi = 0;
 };
-using Vec = std::array<Approx, 3>;
+Interval exact(double x) { return {x, x, x}; }
+Interval anything(double v) { return {v, -kInfinity, kInfinity}; }
+double radius(const Interval& x) {
+  const double r = std::max(x.hi - x.v, x.v - x.lo);
+  return std::isnan(r) ? kInfinity : r;
+}
+bool is_exact(const Interval& x) { return x.lo == x.v && x.hi == x.v; }
 
-// A result exactly 0 from exact operands is exact (x - x); any other may also
-// be flushed from below the smallest normal.
-Approx rounded(double v, double e, const Format& f) {
-  if (v == 0 && e == 0) return {0, 0};
-  if (std::isnan(e)) e = kInfinity;  // 0 * inf: an operand with no promise gives none.
-  return {v, e + f.u * std::abs(v) + f.min_normal};
-}
-Approx add(Approx a, Approx b, const Format& f) { return rounded(a.v + b.v, a.e + b.e, f); }
-Approx sub(Approx a, Approx b, const Format& f) { return rounded(a.v - b.v, a.e + b.e, f); }
-Approx mul(Approx a, Approx b, const Format& f) {
-  return rounded(a.v * b.v, std::abs(a.v) * b.e + std::abs(b.v) * a.e + a.e * b.e, f);
-}
-// 2.5 ULP: 5 u relative.
-Approx div(Approx a, Approx b, const Format& f) {
-  const double q = a.v / b.v;
-  if (std::abs(b.v) <= b.e) return {q, kInfinity};
-  return {q, (a.e + std::abs(q) * b.e) / (std::abs(b.v) - b.e) + 5 * f.u * std::abs(q) + f.min_normal};
-}
-Approx max0(Approx a) { return {std::max(a.v, 0.0), a.e}; }
-Approx dot(const Vec& a, const Vec& b, const Format& f) {
-  Approx s = mul(a[0], b[0], f);
-  s = add(s, mul(a[1], b[1], f), f);
-  return add(s, mul(a[2], b[2], f), f);
-}
-// Converting to `to` rounds only into binary16, narrower than every other
-// format a shader holds; widening is exact.
-Approx convert(Approx a, const Format& to) { return to == kBinary16 ? rounded(a.v, a.e, to) : a; }
-Vec sub(const Vec& a, const Vec& b, const Format& f) {
-  return {sub(a[0], b[0], f), sub(a[1], b[1], f), sub(a[2], b[2], f)};
-}
-Vec exact(const std::array<double, 3>& v) { return {Approx{v[0], 0}, Approx{v[1], 0}, Approx{v[2], 0}}; }
-Vec exact(const std::array<float, 3>& v) { return exact(std::array<double, 3>{v[0], v[1], v[2]}); }
+// A condition: its value at the exact inputs, and which values the shader's may take.
+struct Truth {
+  bool exact = false;
+  bool can_be_true = false;
+  bool can_be_false = true;
+};
 
-// x^a's error from x's: exact, by monotonicity, for x >= 0. The shader's x
-// is a dot product of two computed unit vectors, at most `x_max`.
-double power_input_error(Approx x, double a, double x_max) {
-  const double hi = std::pow(std::min(x.v + x.e, x_max), a), lo = std::pow(std::max(x.v - x.e, 0.0), a);
-  return std::max(hi - std::pow(x.v, a), std::pow(x.v, a) - lo);
+struct Value {
+  Shape shape = Shape::Scalar;
+  Width width = Width::Binary32;
+  std::array<Interval, 3> c{};
+  Truth truth;
+  const Interval& operator[](int i) const { return c[shape == Shape::Vec3 ? i : 0]; }
+};
+Value value_of(Shape shape, Width width, Interval x = {}) {
+  Value v;
+  v.shape = shape;
+  v.width = width;
+  v.c = {x, x, x};
+  return v;
 }
 
-class Bounds {
+// Rounding to nearest into f: |error| <= u |x| for a normal x, and a result
+// below the smallest normal may be flushed to zero. It never changes a sign,
+// and beyond the largest finite value it may be infinite. An exact zero
+// stays exact (x - x, 0 * y).
+Interval rounded(Interval x, const FloatFormat& f) {
+  if (std::isnan(x.lo) || std::isnan(x.hi)) return anything(x.v);
+  if (x.lo == 0 && x.hi == 0) return x;
+  double lo = x.lo - f.u * std::abs(x.lo) - f.min_normal, hi = x.hi + f.u * std::abs(x.hi) + f.min_normal;
+  if (x.lo >= 0) lo = std::max(lo, 0.0);
+  if (x.hi <= 0) hi = std::min(hi, 0.0);
+  if (hi > f.max) hi = kInfinity;
+  if (lo < -f.max) lo = -kInfinity;
+  return {x.v, lo, hi};
+}
+// A result within `relative` of every value in [lo, hi] (a function's ULP
+// allowance), plus a flush to zero.
+Interval widened(Interval x, double relative_lo, double relative_hi, const FloatFormat& f) {
+  return {x.v, x.lo - relative_lo * std::abs(x.lo) - f.min_normal, x.hi + relative_hi * std::abs(x.hi) + f.min_normal};
+}
+Interval hull(const Interval& taken, const Interval& other) {
+  return {taken.v, std::min(taken.lo, other.lo), std::max(taken.hi, other.hi)};
+}
+Interval product(const Interval& a, const Interval& b) {
+  const double p[] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+  for (double x : p)
+    if (std::isnan(x)) return anything(a.v * b.v);  // 0 * inf: an operand with no promise gives none.
+  return {a.v * b.v, *std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+}
+Interval quotient(const Interval& a, const Interval& b) {
+  if (b.lo <= 0 && b.hi >= 0) return anything(a.v / b.v);
+  const double p[] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
+  for (double x : p)
+    if (std::isnan(x)) return anything(a.v / b.v);
+  return {a.v / b.v, *std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+}
+// f increasing on [lo, hi]: f's values there.
+template <typename F>
+Interval increasing(const Interval& x, F f) {
+  return {f(x.v), f(x.lo), f(x.hi)};
+}
+
+// The precision of each operation as the Vulkan specification states it
+// (Precision and Operation of SPIR-V Instructions), and of the library's
+// functions as their code in templates/lighting.glsl.mustache proves it.
+class Precisions {
  public:
-  Bounds(const Plan& plan, const Scene& scene)
-      : plan_(plan),
-        scene_(scene),
-        geometry_(format_of(plan.precision)),
-        position_(constants_format_of(plan.precision)),
-        sums_(position_) {}
-
-  std::array<double, 3> at(const Sample& s) const {
-    const Vec p = exact(s.position);
-    const Material& m = scene_.material;
-    Vec I;
-    const Rgb a = total_ambient(scene_);
-    for (int c = 0; c < 3; ++c) I[c] = constant(m.ambient.value[c] * a[c] * folded(c));
-    const Vec N = normalize(exact(s.normal));
-    const bool oriented = N[0].v != 0 || N[1].v != 0 || N[2].v != 0 || N[0].e > 0;
-    if (oriented) {
-      const Vec V = normalize(sub(exact(scene_.camera), p, position_));
-      for (const auto& l : scene_.directional_lights) {
-        const std::array<double, 3> minus{-l.direction[0], -l.direction[1], -l.direction[2]};
-        // A baked S is the double unit vector rounded once; a run-time one is normalised in the shader.
-        Vec S = plan_.runtime_directional ? normalize(exact(minus)) : rounded_unit(minus);
-        add_light(I, S, N, V, l.diffuse, l.specular, std::nullopt);
-      }
-      for (const auto& l : scene_.point_lights) {
-        const Vec d = sub(exact(l.position), p, position_);
-        Approx r2 = dot(d, d, position_);
-        // Overflowing to inf in the plain form gives 1/inf = 0 where 1/r^2 is
-        // below 2^-128: an absolute error under that times the constant.
-        if (r2.v > position_.max && !plan_.stable_attenuation) r2 = {r2.v, 0};
-        add_light(I, normalize(d), N, V, l.diffuse, l.specular, r2);
-      }
-    }
-    std::array<double, 3> out{};
-    for (int c = 0; c < 3; ++c) {
-      Approx x = I[c];
-      if (texel_or_uniform_colour()) x = mul(x, Approx{colour(c, s), 0}, sums_);
-      out[c] = x.e;
-    }
-    return out;
+  explicit Precisions(Width w) : f_(graph::format_of(w)), width_(w) {}
+  const FloatFormat& format() const { return f_; }
+  // Division: 2.5 ULP, 5 u relative.
+  double division() const { return 5 * f_.u; }
+  // inversesqrt: 2 ULP.
+  double inverse_sqrt() const { return 4 * f_.u; }
+  // sqrt: inherited from 1 / inversesqrt: 2 ULP and 2.5 ULP.
+  double sqrt() const { return 9 * f_.u; }
+  // exp(y): (3 + 2|y|) ULP, fp16 (1 + 2|y|); phongc_exp64: its series leaves
+  // under 2^-56, its roundings a few u: 8 u.
+  double exp(double y) const {
+    if (width_ == Width::Binary64) return 8 * f_.u;
+    if (std::isinf(y)) return kInfinity;
+    const double ulps = (width_ == Width::Binary16 ? 1 : 3) + 2 * std::abs(y / std::log(2.0));
+    return 2 * ulps * f_.u;
+  }
+  // log(x): 3 ULP outside [0.5, 2], 2^-21 (fp16: 2^-7) absolute inside, for log2; in natural log, times ln 2.
+  double log_absolute(double x) const {
+    const double inside = width_ == Width::Binary16 ? 0x1p-7 : 0x1p-21;
+    if (x >= 0.5 && x <= 2) return inside * std::log(2.0);
+    return 6 * f_.u * std::abs(std::log(x));
+  }
+  // phongc_log1p(z), absolute: phongc_log64's is relative to its result
+  // (m - 1 is exact, the series and its sum round a few times), and so is
+  // Goldberg's correction: 8 u. The series below |z| = 1/16: 12 u relative.
+  // Elsewhere Goldberg's log(u) z / (u - 1): the builtin log's error, and
+  // the roundings of u and the quotient.
+  double log1p(double z) const {
+    if (width_ == Width::Binary64) return 8 * f_.u * std::abs(std::log1p(z));
+    if (std::abs(z) < 0.0625) return 12 * f_.u * std::abs(std::log1p(z));
+    return log_absolute(1 + z) + 4 * f_.u * std::abs(z);
+  }
+  // pow(x, a) = exp2(a log2 x): the function's own error at x, absolute.
+  double pow(double x, double a) const {
+    if (x == 0) return 0;
+    const double r = std::pow(x, a), y = a * std::log(x);
+    const double e_log = width_ == Width::Binary64 ? 8 * f_.u * (1 + std::abs(std::log(x))) : log_absolute(x);
+    return r * (a * e_log + f_.u * std::abs(y) + exp(y)) + f_.min_normal;
   }
 
  private:
-  // C where the plan folds it into the constants, else 1.
-  // The held scene's C where the plan folds it into the constants, else 1.
-  double folded(int c) const {
-    return plan_.color_source == ColorSource::Folded ? std::get<Rgb>(scene_.material.color)[c] : 1.0;
-  }
-  // The shader multiplies I by a texel or a run-time colour at the end.
-  bool texel_or_uniform_colour() const {
-    const ColorSource source = plan_.color_source;
-    return source == ColorSource::Texture || source == ColorSource::Uniform ||
-           (source == ColorSource::Flagged && !scene_.material.any_rgb());
-  }
-  double colour(int c, const Sample& s) const {
-    return scene_.material.textured() ? s.color[c] : std::get<Rgb>(scene_.material.color)[c];
-  }
-  // A product of held values folded in double and rounded once, against the
-  // reference's product of the separately held factors: 4 u apart at most.
-  Approx constant(double v) const { return {v, 4 * sums_.u * std::abs(v)}; }
+  const FloatFormat& f_;
+  Width width_;
+};
 
-  Vec rounded_unit(const std::array<double, 3>& v) const {
-    const double length = std::hypot(v[0], v[1], v[2]);
-    Vec out;
-    for (int c = 0; c < 3; ++c) out[c] = rounded(v[c] / length, 0, geometry_);
+class Walker {
+ public:
+  Walker(const graph::Program& program, const Scene& scene) : p_(program), scene_(scene) {}
+
+  std::array<double, 3> at(const Sample& s) {
+    sample_ = &s;
+    const graph::Function& lighting = p_.functions[static_cast<std::size_t>(p_.lighting)];
+    std::vector<Value> args;
+    for (const auto& parameter : lighting.parameters) args.push_back(parameter_value(parameter));
+    const Value out = call(lighting, args);
+    return {radius(out[0]), radius(out[1]), radius(out[2])};
+  }
+
+ private:
+  using Env = std::vector<std::pair<std::string, Value>>;
+
+  Value parameter_value(const graph::Parameter& parameter) const {
+    const auto& x = parameter.name == "position" ? sample_->position
+                    : parameter.name == "normal" ? sample_->normal
+                                                 : sample_->color;
+    Value v = value_of(Shape::Vec3, parameter.width);
+    for (int i = 0; i < 3; ++i) v.c[i] = exact(x[i]);
+    return v;
+  }
+
+  static const Value& lookup(const Env& env, const std::string& name) {
+    for (auto it = env.rbegin(); it != env.rend(); ++it)
+      if (it->first == name) return it->second;
+    static const Value none = value_of(Shape::Scalar, Width::Binary32, anything(0));
+    return none;
+  }
+
+  // Componentwise, a scalar operand standing for all three components.
+  template <typename F>
+  Value each(const Expr& e, const Value& a, const Value& b, F f) const {
+    Value out = value_of(e.shape, e.width);
+    for (int i = 0; i < (e.shape == Shape::Vec3 ? 3 : 1); ++i) out.c[i] = f(a[i], b[i]);
+    return out;
+  }
+  template <typename F>
+  Value each(const Expr& e, const Value& a, F f) const {
+    return each(e, a, a, [&](const Interval& x, const Interval&) { return f(x); });
+  }
+
+  static Value truth(Truth t) {
+    Value v = value_of(Shape::Bool, Width::Binary32);
+    v.truth = t;
+    return v;
+  }
+  static bool overlap(const Interval& a, const Interval& b) { return a.lo <= b.hi && b.lo <= a.hi; }
+  static bool surely_equal(const Interval& a, const Interval& b) {
+    return is_exact(a) && is_exact(b) && a.v == b.v;
+  }
+
+  Value compare(const Expr& e, const Value& a, const Value& b) const {
+    const int n = a.shape == Shape::Vec3 || b.shape == Shape::Vec3 ? 3 : 1;
+    Truth t{true, true, false};
+    if (e.op == Op::Equal) {
+      for (int i = 0; i < n; ++i) {
+        t.exact = t.exact && a[i].v == b[i].v;
+        t.can_be_true = t.can_be_true && overlap(a[i], b[i]);
+        t.can_be_false = t.can_be_false || !surely_equal(a[i], b[i]);
+      }
+      return truth(t);
+    }
+    const Interval &x = a[0], &y = b[0];
+    switch (e.op) {
+      case Op::Less: return truth({x.v < y.v, x.lo < y.hi, x.hi >= y.lo});
+      case Op::Greater: return truth({x.v > y.v, x.hi > y.lo, x.lo <= y.hi});
+      case Op::GreaterEqual: return truth({x.v >= y.v, x.hi >= y.lo, x.lo < y.hi});
+      default: return truth({});
+    }
+  }
+
+  Value scene_value(const Expr& e) const {
+    const graph::SceneValueRef& ref = e.scene;
+    const Material& m = scene_.material;
+    const std::size_t light = ref.light.loop ? loop_index_ : ref.light.index;
+    const bool point = ref.light.kind == graph::LightRef::Kind::Point;
+    auto field_of = [](const Coefficient& ambient, const Coefficient& diffuse, const Coefficient& specular,
+                       graph::Field f) -> const Rgb& {
+      return f == graph::Field::Ambient ? ambient.value : f == graph::Field::Diffuse ? diffuse.value : specular.value;
+    };
+    auto intensity = [&]() -> Rgb {
+      if (ref.light.kind == graph::LightRef::Kind::None) return total_ambient(scene_);
+      const auto pick = [&](const auto& l) { return ref.field == graph::Field::Diffuse ? l.diffuse : l.specular; };
+      return point ? pick(scene_.point_lights.at(light)) : pick(scene_.directional_lights.at(light));
+    };
+    std::array<double, 3> x{};
+    const FloatFormat& f = graph::format_of(e.width);
+    switch (ref.quantity) {
+      case Quantity::Camera: x = scene_.camera; break;
+      case Quantity::LightPosition: x = scene_.point_lights.at(light).position; break;
+      case Quantity::LightDirection: x = scene_.directional_lights.at(light).direction; break;
+      case Quantity::Material: x = field_of(m.ambient, m.diffuse, m.specular, ref.field); break;
+      case Quantity::Intensity: x = intensity(); break;
+      case Quantity::Shininess: x = {m.shininess, m.shininess, m.shininess}; break;
+      case Quantity::Color: x = m.textured() ? Rgb{1, 1, 1} : std::get<Rgb>(m.color); break;
+      case Quantity::ToLight: {
+        // The double unit vector, rounded once into the literal.
+        const Vec3& d = scene_.directional_lights.at(light).direction;
+        const double length = std::hypot(d[0], d[1], d[2]);
+        Value out = value_of(e.shape, e.width);
+        for (int i = 0; i < 3; ++i) out.c[i] = rounded(exact(-d[i] / length), f);
+        return out;
+      }
+      case Quantity::Folded: {
+        // A product of held values folded in double and rounded once, against
+        // the reference's product of the separately held factors: 4 u apart at most.
+        const Rgb light_factor = ref.folds_light ? intensity() : Rgb{1, 1, 1};
+        const Rgb& material = field_of(m.ambient, m.diffuse, m.specular, ref.field);
+        Value out = value_of(e.shape, e.width);
+        for (int i = 0; i < 3; ++i) {
+          const int c = e.shape == Shape::Vec3 ? i : 0;
+          double v = light_factor[c];
+          if (ref.folds_material) v *= material[c];
+          if (ref.folds_color) v *= std::get<Rgb>(m.color)[c];
+          const double e4 = 4 * f.u * std::abs(v);
+          out.c[i] = {v, v - e4, v + e4};
+        }
+        return out;
+      }
+    }
+    // Values the block holds as fp32 (the held scene's own), or a literal of one.
+    Value out = value_of(e.shape, e.width);
+    for (int i = 0; i < 3; ++i) out.c[i] = representable(x[i], f) ? exact(x[i]) : rounded(exact(x[i]), f);
     return out;
   }
 
-  // phongc_normalize, scaled or plain, into the geometry format.
-  Vec normalize(const Vec& v) const {
-    const double length = std::hypot(v[0].v, v[1].v, v[2].v);
-    const double input = v[0].e + v[1].e + v[2].e;
-    if (length == 0 && input == 0) return exact(std::array<double, 3>{0, 0, 0});
-    // Within its own error of zero, the direction is anything: unit vectors differ by at most 2.
-    if (length <= 2 * input) return {Approx{0, 2}, Approx{0, 2}, Approx{0, 2}};
-    Vec unit;
-    for (int c = 0; c < 3; ++c) unit[c] = {v[c].v / length, input / length};
-    double rounding;
-    if (plan_.normalizes_plainly()) {
-      // Outside plain_normalize_range the dot over- or underflows, or its
-      // products flush to zero by more than a few u of l2 (3 min_normal / l2):
-      // no promise there, for a plan asked to be plain (a proved one never is).
-      const double l2 = length * length;
-      const SquaredLengthRange safe = plain_normalize_range(plan_.precision);
-      if (l2 > safe.high || l2 < safe.low) return {Approx{0, kInfinity}, Approx{0, kInfinity}, Approx{0, kInfinity}};
-      // dot (3 u, and inside the range under 5/4 u more from a flush to zero;
-      // both halved by the root), inversesqrt (4 u), multiply (u): 7.1 u,
-      // taken as 8 u; conversion.
-      rounding = 8 * position_.u + geometry_.u;
-    } else {
-      // v / m (5 u), conversion, dot(u, u) (3 u of at most 3), inversesqrt (4 u), multiply (u).
-      rounding = 5 * position_.u + geometry_.u + 3 * 3 * geometry_.u + 4 * geometry_.u + geometry_.u;
-    }
-    // Every rounding above is relative: of a component (v / m, the conversion,
-    // the last multiply) or of a factor common to all three (the dot, the
-    // inversesqrt). So each component errs by `rounding` of its own size,
-    // which a direction near an axis (an ordinary normal) makes far smaller
-    // than `rounding` absolute in its other components.
-    for (int c = 0; c < 3; ++c) unit[c].e += rounding * std::abs(unit[c].v) + geometry_.min_normal;
-    return unit;
+  static bool representable(double x, const FloatFormat& f) {
+    if (x == 0) return true;
+    int exponent = 0;
+    const double m = std::frexp(std::abs(x), &exponent);  // x = m 2^exponent, m in [0.5, 1).
+    if (exponent - 1 < f.min_exponent || exponent - 1 > f.max_exponent) return false;
+    const double scaled = std::ldexp(m, f.significand_bits);
+    return scaled == std::floor(scaled);
   }
 
-  Approx specular_factor(const Vec& S, const Vec& N, Approx SN, const Vec& V) const {
-    const Format& f = geometry_;
-    const Approx two_sn = mul(Approx{2, 0}, SN, f);
-    Vec R;
-    for (int c = 0; c < 3; ++c) R[c] = sub(mul(two_sn, N[c], f), S[c], f);
-    const Approx x = max0(dot(R, V, f));
-    // |R| and |V| are 1 within the normalisation's rounding (16 u): x <= (1 + 16 u)^2.
-    const double x_max = (1 + 16 * f.u) * (1 + 16 * f.u);
-    const double alpha = scene_.material.shininess;  // As the tier holds it (as_held_by).
-    switch (plan_.specular_power) {
-      case SpecularPower::One: return {1, 0};
-      case SpecularPower::Linear: return {x.v, std::min(x.e, x_max)};
-      case SpecularPower::Chain: {
-        const auto n = static_cast<double>(alpha);
-        const double E = chain_cutoff_exponent(plan_.precision);
-        const double r = std::pow(x.v, n);
-        // Each squaring doubles the relative rounding: about n u in all; below
-        // the threshold the chain returns 0, off by under 2^-E.
-        return {r, power_input_error(x, n, x_max) + n * f.u * r + std::exp2(-E) + f.min_normal};
+  Value literal(const Expr& e) const {
+    const FloatFormat& f = graph::format_of(e.width);
+    const Interval x = representable(e.number, f) ? exact(e.number) : rounded(exact(e.number), f);
+    return value_of(e.shape, e.width, x);
+  }
+
+  Value evaluate(ExprId id, const Env& env) {
+    const Expr& e = p_.at(id);
+    const FloatFormat& f = graph::format_of(e.width);
+    const Precisions precision(e.width);
+    auto arg = [&](std::size_t i) { return evaluate(e.args[i], env); };
+    switch (e.op) {
+      case Op::Parameter:
+      case Op::Variable: return lookup(env, e.name);
+      case Op::Literal: return literal(e);
+      case Op::SceneValue: return scene_value(e);
+      case Op::Add:
+        return each(e, arg(0), arg(1), [&](const Interval& a, const Interval& b) {
+          return rounded({a.v + b.v, a.lo + b.lo, a.hi + b.hi}, f);
+        });
+      case Op::Sub:
+        return each(e, arg(0), arg(1), [&](const Interval& a, const Interval& b) {
+          return rounded({a.v - b.v, a.lo - b.hi, a.hi - b.lo}, f);
+        });
+      case Op::Mul:
+        return each(e, arg(0), arg(1), [&](const Interval& a, const Interval& b) { return rounded(product(a, b), f); });
+      case Op::Div:
+        return each(e, arg(0), arg(1), [&](const Interval& a, const Interval& b) {
+          const Interval q = quotient(a, b);
+          return widened(q, precision.division(), precision.division(), f);
+        });
+      case Op::Negate: return each(e, arg(0), [](const Interval& a) { return Interval{-a.v, -a.hi, -a.lo}; });
+      case Op::Abs:
+        return each(e, arg(0), [](const Interval& a) {
+          if (a.lo >= 0) return Interval{std::abs(a.v), a.lo, a.hi};
+          if (a.hi <= 0) return Interval{std::abs(a.v), -a.hi, -a.lo};
+          return Interval{std::abs(a.v), 0, std::max(-a.lo, a.hi)};
+        });
+      case Op::Max:
+        return each(e, arg(0), arg(1), [](const Interval& a, const Interval& b) {
+          return Interval{std::max(a.v, b.v), std::max(a.lo, b.lo), std::max(a.hi, b.hi)};
+        });
+      case Op::Component: {
+        const Value v = arg(0);
+        return value_of(Shape::Scalar, e.width, v.c[e.index]);
       }
-      case SpecularPower::Pow:
-      case SpecularPower::Uniform: {
-        if (alpha == 0) return {1, 0};
-        const double r = std::pow(x.v, alpha);
-        return {r, power_input_error(x, alpha, x_max) + pow_error(x.v, alpha, r)};
-      }
-      case SpecularPower::Stable: {
-        // h = |D|^2 / 2 with D = R - V; for the exact unit vectors that is
-        // 1 - R.V. The shader's D is the exact one plus an error dD (the
-        // vectors' errors and the subtraction's rounding), so its
-        // |D + dD|^2 / 2 - |D|^2 / 2 = D.dD + |dD|^2 / 2: the vectors' errors
-        // enter scaled by |D| = sqrt(2h), which is small just where alpha
-        // magnifies them (x = R.V instead carries them whole). Then dot(D, D)
-        // rounds (3 u of |D|^2 = 2h) and the half is exact.
-        const double r = std::pow(x.v, alpha);
-        const Approx through_h{x.v, h_error(sub(R, V, f), f)};
-        if (x.v == 0) return {0, power_input_error(through_h, alpha, x_max)};
-        const double y = alpha * std::log1p(-(1 - x.v));
-        // log1p: the series below |z| = 1/16 (a few u relative), else log(u) z /
-        // (u - 1) with log's absolute error; then exp's.
-        const double z = x.v - 1;
-        // fp64's phongc_log64 of u = 1 + z is relative to its result (m - 1
-        // is exact, the series and its sum round a few times), and so is
-        // Goldberg's correction: 8 u of log1p(z), not 8 u absolute, which near
-        // the highlight (|z| ~ 1/alpha) was alpha times too wide.
-        const double log_error = plan_.precision == Precision::Fp64 ? 8 * f.u * std::abs(std::log1p(z))
-                                 : std::abs(z) < 0.0625         ? 12 * f.u * std::abs(std::log1p(z))
-                                                                : log_absolute_error(x.v);
-        const double e_y = alpha * (log_error + 4 * f.u * std::abs(1 - x.v));
-        return {r, power_input_error(through_h, alpha, x_max) + r * (e_y + exp_error(y))};
-      }
-    }
-    return {0, kInfinity};
-  }
-
-  // The error of h = dot(D, D) / 2, D computed (its components' errors
-  // bounded by their e), against |D|^2 / 2 at the exact values.
-  static double h_error(const Vec& D, const Format& f) {
-    double length2 = 0, error2 = 0;
-    for (const Approx& c : D) {
-      length2 += c.v * c.v;
-      error2 += c.e * c.e;
-    }
-    const double length = std::sqrt(length2), error = std::sqrt(error2);
-    return length * error + error2 / 2 + 3 * f.u * length2 + f.min_normal;
-  }
-
-  double log_absolute_error(double x) const {
-    // log2: 3 ULP outside [0.5, 2], 2^-21 (fp16: 2^-7) absolute inside; in natural log, times ln 2.
-    const double inside = plan_.precision == Precision::Fp16 ? 0x1p-7 : 0x1p-21;
-    if (x >= 0.5 && x <= 2) return inside * std::log(2.0);
-    return 6 * geometry_.u * std::abs(std::log(x));
-  }
-  // exp2(y) and exp(y): (3 + 2|y|) ULP, fp16 (1 + 2|y|); relative, as a multiple of the result.
-  double exp_error(double y) const {
-    if (plan_.precision == Precision::Fp64) return 8 * geometry_.u;
-    const double ulps = (plan_.precision == Precision::Fp16 ? 1 : 3) + 2 * std::abs(y / std::log(2.0));
-    return 2 * ulps * geometry_.u;
-  }
-  // pow = exp2(alpha log2 x): the function's own error at x, relative to r.
-  double pow_error(double x, double alpha, double r) const {
-    if (x == 0) return 0;
-    const double y = alpha * std::log(x);
-    const double e_log = plan_.precision == Precision::Fp64 ? 8 * geometry_.u * (1 + std::abs(std::log(x)))
-                                                            : log_absolute_error(x);
-    return r * (alpha * e_log + geometry_.u * std::abs(y) + exp_error(y)) + geometry_.min_normal;
-  }
-
-  void add_light(Vec& I, const Vec& S, const Vec& N, const Vec& V, const Rgb& diffuse, const Rgb& specular,
-                 std::optional<Approx> r2) const {
-    const Material& m = scene_.material;
-    const Approx SN = dot(S, N, geometry_);
-    const Approx d_factor = convert(max0(SN), sums_);
-    const Approx s_factor = specular_factor(S, N, SN, V);
-    for (int c = 0; c < 3; ++c) {
-      Approx lit = mul(d_factor, constant(m.diffuse.value[c] * diffuse[c] * folded(c)), sums_);
-      if (m.specular.value[c] * specular[c] != 0)
-        lit = add(lit, mul(s_factor, constant(m.specular.value[c] * specular[c] * folded(c)), sums_), sums_);
-      if (r2 && plan_.stable_attenuation) {
-        // r = m sqrt(dot(u, u)): its inputs' error (half of r^2's, relative) and
-        // the division, dot, sqrt and multiply (about 10 u); then two divisions.
-        const double r = std::sqrt(r2->v);
-        if (r > 1) {
-          const Approx length{r, r2->e / (2 * r) + 10 * position_.u * r};
-          lit = div(div(lit, length, sums_), length, sums_);
+      case Op::Dot: {
+        // Inherited from the multiplications and additions it is made of.
+        const Value a = arg(0), b = arg(1);
+        Interval s = rounded(product(a[0], b[0]), f);
+        for (int i = 1; i < 3; ++i) {
+          const Interval t = rounded(product(a[i], b[i]), f);
+          s = rounded({s.v + t.v, s.lo + t.lo, s.hi + t.hi}, f);
         }
-      } else if (r2) {
-        lit = div(lit, Approx{std::max(r2->v, 1.0), r2->v > 1 ? r2->e : 0}, sums_);
+        return value_of(Shape::Scalar, e.width, s);
       }
-      // Plain sums round at every partial sum; compensated ones carry about 2 u of the total.
-      I[c] = plan_.sum == SumForm::Compensated ? Approx{I[c].v + lit.v, I[c].e + lit.e + 2 * sums_.u * std::abs(lit.v)}
-                                               : add(I[c], lit, sums_);
+      case Op::InverseSqrt:
+        return each(e, arg(0), [&](const Interval& a) {
+          const Interval r{1 / std::sqrt(a.v), a.hi > 0 ? 1 / std::sqrt(a.hi) : kInfinity,
+                           a.lo > 0 ? 1 / std::sqrt(a.lo) : kInfinity};
+          return widened(r, precision.inverse_sqrt(), precision.inverse_sqrt(), f);
+        });
+      case Op::Sqrt:
+        return each(e, arg(0), [&](const Interval& a) {
+          const Interval r = increasing(a, [](double x) { return std::sqrt(std::max(x, 0.0)); });
+          return widened(r, precision.sqrt(), precision.sqrt(), f);
+        });
+      case Op::Exp:
+        return each(e, arg(0), [&](const Interval& a) {
+          const Interval r = increasing(a, [](double y) { return std::exp(y); });
+          // exp(-inf) = 0 exactly: nothing to widen by there.
+          return widened(r, r.lo == 0 ? 0 : precision.exp(a.lo), precision.exp(a.hi), f);
+        });
+      case Op::Log1p:
+        return each(e, arg(0), [&](const Interval& a) {
+          // Called where z > -1 (the stable power returns first at h >= 1).
+          auto log1p = [](double z) { return z <= -1 ? -kInfinity : std::log1p(z); };
+          const Interval r = increasing(a, log1p);
+          return Interval{r.v, r.lo - precision.log1p(std::max(a.lo, -1.0)), r.hi + precision.log1p(a.hi)};
+        });
+      case Op::Pow: return power(e, arg(0), arg(1), precision);
+      case Op::Convert: {
+        const Value a = arg(0);
+        Value out = value_of(e.shape, e.width);
+        for (int i = 0; i < 3; ++i) {
+          // Only a narrowing rounds; widening is exact.
+          out.c[i] = e.width < a.width ? rounded(a[i], f) : a[i];
+        }
+        return out;
+      }
+      case Op::Call: {
+        std::vector<Value> args;
+        for (std::size_t i = 0; i < e.args.size(); ++i) args.push_back(arg(i));
+        return call(p_.functions[static_cast<std::size_t>(e.index)], args);
+      }
+      case Op::Equal:
+      case Op::Less:
+      case Op::Greater:
+      case Op::GreaterEqual: return compare(e, arg(0), arg(1));
+      case Op::Or: {
+        const Truth a = arg(0).truth, b = arg(1).truth;
+        return truth({a.exact || b.exact, a.can_be_true || b.can_be_true, a.can_be_false && b.can_be_false});
+      }
+      case Op::Select: {
+        const Truth t = arg(0).truth;
+        if (!t.can_be_false) return arg(1);
+        if (!t.can_be_true) return arg(2);
+        return merged(t.exact ? arg(1) : arg(2), t.exact ? arg(2) : arg(1));
+      }
+    }
+    return value_of(e.shape, e.width, anything(0));
+  }
+
+  // x^a for x >= 0 (the specular power's x is max(R.V, 0)): increasing in x
+  // for a > 0, monotone in a; the function's own error at both ends.
+  Value power(const Expr& e, const Value& x, const Value& a, const Precisions& precision) const {
+    const Interval &b = x[0], &alpha = a[0];
+    auto at = [](double base, double exponent) { return std::pow(std::max(base, 0.0), exponent); };
+    const double corners[] = {at(b.lo, alpha.lo), at(b.lo, alpha.hi), at(b.hi, alpha.lo), at(b.hi, alpha.hi)};
+    const double lo = *std::min_element(corners, corners + 4), hi = *std::max_element(corners, corners + 4);
+    const double own = std::max(precision.pow(std::max(b.lo, 0.0), alpha.v), precision.pow(std::max(b.hi, 0.0), alpha.v));
+    return value_of(Shape::Scalar, e.width, Interval{at(b.v, alpha.v), lo - own, hi + own});
+  }
+
+  static Value merged(const Value& taken, const Value& other) {
+    Value out = taken;
+    for (int i = 0; i < 3; ++i) out.c[i] = hull(taken[i], other[i]);
+    return out;
+  }
+
+  Value call(const graph::Function& f, const std::vector<Value>& args) {
+    switch (f.sensitivity) {
+      case graph::Sensitivity::PerOperation: return run(f, args);
+      case graph::Sensitivity::Direction: return direction(f, args);
+      case graph::Sensitivity::Length: return length(f, args);
+    }
+    return run(f, args);
+  }
+
+  static std::vector<Value> centres(const std::vector<Value>& args) {
+    std::vector<Value> out = args;
+    for (Value& v : out)
+      for (Interval& c : v.c) c = exact(c.v);
+    return out;
+  }
+  static double l1_radius(const Value& v) { return radius(v[0]) + radius(v[1]) + radius(v[2]); }
+  static double length_of(const Value& v) { return std::hypot(v[0].v, v[1].v, v[2].v); }
+
+  // v / |v|: the body's own roundings at the exact arguments, then the
+  // arguments' errors through the function's sensitivity (graph::Sensitivity).
+  Value direction(const graph::Function& f, const std::vector<Value>& args) {
+    Value out = run(f, centres(args));
+    const double input = l1_radius(args[0]), length = length_of(args[0]);
+    if (length == 0 && input == 0) return out;
+    // A computed unit vector's components lie within 1 + 16 u of 1 in size.
+    const double largest = 1 + 16 * graph::format_of(f.width).u;
+    for (int i = 0; i < 3; ++i) {
+      Interval& c = out.c[i];
+      if (length <= 2 * input) {
+        // Within its own error of zero, the direction is anything.
+        c = {c.v, -largest, largest};
+        continue;
+      }
+      double widen = input / length;
+      if (args.size() > 1) {
+        // v / sqrt(l2 (1 + r)) for |r| <= rho moves by under rho/2 (1 + rho) of itself, rho <= 1/4.
+        const double rho = radius(args[1][0]) / args[1][0].v;
+        widen += rho <= 0.25 ? std::abs(c.v) * rho / 2 * (1 + rho) : kInfinity;
+      }
+      c = {c.v, std::max(c.lo - widen, -largest), std::min(c.hi + widen, largest)};
+    }
+    return out;
+  }
+
+  // |v|: the body's own roundings at the exact argument, plus |dv|_1.
+  Value length(const graph::Function& f, const std::vector<Value>& args) {
+    Value out = run(f, centres(args));
+    const double input = l1_radius(args[0]);
+    out.c[0] = {out.c[0].v, std::max(out.c[0].lo - input, 0.0), out.c[0].hi + input};
+    return out;
+  }
+
+  Value run(const graph::Function& f, const std::vector<Value>& args) {
+    Env env;
+    for (std::size_t i = 0; i < f.parameters.size(); ++i) env.emplace_back(f.parameters[i].name, args[i]);
+    std::optional<Value> out = execute(f.body, 0, env);
+    if (!out) return value_of(f.shape, f.width, anything(0));
+    return *out;
+  }
+
+  // Runs body[from, end); a value when it returns. A return whose condition
+  // the shader may decide either way runs both ways and keeps the hull.
+  std::optional<Value> execute(const std::vector<Statement>& body, std::size_t from, Env& env) {
+    for (std::size_t k = from; k < body.size(); ++k) {
+      const Statement& s = body[k];
+      switch (s.kind) {
+        case Statement::Kind::Let: {
+          Value v = evaluate(s.value, env);
+          if (s.magnitude)
+            for (Interval& c : v.c) c = {c.v, std::max(c.lo, -*s.magnitude), std::min(c.hi, *s.magnitude)};
+          env.emplace_back(s.name, v);
+          break;
+        }
+        case Statement::Kind::Accumulate: accumulate(s, env); break;
+        case Statement::Kind::Return: return evaluate(s.value, env);
+        case Statement::Kind::ReturnIf: {
+          const Truth t = evaluate(s.condition, env).truth;
+          if (!t.can_be_true) break;
+          const Value returned = evaluate(s.value, env);
+          if (!t.can_be_false && !s.shortcut) return returned;
+          Env rest_env = env;
+          const std::optional<Value> rest = execute(body, k + 1, rest_env);
+          if (!rest) return returned;
+          if (s.shortcut) {
+            // The model is what the rest computes; the shader may return instead.
+            if (!t.can_be_false) {
+              Value out = returned;
+              for (int i = 0; i < 3; ++i) out.c[i].v = (*rest)[i].v;
+              return out;
+            }
+            return merged(*rest, returned);
+          }
+          return t.exact ? merged(returned, *rest) : merged(*rest, returned);
+        }
+        case Statement::Kind::Block: {
+          const std::size_t depth = env.size();
+          if (auto r = execute(s.body, 0, env)) return r;
+          keep_outer(env, depth);
+          break;
+        }
+        case Statement::Kind::Loop: {
+          const std::size_t lights = s.loop_over == graph::LightRef::Kind::Point ? scene_.point_lights.size()
+                                                                                 : scene_.directional_lights.size();
+          const std::size_t n = s.loop_bound_in_block ? lights : std::min(s.loop_count, lights);
+          for (loop_index_ = 0; loop_index_ < n; ++loop_index_) {
+            const std::size_t depth = env.size();
+            if (auto r = execute(s.body, 0, env)) return r;
+            keep_outer(env, depth);
+          }
+          break;
+        }
+        case Statement::Kind::IfFlag:
+          if (flag_set(s.flag))
+            if (auto r = execute(s.body, 0, env)) return r;
+          break;
+        case Statement::Kind::Comment: break;
+      }
+    }
+    return std::nullopt;
+  }
+
+  // Leaving a block: its own names go, the sums it updated stay.
+  static void keep_outer(Env& env, std::size_t depth) { env.resize(depth); }
+
+  void accumulate(const Statement& s, Env& env) {
+    const Value term = evaluate(s.value, env);
+    for (auto it = env.rbegin(); it != env.rend(); ++it) {
+      if (it->first != s.name) continue;
+      Value& sum = it->second;
+      const FloatFormat& f = graph::format_of(sum.width);
+      for (int i = 0; i < 3; ++i) {
+        const Interval &a = sum.c[i], &b = term[i];
+        const Interval exact_sum{a.v + b.v, a.lo + b.lo, a.hi + b.hi};
+        if (!s.compensated) {
+          sum.c[i] = rounded(exact_sum, f);
+          continue;
+        }
+        // Kahan's sum carries about 2 u of each term, however many.
+        const double e = 2 * f.u * std::max(std::abs(b.lo), std::abs(b.hi));
+        sum.c[i] = {exact_sum.v, exact_sum.lo - e, exact_sum.hi + e};
+      }
+      return;
     }
   }
 
-  const Plan& plan_;
+  bool flag_set(std::uint32_t flag) const { return (uber_flags(scene_.material) & flag) != 0; }
+
+  const graph::Program& p_;
   const Scene& scene_;
-  const Format geometry_;
-  const Format position_;
-  const Format sums_;
+  const Sample* sample_ = nullptr;
+  std::size_t loop_index_ = 0;
 };
 
 }  // namespace
 
 std::vector<std::array<double, 3>> error_bounds(const Plan& plan, const Scene& scene,
                                                 const std::vector<Sample>& samples) {
-  const Bounds bounds(plan, scene);
+  return error_bounds(graph::lower(plan), scene, samples);
+}
+
+std::vector<std::array<double, 3>> error_bounds(const graph::Program& program, const Scene& scene,
+                                                const std::vector<Sample>& samples) {
+  Walker walker(program, scene);
   std::vector<std::array<double, 3>> out;
   out.reserve(samples.size());
-  for (const auto& s : samples) out.push_back(bounds.at(s));
+  for (const auto& s : samples) out.push_back(walker.at(s));
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/support.h"
 #include "compare/spread.h"
+#include "graph/lower.h"
 #include "load/load.h"
 
 namespace phongc::cli {
@@ -19,23 +20,45 @@ struct ExplainArguments {
   BuildFlags flags;
 };
 
+// "normal 14, view 16; directional light 0: direction 1, diffuse 3, ..."
+// in the order the shader computes them; the surface's own terms first.
+std::string operations_text(const std::vector<graph::OperationCount>& counts) {
+  std::vector<std::string> groups;
+  std::string light = "-";
+  for (const auto& c : counts) {
+    if (c.owner.light != light) {
+      light = c.owner.light;
+      groups.push_back(light.empty() ? std::string() : light + ": ");
+    } else {
+      groups.back() += ", ";
+    }
+    groups.back() += fmt::format("{} {}", c.owner.term, c.operations);
+  }
+  return fmt::format("{}", fmt::join(groups, "; "));
+}
+
 int explain(const ExplainArguments& args) {
   auto scene = load_scene_file(args.scene);
   if (!scene) return fail(scene.errors());
   auto plan = plan_for(*scene, args.flags);
   if (!plan) return fail(plan.errors());
   const BoundSummary bound = summarise_bound(*scene, *plan, sample_spread(*scene));
+  const auto operations = graph::count_operations(graph::lower(*plan));
   if (args.json) {
     nlohmann::json decisions = nlohmann::json::array();
     for (const auto& d : plan->decisions)
       decisions.push_back({{"subject", d.subject}, {"action", d.action}, {"reason", d.reason}});
+    nlohmann::json counts = nlohmann::json::array();
+    for (const auto& c : operations)
+      counts.push_back({{"light", c.owner.light}, {"term", c.owner.term}, {"operations", c.operations}});
     std::puts(nlohmann::json{{"scene", plan->scene_name},
                              {"run_time_values", !plan->block.empty()},
                              {"precision", std::string(name(plan->precision))},
                              {"error_bound", {{"max_absolute", bound.max_absolute},
                                               {"max_relative", bound.max_relative},
                                               {"max_lsb8", bound.max_lsb8}}},
-                             {"decisions", decisions}}
+                             {"decisions", decisions},
+                             {"operations", counts}}
                   .dump(2)
                   .c_str());
     return kSuccess;
@@ -45,6 +68,8 @@ int explain(const ExplainArguments& args) {
   fmt::print("  error bound ({} over the built-in spread, propagated from Vulkan's operation precision): "
              "absolute {:.3g}, relative {:.3g}, 8-bit display {:.3g} LSB\n",
              name(plan->precision), bound.max_absolute, bound.max_relative, bound.max_lsb8);
+  fmt::print("  operations per light and term (a call counts its callee's, every branch): {}\n",
+             operations_text(operations));
   return kSuccess;
 }
 

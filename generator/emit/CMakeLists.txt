@@ -1,8 +1,6 @@
 set(template_dir ${PROJECT_SOURCE_DIR}/templates)
 set(templates
   ${template_dir}/lighting.glsl.mustache
-  ${template_dir}/directional_light.glsl.mustache
-  ${template_dir}/point_light.glsl.mustache
   ${template_dir}/fragment.glsl.mustache
   ${template_dir}/vertex.glsl.mustache
   ${template_dir}/probe.comp.mustache)
@@ -15,6 +13,6 @@ add_custom_command(
   COMMENT "Embedding GLSL templates"
   VERBATIM)
 
-phongc_stage(emit SOURCES emit.cpp glsl_literal.cpp values_header.cpp interface.cpp reflection.cpp ${embedded}
-  DEPENDS phongc_common phongc_analyse fmt::fmt nlohmann_json::nlohmann_json)
+phongc_stage(emit SOURCES emit.cpp print_graph.cpp glsl_literal.cpp values_header.cpp interface.cpp reflection.cpp ${embedded}
+  DEPENDS phongc_common phongc_analyse phongc_graph fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(phongc_emit PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})

@@ -11,6 +11,8 @@
 #include "emit/interface.h"
 #include "emit/glsl_literal.h"
 #include "emit/templates.h"
+#include "graph/lower.h"
+#include "emit/print_graph.h"
 
 namespace phongc {
 namespace {
@@ -18,8 +20,8 @@ namespace {
 using kainjow::mustache::data;
 using kainjow::mustache::mustache;
 
-// Small const emit functions, each returning one GLSL expression or block
-// (Filament's CodeGenerator style); the templates arrange them.
+// The templates' shells (version, interface, bindings, main, the library
+// functions) around the lighting functions printed from the operation graph.
 class Emitter {
  public:
   Emitter(const Plan& plan, ShaderStage stage, FragmentVariant variant)
@@ -29,19 +31,20 @@ class Emitter {
         geometry_(plan.precision == Precision::Fp16   ? LiteralType::Half
                   : plan.precision == Precision::Fp64 ? LiteralType::Double
                                                       : LiteralType::Float),
-        position_(plan.precision == Precision::Fp64 ? LiteralType::Double : LiteralType::Float),
-        sums_(position_) {}
+        sums_(plan.precision == Precision::Fp64 ? LiteralType::Double : LiteralType::Float),
+        program_(graph::lower(plan)) {}
 
   data root() const {
     data root;
     root.set("takes_texel", plan_.takes_texel());
     set_interface(root);
     root.set("fp16", plan_.precision == Precision::Fp16);
-    const auto form = plan_.specular_power;
+    // The library functions the graph's operations call.
+    using graph::Op;
+    using graph::Width;
     const bool fp64 = plan_.precision == Precision::Fp64;
-    root.set("fp64_pow", fp64 && (form == SpecularPower::Pow || form == SpecularPower::Uniform ||
-                                  form == SpecularPower::Stable));
-    root.set("stable_power", form == SpecularPower::Stable);
+    root.set("fp64_pow", program_.uses(Op::Pow, Width::Binary64) || program_.uses(Op::Exp, Width::Binary64));
+    root.set("stable_power", program_.uses(Op::Log1p));
     // fp64's own log is accurate near 1, so only fp16 and fp32 take the series.
     root.set("log1p_series", !fp64);
     root.set("sixteenth", glsl_literal(0.0625, geometry_));
@@ -49,51 +52,16 @@ class Emitter {
       root.set(fmt::format("c{}", k), glsl_literal((k % 2 == 0 ? -1.0 : 1.0) / k, geometry_));
     root.set("log", fp64 ? "phongc_log64" : "log");
     root.set("r1", glsl_literal(1, geometry_));
-    root.set("plain_normalize", plan_.normalizes_plainly());
-    root.set("lengths_in_range", plan_.plain_lengths_in_range);
-    const SquaredLengthRange plain_range = plain_normalize_range(plan_.precision);
-    root.set("safe_low", glsl_literal(plain_range.low, position_));
-    root.set("safe_high", glsl_literal(plain_range.high, position_));
-    // A point light's r^2 = dot(d, d) once: the plain form normalises d from it too.
-    root.set("direction_of_d", plan_.normalizes_plainly() ? "phongc_direction(d, r2)" : "phongc_normalize(d)");
-    root.set("stable_attenuation", plan_.stable_attenuation);
-    const bool compensated = plan_.sum == SumForm::Compensated;
-    root.set("compensated", compensated);
-    root.set("add_open", compensated ? "phongc_add(I, Ic, " : "I += ");
-    root.set("add_close", compensated ? ")" : "");
-    // Types: geometry (directions, dot products, the specular power),
-    // positions (and distances), and sums (I and the constants).
-    root.set("real", std::string(scalar_type(geometry_)));
-    root.set("vec", std::string(vector_type(geometry_)));
-    root.set("pos", std::string(scalar_type(position_)));
-    root.set("pvec", std::string(vector_type(position_)));
     root.set("r0", glsl_literal(0, geometry_));
-    root.set("r2", glsl_literal(2, geometry_));
-    root.set("p0", glsl_literal(0, position_));
-    root.set("p1", glsl_literal(1, position_));
-    root.set("scalar", plan_.scalar);
+    root.set("compensated", program_.compensated());
+    // Types: geometry (directions, dot products, the specular power) and
+    // sums (I and the constants).
+    root.set("real", std::string(scalar_type(geometry_)));
     root.set("type", std::string(plan_.scalar ? scalar_type(sums_) : vector_type(sums_)));
-    root.set("out", std::string(vector_type(sums_)));
     root.set("out4", sums_ == LiteralType::Double ? "dvec4" : "vec4");
-    root.set("zero", plan_.scalar ? glsl_literal(0, sums_) : glsl_vector({0, 0, 0}, sums_));
-    root.set("ambient", plan_.ambient ? term(*plan_.ambient, "values", "ambient") : glsl_literal(0, sums_));
-    if (!plan_.scalar && !plan_.ambient) root.set("ambient", glsl_vector({0, 0, 0}, sums_));
-    root.set("needs_view", plan_.needs_view());
-    root.set("camera", plan_.camera_in_block ? "values.camera.xyz" : glsl_vector(plan_.camera, position_));
-    root.set("specular_factor", plan_.specular_power != SpecularPower::One);
-    root.set("power", power());
-    root.set("color_texture", plan_.color_source == ColorSource::Texture);
-    root.set("color_uniform", plan_.color_source == ColorSource::Uniform);
-    root.set("color_flagged", plan_.color_source == ColorSource::Flagged);
-    root.set("color_constant",
-             plan_.color_source == ColorSource::Folded || plan_.color_source == ColorSource::Unused);
-    root.set("texel_flag", std::to_string(kFlagMultiplyByTexel));
-    root.set("color_flag", std::to_string(kFlagMultiplyByColor));
-    root.set("specular_guard", plan_.specular_flagged
-                                   ? fmt::format("if ((values.flags & {}u) != 0u) ", kFlagSpecular)
-                                   : std::string());
     root.set("block", block());
-    set_lights(root);
+    root.set("utilities", print_functions(program_, 0, program_.utilities));
+    root.set("lighting_functions", print_functions(program_, program_.utilities, program_.functions.size()));
 
     root.set("workgroup_size", std::to_string(probe_abi::kWorkgroupSize));
     root.set("samples_binding", std::to_string(probe_abi::kSamplesBinding));
@@ -102,8 +70,6 @@ class Emitter {
     root.set("colors_block", std::string(probe_abi::kColorsBlockName));
     root.set("push_constants_block", std::string(probe_abi::kPushConstantsName));
     root.set("lighting", partial(templates::lighting));
-    root.set("directional_light", partial(templates::directional_light));
-    root.set("point_light", partial(templates::point_light));
     return root;
   }
 
@@ -178,85 +144,6 @@ class Emitter {
     return kainjow::mustache::partial([text] { return std::string(text); });
   }
 
-  std::string constant(const Rgb& value) const {
-    return plan_.scalar ? glsl_literal(value[0], sums_) : glsl_vector(value, sums_);
-  }
-
-  // The term's baked constant times its run-time factors; `light` names the
-  // block member holding the light's intensity (`field` of it).
-  std::string term(const Term& t, const std::string& light, const std::string& field) const {
-    std::vector<std::string> factors;
-    const bool unit = t.constant == Rgb{1, 1, 1};
-    if (!unit || (!t.times_material && !t.times_light)) factors.push_back(constant(t.constant));
-    // The block holds fp32; fp64 widens each value before multiplying, so no
-    // product is rounded to fp32.
-    const bool widen = sums_ == LiteralType::Double;
-    auto from_block = [&](const std::string& member) { return widen ? "dvec3(" + member + ")" : member; };
-    if (t.times_material) factors.push_back(from_block("values.material_" + field + ".rgb"));
-    if (t.times_light) factors.push_back(from_block(light + "." + field + ".rgb"));
-    return fmt::format("{}", fmt::join(factors, " * "));
-  }
-
-  data optional_term(const std::optional<Term>& t, const std::string& light, const std::string& field) const {
-    if (!t) return data(false);
-    data section;
-    section.set("value", term(*t, light, field));
-    return section;
-  }
-
-  // The specular power's statements, after `x = max(dot(R, V), 0)`.
-  std::string power() const {
-    const bool fp64 = plan_.precision == Precision::Fp64;
-    switch (plan_.specular_power) {
-      case SpecularPower::One: return {};
-      case SpecularPower::Linear: return "    return x;";
-      case SpecularPower::Pow:
-        return fp64 ? fmt::format("    return phongc_pow64(x, {});", glsl_literal(plan_.shininess, geometry_))
-                    : fmt::format("    return pow(x, {});", glsl_literal(plan_.shininess, geometry_));
-      case SpecularPower::Uniform:
-        // pow(0, 0) is undefined in Vulkan (lavapipe returns 0); the model says 1.
-        return fmt::format("    return values.shininess == 0.0 ? {} : {}(x, {}(values.shininess));",
-                           glsl_literal(1, geometry_), fp64 ? "phongc_pow64" : "pow", scalar_type(geometry_));
-      case SpecularPower::Chain: return chain(static_cast<unsigned long>(plan_.shininess));
-      case SpecularPower::Stable:
-        // 1 - R.V = |R - V|^2 / 2 for unit R and V: exact where R.V is near 1,
-        // where 1 - x itself would cancel. x = 0 also covers a zero R (the
-        // light on the point) or V (the camera on it), where h would lie.
-        return fmt::format("    {} D = R - V;\n    {} h = {} * dot(D, D);\n"
-                           "    if (x == {} || h >= {}) {{\n        return {};\n    }}\n"
-                           "    return {}({} * phongc_log1p(-h));",
-                           vector_type(geometry_), scalar_type(geometry_), glsl_literal(0.5, geometry_),
-                           glsl_literal(0, geometry_), glsl_literal(1, geometry_), glsl_literal(0, geometry_),
-                           fp64 ? "phongc_exp64" : "exp", glsl_literal(plan_.shininess, geometry_));
-    }
-    return {};
-  }
-
-  // x^n by repeated squaring: x2 = x*x, x4 = x2*x2, ..., then the product of
-  // the powers whose bits are set in n. Below x = 2^(-E/n) the result is
-  // under 2^-E, far below the tier's resolution, and returned as 0: the chain
-  // would otherwise run through subnormals, which cost a microcode assist each
-  // on x86 where flush-to-zero is off (lavapipe's compute threads: measured 2x
-  // slower). E is chain_cutoff_exponent (analyse/plan.h).
-  std::string chain(unsigned long n) const {
-    const double e = chain_cutoff_exponent(plan_.precision);
-    const std::string real(scalar_type(geometry_));
-    std::string body = fmt::format("    if (x < {}) {{\n        return {};\n    }}\n",
-                                   glsl_literal(std::exp2(-e / static_cast<double>(n)), geometry_),
-                                   glsl_literal(0, geometry_));
-    std::vector<std::string> factors;
-    std::string power = "x";
-    for (unsigned long bit = 1; bit <= n; bit <<= 1) {
-      if (bit > 1) {
-        const std::string next = fmt::format("x{}", bit);
-        body += fmt::format("    {} {} = {} * {};\n", real, next, power, power);
-        power = next;
-      }
-      if (n & bit) factors.push_back(power);
-    }
-    return body + fmt::format("    return {};", fmt::join(factors.rbegin(), factors.rend(), " * "));
-  }
-
   data block() const {
     if (plan_.block.empty()) return data(false);
     data block;
@@ -287,79 +174,12 @@ class Emitter {
     return block;
   }
 
-  data directional(const std::string& label, const std::string& to_light, bool baked,
-                   const std::optional<Term>& diffuse, const std::optional<Term>& specular,
-                   const std::string& light) const {
-    data d;
-    d.set("label", label);
-    d.set("to_light", to_light);
-    d.set("baked", baked);
-    d.set("diffuse", optional_term(diffuse, light, "diffuse"));
-    d.set("specular", optional_term(specular, light, "specular"));
-    return d;
-  }
-
-  data point(const std::string& label, const std::string& position, const std::optional<Term>& diffuse,
-             const std::optional<Term>& specular, const std::string& light) const {
-    data d;
-    d.set("label", label);
-    d.set("position", position);
-    d.set("diffuse", optional_term(diffuse, light, "diffuse"));
-    d.set("specular", optional_term(specular, light, "specular"));
-    return d;
-  }
-
-  static std::string runtime_direction(const std::string& light) {
-    return "-phongc_normalize(" + light + ".direction.xyz)";
-  }
-
-  void set_lights(data& root) const {
-    data directional_list{data::type::list};
-    data point_list{data::type::list};
-    for (const auto& l : plan_.directional)
-      directional_list.push_back(directional(std::to_string(l.scene_index), glsl_vector(l.to_light, geometry_), true,
-                                             l.diffuse, l.specular, {}));
-    for (const auto& l : plan_.point)
-      point_list.push_back(
-          point(std::to_string(l.scene_index), glsl_vector(l.position, position_), l.diffuse, l.specular, {}));
-
-    data directional_loop(false), point_loop(false);
-    if (const auto& r = plan_.runtime_directional) {
-      if (r->loop) {
-        directional_loop = directional("", runtime_direction("values.directional[i]"), false, r->diffuse,
-                                       r->specular, "values.directional[i]");
-        directional_loop.set("bound", r->count_in_block ? "values.directional_count" : fmt::format("{}u", r->count));
-      } else {
-        for (std::size_t i = 0; i < r->count; ++i) {
-          const std::string light = fmt::format("values.directional[{}]", i);
-          directional_list.push_back(directional(std::to_string(i), runtime_direction(light), false, r->diffuse,
-                                                 r->specular, light));
-        }
-      }
-    }
-    if (const auto& r = plan_.runtime_point) {
-      if (r->loop) {
-        point_loop = point("", "values.point[i].position.xyz", r->diffuse, r->specular, "values.point[i]");
-        point_loop.set("bound", r->count_in_block ? "values.point_count" : fmt::format("{}u", r->count));
-      } else {
-        for (std::size_t i = 0; i < r->count; ++i) {
-          const std::string light = fmt::format("values.point[{}]", i);
-          point_list.push_back(point(std::to_string(i), light + ".position.xyz", r->diffuse, r->specular, light));
-        }
-      }
-    }
-    root.set("directional_lights", directional_list);
-    root.set("point_lights", point_list);
-    root.set("directional_loop", directional_loop);
-    root.set("point_loop", point_loop);
-  }
-
   const Plan& plan_;
   const ShaderStage stage_;
   const FragmentVariant variant_;
   const LiteralType geometry_;  // Directions, dot products, the specular power.
-  const LiteralType position_;  // Positions and distances.
   const LiteralType sums_;      // I and the constants it sums: fp32 even for fp16.
+  const graph::Program program_;  // What the lighting computes: the functions printed from it.
 };
 
 // Mustache leaves a blank line where a section tag stood on its own line

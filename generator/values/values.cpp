@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "analyse/plan.h"
 #include "analyse/uniform_layout.h"
 
 namespace phongc {
@@ -119,12 +120,7 @@ Result<std::vector<std::byte>> pack_values(const UniformBlock& block, const Scen
         p.put_uint(member.offset, static_cast<std::uint32_t>(scene.point_lights.size()));
         break;
       case UniformValue::Shininess: p.put_float(member.offset, m.shininess, "shininess"); break;
-      case UniformValue::Flags: {
-        const std::uint32_t color = m.any_rgb() ? 0u : m.textured() ? kFlagMultiplyByTexel : kFlagMultiplyByColor;
-        const bool specular = m.specular.value != Rgb{0, 0, 0};
-        p.put_uint(member.offset, color | (specular ? kFlagSpecular : 0u));
-        break;
-      }
+      case UniformValue::Flags: p.put_uint(member.offset, uber_flags(m)); break;
       case UniformValue::Ambient: p.vec4(member.offset, total_ambient(scene), "ambient"); break;
       case UniformValue::Camera: p.vec4(member.offset, scene.camera, "camera"); break;
       case UniformValue::MaterialAmbient: p.vec4(member.offset, m.ambient.value, "material ambient"); break;

@@ -6,6 +6,8 @@
 
 #include "compare/spread.h"
 #include "compare/tolerance.h"
+#include "graph/lower.h"
+#include "support/graph_lookup.h"
 #include "support/scenes.h"
 
 namespace phongc {
@@ -72,6 +74,67 @@ TEST(Bound, ZeroNormalIsAmbientOnlyAndNearlyExact) {
   const std::vector<Sample> zero{{{0.5f, 0, 0}, {0, 0, 0}, {1, 1, 1}}};
   // Only the folded ambient constant's rounding: 4 u of 0.2 * 0.11.
   EXPECT_LE(largest_bound(s, {}, zero), 4 * 0x1p-24 * 0.2 * 0.14);
+}
+
+double largest(const std::vector<std::array<double, 3>>& bounds) {
+  double out = 0;
+  for (const auto& b : bounds)
+    for (double x : b) out = std::max(out, x);
+  return out;
+}
+
+TEST(Bound, IsTheWalkOfTheGraphTheEmitterPrints) {
+  const Scene s = lit_scene();
+  auto plan = analyse(s);
+  ASSERT_TRUE(plan.ok());
+  const Scene held = as_held_by(s, Precision::Fp32);
+  const auto samples = sample_spread(s);
+  EXPECT_EQ(error_bounds(*plan, held, samples), error_bounds(graph::lower(*plan), held, samples));
+}
+
+// The bound reads what the shader computes, not a model kept beside it:
+// narrowing one conversion to binary16 widens it by about u16 / u32.
+TEST(Bound, AnEditToAnOperationInTheGraphChangesTheBound) {
+  const Scene s = lit_scene();
+  auto plan = analyse(s);
+  ASSERT_TRUE(plan.ok());
+  const Scene held = as_held_by(s, Precision::Fp32);
+  const auto samples = sample_spread(s);
+  graph::Program p = graph::lower(*plan);
+  const double before = largest(error_bounds(p, held, samples));
+  // u = vec3(v / m) in phongc_normalize, made f16vec3(v / m).
+  const graph::ExprId u = test::let_value(p, "phongc_normalize", "u");
+  ASSERT_EQ(p.at(u).op, graph::Op::Convert);
+  p.exprs[u].width = graph::Width::Binary16;
+  const double after = largest(error_bounds(p, held, samples));
+  EXPECT_GT(after, 100 * before);
+}
+
+// The stable power's h = |R - V|^2 / 2, rewritten as the cancelling 1 - x
+// it replaces: at shininess 10^4 the bound grows by orders of magnitude,
+// which is why the analysis takes the stable form there.
+TEST(Bound, TheCancellingFormOfHIsBoundedAsLoose) {
+  Scene s = lit_scene();
+  s.material.shininess = 1e4;
+  auto plan = analyse(s, {.power = AnalysisOptions::PowerForm::Stable});
+  ASSERT_TRUE(plan.ok());
+  const Scene held = as_held_by(s, Precision::Fp32);
+  const auto samples = sample_spread(s);
+  graph::Program p = graph::lower(*plan);
+  const double stable = largest(error_bounds(p, held, samples));
+  const graph::ExprId h = test::let_value(p, "phongc_specular", "h");
+  const graph::ExprId x = test::find_statement(test::function_named(p, "phongc_specular").body, "x")->value;
+  graph::Expr one = p.at(p.at(h).args[0]);  // The literal 0.5, made 1.
+  one.number = 1;
+  p.exprs.push_back(one);
+  graph::Expr x_read;
+  x_read.op = graph::Op::Variable;
+  x_read.name = "x";
+  x_read.width = p.at(x).width;
+  p.exprs.push_back(x_read);
+  p.exprs[h].op = graph::Op::Sub;
+  p.exprs[h].args = {static_cast<graph::ExprId>(p.exprs.size() - 2), static_cast<graph::ExprId>(p.exprs.size() - 1)};
+  EXPECT_GT(largest(error_bounds(p, held, samples)), 10 * stable);
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 
 #include "common/shader_interface.h"
 #include "compile/compile.h"
+#include "emit/print_graph.h"
+#include "graph/lower.h"
 #include "optimise/optimise.h"
 #include "support/scenes.h"
 
@@ -205,6 +207,22 @@ TEST(Emit, TheCaptureVariantDiffersOnlyByItsCaptureLines) {
 
 TEST(Emit, SamePlanGivesSameBytes) {
   EXPECT_EQ(emit_ok(rich_scene(), ShaderStage::Compute), emit_ok(rich_scene(), ShaderStage::Compute));
+}
+
+// The lighting functions are the graph printed: the same program prints
+// what the shader holds, and an edit to one of its operations prints edited.
+TEST(Emit, TheLightingIsPrintedFromTheOperationGraph) {
+  auto plan = analyse(rich_scene());
+  ASSERT_TRUE(plan.ok());
+  graph::Program p = graph::lower(*plan);
+  auto glsl = emit_glsl(*plan, ShaderStage::Fragment);
+  ASSERT_TRUE(glsl.ok());
+  EXPECT_NE(glsl->find(print_functions(p, p.utilities, p.functions.size()).substr(1)), std::string::npos);
+  EXPECT_NE(glsl->find("vec3 u = vec3(v / m);"), std::string::npos);
+  for (auto& e : p.exprs)
+    if (e.op == graph::Op::Convert && e.shape == graph::Shape::Vec3 && e.width == graph::Width::Binary32)
+      e.width = graph::Width::Binary16;
+  EXPECT_NE(print_functions(p, 0, p.utilities).find("f16vec3 u = f16vec3(v / m);"), std::string::npos);
 }
 
 }  // namespace

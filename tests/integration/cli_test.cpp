@@ -196,9 +196,18 @@ TEST_F(Cli, ExplainListsDecisions) {
   auto o = phongc("explain " + example("sun_diffuse"));
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_NE(o.out.find("specular dropped: material specular is 0"), std::string::npos) << o.out;
+  // sun_diffuse: one directional light, diffuse only: max(SN, 0) * constant, I += it.
+  EXPECT_NE(o.out.find("directional light 0: direction 1, diffuse 3"), std::string::npos) << o.out;
+  EXPECT_EQ(o.out.find("specular"), o.out.find("specular dropped")) << o.out;  // No specular operations.
   auto j = phongc("explain --json " + example("sun_diffuse"));
   ASSERT_EQ(j.status, 0);
-  EXPECT_EQ(nlohmann::json::parse(j.out)["scene"], "sun_diffuse");
+  const auto parsed = nlohmann::json::parse(j.out);
+  EXPECT_EQ(parsed["scene"], "sun_diffuse");
+  ASSERT_TRUE(parsed["operations"].is_array());
+  bool diffuse_counted = false;
+  for (const auto& c : parsed["operations"])
+    diffuse_counted |= c["light"] == "directional light 0" && c["term"] == "diffuse" && c["operations"] == 3;
+  EXPECT_TRUE(diffuse_counted) << j.out;
 }
 
 }  // namespace

@@ -100,6 +100,13 @@ inline SquaredLengthRange plain_normalize_range(Precision precision) {
   return {4 * f.min_normal / f.u, f.max};
 }
 
+// The uber-shader's flags for a material (uniform_layout.h kFlag*): the
+// values packer writes them, the bound reads them.
+inline std::uint32_t uber_flags(const Material& m) {
+  const std::uint32_t color = m.any_rgb() ? 0u : m.textured() ? kFlagMultiplyByTexel : kFlagMultiplyByColor;
+  return color | (m.specular.value != Rgb{0, 0, 0} ? kFlagSpecular : 0u);
+}
+
 // One decision and why, in words a user reads (`phongc explain`).
 struct Decision {
   std::string subject;  // "specular", "directional light 0", ...

@@ -4,8 +4,6 @@
 
 namespace phongc::templates {
 extern const std::string_view lighting;  // Partial shared by both stages.
-extern const std::string_view directional_light;  // Partial: one directional light's terms.
-extern const std::string_view point_light;        // Partial: one point light's terms.
 extern const std::string_view fragment;
 extern const std::string_view vertex;
 extern const std::string_view probe;
