@@ -17,18 +17,36 @@ using namespace graph;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// One component: v, the model's exact value at the held inputs (in double),
-// and [lo, hi], every value the shader may hold for it. The bound is the
-// larger distance from v to an end.
+// The walk's own arithmetic: x87's 64-bit significand, 11 bits beyond the
+// widest format a shader computes in, so that its own roundings stay far
+// below every rounding it bounds (see kWalkRounding).
+using Real = long double;
+static_assert(std::numeric_limits<Real>::digits >= 64, "the walk needs more precision than binary64");
+
+// One component: v, the model's value at the held inputs, and [lo, hi],
+// every value the shader may hold for it. The bound is the larger distance
+// from v to an end.
 struct Interval {
-  double v = 0, lo = 0, hi = 0;
+  Real v = 0, lo = 0, hi = 0;
 };
-Interval exact(double x) { return {x, x, x}; }
-Interval anything(double v) { return {v, -kInfinity, kInfinity}; }
+Interval exact(Real x) { return {x, x, x}; }
+Interval anything(Real v) { return {v, -kInfinity, kInfinity}; }
+
+// v is computed, not exact: each of the walk's operations rounds it by
+// 2^-64 (the chain's x^127, the longest product, by under 2^-54 in all). And
+// the check compares in double: the oracle's value and this bound each
+// rounded to double, their difference rounded again. Where an interval
+// collapses to a point away from v (a shortcut's returned 0 against the
+// model's x^n) those roundings are all that separates the bound from the
+// error: 2^-50 of |v| covers them; wherever the interval is wider its
+// per-operation u of the shader's format dwarfs them.
+constexpr Real kWalkRounding = 0x1p-50L;
 double radius(const Interval& x) {
-  const double r = std::max(x.hi - x.v, x.v - x.lo);
-  return std::isnan(r) ? kInfinity : r;
+  const Real r = std::max(x.hi - x.v, x.v - x.lo);
+  return std::isnan(r) ? kInfinity : static_cast<double>(r);
 }
+// The bound of an output: its radius and the walk's own roundings.
+double bound_of(const Interval& x) { return radius(x) + static_cast<double>(kWalkRounding * std::abs(x.v)); }
 bool is_exact(const Interval& x) { return x.lo == x.v && x.hi == x.v; }
 
 // A condition: its value at the exact inputs, and which values the shader's may take.
@@ -60,9 +78,9 @@ Value value_of(Shape shape, Width width, Interval x = {}) {
 Interval rounded(Interval x, const FloatFormat& f) {
   if (std::isnan(x.lo) || std::isnan(x.hi)) return anything(x.v);
   if (x.lo == 0 && x.hi == 0) return x;
-  double lo = x.lo - f.u * std::abs(x.lo) - f.min_normal, hi = x.hi + f.u * std::abs(x.hi) + f.min_normal;
-  if (x.lo >= 0) lo = std::max(lo, 0.0);
-  if (x.hi <= 0) hi = std::min(hi, 0.0);
+  Real lo = x.lo - f.u * std::abs(x.lo) - f.min_normal, hi = x.hi + f.u * std::abs(x.hi) + f.min_normal;
+  if (x.lo >= 0) lo = std::max(lo, Real(0));
+  if (x.hi <= 0) hi = std::min(hi, Real(0));
   if (hi > f.max) hi = kInfinity;
   if (lo < -f.max) lo = -kInfinity;
   return {x.v, lo, hi};
@@ -76,15 +94,19 @@ Interval hull(const Interval& taken, const Interval& other) {
   return {taken.v, std::min(taken.lo, other.lo), std::max(taken.hi, other.hi)};
 }
 Interval product(const Interval& a, const Interval& b) {
-  const double p[] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
-  for (double x : p)
+  const Real p[] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+  for (Real x : p)
     if (std::isnan(x)) return anything(a.v * b.v);  // 0 * inf: an operand with no promise gives none.
   return {a.v * b.v, *std::min_element(p, p + 4), *std::max_element(p, p + 4)};
 }
+Interval squared(const Interval& a) {
+  const Real lo = a.lo > 0 ? a.lo * a.lo : a.hi < 0 ? a.hi * a.hi : 0;
+  return {a.v * a.v, lo, std::max(a.lo * a.lo, a.hi * a.hi)};
+}
 Interval quotient(const Interval& a, const Interval& b) {
   if (b.lo <= 0 && b.hi >= 0) return anything(a.v / b.v);
-  const double p[] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
-  for (double x : p)
+  const Real p[] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
+  for (Real x : p)
     if (std::isnan(x)) return anything(a.v / b.v);
   return {a.v / b.v, *std::min_element(p, p + 4), *std::max_element(p, p + 4)};
 }
@@ -154,7 +176,7 @@ class Walker {
     std::vector<Value> args;
     for (const auto& parameter : lighting.parameters) args.push_back(parameter_value(parameter));
     const Value out = call(lighting, args);
-    return {radius(out[0]), radius(out[1]), radius(out[2])};
+    return {bound_of(out[0]), bound_of(out[1]), bound_of(out[2])};
   }
 
  private:
@@ -245,7 +267,7 @@ class Walker {
       case Quantity::ToLight: {
         // The double unit vector, rounded once into the literal.
         const Vec3& d = scene_.directional_lights.at(light).direction;
-        const double length = std::hypot(d[0], d[1], d[2]);
+        const Real length = std::hypot(Real(d[0]), Real(d[1]), Real(d[2]));
         Value out = value_of(e.shape, e.width);
         for (int i = 0; i < 3; ++i) out.c[i] = rounded(exact(-d[i] / length), f);
         return out;
@@ -258,10 +280,10 @@ class Walker {
         Value out = value_of(e.shape, e.width);
         for (int i = 0; i < 3; ++i) {
           const int c = e.shape == Shape::Vec3 ? i : 0;
-          double v = light_factor[c];
+          Real v = light_factor[c];
           if (ref.folds_material) v *= material[c];
           if (ref.folds_color) v *= std::get<Rgb>(m.color)[c];
-          const double e4 = 4 * f.u * std::abs(v);
+          const Real e4 = 4 * f.u * std::abs(v);
           out.c[i] = {v, v - e4, v + e4};
         }
         return out;
@@ -306,8 +328,14 @@ class Walker {
         return each(e, arg(0), arg(1), [&](const Interval& a, const Interval& b) {
           return rounded({a.v - b.v, a.lo - b.hi, a.hi - b.lo}, f);
         });
-      case Op::Mul:
-        return each(e, arg(0), arg(1), [&](const Interval& a, const Interval& b) { return rounded(product(a, b), f); });
+      case Op::Mul: {
+        // x * x of one value is a square, never negative: the interval of a
+        // product of two independent values would lose that.
+        const bool square = e.args[0] == e.args[1];
+        return each(e, arg(0), arg(1), [&](const Interval& a, const Interval& b) {
+          return rounded(square ? squared(a) : product(a, b), f);
+        });
+      }
       case Op::Div:
         return each(e, arg(0), arg(1), [&](const Interval& a, const Interval& b) {
           const Interval q = quotient(a, b);
@@ -331,9 +359,11 @@ class Walker {
       case Op::Dot: {
         // Inherited from the multiplications and additions it is made of.
         const Value a = arg(0), b = arg(1);
-        Interval s = rounded(product(a[0], b[0]), f);
+        const bool squares = e.args[0] == e.args[1];  // dot(v, v): each product a square.
+        auto term = [&](int i) { return rounded(squares ? squared(a[i]) : product(a[i], b[i]), f); };
+        Interval s = term(0);
         for (int i = 1; i < 3; ++i) {
-          const Interval t = rounded(product(a[i], b[i]), f);
+          const Interval t = term(i);
           s = rounded({s.v + t.v, s.lo + t.lo, s.hi + t.hi}, f);
         }
         return value_of(Shape::Scalar, e.width, s);
@@ -346,21 +376,22 @@ class Walker {
         });
       case Op::Sqrt:
         return each(e, arg(0), [&](const Interval& a) {
-          const Interval r = increasing(a, [](double x) { return std::sqrt(std::max(x, 0.0)); });
+          const Interval r = increasing(a, [](Real x) { return std::sqrt(std::max(x, Real(0))); });
           return widened(r, precision.sqrt(), precision.sqrt(), f);
         });
       case Op::Exp:
         return each(e, arg(0), [&](const Interval& a) {
-          const Interval r = increasing(a, [](double y) { return std::exp(y); });
+          const Interval r = increasing(a, [](Real y) { return std::exp(y); });
           // exp(-inf) = 0 exactly: nothing to widen by there.
           return widened(r, r.lo == 0 ? 0 : precision.exp(a.lo), precision.exp(a.hi), f);
         });
       case Op::Log1p:
         return each(e, arg(0), [&](const Interval& a) {
           // Called where z > -1 (the stable power returns first at h >= 1).
-          auto log1p = [](double z) { return z <= -1 ? -kInfinity : std::log1p(z); };
+          auto log1p = [](Real z) { return z <= -1 ? Real(-kInfinity) : std::log1p(z); };
           const Interval r = increasing(a, log1p);
-          return Interval{r.v, r.lo - precision.log1p(std::max(a.lo, -1.0)), r.hi + precision.log1p(a.hi)};
+          return Interval{r.v, r.lo - precision.log1p(static_cast<double>(std::max(a.lo, Real(-1)))),
+                          r.hi + precision.log1p(static_cast<double>(a.hi))};
         });
       case Op::Pow: return power(e, arg(0), arg(1), precision);
       case Op::Convert: {
@@ -399,10 +430,15 @@ class Walker {
   // for a > 0, monotone in a; the function's own error at both ends.
   Value power(const Expr& e, const Value& x, const Value& a, const Precisions& precision) const {
     const Interval &b = x[0], &alpha = a[0];
-    auto at = [](double base, double exponent) { return std::pow(std::max(base, 0.0), exponent); };
-    const double corners[] = {at(b.lo, alpha.lo), at(b.lo, alpha.hi), at(b.hi, alpha.lo), at(b.hi, alpha.hi)};
-    const double lo = *std::min_element(corners, corners + 4), hi = *std::max_element(corners, corners + 4);
-    const double own = std::max(precision.pow(std::max(b.lo, 0.0), alpha.v), precision.pow(std::max(b.hi, 0.0), alpha.v));
+    auto at = [](Real base, Real exponent) { return std::pow(std::max(base, Real(0)), exponent); };
+    Real lo = at(b.lo, alpha.lo), hi = at(b.hi, alpha.lo);
+    if (alpha.hi != alpha.lo) {  // An exponent rounded into the tier: its four corners.
+      const Real corners[] = {lo, hi, at(b.lo, alpha.hi), at(b.hi, alpha.hi)};
+      lo = *std::min_element(corners, corners + 4);
+      hi = *std::max_element(corners, corners + 4);
+    }
+    auto own_at = [&](Real base) { return precision.pow(static_cast<double>(std::max(base, Real(0))), static_cast<double>(alpha.v)); };
+    const Real own = std::max(own_at(b.lo), own_at(b.hi));
     return value_of(Shape::Scalar, e.width, Interval{at(b.v, alpha.v), lo - own, hi + own});
   }
 
@@ -428,7 +464,7 @@ class Walker {
     return out;
   }
   static double l1_radius(const Value& v) { return radius(v[0]) + radius(v[1]) + radius(v[2]); }
-  static double length_of(const Value& v) { return std::hypot(v[0].v, v[1].v, v[2].v); }
+  static double length_of(const Value& v) { return static_cast<double>(std::hypot(v[0].v, v[1].v, v[2].v)); }
 
   // v / |v|: the body's own roundings at the exact arguments, then the
   // arguments' errors through the function's sensitivity (graph::Sensitivity).
@@ -436,21 +472,26 @@ class Walker {
     Value out = run(f, centres(args));
     const double input = l1_radius(args[0]), length = length_of(args[0]);
     if (length == 0 && input == 0) return out;
+    // A squared length off by more than a quarter has over- or underflowed
+    // (the plain form outside plain_normalize_range): no promise.
+    const double rho = args.size() > 1 ? radius(args[1][0]) / args[1][0].v : 0;
+    if (rho > 0.25) {
+      for (Interval& c : out.c) c = anything(c.v);
+      return out;
+    }
     // A computed unit vector's components lie within 1 + 16 u of 1 in size.
-    const double largest = 1 + 16 * graph::format_of(f.width).u;
+    const Real largest = 1 + 16 * graph::format_of(f.width).u;
     for (int i = 0; i < 3; ++i) {
       Interval& c = out.c[i];
+      if (!std::isfinite(c.lo) || !std::isfinite(c.hi)) continue;  // The body promised nothing: nor does its caller.
       if (length <= 2 * input) {
         // Within its own error of zero, the direction is anything.
         c = {c.v, -largest, largest};
         continue;
       }
-      double widen = input / length;
-      if (args.size() > 1) {
-        // v / sqrt(l2 (1 + r)) for |r| <= rho moves by under rho/2 (1 + rho) of itself, rho <= 1/4.
-        const double rho = radius(args[1][0]) / args[1][0].v;
-        widen += rho <= 0.25 ? std::abs(c.v) * rho / 2 * (1 + rho) : kInfinity;
-      }
+      Real widen = input / length;
+      // v / sqrt(l2 (1 + r)) for |r| <= rho <= 1/4 moves by under rho/2 (1 + rho) of itself.
+      widen += std::abs(c.v) * rho / 2 * (1 + rho);
       c = {c.v, std::max(c.lo - widen, -largest), std::min(c.hi + widen, largest)};
     }
     return out;
@@ -460,7 +501,7 @@ class Walker {
   Value length(const graph::Function& f, const std::vector<Value>& args) {
     Value out = run(f, centres(args));
     const double input = l1_radius(args[0]);
-    out.c[0] = {out.c[0].v, std::max(out.c[0].lo - input, 0.0), out.c[0].hi + input};
+    out.c[0] = {out.c[0].v, std::max(out.c[0].lo - input, Real(0)), out.c[0].hi + input};
     return out;
   }
 
@@ -481,7 +522,7 @@ class Walker {
         case Statement::Kind::Let: {
           Value v = evaluate(s.value, env);
           if (s.magnitude)
-            for (Interval& c : v.c) c = {c.v, std::max(c.lo, -*s.magnitude), std::min(c.hi, *s.magnitude)};
+            for (Interval& c : v.c) c = {c.v, std::max(c.lo, Real(-*s.magnitude)), std::min(c.hi, Real(*s.magnitude))};
           env.emplace_back(s.name, v);
           break;
         }
@@ -550,7 +591,7 @@ class Walker {
           continue;
         }
         // Kahan's sum carries about 2 u of each term, however many.
-        const double e = 2 * f.u * std::max(std::abs(b.lo), std::abs(b.hi));
+        const Real e = 2 * f.u * std::max(std::abs(b.lo), std::abs(b.hi));
         sum.c[i] = {exact_sum.v, exact_sum.lo - e, exact_sum.hi + e};
       }
       return;
