@@ -14,7 +14,8 @@
 //     quiet moment.
 // Variants: auto (the analysis's choices), pow (builtin pow), stable
 // (exp/log1p of |R-V|^2/2), plain-normalize (v * inversesqrt(dot(v, v))),
-// compensated (Kahan sums).
+// compensated (Kahan sums); fp16 also all-half (the specular factor in half
+// too, where auto computes it in fp32: README "Mixed precision").
 //
 // bench_accuracy [SCENE.json...] [--samples N] [--repetitions R] [--csv FILE] [--markdown FILE]
 //                [--device NAME] [--passes P]
@@ -57,13 +58,15 @@ namespace phongc::bench {
 namespace {
 
 // 1M samples: on lavapipe (2 cores) the slowest probe here takes about 50 ms
-// a dispatch, so the default run of 45 rows stays well under a minute.
+// a dispatch, so the default run of 48 rows stays well under a minute.
 constexpr std::size_t kDefaultSamples = std::size_t{1} << 20;
 constexpr int kWarmup = 2;
 
 struct Variant {
   const char* name;
   AnalysisOptions options;  // Precision filled in per tier.
+  std::optional<Precision> only = std::nullopt;  // A variant of one tier's: the rest would repeat auto.
+  bool applies_to(Precision tier) const { return !only || *only == tier; }
 };
 
 const std::vector<Variant>& variants() {
@@ -74,6 +77,7 @@ const std::vector<Variant>& variants() {
       {"stable", {.power = Power::Stable}},
       {"plain-normalize", {.normalize = NormalizeForm::Plain}},
       {"compensated", {.sum = SumForm::Compensated}},
+      {"all-half", {.mixed = AnalysisOptions::Mixed::None}, Precision::Fp16},
   };
   return all;
 }
@@ -303,7 +307,9 @@ int run(const Options& options) {
   // Every row verified first; then the passes, each timing every row.
   std::vector<Row> rows;
   std::size_t spread_samples = 0;
-  const std::size_t row_count = scenes.size() * kTiers.size() * variants().size();
+  std::size_t row_count = 0;
+  for (Precision tier : kTiers)
+    for (const Variant& v : variants()) row_count += scenes.size() * (v.applies_to(tier) ? 1 : 0);
   Progress progress(row_count * static_cast<std::size_t>(options.passes + 1));
   std::size_t done = 0;
   for (const Scene& scene : scenes) {
@@ -311,6 +317,7 @@ int run(const Options& options) {
     spread_samples = std::max(spread_samples, spread.size());
     for (Precision tier : kTiers) {
       for (const Variant& v : variants()) {
+        if (!v.applies_to(tier)) continue;
         const std::string what = fmt::format("verify {} {} {}", scene.name, name(tier), v.name);
         progress.show(done, what);
         rows.push_back(prepare(scene, tier, v, spread, **runner));

@@ -22,10 +22,10 @@ import statistics
 import sys
 
 TIERS = ["fp16", "fp32", "fp64"]
-VARIANTS = ["auto", "pow", "stable", "plain-normalize", "compensated"]
+VARIANTS = ["auto", "pow", "stable", "plain-normalize", "compensated", "all-half"]
 # Okabe & Ito's colour-blind-safe palette, one colour a tier.
 TIER_COLOURS = {"fp16": "#0072B2", "fp32": "#D55E00", "fp64": "#009E73"}
-VARIANT_MARKERS = {"auto": "o", "pow": "s", "stable": "^", "plain-normalize": "D", "compensated": "v"}
+VARIANT_MARKERS = {"auto": "o", "pow": "s", "stable": "^", "plain-normalize": "D", "compensated": "v", "all-half": "P"}
 WIDTH_IN, HEIGHT_IN, DPI = 11, 7, 100
 
 

@@ -47,11 +47,13 @@ class Analysis {
     plan_.shininess = scene_.material.shininess;
     decide("precision", std::string(name(plan_.precision)),
            plan_.precision == Precision::Fp16
-               ? "directions, dot products and the specular power in float16; positions, constants and sums in fp32"
+               ? "directions and dot products in float16 (the specular factor too with --mixed none); positions, "
+                 "constants and sums in fp32"
            : plan_.precision == Precision::Fp64 ? "every operation and constant in double"
                                                 : "every operation and constant in fp32");
     choose_color();
     choose_specular_power();
+    choose_mixed_precision();
     fold_ambient();
     if (directional_at_run_time_) {
       plan_.runtime_directional = runtime_lights("directional lights", scene_.directional_lights.size());
@@ -165,6 +167,21 @@ class Analysis {
       decide("specular power", "pow", fmt::format("shininess {:.9g} is not an integer up to {:.9g}", alpha,
                                                   kLargestChain));
     }
+  }
+
+  // fp16's largest loss is the specular factor's: R.V near 1, raised to
+  // alpha. Its operations in binary32 (from the half vectors, which keep
+  // their own roundings) bound it 1.5-1.7x tighter at shininess 128-1000;
+  // a run-time shininess stays in half, as the tier holds it.
+  void choose_mixed_precision() {
+    const SpecularPower p = plan_.specular_power;
+    if (plan_.precision != Precision::Fp16 || options_.mixed == AnalysisOptions::Mixed::None) return;
+    if (p == SpecularPower::One || p == SpecularPower::Linear || p == SpecularPower::Uniform) return;
+    plan_.specular_in_binary32 = true;
+    decide("specular factor", "in fp32",
+           fmt::format("fp16 with shininess {:.9g}: R, R.V and the power in fp32 from the half vectors, where "
+                       "R.V's cancellation near the highlight costs half precision most",
+                       plan_.shininess));
   }
 
   void fold_ambient() {

@@ -132,7 +132,7 @@ namespace {
 bool auto_chooses(const Scene& scene, const CompileOptions& options) {
   const CompileOptions defaults;
   return scene.accuracy_goal && options.precision == defaults.precision && options.power == defaults.power &&
-         options.normalize == defaults.normalize && options.sum == defaults.sum;
+         options.normalize == defaults.normalize && options.sum == defaults.sum && options.mixed == defaults.mixed;
 }
 
 Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
@@ -151,6 +151,8 @@ Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
   analysis.normalize =
       options.normalize == CompileOptions::Normalize::Plain ? NormalizeForm::Plain : NormalizeForm::Scaled;
   analysis.sum = options.sum == CompileOptions::Sum::Compensated ? SumForm::Compensated : SumForm::Plain;
+  analysis.mixed =
+      options.mixed == CompileOptions::Mixed::None ? AnalysisOptions::Mixed::None : AnalysisOptions::Mixed::Automatic;
   return analyse(scene, analysis);
 }
 

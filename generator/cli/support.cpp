@@ -99,7 +99,8 @@ void BuildFlags::add_to(CLI::App& command) {
       ->transform(CLI::Transformer({{"", "performance"}, {"s", "size"}, {"0", "none"}}, CLI::ignore_case))
       ->check(CLI::IsMember({"performance", "size", "none"}));
   command.add_option("--precision", precision,
-                     "Arithmetic: fp32, fp16 (directions, dots and the specular power in half; sums in fp32) or "
+                     "Arithmetic: fp32, fp16 (directions and dots in half, the specular factor in fp32 unless --mixed none; "
+                     "sums in fp32) or "
                      "fp64; default: the scene's \"precision\", else fp32")
       ->check(CLI::IsMember({"fp16", "fp32", "fp64"}));
   command.add_option("--power", power,
@@ -112,6 +113,11 @@ void BuildFlags::add_to(CLI::App& command) {
       ->capture_default_str();
   command.add_option("--sum", sum, "Summation over lights: plain or compensated (Kahan, precise)")
       ->check(CLI::IsMember({"plain", "compensated"}))
+      ->capture_default_str();
+  command.add_option("--mixed", mixed,
+                     "fp16's specular factor (R, R.V, the power): automatic (in fp32 where its power cancels near "
+                     "the highlight) or none (in half throughout)")
+      ->check(CLI::IsMember({"automatic", "none"}))
       ->capture_default_str();
   command.add_flag("--uber", uber,
                    "The general uber-shader instead of the scene's own: every value from the block, loops and "
@@ -148,6 +154,7 @@ CompileOptions BuildFlags::compile_options() const {
                                 : O::Power::Automatic;
   o.normalize = normalize == "plain" ? O::Normalize::Plain : O::Normalize::Scaled;
   o.sum = sum == "compensated" ? O::Sum::Compensated : O::Sum::Plain;
+  o.mixed = mixed == "none" ? O::Mixed::None : O::Mixed::Automatic;
   o.uber = uber;
   o.warnings_as_errors = warnings_as_errors;
   o.uber_directional = uber_limits.directional;

@@ -28,9 +28,6 @@ class Emitter {
       : plan_(plan),
         stage_(stage),
         variant_(variant),
-        geometry_(plan.precision == Precision::Fp16   ? LiteralType::Half
-                  : plan.precision == Precision::Fp64 ? LiteralType::Double
-                                                      : LiteralType::Float),
         sums_(plan.precision == Precision::Fp64 ? LiteralType::Double : LiteralType::Float),
         program_(graph::lower(plan)) {}
 
@@ -42,21 +39,22 @@ class Emitter {
     // The library functions the graph's operations call.
     using graph::Op;
     using graph::Width;
-    const bool fp64 = plan_.precision == Precision::Fp64;
     root.set("fp64_pow", program_.uses(Op::Pow, Width::Binary64) || program_.uses(Op::Exp, Width::Binary64));
     root.set("stable_power", program_.uses(Op::Log1p));
-    // fp64's own log is accurate near 1, so only fp16 and fp32 take the series.
-    root.set("log1p_series", !fp64);
-    root.set("sixteenth", glsl_literal(0.0625, geometry_));
+    // phongc_log1p in the width its calls compute in: fp64's own log is
+    // accurate near 1, so only fp16 and fp32 take the series.
+    const LiteralType log1p = literal_type(program_.width_of(Op::Log1p).value_or(graph::Width::Binary32));
+    root.set("log1p_series", log1p != LiteralType::Double);
+    root.set("sixteenth", glsl_literal(0.0625, log1p));
     for (int k = 2; k <= 8; ++k)
-      root.set(fmt::format("c{}", k), glsl_literal((k % 2 == 0 ? -1.0 : 1.0) / k, geometry_));
-    root.set("log", fp64 ? "phongc_log64" : "log");
-    root.set("r1", glsl_literal(1, geometry_));
-    root.set("r0", glsl_literal(0, geometry_));
+      root.set(fmt::format("c{}", k), glsl_literal((k % 2 == 0 ? -1.0 : 1.0) / k, log1p));
+    root.set("log", log1p == LiteralType::Double ? "phongc_log64" : "log");
+    root.set("r1", glsl_literal(1, log1p));
+    root.set("r0", glsl_literal(0, log1p));
     root.set("compensated", program_.compensated());
     // Types: geometry (directions, dot products, the specular power) and
     // sums (I and the constants).
-    root.set("real", std::string(scalar_type(geometry_)));
+    root.set("real", std::string(scalar_type(log1p)));
     root.set("type", std::string(plan_.scalar ? scalar_type(sums_) : vector_type(sums_)));
     root.set("out4", sums_ == LiteralType::Double ? "dvec4" : "vec4");
     root.set("block", block());
@@ -177,7 +175,6 @@ class Emitter {
   const Plan& plan_;
   const ShaderStage stage_;
   const FragmentVariant variant_;
-  const LiteralType geometry_;  // Directions, dot products, the specular power.
   const LiteralType sums_;      // I and the constants it sums: fp32 even for fp16.
   const graph::Program program_;  // What the lighting computes: the functions printed from it.
 };

@@ -15,10 +15,6 @@ using graph::Shape;
 using graph::Statement;
 using graph::Width;
 
-LiteralType literal_type(Width w) {
-  return w == Width::Binary16 ? LiteralType::Half : w == Width::Binary64 ? LiteralType::Double : LiteralType::Float;
-}
-
 std::string type_name(Width w, Shape shape) {
   return std::string(shape == Shape::Vec3 ? vector_type(literal_type(w)) : scalar_type(literal_type(w)));
 }
@@ -227,6 +223,10 @@ std::string print_function(const graph::Program& program, const graph::Function&
 }
 
 }  // namespace
+
+LiteralType literal_type(Width w) {
+  return w == Width::Binary16 ? LiteralType::Half : w == Width::Binary64 ? LiteralType::Double : LiteralType::Float;
+}
 
 std::string print_functions(const graph::Program& program, std::size_t first, std::size_t last) {
   std::string out;

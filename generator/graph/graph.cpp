@@ -69,6 +69,23 @@ class Counter {
 
 }  // namespace
 
+std::optional<Width> Program::width_of(Op op) const {
+  std::function<std::optional<Width>(ExprId)> in = [&](ExprId id) -> std::optional<Width> {
+    const Expr& e = at(id);
+    if (e.op == op) return e.width;
+    for (ExprId a : e.args)
+      if (auto w = in(a)) return w;
+    return std::nullopt;
+  };
+  std::optional<Width> found;
+  for (const Function& f : functions)
+    each_statement(f.body, [&](const Statement& s) {
+      for (ExprId r : roots(s))
+        if (!found) found = in(r);
+    });
+  return found;
+}
+
 bool Program::uses(Op op, std::optional<Width> width) const {
   std::function<bool(ExprId)> in = [&](ExprId id) {
     const Expr& e = at(id);

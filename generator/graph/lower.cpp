@@ -139,6 +139,7 @@ class Lowering {
         b_(program_),
         geometry_(geometry_width(plan.precision)),
         position_(plan.precision == Precision::Fp64 ? Width::Binary64 : Width::Binary32),
+        power_(plan.specular_in_binary32 ? Width::Binary32 : geometry_),
         sums_(position_),
         sum_shape_(plan.scalar ? Shape::Scalar : Shape::Vec3) {}
 
@@ -235,6 +236,8 @@ class Lowering {
     return f;
   }
 
+  // The exponent as the tier holds it: a literal in the geometry's width
+  // (fp16's half even where the power is computed in binary32).
   ExprId shininess(bool baked) {
     SceneValueRef ref;
     ref.quantity = Quantity::Shininess;
@@ -246,13 +249,21 @@ class Lowering {
   Function specular_function() {
     const Parameter S{"S", geometry_, Shape::Vec3}, N{"N", geometry_, Shape::Vec3},
         SN{"SN", geometry_, Shape::Scalar}, V{"V", geometry_, Shape::Vec3};
-    Function f = signature("phongc_specular", geometry_, Shape::Scalar, {S, N, SN, V});
-    f.comment = "max(R.V, 0)^shininess, R being S mirrored about N.";
-    const ExprId s = b_.parameter(S), n = b_.parameter(N), sn = b_.parameter(SN), v = b_.parameter(V);
-    const ExprId R = b_.sub(b_.mul(b_.mul(b_.literal(2, geometry_), sn), n), s);
+    Function f = signature("phongc_specular", power_, Shape::Scalar, {S, N, SN, V});
+    f.comment = plan_.specular_in_binary32
+                    ? "max(R.V, 0)^shininess, R being S mirrored about N: in float from the half\n"
+                      "vectors, where R.V's cancellation near the highlight costs half most."
+                    : "max(R.V, 0)^shininess, R being S mirrored about N.";
+    // Each half vector widened once, exactly, where the factor is computed in binary32.
+    auto in_power_width = [&](const Parameter& p) {
+      const ExprId value = b_.parameter(p);
+      return power_ == geometry_ ? value : b_.convert(value, power_, p.shape);
+    };
+    const ExprId s = in_power_width(S), n = in_power_width(N), sn = in_power_width(SN), v = in_power_width(V);
+    const ExprId R = b_.sub(b_.mul(b_.mul(b_.literal(2, power_), sn), n), s);
     f.body.push_back(let("R", R));
     const ExprId r = b_.variable("R", R);
-    Statement x_is = let("x", b_.max(b_.dot(r, v), b_.literal(0, geometry_)));
+    Statement x_is = let("x", b_.max(b_.dot(r, v), b_.literal(0, power_)));
     // R and V are unit vectors within their normalisation's rounding (16 u
     // each at most): x <= (1 + 16 u)^2 whatever the dot's errors say.
     const double u = format_of(geometry_).u;
@@ -265,7 +276,7 @@ class Lowering {
 
   // The specular power's statements, after `x = max(dot(R, V), 0)`.
   void power(std::vector<Statement>& body, ExprId x, ExprId R, ExprId V) {
-    const ExprId zero = b_.literal(0, geometry_), one = b_.literal(1, geometry_);
+    const ExprId zero = b_.literal(0, power_), one = b_.literal(1, power_);
     switch (plan_.specular_power) {
       case SpecularPower::One: return;
       case SpecularPower::Linear: body.push_back(give_back(x)); return;
@@ -286,7 +297,7 @@ class Lowering {
         const ExprId D = b_.sub(R, V);
         body.push_back(let("D", D));
         const ExprId d = b_.variable("D", D);
-        const ExprId h = b_.mul(b_.literal(0.5, geometry_), b_.dot(d, d));
+        const ExprId h = b_.mul(b_.literal(0.5, power_), b_.dot(d, d));
         body.push_back(let("h", h));
         const ExprId hv = b_.variable("h", h);
         body.push_back(return_if(
@@ -305,8 +316,8 @@ class Lowering {
   // slower). E is chain_cutoff_exponent (analyse/plan.h).
   void chain(std::vector<Statement>& body, ExprId x, unsigned long n) {
     const double e = chain_cutoff_exponent(plan_.precision);
-    const ExprId cutoff = b_.literal(std::exp2(-e / static_cast<double>(n)), geometry_);
-    body.push_back(return_if(b_.compare(Op::Less, x, cutoff), b_.literal(0, geometry_), true));
+    const ExprId cutoff = b_.literal(std::exp2(-e / static_cast<double>(n)), power_);
+    body.push_back(return_if(b_.compare(Op::Less, x, cutoff), b_.literal(0, power_), true));
     std::vector<ExprId> factors;
     ExprId power = x;
     for (unsigned long bit = 1; bit <= n; bit <<= 1) {
@@ -589,6 +600,7 @@ class Lowering {
   Builder b_;
   const Width geometry_;   // Directions, dot products, the specular power.
   const Width position_;   // Positions and distances.
+  const Width power_;      // The specular factor: the geometry's, or binary32 in mixed fp16.
   const Width sums_;       // I and the constants it sums: fp32 even for fp16.
   const Shape sum_shape_;  // One float when every term is grey.
   int normalize_ = -1, direction_ = -1, length_ = -1, specular_ = -1;

@@ -119,5 +119,24 @@ TEST(Analyse, TheStablePowerStartsWhereTheCancellationIsLargeInEveryTier) {
   EXPECT_EQ(form(0x1p-7, Precision::Fp16), SpecularPower::Pow);  // alpha u = 2^-18.
 }
 
+// fp16 computes its specular factor in fp32 wherever it has a power (mixed
+// precision by operation), unless asked not to; no other tier does.
+TEST(Analyse, Fp16ComputesItsSpecularFactorInFp32) {
+  auto mixed = [](double alpha, Precision precision, AnalysisOptions::Mixed mixed) {
+    Scene s = test::one_directional_light();
+    s.material.shininess = alpha;
+    auto plan = analyse(s, {.precision = precision, .mixed = mixed});
+    EXPECT_TRUE(plan.ok()) << format(plan.errors());
+    return plan->specular_in_binary32;
+  };
+  using M = AnalysisOptions::Mixed;
+  EXPECT_TRUE(mixed(32, Precision::Fp16, M::Automatic));
+  EXPECT_TRUE(mixed(1e4, Precision::Fp16, M::Automatic));
+  EXPECT_FALSE(mixed(0, Precision::Fp16, M::Automatic));
+  EXPECT_FALSE(mixed(1e4, Precision::Fp16, M::None));
+  EXPECT_FALSE(mixed(1e4, Precision::Fp32, M::Automatic));
+  EXPECT_FALSE(mixed(1e4, Precision::Fp64, M::Automatic));
+}
+
 }  // namespace
 }  // namespace phongc

@@ -32,14 +32,33 @@ std::size_t operations_of(const graph::Program& p, const std::string& light, con
 }
 
 TEST(Graph, AnFp16PlanComputesItsGeometryInHalfAndPositionsAndSumsInFloat) {
-  const graph::Program p = lowered(with_point_light(), {.precision = Precision::Fp16});
+  const graph::Program p =
+      lowered(with_point_light(), {.precision = Precision::Fp16, .mixed = AnalysisOptions::Mixed::None});
   // R = 2 SN N - S: directions and their dot products in binary16.
   EXPECT_EQ(p.at(test::let_value(p, "phongc_specular", "R")).width, Width::Binary16);
+  EXPECT_EQ(p.at(test::let_value(p, "phongc_illumination", "SN")).width, Width::Binary16);
   // d = light - position: positions in binary32 (README "Precision tiers").
   EXPECT_EQ(p.at(test::let_value(p, "phongc_illumination", "d")).width, Width::Binary32);
   // I and its terms in binary32.
   EXPECT_EQ(test::function_named(p, "phongc_illumination").width, Width::Binary32);
   EXPECT_EQ(test::function_named(p, "phongc_normalize").width, Width::Binary16);
+}
+
+// Mixed fp16: the half vectors come in, the specular factor is computed in
+// float from them, and the exponent stays the half the tier holds.
+TEST(Graph, MixedFp16ComputesTheSpecularFactorInFloatFromTheHalfVectors) {
+  Scene s = test::one_directional_light();
+  s.material.shininess = 1e4;
+  const graph::Program p = lowered(s, {.precision = Precision::Fp16});
+  const auto& f = test::function_named(p, "phongc_specular");
+  EXPECT_EQ(f.width, Width::Binary32);
+  for (const auto& parameter : f.parameters) EXPECT_EQ(parameter.width, Width::Binary16) << parameter.name;
+  EXPECT_EQ(p.at(test::let_value(p, "phongc_specular", "R")).width, Width::Binary32);
+  EXPECT_EQ(p.at(test::let_value(p, "phongc_specular", "h")).width, Width::Binary32);
+  EXPECT_EQ(p.width_of(Op::Log1p), Width::Binary32);
+  const graph::Program half = lowered(s, {.precision = Precision::Fp16, .mixed = AnalysisOptions::Mixed::None});
+  EXPECT_EQ(half.width_of(Op::Log1p), Width::Binary16);
+  EXPECT_EQ(half.at(test::let_value(half, "phongc_specular", "R")).width, Width::Binary16);
 }
 
 TEST(Graph, Fp64ComputesEverythingInDouble) {

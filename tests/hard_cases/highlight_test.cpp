@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "compare/spread.h"
 #include "pipeline/pipeline.h"
 #include "support/runner.h"
 
@@ -76,6 +77,31 @@ TEST(Highlight, TheAnalysisPicksTheStableFormOnlyWhereTheHazardIsReached) {
   ASSERT_TRUE(small.ok() && large.ok());
   EXPECT_EQ(small->specular_power, SpecularPower::Pow);
   EXPECT_EQ(large->specular_power, SpecularPower::Stable);
+}
+
+// Mixed fp16 (the specular factor in fp32 from the half vectors) on lavapipe,
+// at the highlight and over the spread: every sample inside its bound, and
+// the bound tighter than fp16 throughout. Measured at the highlight: 4.9e-4
+// (alpha 128) to 1.3e-4 (1e4) relative; the bound 0.04 to 0.59.
+TEST(Highlight, MixedFp16StaysInsideItsBound) {
+  for (double alpha : {128.0, 1e3, 1e4}) {
+    const Scene scene = highlight(alpha);
+    std::vector<Sample> samples = kOrigin;
+    for (const auto& s : sample_spread(scene)) samples.push_back(s);
+    auto at_highlight = [&](AnalysisOptions::Mixed mixed, bool* passed) {
+      auto plan = analyse(scene, {.precision = Precision::Fp16, .mixed = mixed});
+      EXPECT_TRUE(plan.ok());
+      auto v = verify(scene, *plan, samples, test::runner(), BuildOptions{});
+      EXPECT_TRUE(v.ok()) << format(v.errors());
+      if (passed) *passed = v->passed();
+      EXPECT_EQ(v->outside_bound, 0u) << alpha;
+      return v->bounds[0][0];
+    };
+    bool passed = false;
+    const double mixed = at_highlight(AnalysisOptions::Mixed::Automatic, &passed);
+    EXPECT_TRUE(passed) << alpha;
+    EXPECT_LT(mixed, at_highlight(AnalysisOptions::Mixed::None, nullptr)) << alpha;
+  }
 }
 
 TEST(Highlight, TheNaiveBaselineFailsWhereTheStableFormHolds) {

@@ -190,28 +190,31 @@ TEST_F(CliBuild, AMeaninglessBoundWarnsAndWerrorRefuses) {
   const fs::path sharp = write("sharp.json", R"({"camera": [0, 0, 5], "material": {"specular": 1, "shininess": 10000},
       "directional_lights": [{"direction": [0, 0, -1], "specular": [1, 1, 1]}]})");
   const fs::path spv = dir_ / "sharp.spv";
-  auto warned = phongc("build " + sharp.string() + " --precision fp16 -o " + spv.string());
+  // fp16 in half throughout: its bound at shininess 1e4 is 1.74 relative
+  // (the default, the specular factor in fp32, bounds it by 0.96).
+  const std::string half = "--precision fp16 --mixed none";
+  auto warned = phongc("build " + sharp.string() + " " + half + " -o " + spv.string());
   EXPECT_EQ(warned.status, 0) << warned.err;
   EXPECT_NE(warned.err.find("sharp.json:1:1: warning P1401: /precision: the fp16 shader's error bound"), std::string::npos)
       << warned.err;
   EXPECT_TRUE(fs::exists(spv));
   fs::remove(spv);
   for (const std::string werror : {"-Werror", "--Werror"}) {
-    auto refused = phongc("build " + sharp.string() + " --precision fp16 " + werror + " -o " + spv.string());
+    auto refused = phongc("build " + sharp.string() + " " + half + " " + werror + " -o " + spv.string());
     EXPECT_EQ(refused.status, 2) << werror;
     EXPECT_NE(refused.err.find("error P1401: "), std::string::npos) << refused.err;
     EXPECT_FALSE(fs::exists(spv));
   }
   // Said once a scene, not once a stage; the vertex shader computes no lighting and is not judged.
-  auto many = phongc("build " + sharp.string() + " --precision fp16 --stage frag --stage vert --stage comp --out-dir " +
+  auto many = phongc("build " + sharp.string() + " " + half + " --stage frag --stage vert --stage comp --out-dir " +
                      (dir_ / "many").string());
   EXPECT_EQ(many.status, 0) << many.err;
   const auto first = many.err.find("warning P1401");
   EXPECT_NE(first, std::string::npos) << many.err;
   EXPECT_EQ(many.err.find("warning P1401", first + 1), std::string::npos) << many.err;
-  auto run = phongc("run " + sharp.string() + " --precision fp16 -Werror");
+  auto run = phongc("run " + sharp.string() + " " + half + " -Werror");
   EXPECT_EQ(run.status, 2) << run.err;
-  auto check = phongc("check " + sharp.string() + " --precision fp16");
+  auto check = phongc("check " + sharp.string() + " " + half);
   EXPECT_NE(check.err.find("warning P1401"), std::string::npos) << check.err;
   auto fp32 = phongc("build " + sharp.string() + " -Werror -o " + spv.string());
   EXPECT_EQ(fp32.status, 0) << fp32.err;

@@ -192,6 +192,28 @@ TEST_F(Cli, PrecisionTiersFromTheCommandLine) {
   EXPECT_EQ(phongc("build " + example("studio") + " -o x.spv --precision fp8").status, 2);
 }
 
+// fp16's specular factor in fp32 by default, in half with --mixed none: the
+// decision, the GLSL and the bound follow.
+TEST_F(Cli, MixedNoneKeepsFp16sSpecularFactorInHalf) {
+  auto mixed = phongc("explain --precision fp16 " + example("studio"));
+  auto half = phongc("explain --precision fp16 --mixed none " + example("studio"));
+  ASSERT_EQ(mixed.status, 0) << mixed.err;
+  ASSERT_EQ(half.status, 0) << half.err;
+  EXPECT_NE(mixed.out.find("specular factor in fp32"), std::string::npos) << mixed.out;
+  EXPECT_EQ(half.out.find("specular factor in fp32"), std::string::npos) << half.out;
+  auto build = [&](const std::string& flags, const std::string& name) {
+    const fs::path glsl = dir_ / (name + ".comp");
+    EXPECT_EQ(phongc("build " + example("studio") + " --precision fp16 --stage comp " + flags + " -o " +
+                     (dir_ / (name + ".spv")).string() + " --glsl " + glsl.string())
+                  .status,
+              0);
+    return read_file(glsl);
+  };
+  EXPECT_NE(build("", "mixed").find("float phongc_specular(f16vec3 S"), std::string::npos);
+  EXPECT_NE(build("--mixed none", "half").find("float16_t phongc_specular(f16vec3 S"), std::string::npos);
+  EXPECT_EQ(phongc("build " + example("studio") + " --mixed sometimes -o " + (dir_ / "x.spv").string()).status, 2);
+}
+
 TEST_F(Cli, ExplainListsDecisions) {
   auto o = phongc("explain " + example("sun_diffuse"));
   ASSERT_EQ(o.status, 0) << o.err;

@@ -138,6 +138,11 @@ struct Plan {
   // its baked positions of moderate size), so the plain form is exact to its
   // rounding there and no scaling is needed; the zero rule stays.
   bool plain_lengths_in_range = false;
+  // fp16 only: the specular factor (R, x = R.V, h and the power) computed
+  // in binary32 from the binary16 vectors: mixed precision by operation, for
+  // the cancellation near the highlight that half precision loses most to
+  // (README "Mixed precision"). The exponent stays the half the tier holds.
+  bool specular_in_binary32 = false;
   std::vector<BakedDirectional> directional;
   std::vector<BakedPoint> point;
   std::optional<RuntimeLights> runtime_directional;
@@ -168,6 +173,9 @@ struct AnalysisOptions {
   enum class PowerForm { Automatic, Builtin, Chain, Stable } power = PowerForm::Automatic;
   NormalizeForm normalize = NormalizeForm::Scaled;
   SumForm sum = SumForm::Plain;
+  // fp16's specular factor: in binary32 where its power cancels near the
+  // highlight (every power but 1 and a run-time one; Plan::specular_in_binary32), or in half throughout.
+  enum class Mixed { Automatic, None } mixed = Mixed::Automatic;
   // Run-time light lists: unrolled up to kLargestUnrolledList lights, a loop beyond.
   enum class ListForm { Automatic, Unrolled, Loop } list_form = ListForm::Automatic;
 };

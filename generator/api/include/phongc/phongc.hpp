@@ -59,14 +59,19 @@ struct CompileOptions {
   enum class Precision { Scene, Fp16, Fp32, Fp64 };
   Precision precision = Precision::Scene;
 
-  // The variants (--power, --normalize, --sum). Any but the defaults also
-  // overrides a scene's "precision": "auto" choice, as --precision does.
+  // The variants (--power, --normalize, --sum, --mixed). Any but the
+  // defaults also overrides a scene's "precision": "auto" choice, as
+  // --precision does.
   enum class Power { Automatic, Builtin, Chain, Stable };
   Power power = Power::Automatic;
   enum class Normalize { Scaled, Plain };
   Normalize normalize = Normalize::Scaled;
   enum class Sum { Plain, Compensated };
   Sum sum = Sum::Plain;
+  // fp16's specular factor (R, R.V, the power): in fp32 where its power
+  // cancels near the highlight (Automatic), or in half throughout (None).
+  enum class Mixed { Automatic, None };
+  Mixed mixed = Mixed::Automatic;
 
   // --uber, --uber-directional N, --uber-point N: the general uber-shader.
   bool uber = false;

@@ -69,6 +69,7 @@ struct BuildFlags {
   std::string precision;  // Empty: the scene's "precision", else fp32.
   std::string power = "automatic";
   std::string normalize = "scaled";
+  std::string mixed = "automatic";
   std::string sum = "plain";
   void add_to(CLI::App& command);
   // Validated by the CLI11 checks in add_to.

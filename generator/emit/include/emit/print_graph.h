@@ -3,9 +3,13 @@
 // written in generated/, every expression printed from its operations.
 #include <string>
 
+#include "emit/glsl_literal.h"
 #include "graph/graph.h"
 
 namespace phongc {
+
+// The GLSL type a literal of `width` is written for.
+LiteralType literal_type(graph::Width width);
 
 // The functions functions[first, last) of `program`, each after its comment,
 // separated by blank lines.

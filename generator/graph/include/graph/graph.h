@@ -192,6 +192,9 @@ struct Program {
   // the library functions the shader needs follow from it.
   bool uses(Op op, std::optional<Width> width = std::nullopt) const;
   bool compensated() const;  // Some statement is Kahan's sum.
+  // The width of the first reachable use of `op` (the library function the
+  // shader needs is written in it); nullopt where none is used.
+  std::optional<Width> width_of(Op op) const;
 };
 
 // Operations per owner, in first-appearance order: a call counts its
