@@ -93,7 +93,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 0
     {
         vec3 d = values.point[0].position.xyz - position;
-        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
@@ -106,7 +105,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 1
     {
         vec3 d = values.point[1].position.xyz - position;
-        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
@@ -119,7 +117,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 2
     {
         vec3 d = values.point[2].position.xyz - position;
-        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
@@ -132,7 +129,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 3
     {
         vec3 d = values.point[3].position.xyz - position;
-        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
@@ -145,7 +141,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 4
     {
         vec3 d = values.point[4].position.xyz - position;
-        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);
@@ -158,7 +153,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point light 5
     {
         vec3 d = values.point[5].position.xyz - position;
-        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);

@@ -90,7 +90,6 @@ vec3 phongc_illumination(vec3 position, vec3 normal) {
     // point lights, values from the block
     for (uint i = 0u; i < values.point_count; ++i) {
         vec3 d = values.point[i].position.xyz - position;
-        float r2 = dot(d, d);
         vec3 S = phongc_normalize(d);
         float SN = dot(S, N);
         vec3 lit = vec3(0.0);

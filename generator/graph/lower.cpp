@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace phongc::graph {
 namespace {
@@ -128,6 +130,29 @@ Statement comment(std::string text) {
   return s;
 }
 
+// Whether `name` is read (or summed into) by an expression of body[from, end)
+// or of a statement nested in it, before it is named again at that level.
+bool reads(const Program& p, const std::vector<Statement>& body, std::size_t from, const std::string& name) {
+  std::function<bool(ExprId)> in = [&](ExprId id) {
+    const Expr& e = p.at(id);
+    if ((e.op == Op::Variable || e.op == Op::Parameter) && e.name == name) return true;
+    return std::any_of(e.args.begin(), e.args.end(), in);
+  };
+  for (std::size_t k = from; k < body.size(); ++k) {
+    const Statement& s = body[k];
+    if (s.kind == Statement::Kind::Let && s.name == name) return false;
+    // Kahan's sum into `sum` updates its compensation `sum` + "c" too.
+    if (s.kind == Statement::Kind::Accumulate && (s.name == name || (s.compensated && s.name + "c" == name)))
+      return true;
+    const bool has_value = s.kind == Statement::Kind::Let || s.kind == Statement::Kind::Accumulate ||
+                           s.kind == Statement::Kind::Return || s.kind == Statement::Kind::ReturnIf;
+    if (has_value && in(s.value)) return true;
+    if (s.kind == Statement::Kind::ReturnIf && in(s.condition)) return true;
+    if (reads(p, s.body, 0, name)) return true;
+  }
+  return false;
+}
+
 Width geometry_width(Precision p) {
   return p == Precision::Fp16 ? Width::Binary16 : p == Precision::Fp64 ? Width::Binary64 : Width::Binary32;
 }
@@ -150,10 +175,24 @@ class Lowering {
     if (plan_.specular_power != SpecularPower::One) specular_ = add_function(specular_function());
     program_.illumination = add_function(illumination_function());
     program_.lighting = add_function(lighting_function());
+    for (Function& f : program_.functions) drop_unread_lets(f.body);
     return std::move(program_);
   }
 
  private:
+  // A value nothing reads is not computed: a point light's r^2 where the
+  // attenuation divides by r twice and S is normalised from d itself.
+  void drop_unread_lets(std::vector<Statement>& body) const {
+    for (std::size_t k = 0; k < body.size();) {
+      if (body[k].kind == Statement::Kind::Let && !reads(program_, body, k + 1, body[k].name)) {
+        body.erase(body.begin() + static_cast<std::ptrdiff_t>(k));
+        continue;
+      }
+      drop_unread_lets(body[k].body);
+      ++k;
+    }
+  }
+
   int add_function(Function f) {
     program_.functions.push_back(std::move(f));
     return static_cast<int>(program_.functions.size() - 1);

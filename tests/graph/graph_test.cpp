@@ -96,6 +96,24 @@ TEST(Graph, ThePointLightComputesItsSquaredDistanceOnce) {
   EXPECT_EQ(p.at(S.args[1]).name, "r2");
 }
 
+// What nothing reads is not computed: dividing by r twice (the stable
+// attenuation) with S normalised from d itself leaves r^2 unread.
+TEST(Graph, AValueNothingReadsIsNotComputed) {
+  Scene scene = with_point_light();
+  scene.directional_lights.clear();
+  auto plan = analyse(scene);
+  ASSERT_TRUE(plan.ok());
+  const auto& illumination = [](const graph::Program& p) { return test::function_named(p, "phongc_illumination").body; };
+  EXPECT_NE(test::find_statement(illumination(graph::lower(*plan)), "r2"), nullptr);
+  plan->stable_attenuation = true;
+  const graph::Program stable = graph::lower(*plan);
+  EXPECT_EQ(test::find_statement(illumination(stable), "r2"), nullptr);
+  EXPECT_NE(test::find_statement(illumination(stable), "r"), nullptr);
+  // Kahan's compensation is read by the sums that update it.
+  plan->sum = SumForm::Compensated;
+  EXPECT_NE(test::find_statement(illumination(graph::lower(*plan)), "Ic"), nullptr);
+}
+
 TEST(Graph, TheLibraryFunctionsFollowFromTheOperations) {
   const Scene s = test::one_directional_light();
   using Power = AnalysisOptions::PowerForm;
