@@ -42,8 +42,8 @@ Interval anything(Real v) { return {v, -kInfinity, kInfinity}; }
 // per-operation u of the shader's format dwarfs them.
 constexpr Real kWalkRounding = 0x1p-50L;
 double radius(const Interval& x) {
-  const Real r = std::max(x.hi - x.v, x.v - x.lo);
-  return std::isnan(r) ? kInfinity : static_cast<double>(r);
+  if (std::isnan(x.lo) || std::isnan(x.hi) || std::isnan(x.v)) return kInfinity;
+  return static_cast<double>(std::max(x.hi - x.v, x.v - x.lo));
 }
 // The bound of an output: its radius and the walk's own roundings.
 double bound_of(const Interval& x) { return radius(x) + static_cast<double>(kWalkRounding * std::abs(x.v)); }
@@ -61,6 +61,7 @@ struct Value {
   Width width = Width::Binary32;
   std::array<Interval, 3> c{};
   Truth truth;
+  bool compensating = false;  // A Kahan sum has begun into it (its first value counted once).
   const Interval& operator[](int i) const { return c[shape == Shape::Vec3 ? i : 0]; }
 };
 Value value_of(Shape shape, Width width, Interval x = {}) {
@@ -88,7 +89,15 @@ Interval rounded(Interval x, const FloatFormat& f) {
 // A result within `relative` of every value in [lo, hi] (a function's ULP
 // allowance), plus a flush to zero.
 Interval widened(Interval x, double relative_lo, double relative_hi, const FloatFormat& f) {
-  return {x.v, x.lo - relative_lo * std::abs(x.lo) - f.min_normal, x.hi + relative_hi * std::abs(x.hi) + f.min_normal};
+  if (std::isnan(x.lo) || std::isnan(x.hi)) return anything(x.v);
+  Real lo = x.lo - relative_lo * std::abs(x.lo) - f.min_normal, hi = x.hi + relative_hi * std::abs(x.hi) + f.min_normal;
+  if (std::isnan(lo)) lo = -kInfinity;  // inf - inf: an infinite end with no promise.
+  if (std::isnan(hi)) hi = kInfinity;
+  if (x.lo >= 0) lo = std::max(lo, Real(0));
+  if (x.hi <= 0) hi = std::min(hi, Real(0));
+  if (hi > f.max) hi = kInfinity;
+  if (lo < -f.max) lo = -kInfinity;
+  return {x.v, lo, hi};
 }
 Interval hull(const Interval& taken, const Interval& other) {
   return {taken.v, std::min(taken.lo, other.lo), std::max(taken.hi, other.hi)};
@@ -137,27 +146,42 @@ class Precisions {
     const double ulps = (width_ == Width::Binary16 ? 1 : 3) + 2 * std::abs(y / std::log(2.0));
     return 2 * ulps * f_.u;
   }
-  // log(x): 3 ULP outside [0.5, 2], 2^-21 (fp16: 2^-7) absolute inside, for log2; in natural log, times ln 2.
-  double log_absolute(double x) const {
-    const double inside = width_ == Width::Binary16 ? 0x1p-7 : 0x1p-21;
-    if (x >= 0.5 && x <= 2) return inside * std::log(2.0);
+  // log(x) and log2(x) alike: 3 ULP outside [0.5, 2], 2^-21 (fp16: 2^-7)
+  // absolute inside. `log2` says the error is log2's, in natural-log units
+  // (times ln 2): pow's y = a log2 x.
+  double log_absolute(double x, bool log2 = false) const {
+    const double inside = (width_ == Width::Binary16 ? 0x1p-7 : 0x1p-21) * (log2 ? std::log(2.0) : 1.0);
+    if (x >= 0.5 && x <= 2) return inside;
     return 6 * f_.u * std::abs(std::log(x));
   }
   // phongc_log1p(z), absolute: phongc_log64's is relative to its result
   // (m - 1 is exact, the series and its sum round a few times), and so is
   // Goldberg's correction: 8 u. The series below |z| = 1/16: 12 u relative.
-  // Elsewhere Goldberg's log(u) z / (u - 1): the builtin log's error, and
-  // the roundings of u and the quotient.
+  // Elsewhere Goldberg's log(u) z / (u - 1): the builtin log's absolute
+  // error times z / w (within a few u of 1), then the quotient (2.5 ULP),
+  // the product and Goldberg's own few u: 8 u of the result.
   double log1p(double z) const {
     if (width_ == Width::Binary64) return 8 * f_.u * std::abs(std::log1p(z));
     if (std::abs(z) < 0.0625) return 12 * f_.u * std::abs(std::log1p(z));
-    return log_absolute(1 + z) + 4 * f_.u * std::abs(z);
+    return log_absolute(1 + z) * (1 + 4 * f_.u) + 8 * f_.u * std::abs(std::log1p(z));
+  }
+  // The points of [lo, hi] where phongc_log1p's value minus or plus its
+  // allowance is least or greatest: log1p increases far faster than its
+  // allowance changes, except where the branch or log's allowance jumps, so
+  // the ends and both sides of each jump.
+  static std::vector<double> log1p_extremes(double lo, double hi) {
+    std::vector<double> out{lo, hi};
+    for (double b : {-0.5, -0.0625, 0.0625, 1.0})
+      if (lo <= b && b <= hi)
+        for (double z : {std::nextafter(b, -2.0), b, std::nextafter(b, 2.0)})
+          if (lo <= z && z <= hi) out.push_back(z);
+    return out;
   }
   // pow(x, a) = exp2(a log2 x): the function's own error at x, absolute.
   double pow(double x, double a) const {
     if (x == 0) return 0;
     const double r = std::pow(x, a), y = a * std::log(x);
-    const double e_log = width_ == Width::Binary64 ? 8 * f_.u * (1 + std::abs(std::log(x))) : log_absolute(x);
+    const double e_log = width_ == Width::Binary64 ? 8 * f_.u * (1 + std::abs(std::log(x))) : log_absolute(x, true);
     return r * (a * e_log + f_.u * std::abs(y) + exp(y)) + f_.min_normal;
   }
 
@@ -265,11 +289,12 @@ class Walker {
       case Quantity::Shininess: x = {m.shininess, m.shininess, m.shininess}; break;
       case Quantity::Color: x = m.textured() ? Rgb{1, 1, 1} : std::get<Rgb>(m.color); break;
       case Quantity::ToLight: {
-        // The double unit vector, rounded once into the literal.
+        // The literal the analysis normalised in double, as the shader holds
+        // it, beside the exact unit vector of the held direction.
         const Vec3& d = scene_.directional_lights.at(light).direction;
         const Real length = std::hypot(Real(d[0]), Real(d[1]), Real(d[2]));
         Value out = value_of(e.shape, e.width);
-        for (int i = 0; i < 3; ++i) out.c[i] = rounded(exact(-d[i] / length), f);
+        for (int i = 0; i < 3; ++i) out.c[i] = held_literal(-d[i] / length, ref.value[i], e.width);
         return out;
       }
       case Quantity::Folded: {
@@ -304,10 +329,25 @@ class Walker {
     return scaled == std::floor(scaled);
   }
 
-  Value literal(const Expr& e) const {
-    const FloatFormat& f = graph::format_of(e.width);
-    const Interval x = representable(e.number, f) ? exact(e.number) : rounded(exact(e.number), f);
-    return value_of(e.shape, e.width, x);
+  Value literal(const Expr& e) const { return value_of(e.shape, e.width, held_literal(e.number, e.number, e.width)); }
+
+  // A literal as the shader holds it: `printed` (emit's text reads back as
+  // its float or double exactly), which the compiler rounds into the width:
+  // half through the float whose text is printed, so twice. Beside `model`,
+  // the value it stands for.
+  static Interval held_literal(Real model, double printed, Width width) {
+    const Interval x{model, std::min(model, Real(printed)), std::max(model, Real(printed))};
+    if (width == Width::Binary64) return x;
+    const float as_float = static_cast<float>(printed);
+    const bool float_exact = static_cast<double>(as_float) == printed;
+    if (width == Width::Binary32 && float_exact) return x;
+    if (width == Width::Binary16 && float_exact && representable(printed, kBinary16)) return x;
+    const FloatFormat& f = graph::format_of(width);
+    const double u = f.u + (width == Width::Binary16 ? kBinary32.u : 0);
+    Interval out{model, x.lo - u * std::abs(x.lo) - f.min_normal, x.hi + u * std::abs(x.hi) + f.min_normal};
+    if (x.lo >= 0) out.lo = std::max(out.lo, Real(0));  // Rounding keeps the sign.
+    if (x.hi <= 0) out.hi = std::min(out.hi, Real(0));
+    return out;
   }
 
   Value evaluate(ExprId id, const Env& env) {
@@ -358,14 +398,26 @@ class Walker {
       }
       case Op::Dot: {
         // Inherited from the multiplications and additions it is made of.
+        // The specification leaves the order of the two additions open: each
+        // partial sum is at most the sum of the products' sizes, and rounds
+        // by u of that at most, whichever order.
         const Value a = arg(0), b = arg(1);
         const bool squares = e.args[0] == e.args[1];  // dot(v, v): each product a square.
-        auto term = [&](int i) { return rounded(squares ? squared(a[i]) : product(a[i], b[i]), f); };
-        Interval s = term(0);
-        for (int i = 1; i < 3; ++i) {
-          const Interval t = term(i);
-          s = rounded({s.v + t.v, s.lo + t.lo, s.hi + t.hi}, f);
+        Interval s{0, 0, 0};
+        Real size = 0;
+        bool nonnegative = true;
+        for (int i = 0; i < 3; ++i) {
+          const Interval t = rounded(squares ? squared(a[i]) : product(a[i], b[i]), f);
+          s = {s.v + t.v, s.lo + t.lo, s.hi + t.hi};
+          size += std::max(std::abs(t.lo), std::abs(t.hi));
+          nonnegative = nonnegative && t.lo >= 0;
         }
+        if (s.lo == 0 && s.hi == 0) return value_of(Shape::Scalar, e.width, s);
+        const Real additions = 2 * (f.u * size + f.min_normal);
+        s = {s.v, s.lo - additions, s.hi + additions};
+        if (nonnegative) s.lo = std::max(s.lo, Real(0));
+        if (s.hi > f.max) s.hi = kInfinity;
+        if (s.lo < -f.max) s.lo = -kInfinity;
         return value_of(Shape::Scalar, e.width, s);
       }
       case Op::InverseSqrt:
@@ -389,9 +441,15 @@ class Walker {
         return each(e, arg(0), [&](const Interval& a) {
           // Called where z > -1 (the stable power returns first at h >= 1).
           auto log1p = [](Real z) { return z <= -1 ? Real(-kInfinity) : std::log1p(z); };
-          const Interval r = increasing(a, log1p);
-          return Interval{r.v, r.lo - precision.log1p(static_cast<double>(std::max(a.lo, Real(-1)))),
-                          r.hi + precision.log1p(static_cast<double>(a.hi))};
+          Interval r = increasing(a, log1p);
+          r.lo = kInfinity;
+          r.hi = -kInfinity;
+          for (double z : Precisions::log1p_extremes(static_cast<double>(std::max(a.lo, Real(-1))), static_cast<double>(a.hi))) {
+            const Real value = log1p(z), own = precision.log1p(z);
+            if (!std::isnan(value - own)) r.lo = std::min(r.lo, value - own);
+            if (!std::isnan(value + own)) r.hi = std::max(r.hi, value + own);
+          }
+          return r;
         });
       case Op::Pow: return power(e, arg(0), arg(1), precision);
       case Op::Convert: {
@@ -405,6 +463,7 @@ class Walker {
       }
       case Op::Call: {
         std::vector<Value> args;
+        args.reserve(e.args.size());
         for (std::size_t i = 0; i < e.args.size(); ++i) args.push_back(arg(i));
         return call(p_.functions[static_cast<std::size_t>(e.index)], args);
       }
@@ -438,7 +497,12 @@ class Walker {
       hi = *std::max_element(corners, corners + 4);
     }
     auto own_at = [&](Real base) { return precision.pow(static_cast<double>(std::max(base, Real(0))), static_cast<double>(alpha.v)); };
-    const Real own = std::max(own_at(b.lo), own_at(b.hi));
+    Real own = std::max(own_at(b.lo), own_at(b.hi));
+    // x^a |log x|, in the allowance, peaks inside at x = e^(-1/a).
+    if (alpha.v > 0) {
+      const Real peak = std::exp(-1 / alpha.v);
+      if (b.lo < peak && peak < b.hi) own = std::max(own, Real(own_at(peak)));
+    }
     return value_of(Shape::Scalar, e.width, Interval{at(b.v, alpha.v), lo - own, hi + own});
   }
 
@@ -489,7 +553,10 @@ class Walker {
         c = {c.v, -largest, largest};
         continue;
       }
-      Real widen = input / length;
+      // The input's error moves the direction by input / length; the body's
+      // own roundings, relative, are taken at v and so differ at the
+      // shader's argument by their size times input / length too.
+      Real widen = input / length + radius(c) * input / length;
       // v / sqrt(l2 (1 + r)) for |r| <= rho <= 1/4 moves by under rho/2 (1 + rho) of itself.
       widen += std::abs(c.v) * rho / 2 * (1 + rho);
       c = {c.v, std::max(c.lo - widen, -largest), std::min(c.hi + widen, largest)};
@@ -500,13 +567,16 @@ class Walker {
   // |v|: the body's own roundings at the exact argument, plus |dv|_1.
   Value length(const graph::Function& f, const std::vector<Value>& args) {
     Value out = run(f, centres(args));
-    const double input = l1_radius(args[0]);
-    out.c[0] = {out.c[0].v, std::max(out.c[0].lo - input, Real(0)), out.c[0].hi + input};
+    const double input = l1_radius(args[0]), length = length_of(args[0]);
+    // |v| moves by |dv|_1 at most; the body's relative roundings by theirs of that.
+    const Real widen = input + (length > 0 ? radius(out.c[0]) * input / length : 0);
+    out.c[0] = {out.c[0].v, std::max(out.c[0].lo - widen, Real(0)), out.c[0].hi + widen};
     return out;
   }
 
   Value run(const graph::Function& f, const std::vector<Value>& args) {
     Env env;
+    env.reserve(f.parameters.size() + f.body.size());
     for (std::size_t i = 0; i < f.parameters.size(); ++i) env.emplace_back(f.parameters[i].name, args[i]);
     std::optional<Value> out = execute(f.body, 0, env);
     if (!out) return value_of(f.shape, f.width, anything(0));
@@ -514,16 +584,15 @@ class Walker {
   }
 
   // Runs body[from, end); a value when it returns. A return whose condition
-  // the shader may decide either way runs both ways and keeps the hull.
+  // the shader may decide either way runs both ways and keeps the hull: the
+  // rest of the function is body[k + 1, end), since lowering puts every
+  // ReturnIf at a function's top level (tests/graph checks it).
   std::optional<Value> execute(const std::vector<Statement>& body, std::size_t from, Env& env) {
     for (std::size_t k = from; k < body.size(); ++k) {
       const Statement& s = body[k];
       switch (s.kind) {
         case Statement::Kind::Let: {
-          Value v = evaluate(s.value, env);
-          if (s.magnitude)
-            for (Interval& c : v.c) c = {c.v, std::max(c.lo, Real(-*s.magnitude)), std::min(c.hi, Real(*s.magnitude))};
-          env.emplace_back(s.name, v);
+          env.emplace_back(s.name, evaluate(s.value, env));
           break;
         }
         case Statement::Kind::Accumulate: accumulate(s, env); break;
@@ -590,10 +659,14 @@ class Walker {
           sum.c[i] = rounded(exact_sum, f);
           continue;
         }
-        // Kahan's sum carries about 2 u of each term, however many.
-        const Real e = 2 * f.u * std::max(std::abs(b.lo), std::abs(b.hi));
+        // Kahan's sum errs by (2 u + O(n u^2)) of the sum of its terms' sizes,
+        // the first value included (the shader drops the last compensation):
+        // 3 u of each, for any n below 1/u.
+        Real e = 3 * f.u * std::max(std::abs(b.lo), std::abs(b.hi));
+        if (!sum.compensating) e += 3 * f.u * std::max(std::abs(a.lo), std::abs(a.hi));
         sum.c[i] = {exact_sum.v, exact_sum.lo - e, exact_sum.hi + e};
       }
+      sum.compensating = sum.compensating || s.compensated;
       return;
     }
   }

@@ -113,7 +113,11 @@ class Printer {
         return e.shape == Shape::Vec3 ? glsl_vector({e.number, e.number, e.number}, literal_type(e.width))
                                       : glsl_literal(e.number, literal_type(e.width));
       case Op::SceneValue: return scene_value(e);
-      case Op::Negate: return fmt::format("-{}", operand(e.args[0], precedence(Op::Negate), false));
+      case Op::Negate: {
+        // -(-x) or -(-1.0), never --x, which GLSL reads as a decrement.
+        const std::string inner = operand(e.args[0], precedence(Op::Negate), false);
+        return inner.front() == '-' ? fmt::format("-({})", inner) : fmt::format("-{}", inner);
+      }
       case Op::Component: return operand(e.args[0], 8, false) + "." + "xyz"[e.index];
       case Op::Convert: return type_name(e.width, e.shape) + "(" + expression(e.args[0]) + ")";
       case Op::Call: return p_.functions[static_cast<std::size_t>(e.index)].name + "(" + arguments(e) + ")";

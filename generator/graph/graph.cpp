@@ -129,7 +129,8 @@ std::vector<OperationCount> count_operations(const Program& program) {
         const Expr& e = program.at(s.value);
         const bool calls_illumination =
             (e.op == Op::Call && e.index == program.illumination) ||
-            (e.op == Op::Convert && program.at(e.args[0]).op == Op::Call);
+            (e.op == Op::Convert && program.at(e.args[0]).op == Op::Call &&
+             program.at(e.args[0]).index == program.illumination);
         if (calls_illumination) return;
       }
       tally(s);

@@ -182,14 +182,12 @@ class Lowering {
  private:
   // A value nothing reads is not computed: a point light's r^2 where the
   // attenuation divides by r twice and S is normalised from d itself.
+  // Last to first, so that a value read only by an unread one goes too.
   void drop_unread_lets(std::vector<Statement>& body) const {
-    for (std::size_t k = 0; k < body.size();) {
-      if (body[k].kind == Statement::Kind::Let && !reads(program_, body, k + 1, body[k].name)) {
-        body.erase(body.begin() + static_cast<std::ptrdiff_t>(k));
-        continue;
-      }
+    for (std::size_t k = body.size(); k-- > 0;) {
       drop_unread_lets(body[k].body);
-      ++k;
+      if (body[k].kind == Statement::Kind::Let && !reads(program_, body, k + 1, body[k].name))
+        body.erase(body.begin() + static_cast<std::ptrdiff_t>(k));
     }
   }
 
@@ -302,13 +300,9 @@ class Lowering {
     const ExprId R = b_.sub(b_.mul(b_.mul(b_.literal(2, power_), sn), n), s);
     f.body.push_back(let("R", R));
     const ExprId r = b_.variable("R", R);
-    Statement x_is = let("x", b_.max(b_.dot(r, v), b_.literal(0, power_)));
-    // R and V are unit vectors within their normalisation's rounding (16 u
-    // each at most): x <= (1 + 16 u)^2 whatever the dot's errors say.
-    const double u = format_of(geometry_).u;
-    x_is.magnitude = (1 + 16 * u) * (1 + 16 * u);
-    const ExprId x = b_.variable("x", x_is.value);
-    f.body.push_back(std::move(x_is));
+    const ExprId x_is = b_.max(b_.dot(r, v), b_.literal(0, power_));
+    f.body.push_back(let("x", x_is));
+    const ExprId x = b_.variable("x", x_is);
     power(f.body, x, r, v);
     return f;
   }

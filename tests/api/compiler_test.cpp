@@ -77,7 +77,7 @@ TEST(Compiler, ATierWhoseBoundPromisesNothingWarnsOrWithWerrorFails) {
       "directional_lights": [{"direction": [0, 0, -1], "specular": [1, 1, 1]}]})";
   CompileOptions fp16;
   fp16.precision = CompileOptions::Precision::Fp16;
-  // In half throughout: bound 1.74 relative (the specular factor in fp32, the default, 0.96).
+  // In half throughout: bound 1.74 relative (the specular factor in fp32, the default, 0.97).
   fp16.mixed = CompileOptions::Mixed::None;
   const phongc::testing_support::TempDir dir;
   const fs::path cache = dir.path() / "cache";

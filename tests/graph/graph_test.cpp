@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "support/graph_lookup.h"
 #include "support/scenes.h"
@@ -134,6 +135,21 @@ TEST(Graph, HoldsOnlyWhatTheSceneCallsFor) {
   EXPECT_EQ(test::find_statement(test::function_named(p, "phongc_illumination").body, "V"), nullptr);
   EXPECT_EQ(test::find_statement(test::function_named(p, "phongc_illumination").body, "r2"), nullptr);
   EXPECT_EQ(operations_of(p, "directional light 0", "specular"), 0u);
+}
+
+// The bound runs a two-way return's rest as the rest of its function: every
+// return-if is at a function's top level.
+TEST(Graph, EveryReturnIfIsAtItsFunctionsTopLevel) {
+  std::function<bool(const std::vector<graph::Statement>&)> nested = [&](const std::vector<graph::Statement>& body) {
+    for (const auto& s : body)
+      for (const auto& inner : s.body)
+        if (inner.kind == graph::Statement::Kind::ReturnIf || nested(inner.body)) return true;
+    return false;
+  };
+  for (Precision precision : {Precision::Fp16, Precision::Fp32, Precision::Fp64})
+    for (auto power : {AnalysisOptions::PowerForm::Automatic, AnalysisOptions::PowerForm::Stable})
+      for (const auto& f : lowered(with_point_light(), {.precision = precision, .power = power}).functions)
+        EXPECT_FALSE(nested(f.body)) << f.name;
 }
 
 TEST(Graph, EveryExpressionRefersOnlyToEarlierOnes) {

@@ -81,8 +81,8 @@ TEST(Highlight, TheAnalysisPicksTheStableFormOnlyWhereTheHazardIsReached) {
 
 // Mixed fp16 (the specular factor in fp32 from the half vectors) on lavapipe,
 // at the highlight and over the spread: every sample inside its bound, and
-// the bound tighter than fp16 throughout. Measured at the highlight: 4.9e-4
-// (alpha 128) to 1.3e-4 (1e4) relative; the bound 0.04 to 0.59.
+// the bound tighter than fp16 throughout. Measured at the highlight: 1.9e-4
+// (alpha 128), 8.0e-4 (1e3), 2.2e-4 (1e4) relative; the bound 0.060, 0.30, 0.97.
 TEST(Highlight, MixedFp16StaysInsideItsBound) {
   for (double alpha : {128.0, 1e3, 1e4}) {
     const Scene scene = highlight(alpha);

@@ -191,7 +191,7 @@ TEST_F(CliBuild, AMeaninglessBoundWarnsAndWerrorRefuses) {
       "directional_lights": [{"direction": [0, 0, -1], "specular": [1, 1, 1]}]})");
   const fs::path spv = dir_ / "sharp.spv";
   // fp16 in half throughout: its bound at shininess 1e4 is 1.74 relative
-  // (the default, the specular factor in fp32, bounds it by 0.96).
+  // (the default, the specular factor in fp32, bounds it by 0.97).
   const std::string half = "--precision fp16 --mixed none";
   auto warned = phongc("build " + sharp.string() + " " + half + " -o " + spv.string());
   EXPECT_EQ(warned.status, 0) << warned.err;

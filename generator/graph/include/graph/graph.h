@@ -135,9 +135,6 @@ struct Statement {
   // it compute, and the returned value only approximates it. Otherwise the
   // return is one of the model's rules (a zero normal receives ambient only).
   bool shortcut = false;
-  // Let: every component of the shader's value is known to lie within
-  // [-magnitude, magnitude] (a unit vector's), whatever its operations' errors say.
-  std::optional<double> magnitude;
   std::string text;          // Comment, Block, Loop: the comment line(s).
   std::string loop_bound;    // Loop: the bound's GLSL ("4u", "values.point_count").
   bool loop_bound_in_block = false;  // Loop: to the scene's light count (uber-shader).
