@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 
+#include <boost/container/small_vector.hpp>
+
 #include "common/float_format.h"
 #include "graph/lower.h"
 #include "scene/ambient.h"
@@ -169,8 +171,8 @@ class Precisions {
   // allowance is least or greatest: log1p increases far faster than its
   // allowance changes, except where the branch or log's allowance jumps, so
   // the ends and both sides of each jump.
-  static std::vector<double> log1p_extremes(double lo, double hi) {
-    std::vector<double> out{lo, hi};
+  static boost::container::small_vector<double, 14> log1p_extremes(double lo, double hi) {
+    boost::container::small_vector<double, 14> out{lo, hi};
     for (double b : {-0.5, -0.0625, 0.0625, 1.0})
       if (lo <= b && b <= hi)
         for (double z : {std::nextafter(b, -2.0), b, std::nextafter(b, 2.0)})
@@ -190,6 +192,11 @@ class Precisions {
   Width width_;
 };
 
+// Small and on the stack: the walk runs a few calls per sample for thousands
+// of samples, and a heap allocation each (worse under AddressSanitizer) cost
+// more than the arithmetic.
+using Args = boost::container::small_vector<Value, 4>;
+
 class Walker {
  public:
   Walker(const graph::Program& program, const Scene& scene) : p_(program), scene_(scene) {}
@@ -197,14 +204,14 @@ class Walker {
   std::array<double, 3> at(const Sample& s) {
     sample_ = &s;
     const graph::Function& lighting = p_.functions[static_cast<std::size_t>(p_.lighting)];
-    std::vector<Value> args;
+    Args args;
     for (const auto& parameter : lighting.parameters) args.push_back(parameter_value(parameter));
     const Value out = call(lighting, args);
     return {bound_of(out[0]), bound_of(out[1]), bound_of(out[2])};
   }
 
  private:
-  using Env = std::vector<std::pair<std::string, Value>>;
+  using Env = boost::container::small_vector<std::pair<std::string, Value>, 24>;
 
   Value parameter_value(const graph::Parameter& parameter) const {
     const auto& x = parameter.name == "position" ? sample_->position
@@ -462,7 +469,7 @@ class Walker {
         return out;
       }
       case Op::Call: {
-        std::vector<Value> args;
+        Args args;
         args.reserve(e.args.size());
         for (std::size_t i = 0; i < e.args.size(); ++i) args.push_back(arg(i));
         return call(p_.functions[static_cast<std::size_t>(e.index)], args);
@@ -512,7 +519,7 @@ class Walker {
     return out;
   }
 
-  Value call(const graph::Function& f, const std::vector<Value>& args) {
+  Value call(const graph::Function& f, const Args& args) {
     switch (f.sensitivity) {
       case graph::Sensitivity::PerOperation: return run(f, args);
       case graph::Sensitivity::Direction: return direction(f, args);
@@ -521,8 +528,8 @@ class Walker {
     return run(f, args);
   }
 
-  static std::vector<Value> centres(const std::vector<Value>& args) {
-    std::vector<Value> out = args;
+  static Args centres(const Args& args) {
+    Args out = args;
     for (Value& v : out)
       for (Interval& c : v.c) c = exact(c.v);
     return out;
@@ -532,7 +539,7 @@ class Walker {
 
   // v / |v|: the body's own roundings at the exact arguments, then the
   // arguments' errors through the function's sensitivity (graph::Sensitivity).
-  Value direction(const graph::Function& f, const std::vector<Value>& args) {
+  Value direction(const graph::Function& f, const Args& args) {
     Value out = run(f, centres(args));
     const double input = l1_radius(args[0]), length = length_of(args[0]);
     if (length == 0 && input == 0) return out;
@@ -565,7 +572,7 @@ class Walker {
   }
 
   // |v|: the body's own roundings at the exact argument, plus |dv|_1.
-  Value length(const graph::Function& f, const std::vector<Value>& args) {
+  Value length(const graph::Function& f, const Args& args) {
     Value out = run(f, centres(args));
     const double input = l1_radius(args[0]), length = length_of(args[0]);
     // |v| moves by |dv|_1 at most; the body's relative roundings by theirs of that.
@@ -574,9 +581,8 @@ class Walker {
     return out;
   }
 
-  Value run(const graph::Function& f, const std::vector<Value>& args) {
+  Value run(const graph::Function& f, const Args& args) {
     Env env;
-    env.reserve(f.parameters.size() + f.body.size());
     for (std::size_t i = 0; i < f.parameters.size(); ++i) env.emplace_back(f.parameters[i].name, args[i]);
     std::optional<Value> out = execute(f.body, 0, env);
     if (!out) return value_of(f.shape, f.width, anything(0));
