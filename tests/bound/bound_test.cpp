@@ -20,13 +20,31 @@ Scene lit_scene() {
   return s;
 }
 
+double largest(const std::vector<std::array<double, 3>>& bounds) {
+  double out = 0;
+  for (const auto& b : bounds)
+    for (double x : b) out = std::max(out, x);
+  return out;
+}
+
 double largest_bound(const Scene& scene, AnalysisOptions options, const std::vector<Sample>& samples) {
   auto plan = analyse(scene, options);
   EXPECT_TRUE(plan.ok());
-  double largest = 0;
-  for (const auto& b : error_bounds(*plan, as_held_by(scene, options.precision), samples))
-    for (double x : b) largest = std::max(largest, x);
-  return largest;
+  return largest(error_bounds(*plan, as_held_by(scene, options.precision), samples));
+}
+
+// A scene's plan lowered, with the values it holds and the spread: what the
+// graph tests walk and edit.
+struct Lowered {
+  graph::Program program;
+  Scene held;
+  std::vector<Sample> samples;
+  double bound() const { return largest(error_bounds(program, held, samples)); }
+};
+Lowered lowered(const Scene& scene, AnalysisOptions options = {}) {
+  auto plan = analyse(scene, options);
+  EXPECT_TRUE(plan.ok());
+  return {graph::lower(*plan), as_held_by(scene, options.precision), sample_spread(scene)};
 }
 
 TEST(Bound, FiniteAndNonNegativeOverTheSpread) {
@@ -76,38 +94,25 @@ TEST(Bound, ZeroNormalIsAmbientOnlyAndNearlyExact) {
   EXPECT_LE(largest_bound(s, {}, zero), 4 * 0x1p-24 * 0.2 * 0.14);
 }
 
-double largest(const std::vector<std::array<double, 3>>& bounds) {
-  double out = 0;
-  for (const auto& b : bounds)
-    for (double x : b) out = std::max(out, x);
-  return out;
-}
-
 TEST(Bound, IsTheWalkOfTheGraphTheEmitterPrints) {
   const Scene s = lit_scene();
   auto plan = analyse(s);
   ASSERT_TRUE(plan.ok());
-  const Scene held = as_held_by(s, Precision::Fp32);
-  const auto samples = sample_spread(s);
-  EXPECT_EQ(error_bounds(*plan, held, samples), error_bounds(graph::lower(*plan), held, samples));
+  const Lowered walked = lowered(s);
+  EXPECT_EQ(error_bounds(*plan, walked.held, walked.samples), error_bounds(walked.program, walked.held, walked.samples));
 }
 
 // The bound reads what the shader computes, not a model kept beside it:
 // narrowing one conversion to binary16 widens it by about u16 / u32.
 TEST(Bound, AnEditToAnOperationInTheGraphChangesTheBound) {
-  const Scene s = lit_scene();
-  auto plan = analyse(s);
-  ASSERT_TRUE(plan.ok());
-  const Scene held = as_held_by(s, Precision::Fp32);
-  const auto samples = sample_spread(s);
-  graph::Program p = graph::lower(*plan);
-  const double before = largest(error_bounds(p, held, samples));
+  Lowered walked = lowered(lit_scene());
+  const double before = walked.bound();
   // u = vec3(v / m) in phongc_normalize, made f16vec3(v / m).
+  graph::Program& p = walked.program;
   const graph::ExprId u = test::let_value(p, "phongc_normalize", "u");
   ASSERT_EQ(p.at(u).op, graph::Op::Convert);
   p.exprs[u].width = graph::Width::Binary16;
-  const double after = largest(error_bounds(p, held, samples));
-  EXPECT_GT(after, 100 * before);
+  EXPECT_GT(walked.bound(), 100 * before);
 }
 
 // The stable power's h = |R - V|^2 / 2, rewritten as the cancelling 1 - x
@@ -116,12 +121,9 @@ TEST(Bound, AnEditToAnOperationInTheGraphChangesTheBound) {
 TEST(Bound, TheCancellingFormOfHIsBoundedAsLoose) {
   Scene s = lit_scene();
   s.material.shininess = 1e4;
-  auto plan = analyse(s, {.power = AnalysisOptions::PowerForm::Stable});
-  ASSERT_TRUE(plan.ok());
-  const Scene held = as_held_by(s, Precision::Fp32);
-  const auto samples = sample_spread(s);
-  graph::Program p = graph::lower(*plan);
-  const double stable = largest(error_bounds(p, held, samples));
+  Lowered walked = lowered(s, {.power = AnalysisOptions::PowerForm::Stable});
+  const double stable = walked.bound();
+  graph::Program& p = walked.program;
   const graph::ExprId h = test::let_value(p, "phongc_specular", "h");
   const graph::ExprId x = test::find_statement(test::function_named(p, "phongc_specular").body, "x")->value;
   graph::Expr one = p.at(p.at(h).args[0]);  // The literal 0.5, made 1.
@@ -134,7 +136,7 @@ TEST(Bound, TheCancellingFormOfHIsBoundedAsLoose) {
   p.exprs.push_back(x_read);
   p.exprs[h].op = graph::Op::Sub;
   p.exprs[h].args = {static_cast<graph::ExprId>(p.exprs.size() - 2), static_cast<graph::ExprId>(p.exprs.size() - 1)};
-  EXPECT_GT(largest(error_bounds(p, held, samples)), 10 * stable);
+  EXPECT_GT(walked.bound(), 10 * stable);
 }
 
 }  // namespace
