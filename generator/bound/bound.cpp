@@ -74,22 +74,9 @@ Value value_of(Shape shape, Width width, Interval x = {}) {
   return v;
 }
 
-// Rounding to nearest into f: |error| <= u |x| for a normal x, and a result
-// below the smallest normal may be flushed to zero. It never changes a sign,
-// and beyond the largest finite value it may be infinite. An exact zero
-// stays exact (x - x, 0 * y).
-Interval rounded(Interval x, const FloatFormat& f) {
-  if (std::isnan(x.lo) || std::isnan(x.hi)) return anything(x.v);
-  if (x.lo == 0 && x.hi == 0) return x;
-  Real lo = x.lo - f.u * std::abs(x.lo) - f.min_normal, hi = x.hi + f.u * std::abs(x.hi) + f.min_normal;
-  if (x.lo >= 0) lo = std::max(lo, Real(0));
-  if (x.hi <= 0) hi = std::min(hi, Real(0));
-  if (hi > f.max) hi = kInfinity;
-  if (lo < -f.max) lo = -kInfinity;
-  return {x.v, lo, hi};
-}
 // A result within `relative` of every value in [lo, hi] (a function's ULP
-// allowance), plus a flush to zero.
+// allowance), plus a flush to zero. It never changes a sign, and beyond the
+// largest finite value it may be infinite.
 Interval widened(Interval x, double relative_lo, double relative_hi, const FloatFormat& f) {
   if (std::isnan(x.lo) || std::isnan(x.hi)) return anything(x.v);
   Real lo = x.lo - relative_lo * std::abs(x.lo) - f.min_normal, hi = x.hi + relative_hi * std::abs(x.hi) + f.min_normal;
@@ -100,6 +87,13 @@ Interval widened(Interval x, double relative_lo, double relative_hi, const Float
   if (hi > f.max) hi = kInfinity;
   if (lo < -f.max) lo = -kInfinity;
   return {x.v, lo, hi};
+}
+// Rounding to nearest into f: |error| <= u |x| for a normal x, and a result
+// below the smallest normal may be flushed to zero. An exact zero stays
+// exact (x - x, 0 * y).
+Interval rounded(Interval x, const FloatFormat& f) {
+  if (x.lo == 0 && x.hi == 0) return x;
+  return widened(x, f.u, f.u, f);
 }
 Interval hull(const Interval& taken, const Interval& other) {
   return {taken.v, std::min(taken.lo, other.lo), std::max(taken.hi, other.hi)};
@@ -133,7 +127,6 @@ Interval increasing(const Interval& x, F f) {
 class Precisions {
  public:
   explicit Precisions(Width w) : f_(graph::format_of(w)), width_(w) {}
-  const FloatFormat& format() const { return f_; }
   // Division: 2.5 ULP, 5 u relative.
   double division() const { return 5 * f_.u; }
   // inversesqrt: 2 ULP.
@@ -321,9 +314,9 @@ class Walker {
         return out;
       }
     }
-    // Values the block holds as fp32 (the held scene's own), or a literal of one.
+    // Values the block holds as fp32 (the held scene's own: exact), or a literal of one.
     Value out = value_of(e.shape, e.width);
-    for (int i = 0; i < 3; ++i) out.c[i] = representable(x[i], f) ? exact(x[i]) : rounded(exact(x[i]), f);
+    for (int i = 0; i < 3; ++i) out.c[i] = held_literal(x[i], x[i], e.width);
     return out;
   }
 
@@ -351,10 +344,7 @@ class Walker {
     if (width == Width::Binary16 && float_exact && representable(printed, kBinary16)) return x;
     const FloatFormat& f = graph::format_of(width);
     const double u = f.u + (width == Width::Binary16 ? kBinary32.u : 0);
-    Interval out{model, x.lo - u * std::abs(x.lo) - f.min_normal, x.hi + u * std::abs(x.hi) + f.min_normal};
-    if (x.lo >= 0) out.lo = std::max(out.lo, Real(0));  // Rounding keeps the sign.
-    if (x.hi <= 0) out.hi = std::min(out.hi, Real(0));
-    return out;
+    return widened(x, u, u, f);
   }
 
   Value evaluate(ExprId id, const Env& env) {

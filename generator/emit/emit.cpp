@@ -28,7 +28,6 @@ class Emitter {
       : plan_(plan),
         stage_(stage),
         variant_(variant),
-        sums_(plan.precision == Precision::Fp64 ? LiteralType::Double : LiteralType::Float),
         program_(graph::lower(plan)) {}
 
   data root() const {
@@ -55,8 +54,10 @@ class Emitter {
     // Types: geometry (directions, dot products, the specular power) and
     // sums (I and the constants).
     root.set("real", std::string(scalar_type(log1p)));
-    root.set("type", std::string(plan_.scalar ? scalar_type(sums_) : vector_type(sums_)));
-    root.set("out4", sums_ == LiteralType::Double ? "dvec4" : "vec4");
+    // I and the constants it sums (fp32 even for fp16): phongc_add's type and the probe's output.
+    const LiteralType sums = literal_type(program_.functions[static_cast<std::size_t>(program_.illumination)].width);
+    root.set("type", std::string(plan_.scalar ? scalar_type(sums) : vector_type(sums)));
+    root.set("out4", sums == LiteralType::Double ? "dvec4" : "vec4");
     root.set("block", block());
     root.set("utilities", print_functions(program_, 0, program_.utilities));
     root.set("lighting_functions", print_functions(program_, program_.utilities, program_.functions.size()));
@@ -175,7 +176,6 @@ class Emitter {
   const Plan& plan_;
   const ShaderStage stage_;
   const FragmentVariant variant_;
-  const LiteralType sums_;      // I and the constants it sums: fp32 even for fp16.
   const graph::Program program_;  // What the lighting computes: the functions printed from it.
 };
 

@@ -24,17 +24,6 @@ void each_statement(const std::vector<Statement>& body, const std::function<void
   }
 }
 
-// The expressions a statement evaluates directly.
-std::vector<ExprId> roots(const Statement& s) {
-  switch (s.kind) {
-    case Statement::Kind::Let:
-    case Statement::Kind::Accumulate:
-    case Statement::Kind::Return: return {s.value};
-    case Statement::Kind::ReturnIf: return {s.condition, s.value};
-    default: return {};
-  }
-}
-
 bool is_leaf(Op op) {
   return op == Op::Parameter || op == Op::Variable || op == Op::Literal || op == Op::SceneValue;
 }
@@ -69,33 +58,42 @@ class Counter {
 
 }  // namespace
 
+std::vector<ExprId> roots(const Statement& s) {
+  switch (s.kind) {
+    case Statement::Kind::Let:
+    case Statement::Kind::Accumulate:
+    case Statement::Kind::Return: return {s.value};
+    case Statement::Kind::ReturnIf: return {s.condition, s.value};
+    default: return {};
+  }
+}
+
+bool any_under(const Program& p, ExprId id, const std::function<bool(const Expr&)>& found) {
+  const Expr& e = p.at(id);
+  if (found(e)) return true;
+  return std::any_of(e.args.begin(), e.args.end(), [&](ExprId a) { return any_under(p, a, found); });
+}
+
 std::optional<Width> Program::width_of(Op op) const {
-  std::function<std::optional<Width>(ExprId)> in = [&](ExprId id) -> std::optional<Width> {
-    const Expr& e = at(id);
-    if (e.op == op) return e.width;
-    for (ExprId a : e.args)
-      if (auto w = in(a)) return w;
-    return std::nullopt;
+  std::optional<Width> width;
+  auto first = [&](const Expr& e) {
+    if (e.op == op) width = e.width;
+    return e.op == op;
   };
-  std::optional<Width> found;
   for (const Function& f : functions)
     each_statement(f.body, [&](const Statement& s) {
       for (ExprId r : roots(s))
-        if (!found) found = in(r);
+        if (!width) any_under(*this, r, first);
     });
-  return found;
+  return width;
 }
 
 bool Program::uses(Op op, std::optional<Width> width) const {
-  std::function<bool(ExprId)> in = [&](ExprId id) {
-    const Expr& e = at(id);
-    if (e.op == op && (!width || e.width == *width)) return true;
-    return std::any_of(e.args.begin(), e.args.end(), in);
-  };
+  auto match = [&](const Expr& e) { return e.op == op && (!width || e.width == *width); };
   bool found = false;
   for (const Function& f : functions)
     each_statement(f.body, [&](const Statement& s) {
-      for (ExprId r : roots(s)) found = found || in(r);
+      for (ExprId r : roots(s)) found = found || any_under(*this, r, match);
     });
   return found;
 }

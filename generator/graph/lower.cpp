@@ -133,28 +133,24 @@ Statement comment(std::string text) {
 // Whether `name` is read (or summed into) by an expression of body[from, end)
 // or of a statement nested in it, before it is named again at that level.
 bool reads(const Program& p, const std::vector<Statement>& body, std::size_t from, const std::string& name) {
-  std::function<bool(ExprId)> in = [&](ExprId id) {
-    const Expr& e = p.at(id);
-    if ((e.op == Op::Variable || e.op == Op::Parameter) && e.name == name) return true;
-    return std::any_of(e.args.begin(), e.args.end(), in);
-  };
+  auto named = [&](const Expr& e) { return (e.op == Op::Variable || e.op == Op::Parameter) && e.name == name; };
   for (std::size_t k = from; k < body.size(); ++k) {
     const Statement& s = body[k];
     if (s.kind == Statement::Kind::Let && s.name == name) return false;
     // Kahan's sum into `sum` updates its compensation `sum` + "c" too.
     if (s.kind == Statement::Kind::Accumulate && (s.name == name || (s.compensated && s.name + "c" == name)))
       return true;
-    const bool has_value = s.kind == Statement::Kind::Let || s.kind == Statement::Kind::Accumulate ||
-                           s.kind == Statement::Kind::Return || s.kind == Statement::Kind::ReturnIf;
-    if (has_value && in(s.value)) return true;
-    if (s.kind == Statement::Kind::ReturnIf && in(s.condition)) return true;
+    for (ExprId r : roots(s))
+      if (any_under(p, r, named)) return true;
     if (reads(p, s.body, 0, name)) return true;
   }
   return false;
 }
 
-Width geometry_width(Precision p) {
-  return p == Precision::Fp16 ? Width::Binary16 : p == Precision::Fp64 ? Width::Binary64 : Width::Binary32;
+// The width of one of common/float_format.h's formats: the tier -> format
+// facts stay there.
+Width width_of(const FloatFormat& f) {
+  return f == kBinary16 ? Width::Binary16 : f == kBinary64 ? Width::Binary64 : Width::Binary32;
 }
 
 class Lowering {
@@ -162,8 +158,8 @@ class Lowering {
   explicit Lowering(const Plan& plan)
       : plan_(plan),
         b_(program_),
-        geometry_(geometry_width(plan.precision)),
-        position_(plan.precision == Precision::Fp64 ? Width::Binary64 : Width::Binary32),
+        geometry_(width_of(format_of(plan.precision))),
+        position_(width_of(constants_format_of(plan.precision))),
         power_(plan.specular_in_binary32 ? Width::Binary32 : geometry_),
         sums_(position_),
         sum_shape_(plan.scalar ? Shape::Scalar : Shape::Vec3) {}
@@ -195,9 +191,7 @@ class Lowering {
     program_.functions.push_back(std::move(f));
     return static_cast<int>(program_.functions.size() - 1);
   }
-  // Functions are added before their bodies are built only where a body
-  // calls its own kind (none does); each body is built against the
-  // functions already added.
+  // A function's head; each body is built against the functions already added.
   Function signature(std::string name, Width width, Shape shape, std::vector<Parameter> parameters) const {
     Function f;
     f.name = std::move(name);

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -193,6 +194,12 @@ struct Program {
   // shader needs is written in it); nullopt where none is used.
   std::optional<Width> width_of(Op op) const;
 };
+
+// The expressions a statement evaluates itself (its nested statements' are
+// theirs): a Let's, a sum's or a return's value, a return-if's condition and value.
+std::vector<ExprId> roots(const Statement& s);
+// Whether `id` or an expression under it satisfies `found`.
+bool any_under(const Program& p, ExprId id, const std::function<bool(const Expr&)>& found);
 
 // Operations per owner, in first-appearance order: a call counts its
 // callee's operations (every path), leaves count nothing.
