@@ -46,9 +46,9 @@ Compiler::~Compiler() = default;
 CompileResult Compiler::build(const SceneSource& source, const CompileOptions& options) const {
   auto scene = load(source);
   if (!scene) return failure(scene.errors());
-  const auto key = impl_->cache ? api::cache_key(*scene, options) : std::nullopt;
+  const auto key = impl_->cache && impl_->cache->usable() ? api::cache_key(*scene, options) : std::nullopt;
   if (key)
-    if (auto hit = impl_->cache->lookup(*key)) return std::move(*hit);
+    if (auto hit = impl_->cache->lookup(*key, options, source.name)) return std::move(*hit);
   auto plan = api::plan_for(*scene, options);
   if (!plan) return failure(plan.errors());
   const ShaderStage stage = api::shader_stage(options.stage);

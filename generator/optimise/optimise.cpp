@@ -26,18 +26,31 @@ spvtools::MessageConsumer collect_into(std::string& log) {
 // took most of the validation of a large scene. The module is therefore
 // checked with numbered ids, and one that fails is checked again with names,
 // for a message that says which variable.
-Result<bool> validate(const spvtools::SpirvTools& tools, const std::vector<std::uint32_t>& spirv,
-                      std::string& log, const char* what) {
+bool valid(const spvtools::SpirvTools& tools, const std::vector<std::uint32_t>& spirv, std::string& log) {
   spvtools::ValidatorOptions numbered;
   numbered.SetFriendlyNames(false);
   const std::size_t before = log.size();
   if (tools.Validate(spirv.data(), spirv.size(), numbered)) return true;
   log.resize(before);
   (void)tools.Validate(spirv);
+  return false;
+}
+
+Result<bool> validate(const spvtools::SpirvTools& tools, const std::vector<std::uint32_t>& spirv,
+                      std::string& log, const char* what) {
+  if (valid(tools, spirv, log)) return true;
   return make<diag::InvalidSpirv>(what, log);
 }
 
 }  // namespace
+
+std::optional<std::string> validation_errors(const std::vector<std::uint32_t>& spirv, TargetEnv env) {
+  std::string log;
+  spvtools::SpirvTools tools(spirv::tools_env(env));
+  tools.SetMessageConsumer(collect_into(log));
+  if (valid(tools, spirv, log)) return std::nullopt;
+  return log;
+}
 
 std::vector<std::string> optimisation_passes(OptimisationLevel level, PassList list) {
   if (level == OptimisationLevel::None) return {};

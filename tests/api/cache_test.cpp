@@ -1,13 +1,23 @@
 // The content-addressed cache: a hit gives the stored bytes without
 // building, any change of value or option misses, and entries survive
-// concurrent writers, corruption and eviction.
+// concurrent writers, corruption and eviction. And what someone else may
+// plant in a cache never reaches an output: swapped entries, junk behind a
+// right checksum, a FIFO, a link or a directory in an entry's place, a
+// directory that is not the user's own, dead writers' temporaries and links
+// to huge files.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <phongc/phongc.hpp>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <future>
+#include <mutex>
 #include <thread>
 
 #include "api/cache.h"
@@ -19,6 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using phongc::api_test::example;
+using phongc::CacheNote;
 using phongc::CacheSettings;
 using phongc::CompileOptions;
 using phongc::CompileResult;
@@ -47,8 +58,45 @@ class Cache : public ::testing::Test {
   static CompileResult uncached(const SceneSource& scene, const CompileOptions& options = {}) {
     return Compiler().build(scene, options);
   }
+  // The entry a build of the example `name` with `options` is stored in.
+  fs::path entry_of(const std::string& name, const CompileOptions& options = {}) const {
+    return dir_ / (key(phongc::load::read_file(example(name), 1 << 20).value(), options) + ".phongc");
+  }
+  // Settings whose notes are kept in notes_ (from any thread).
+  CacheSettings noted(const fs::path& directory, std::uintmax_t max_bytes = CacheSettings{}.max_bytes) {
+    return {directory, max_bytes, [this](const CacheNote& note) {
+              std::lock_guard lock(notes_mutex_);
+              notes_.push_back(note);
+            }};
+  }
+  // The notes of `kind` so far, one a line, and forgets every note.
+  std::string take_notes(CacheNote::Kind kind) {
+    std::lock_guard lock(notes_mutex_);
+    std::string out;
+    for (const auto& n : notes_)
+      if (n.kind == kind) out += n.text + "\n";
+    notes_.clear();
+    return out;
+  }
+  // Plants `outputs` as the entry of `key`, written as phongc writes one:
+  // its checksum and its key are right, whatever the outputs are.
+  void plant(const std::string& key, const CompileResult& outputs) {
+    phongc::api::ShaderCache(CacheSettings{dir_}).store(key, outputs);
+  }
+  static std::string read(const fs::path& path) { return phongc::load::read_file(path, 1 << 24).value(); }
+
   fs::path dir_;
+  std::mutex notes_mutex_;
+  std::vector<CacheNote> notes_;
 };
+
+void expect_same_outputs(const CompileResult& got, const CompileResult& expected) {
+  EXPECT_TRUE(got.ok()) << got.diagnostics_text();
+  EXPECT_EQ(got.spirv, expected.spirv);
+  EXPECT_EQ(got.glsl, expected.glsl);
+  EXPECT_EQ(got.reflection, expected.reflection);
+  EXPECT_EQ(got.values_header, expected.values_header);
+}
 
 TEST_F(Cache, AHitGivesTheStoredBytesWithoutBuilding) {
   const SceneSource studio = SceneSource::file(example("studio"));
@@ -60,15 +108,13 @@ TEST_F(Cache, AHitGivesTheStoredBytesWithoutBuilding) {
   EXPECT_EQ(hit.glsl, first.glsl);
   EXPECT_EQ(hit.reflection, first.reflection);
   EXPECT_EQ(hit.values_header, first.values_header);
-  // An entry phongc could not have built comes back as stored: the hit did not build.
-  CompileResult planted;
-  planted.spirv = {0x07230203, 1, 2, 3};
-  planted.glsl = "planted";
-  phongc::api::ShaderCache(CacheSettings{dir_}).store(key(phongc::load::read_file(example("studio"), 1 << 20).value()),
-                                                      planted);
-  const CompileResult from_cache = Compiler(CacheSettings{dir_}).build(studio);
-  EXPECT_EQ(from_cache.spirv, planted.spirv);
-  EXPECT_EQ(from_cache.glsl, "planted");
+  // Another scene's outputs, stored under this one's key by the cache
+  // itself (only the user can write the directory), come back as stored:
+  // the hit did not build.
+  const CompileResult textured = uncached(SceneSource::file(example("textured")));
+  ASSERT_NE(textured.spirv, first.spirv);
+  plant(entry_of("studio").stem().string(), textured);
+  expect_same_outputs(Compiler(CacheSettings{dir_}).build(studio), textured);
 }
 
 TEST_F(Cache, TheKeyIsTheValuesNotTheirSpelling) {
@@ -182,10 +228,240 @@ TEST_F(Cache, TheLeastRecentlyUsedGoFirstWhenOverTheLimit) {
 
 TEST_F(Cache, AnUnusableDirectoryOnlyMeansNoCaching) {
   std::ofstream(dir_.string()) << "a file, not a directory";
-  const CompileResult r = Compiler(CacheSettings{dir_}).build(SceneSource::file(example("studio")));
+  const CompileResult r = Compiler(noted(dir_)).build(SceneSource::file(example("studio")));
   EXPECT_TRUE(r.ok()) << r.diagnostics_text();
   EXPECT_TRUE(fs::is_regular_file(dir_));
+  EXPECT_NE(take_notes(CacheNote::Kind::Unusable).find(dir_.string()), std::string::npos);
   fs::remove(dir_);
+}
+
+TEST_F(Cache, SwappedEntriesAreMisses) {
+  const SceneSource studio = SceneSource::file(example("studio"));
+  const SceneSource textured = SceneSource::file(example("textured"));
+  const CompileResult expected[] = {uncached(studio), uncached(textured)};
+  ASSERT_TRUE(Compiler(CacheSettings{dir_}).build(studio).ok());
+  ASSERT_TRUE(Compiler(CacheSettings{dir_}).build(textured).ok());
+  const fs::path a = entry_of("studio"), b = entry_of("textured");
+  const std::string good_a = read(a), good_b = read(b);
+  fs::rename(a, dir_ / "swap");
+  fs::rename(b, a);
+  fs::rename(dir_ / "swap", b);
+  const Compiler compiler(noted(dir_));
+  expect_same_outputs(compiler.build(studio), expected[0]);
+  expect_same_outputs(compiler.build(textured), expected[1]);
+  const std::string misses = take_notes(CacheNote::Kind::Miss);
+  EXPECT_NE(misses.find("cache miss for " + example("studio") + " (frag): it is the entry of another key"),
+            std::string::npos)
+      << misses;
+  // Each replaced by the build's own.
+  EXPECT_EQ(read(a), good_a);
+  EXPECT_EQ(read(b), good_b);
+}
+
+TEST_F(Cache, JunkBehindARightChecksumIsAMissAndIsReplaced) {
+  const SceneSource studio = SceneSource::file(example("studio"));
+  const CompileResult expected = uncached(studio);
+  ASSERT_TRUE(Compiler(CacheSettings{dir_}).build(studio).ok());
+  const fs::path entry = entry_of("studio");
+  const std::string good = read(entry);
+  CompileOptions vertex;
+  vertex.stage = phongc::Stage::Vertex;
+  auto altered = [&](auto change) {
+    CompileResult r = expected;
+    change(r);
+    return r;
+  };
+  const std::pair<CompileResult, const char*> attacks[] = {
+      {altered([](CompileResult& r) {
+         const std::string text = "not a shader at all!";  // 20 bytes: five whole words.
+         r.spirv.assign(text.size() / 4, 0);
+         std::copy(text.begin(), text.end(), reinterpret_cast<char*>(r.spirv.data()));
+       }),
+       "its SPIR-V fails validation for vulkan1.1"},
+      {altered([](CompileResult& r) { r.spirv.resize(r.spirv.size() - 1); }), "its SPIR-V fails validation"},
+      {altered([](CompileResult& r) { r.reflection = "{\"stage\": \"frag\""; }), "its reflection is not a JSON object"},
+      {altered([&](CompileResult& r) { r = uncached(studio, vertex); }), "its reflection is not of a frag shader"},
+      {altered([](CompileResult& r) { r.values_header.clear(); }), "its values header is empty"},
+      {altered([](CompileResult& r) { r.glsl = std::string("#version 450\0", 13); }), "its GLSL is empty or not text"},
+  };
+  const phongc::api::ShaderCache direct(CacheSettings{dir_});
+  for (const auto& [planted, why] : attacks) {
+    plant(entry.stem().string(), planted);
+    EXPECT_FALSE(direct.lookup(entry.stem().string(), {}, "studio.json")) << why;
+    plant(entry.stem().string(), planted);
+    expect_same_outputs(Compiler(noted(dir_)).build(studio), expected);
+    const std::string misses = take_notes(CacheNote::Kind::Miss);
+    EXPECT_NE(misses.find(why), std::string::npos) << misses;
+    EXPECT_NE(misses.find("; removed"), std::string::npos) << misses;
+    EXPECT_EQ(read(entry), good) << why;  // Replaced by the build's own.
+  }
+  EXPECT_EQ(direct.statistics().refused, std::size(attacks));
+  EXPECT_EQ(direct.statistics().hits, 0u);
+}
+
+TEST_F(Cache, AFifoALinkOrADirectoryInAnEntrysPlaceIsAMiss) {
+  const SceneSource studio = SceneSource::file(example("studio"));
+  const CompileResult expected = uncached(studio);
+  const fs::path entry = entry_of("studio");
+  // A link to a well-formed entry with the right key and another scene's
+  // outputs: followed, it would be a hit with the wrong bytes.
+  const fs::path elsewhere = dir_ / "elsewhere";
+  phongc::api::ShaderCache(CacheSettings{elsewhere}).store(entry.stem().string(),
+                                                          uncached(SceneSource::file(example("textured"))));
+  const std::string target = read(elsewhere / entry.filename());
+  struct Attack {
+    std::function<void()> plant;
+    const char* why;
+    bool replaced;  // By the build's own entry (a store cannot rename over a directory).
+  };
+  const Attack attacks[] = {
+      {[&] { ASSERT_EQ(::mkfifo(entry.c_str(), 0600), 0); }, "the entry is a FIFO", true},
+      {[&] { fs::create_symlink(elsewhere / entry.filename(), entry); }, "the entry is a symbolic link", true},
+      {[&] { fs::create_directory(entry); }, "the entry is a directory", false},
+  };
+  for (const auto& attack : attacks) {
+    fs::remove_all(entry);
+    attack.plant();
+    // Returns at once: a FIFO with no writer would block a reader forever.
+    auto build = std::async(std::launch::async, [&] { return Compiler(noted(dir_)).build(studio); });
+    if (build.wait_for(std::chrono::seconds(20)) == std::future_status::timeout) {
+      ADD_FAILURE() << "the build blocked on " << attack.why;
+      ::close(::open(entry.c_str(), O_WRONLY | O_NONBLOCK));  // A writer come and gone: the reader sees the end.
+    }
+    expect_same_outputs(build.get(), expected);
+    EXPECT_NE(take_notes(CacheNote::Kind::Miss).find(attack.why), std::string::npos) << attack.why;
+    EXPECT_EQ(fs::is_regular_file(fs::symlink_status(entry)), attack.replaced) << attack.why;
+    if (attack.replaced) {
+      expect_same_outputs(Compiler(noted(dir_)).build(studio), expected);
+      EXPECT_NE(take_notes(CacheNote::Kind::Hit), "") << attack.why;
+    }
+  }
+  EXPECT_EQ(read(elsewhere / entry.filename()), target);  // The link's target neither read as a hit nor touched.
+}
+
+TEST_F(Cache, AnEntryOthersCouldWriteIsAMiss) {
+  const SceneSource studio = SceneSource::file(example("studio"));
+  const CompileResult expected = uncached(studio);
+  const fs::path entry = entry_of("studio");
+  plant(entry.stem().string(), uncached(SceneSource::file(example("textured"))));
+  fs::permissions(entry, fs::perms::group_write, fs::perm_options::add);
+  expect_same_outputs(Compiler(noted(dir_)).build(studio), expected);
+  EXPECT_NE(take_notes(CacheNote::Kind::Miss).find("the entry is writable by others"), std::string::npos);
+  // The build's own entry is never writable by others, whatever the umask.
+  const mode_t mask = ::umask(0);
+  fs::remove(entry);
+  ASSERT_TRUE(Compiler(CacheSettings{dir_}).build(studio).ok());
+  ::umask(mask);
+  EXPECT_EQ(fs::status(entry).permissions() & (fs::perms::group_write | fs::perms::others_write), fs::perms::none);
+}
+
+// A directory the user does not alone control is never read nor written,
+// and the note names it and the fix.
+class UntrustedDirectory : public Cache {
+ protected:
+  // Plants another scene's outputs as studio's entry, lets `make_untrusted`
+  // change the directory, and builds studio through it.
+  void expect_not_used(const std::function<void(const fs::path&)>& make_untrusted, const std::string& why) {
+    const SceneSource studio = SceneSource::file(example("studio"));
+    plant(entry_of("studio").stem().string(), uncached(SceneSource::file(example("textured"))));
+    const std::string planted = read(entry_of("studio"));
+    make_untrusted(dir_);
+    expect_same_outputs(Compiler(noted(dir_)).build(studio), uncached(studio));
+    const std::string warning = take_notes(CacheNote::Kind::Untrusted);
+    EXPECT_NE(warning.find("the cache directory " + dir_.string()), std::string::npos) << warning;
+    EXPECT_NE(warning.find(why), std::string::npos) << warning;
+    EXPECT_EQ(read(entry_of("studio")), planted);  // Not written either.
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir_), {}), 1);
+  }
+};
+
+TEST_F(UntrustedDirectory, WritableByItsGroup) {
+  expect_not_used([](const fs::path& d) { fs::permissions(d, static_cast<fs::perms>(0775)); },
+                  "is writable by others (mode 0775), so it is not used");
+}
+
+TEST_F(UntrustedDirectory, WritableByOthers) {
+  expect_not_used([](const fs::path& d) { fs::permissions(d, fs::perms::all); },
+                  "run `chmod go-w " + dir_.string() + "`");
+}
+
+TEST_F(UntrustedDirectory, OwnedByAnotherUser) {
+  if (::geteuid() != 0) GTEST_SKIP() << "giving a directory to another user needs root";
+  expect_not_used([](const fs::path& d) { ASSERT_EQ(::chown(d.c_str(), 65534, 65534), 0); },
+                  "belongs to uid 65534, not to you (uid 0)");
+}
+
+TEST_F(UntrustedDirectory, ASymbolicLink) {
+  const SceneSource studio = SceneSource::file(example("studio"));
+  plant(entry_of("studio").stem().string(), uncached(SceneSource::file(example("textured"))));
+  const fs::path link = dir_.string() + "_link";
+  fs::remove(link);
+  fs::create_directory_symlink(dir_, link);
+  for (const fs::path& through : {link, fs::path(link.string() + "/")}) {
+    expect_same_outputs(Compiler(noted(through)).build(studio), uncached(studio));
+    EXPECT_NE(take_notes(CacheNote::Kind::Untrusted).find("is a symbolic link, so it is not used"), std::string::npos)
+        << through;
+  }
+  fs::remove(link);
+}
+
+TEST_F(Cache, StaleTemporariesAreRemovedAndCounted) {
+  fs::create_directories(dir_);
+  const std::string key = entry_of("studio").stem().string();
+  const pid_t dead = [] {
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    return child;
+  }();
+  const std::string self = std::to_string(::getpid());
+  auto temporary = [&](const std::string& name, std::chrono::hours age) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << "half an entry";
+    fs::last_write_time(p, fs::file_time_type::clock::now() - age);
+    return p;
+  };
+  using std::chrono::hours;
+  const fs::path stale[] = {
+      temporary("." + key + ".tmp." + std::to_string(dead) + ".abcdef", hours(0)),  // Its writer has died.
+      temporary("." + key + ".tmp." + self + ".abcdef", hours(2)),                   // Too old for any writer.
+      temporary("." + key + ".tmp.Xy12Zq", hours(2)),  // phongc 1's name, which says no writer.
+  };
+  const fs::path kept[] = {
+      temporary("." + key + ".tmp." + self + ".ghijkl", hours(0)),  // A live writer's.
+      temporary("." + key + ".tmp.Ab34Cd", hours(0)),
+      temporary("notes.txt", hours(2)),  // Not the cache's.
+  };
+  phongc::api::ShaderCache cache(noted(dir_));
+  cache.store(key, uncached(SceneSource::file(example("studio"))));
+  for (const auto& p : stale) EXPECT_FALSE(fs::exists(p)) << p;
+  for (const auto& p : kept) EXPECT_TRUE(fs::exists(p)) << p;
+  EXPECT_EQ(cache.statistics().stale_temporaries_removed, std::size(stale));
+  const std::string removed = take_notes(CacheNote::Kind::Removed);
+  EXPECT_NE(removed.find("process " + std::to_string(dead) + ", is no longer running"), std::string::npos) << removed;
+  EXPECT_NE(removed.find("more than an hour old"), std::string::npos) << removed;
+}
+
+TEST_F(Cache, ALinkToAHugeFileEvictsNothing) {
+  fs::create_directories(dir_);
+  const fs::path huge = dir_.string() + "_huge";
+  { std::ofstream(huge) << "x"; }
+  fs::resize_file(huge, std::uintmax_t{1} << 40);  // Sparse: a terabyte that takes no room.
+  fs::create_symlink(huge, dir_ / "0000.phongc");   // Named as an entry, and the oldest of all.
+  fs::create_symlink(huge, dir_ / "huge");
+  fs::create_hard_link(huge, dir_ / "foreign.bin");  // A file of its own that is no entry.
+  fs::last_write_time(dir_ / "foreign.bin", fs::file_time_type::clock::now() - std::chrono::hours(24));
+  const Compiler compiler(noted(dir_, std::uintmax_t{1} << 20));
+  ASSERT_TRUE(compiler.build(SceneSource::file(example("studio"))).ok());
+  ASSERT_TRUE(compiler.build(SceneSource::file(example("textured"))).ok());
+  EXPECT_TRUE(fs::is_regular_file(entry_of("studio")));
+  EXPECT_TRUE(fs::is_regular_file(entry_of("textured")));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "0000.phongc"));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "huge"));
+  EXPECT_EQ(fs::file_size(dir_ / "foreign.bin"), std::uintmax_t{1} << 40);
+  EXPECT_EQ(fs::file_size(huge), std::uintmax_t{1} << 40);
+  EXPECT_EQ(take_notes(CacheNote::Kind::Removed), "");
+  fs::remove(huge);
 }
 
 }  // namespace

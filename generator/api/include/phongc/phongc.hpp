@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -121,20 +122,48 @@ struct CompileResult {
   std::string diagnostics_text() const;  // Each diagnostic's `text`, one a line.
 };
 
+// What a cache did that its user may want told (`phongc build --verbose`).
+struct CacheNote {
+  enum class Kind {
+    Untrusted,  // The directory is not used: someone else could choose its bytes. Always worth saying.
+    Unusable,   // The directory cannot be made or opened: no caching.
+    Hit,
+    Miss,       // Not found, or found and refused (the text says why): built, and stored afresh.
+    Removed,    // Entries evicted over the limit, or a stale temporary of a writer that is gone.
+  };
+  Kind kind;
+  std::string text;  // One line, no final newline: "cache miss for studio.json (frag): no entry".
+};
+
 // Where built shaders are kept between runs, keyed by what decides their
 // bytes: the loaded scene's values (not its spelling: white space and key
 // order do not matter), the options, the stage and phongc's own build (its
 // version, the glslang and SPIRV-Tools versions and the bytes of the running
 // executable, so a rebuilt or upgraded phongc never reads an older entry).
-// A hit skips analysis, glslang and SPIRV-Tools. Entries are written to a
-// temporary file and renamed, so concurrent builds (threads or processes)
-// may share a directory; an unreadable, truncated or corrupt entry is a miss,
-// and a directory that cannot be used only means no caching, never an error.
+// A hit skips analysis, glslang and SPIRV-Tools.
+//
+// What is trusted: only a directory that is this user's own (owned by the
+// effective user, not a symbolic link, not writable by its group or others);
+// any other is not used at all, and a Kind::Untrusted note says which
+// directory and how to fix it. Nothing in an entry is taken on faith: each
+// records its key, and a hit is an entry whose key is the one asked for,
+// whose checksum holds, and whose SPIR-V passes SPIRV-Tools' validator for
+// the options' target environment, whose reflection is JSON for the stage
+// asked for and whose GLSL and values header are phongc's. Anything else (a
+// missing, foreign, truncated, corrupt or invalid entry, a link, a FIFO, a
+// device, a file over `max_bytes`) is a miss that never blocks; the build
+// then stores its own. Entries are written to a temporary file and renamed,
+// so concurrent builds (threads or processes) may share a directory; a
+// temporary whose writer is gone is removed by the next scan.
 // When the entries exceed `max_bytes`, the least recently used are removed
-// until they take at most three quarters of it.
+// until they take at most three quarters of it; only regular `*.phongc`
+// files are counted (by their own size: no link is followed) or removed.
 struct CacheSettings {
-  std::filesystem::path directory;               // Created when missing.
+  std::filesystem::path directory;  // Created (0755, less the umask) when missing.
   std::uintmax_t max_bytes = std::uintmax_t{64} << 20;
+  // Told each note; none: nothing is said. Called from whichever thread
+  // builds, several at once under build_many.
+  std::function<void(const CacheNote&)> notes = nullptr;
 };
 
 struct BuildRequest {

@@ -2,6 +2,7 @@
 // Stage 5, optimise and validate: SPIR-V -> SPIR-V with SPIRV-Tools, in
 // process. Every module phongc writes or runs has passed the validator.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,11 @@ enum class OptimisationLevel {
 Result<std::vector<std::uint32_t>> optimise_and_validate(const std::vector<std::uint32_t>& spirv,
                                                          OptimisationLevel level,
                                                          TargetEnv env = kDefaultTargetEnv);
+
+// SPIRV-Tools' validator's messages on `spirv` for `env`, none when it is
+// valid: the check optimise_and_validate makes, for modules phongc did not
+// just build (the cache's).
+std::optional<std::string> validation_errors(const std::vector<std::uint32_t>& spirv, TargetEnv env);
 
 // Whose pass list: phongc's, or SPIRV-Tools' own (-O, -Os of spirv-opt),
 // which bench_optimise measures phongc's against.
