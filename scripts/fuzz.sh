@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Fuzzes the loaders and the build pipeline with libFuzzer (tests/fuzz):
-#   scripts/fuzz.sh [SECONDS] [TARGET...]     TARGET: scene samples pipeline (default: all)
+# Fuzzes the loaders, the build pipeline and the mesh and texture readers with
+# libFuzzer (tests/fuzz):
+#   scripts/fuzz.sh [SECONDS] [TARGET...]     TARGET: scene samples pipeline meshes (default: all)
 # Builds build-fuzz/ (clang, ASan + UBSan, coverage), then runs each target
 # for SECONDS (default 60), one after another. Exits 1 when a target found a
 # crash; the crash file is kept under build-fuzz/artifacts/ (see the message).
@@ -14,11 +15,11 @@ if [ $# -gt 0 ] && [[ $1 =~ ^[0-9]+$ ]]; then
   shift
 fi
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene samples pipeline)
+[ ${#targets[@]} -gt 0 ] || targets=(scene samples pipeline meshes)
 for t in "${targets[@]}"; do
   case $t in
-    scene | samples | pipeline) ;;
-    *) echo "usage: $0 [SECONDS] [scene|samples|pipeline]..." >&2; exit 2 ;;
+    scene | samples | pipeline | meshes) ;;
+    *) echo "usage: $0 [SECONDS] [scene|samples|pipeline|meshes]..." >&2; exit 2 ;;
   esac
 done
 
@@ -71,6 +72,10 @@ samples_files() {
   find tests -path tests/fuzz -prune -o -type f -name 'samples*.json' -print
   find tests/load/data/samples tests/fuzz/regressions/samples -type f
 }
+mesh_files() {
+  # OBJ, glTF and PNG files: the mesh tests' data, the seeds and the regressions.
+  find tests/mesh/data tests/fuzz/seeds/meshes tests/fuzz/regressions/meshes -type f 2>/dev/null
+}
 
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1
 export LSAN_OPTIONS=print_suppressions=0
@@ -84,6 +89,9 @@ for name in "${targets[@]}"; do
   if [ "$name" = samples ]; then
     mapfile -t files < <(samples_files)
     dict=tests/fuzz/samples.dict
+  elif [ "$name" = meshes ]; then
+    mapfile -t files < <(mesh_files)
+    dict=tests/fuzz/meshes.dict
   else
     mapfile -t files < <(scene_files)
     dict=tests/fuzz/scene.dict
@@ -116,7 +124,7 @@ for name in "${targets[@]}"; do
       echo "  replay it:  $build/tests/fuzz/fuzz_$name $f"
       echo "  shrink it:  $build/tests/fuzz/fuzz_$name -minimize_crash=1 -max_total_time=60 -exact_artifact_path=$f.min $f"
       echo "  keep it (the ctest fuzz_regressions_$name then replays it):"
-      echo "              cp $f tests/fuzz/regressions/$name/<what-it-is>.json"
+      echo "              cp $f tests/fuzz/regressions/$name/<what-it-is>.<json|obj|gltf|glb|png>"
     done
   fi
 done

@@ -4,8 +4,12 @@
 #include <png.h>
 
 #include <cstdio>
+#include <cstring>
+#include <optional>
 
+#include "common/checked.h"
 #include "common/limits.h"
+#include "common/printable.h"
 
 namespace phongc::image {
 namespace {
@@ -80,30 +84,133 @@ Result<std::string> encode_png(std::uint32_t width, std::uint32_t height, PngCol
   return std::move(sink.bytes);
 }
 
+namespace {
+
+// The bytes libpng reads, from memory.
+struct PngInput {
+  const unsigned char* data = nullptr;
+  std::size_t size = 0;
+  std::size_t at = 0;
+  char error[200] = "";
+};
+
+void on_png_read_error(png_structp png, png_const_charp message) {
+  auto* input = static_cast<PngInput*>(png_get_error_ptr(png));
+  std::snprintf(input->error, sizeof input->error, "%s", message);
+  png_longjmp(png, 1);
+}
+
+void on_png_read(png_structp png, png_bytep out, std::size_t length) {
+  auto* input = static_cast<PngInput*>(png_get_io_ptr(png));
+  if (length > input->size - input->at) png_error(png, "the file ends inside the PNG");
+  std::memcpy(out, input->data + input->at, length);
+  input->at += length;
+}
+
+// Every ancillary chunk but tRNS is skipped unread: gAMA, cHRM, sRGB, iCCP
+// and sBIT among them, so no colour-space, gamma or significant-bits
+// conversion can follow from them, and no compressed text or profile is
+// inflated.
+void ignore_ancillary_chunks(png_structp png) { png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, nullptr, -1); }
+
+struct PngHeader {
+  png_uint_32 width = 0;
+  png_uint_32 height = 0;
+  int bit_depth = 0;
+  int color_type = 0;
+};
+
+// The libpng calls below hold nothing with a destructor, since a libpng
+// error longjmps back to their setjmp.
+
+// The chunks up to the image data: IHDR, PLTE, tRNS.
+bool read_header(png_structp png, png_infop info, PngHeader* header) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  ignore_ancillary_chunks(png);
+  // libpng's default bound on a side (a million) would refuse in its own
+  // words: let every header through to phongc's limits, which name themselves.
+  png_set_user_limits(png, PNG_UINT_31_MAX, PNG_UINT_31_MAX);
+  png_read_info(png, info);
+  png_get_IHDR(png, info, &header->width, &header->height, &header->bit_depth, &header->color_type, nullptr, nullptr,
+               nullptr);
+  return true;
+}
+
+// Every kind as 8-bit RGBA (README "Textures"): palette indices looked up,
+// grey under 8 bits scaled to 8 (c * 255 / (2^bits - 1)), grey copied to
+// red, green and blue, 16-bit channels rounded to 8 ((c * 255 + 32895) >>
+// 16), tRNS made alpha, and 255 alpha where there is none. No gamma call is
+// made, so the codes are the file's own. Sets `row_bytes` to a decoded
+// row's size.
+bool set_rgba8_transforms(png_structp png, png_infop info, const PngHeader* header, std::size_t* row_bytes) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_expand(png);
+  png_set_scale_16(png);
+  png_set_gray_to_rgb(png);
+  const bool has_alpha = (header->color_type & PNG_COLOR_MASK_ALPHA) != 0 || png_get_valid(png, info, PNG_INFO_tRNS);
+  if (!has_alpha) png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  *row_bytes = png_get_rowbytes(png, info);
+  return true;
+}
+
+bool read_rows(png_structp png, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
+  png_read_end(png, nullptr);
+  return true;
+}
+
+// Frees libpng's read state however the decoding ends.
+struct PngReader {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~PngReader() { png_destroy_read_struct(&png, &info, nullptr); }
+};
+
+// The header's size against the limits (README "Limits"), before a pixel is decoded.
+std::optional<Diagnostic> size_error(const PngHeader& header, const std::string& file) {
+  const std::size_t texels = std::size_t{header.width} * header.height;
+  const auto over = [&](std::string limit) {
+    return make<diag::ImageOverLimit>(fmt::format("{}x{} pixels", header.width, header.height), std::move(limit))
+        .in(file);
+  };
+  if (header.width > kMaxTextureSide || header.height > kMaxTextureSide)
+    return over(fmt::format("{} pixels on a side", kMaxTextureSide));
+  if (texels > kMaxTextureTexels) return over(fmt::format("{} pixels in all", kMaxTextureTexels));
+  return std::nullopt;
+}
+
+}  // namespace
+
 Result<DecodedImage> decode_png(const std::string& bytes, const std::string& file) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) {
-    const std::string why = image.message[0] != 0 ? image.message : "not a PNG";
-    png_image_free(&image);
-    return make<diag::ImageUnreadable>(why).in(file);
-  }
-  if (image.width > kMaxTextureSide || image.height > kMaxTextureSide) {
-    const std::string why = fmt::format("it is {}x{} pixels, larger than {}x{}", image.width, image.height,
-                                        kMaxTextureSide, kMaxTextureSide);
-    png_image_free(&image);
-    return make<diag::ImageUnreadable>(why).in(file);
-  }
-  image.format = PNG_FORMAT_RGBA;
+  PngInput input;
+  input.data = reinterpret_cast<const unsigned char*>(bytes.data());
+  input.size = bytes.size();
+  const auto unreadable = [&](const char* why) { return make<diag::ImageUnreadable>(printable(why)).in(file); };
+  if (bytes.size() < 8 || png_sig_cmp(input.data, 0, 8) != 0) return unreadable("not a PNG (no PNG signature)");
+  PngReader reader;
+  reader.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &input, on_png_read_error, on_png_warning);
+  if (reader.png != nullptr) reader.info = png_create_info_struct(reader.png);
+  if (reader.info == nullptr) return make<diag::Misuse>("cannot start libpng's PNG reader");
+  png_set_read_fn(reader.png, &input, on_png_read);
+  PngHeader header;
+  if (!read_header(reader.png, reader.info, &header)) return unreadable(input.error);
+  if (auto error = size_error(header, file)) return *error;
+  std::size_t row_bytes = 0;
+  if (!set_rgba8_transforms(reader.png, reader.info, &header, &row_bytes)) return unreadable(input.error);
+  const auto decoded_bytes = checked_mul(row_bytes, header.height);
+  if (row_bytes != std::size_t{header.width} * 4 || !decoded_bytes || *decoded_bytes > kMaxTextureDecodedBytes)
+    return make<diag::Misuse>(fmt::format("libpng decodes {}x{} pixels into rows of {} bytes", header.width,
+                                          header.height, row_bytes));
   DecodedImage out;
-  out.width = image.width;
-  out.height = image.height;
-  out.rgba.resize(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, out.rgba.data(), 0, nullptr)) {
-    const std::string why = image.message;
-    png_image_free(&image);
-    return make<diag::ImageUnreadable>(why).in(file);
-  }
+  out.width = header.width;
+  out.height = header.height;
+  out.rgba.resize(*decoded_bytes);
+  std::vector<png_bytep> rows(header.height);
+  for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = out.rgba.data() + y * row_bytes;
+  if (!read_rows(reader.png, rows.data())) return unreadable(input.error);
   return out;
 }
 

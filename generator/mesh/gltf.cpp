@@ -8,8 +8,13 @@
 #include <cmath>
 #include <cstring>
 
+#include "common/checked.h"
 #include "common/limits.h"
 #include "common/matrix.h"
+#include "common/printable.h"
+#include "gltf_folder.h"
+#include "load/line_index.h"
+#include "load/located_json.h"
 #include "mesh/mesh.h"
 
 namespace phongc::mesh_detail {
@@ -17,9 +22,6 @@ namespace {
 
 using Matrix = Matrix4;  // Column-major, as glTF stores it.
 constexpr Matrix kIdentity = kIdentity4;
-// Node hierarchies deeper than this are refused (a valid file has no cycles;
-// this stops one that does).
-constexpr int kMaxNodeDepth = 64;
 
 // The node's local matrix: `matrix`, or translation * rotation * scale.
 Matrix local_matrix(const tinygltf::Node& node) {
@@ -89,15 +91,46 @@ class GltfReader {
   }
 
  private:
-  Diagnostic unusable(std::string what, std::string allowed) const {
-    return make<diag::MeshUnusable>(std::move(what), std::move(allowed)).in(file_);
+  // Where an accessor's elements lie: `count` of them, `stride` bytes apart from `first`.
+  struct Elements {
+    const unsigned char* first = nullptr;
+    std::size_t count = 0;
+    std::size_t stride = 0;
+    const unsigned char* at(std::size_t i) const { return first + i * stride; }
+  };
+
+  // `pointer`, where given, is the JSON value at fault: load_gltf places it
+  // at its line:column.
+  Diagnostic unusable(std::string what, std::string allowed, std::string pointer = {}) const {
+    return with_pointer(make<diag::MeshUnusable>(std::move(what), std::move(allowed)).in(file_), std::move(pointer));
+  }
+  Diagnostic too_many(std::size_t limit, const char* what, std::string pointer = {}) const {
+    return with_pointer(over_limit(fmt::format("more than {} {}", limit, what), fmt::format("{} {}", limit, what), file_),
+                        std::move(pointer));
+  }
+  static Diagnostic with_pointer(Diagnostic d, std::string pointer) {
+    if (!pointer.empty()) d.pointer = std::move(pointer);
+    return d;
+  }
+  static std::string accessor_pointer(int index, const char* member = "") {
+    return fmt::format("/accessors/{}{}", index, member);
+  }
+  static std::string view_pointer(int index, const char* member = "") {
+    return fmt::format("/bufferViews/{}{}", index, member);
+  }
+
+  // Each node and primitive reached counts, however often: shared children
+  // would otherwise let a small file make the walk exponential.
+  std::optional<Diagnostic> count_instance() {
+    if (++instances_ <= kMaxGltfInstances) return std::nullopt;
+    return too_many(kMaxGltfInstances, "node and primitive instances (each time one is reached)");
   }
 
   std::optional<Diagnostic> visit(int index, const Matrix& parent, int depth) {
     if (index < 0 || static_cast<std::size_t>(index) >= model_.nodes.size())
       return unusable(fmt::format("names node {}, which it does not have", index), "a valid file");
-    if (depth > kMaxNodeDepth)
-      return unusable(fmt::format("nests nodes deeper than {}", kMaxNodeDepth), "a node hierarchy without cycles");
+    if (depth > kMaxGltfNodeDepth) return too_many(kMaxGltfNodeDepth, "levels of nested nodes");
+    if (auto error = count_instance()) return error;
     const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(index)];
     const Matrix world = multiply(parent, local_matrix(node));
     if (node.mesh >= 0)
@@ -108,51 +141,79 @@ class GltfReader {
   }
 
   std::optional<Diagnostic> add_mesh(int index, const Matrix& world) {
-    if (static_cast<std::size_t>(index) >= model_.meshes.size())
+    if (index < 0 || static_cast<std::size_t>(index) >= model_.meshes.size())
       return unusable(fmt::format("names mesh {}, which it does not have", index), "a valid file");
-    for (const auto& primitive : model_.meshes[static_cast<std::size_t>(index)].primitives)
+    for (const auto& primitive : model_.meshes[static_cast<std::size_t>(index)].primitives) {
+      if (auto error = count_instance()) return error;
       if (auto error = add_primitive(primitive, world)) return error;
+    }
     return std::nullopt;
   }
 
-  // The elements of accessor `index` as doubles, `components` each (a float
-  // accessor, or for uvs a normalised unsigned byte or short one).
-  Result<std::vector<double>> read_accessor(int index, int type, int components, const char* what) const {
-    if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size())
-      return unusable(fmt::format("has no accessor {} for {}", index, what), "a valid file");
-    const tinygltf::Accessor& accessor = model_.accessors[static_cast<std::size_t>(index)];
-    const bool normalized = accessor.normalized && (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                                    accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
-    if (accessor.type != type || (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalized))
-      return unusable(fmt::format("stores {} in a layout phongc does not read", what),
-                      fmt::format("{} as {} floats", what, components));
-    if (accessor.sparse.isSparse) return unusable(fmt::format("stores {} sparsely", what), "dense accessors");
-    return elements(accessor, components, what);
+  const tinygltf::Accessor* accessor_at(int index) const {
+    if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size()) return nullptr;
+    return &model_.accessors[static_cast<std::size_t>(index)];
   }
 
-  Result<std::vector<double>> elements(const tinygltf::Accessor& accessor, int components, const char* what) const {
-    if (accessor.bufferView < 0 || static_cast<std::size_t>(accessor.bufferView) >= model_.bufferViews.size())
-      return unusable(fmt::format("has {} without a buffer view", what), "a valid file");
-    const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(accessor.bufferView)];
+  // The bytes of `accessor`'s elements, `element` bytes each: the accessor
+  // inside its buffer view and the view inside its buffer, computed without
+  // wrapping, and a stride the glTF schema allows (4..252, a multiple of 4)
+  // that keeps elements apart. More than `max_count` is refused first.
+  Result<Elements> locate(int index, const tinygltf::Accessor& accessor, std::size_t element, std::size_t max_count,
+                          const char* limit_what, const char* what) const {
+    if (accessor.count > max_count) return too_many(max_count, limit_what, accessor_pointer(index, "/count"));
+    const int view_index = accessor.bufferView;
+    if (view_index < 0 || static_cast<std::size_t>(view_index) >= model_.bufferViews.size())
+      return unusable(fmt::format("has {} without a buffer view", what), "a valid file", accessor_pointer(index));
+    const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(view_index)];
     if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size())
-      return unusable(fmt::format("has {} in a missing buffer", what), "a valid file");
+      return unusable(fmt::format("has {} in a missing buffer", what), "a valid file", view_pointer(view_index));
     const std::vector<unsigned char>& data = model_.buffers[static_cast<std::size_t>(view.buffer)].data;
-    const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType));
-    const int stride = accessor.ByteStride(view);
-    const std::size_t element = static_cast<std::size_t>(size) * static_cast<std::size_t>(components);
-    const std::size_t start = view.byteOffset + accessor.byteOffset;
-    if (stride <= 0 || accessor.count > kMaxMeshVertices * 3 ||
-        (accessor.count > 0 &&
-         (start + (accessor.count - 1) * static_cast<std::size_t>(stride) + element > view.byteOffset + view.byteLength ||
-          view.byteOffset + view.byteLength > data.size())))
-      return unusable(fmt::format("has {} past the end of its buffer", what), "accessors inside their buffers");
+    const auto view_end = checked_add(view.byteOffset, view.byteLength);
+    if (!view_end || *view_end > data.size())
+      return unusable(fmt::format("has {} in a buffer view that ends past its buffer", what),
+                      "buffer views inside their buffers", view_pointer(view_index));
+    const std::size_t stride = view.byteStride == 0 ? element : view.byteStride;
+    if (view.byteStride != 0 && (stride < 4 || stride > 252 || stride % 4 != 0 || stride < element))
+      return unusable(fmt::format("has {} with a byteStride of {}", what, view.byteStride),
+                      fmt::format("a byteStride of 4..252, a multiple of 4, of at least {} bytes", element),
+                      view_pointer(view_index, "/byteStride"));
+    if (!elements_fit(accessor.byteOffset, accessor.count, stride, element, view.byteLength))
+      return unusable(fmt::format("has {} whose elements end past their buffer view", what),
+                      "accessors inside their buffer views", accessor_pointer(index));
+    return Elements{data.data() + view.byteOffset + accessor.byteOffset, accessor.count, stride};
+  }
+
+  // The elements of accessor `index` as doubles, `components` each (a float
+  // accessor, or for uvs a normalised unsigned byte or short one), at most
+  // `max_count` of them.
+  Result<std::vector<double>> read_accessor(int index, int type, int components, std::size_t max_count,
+                                            const char* what) const {
+    const tinygltf::Accessor* accessor = accessor_at(index);
+    if (accessor == nullptr) return unusable(fmt::format("has no accessor {} for {}", index, what), "a valid file");
+    const bool normalized = accessor->normalized && (accessor->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                                     accessor->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    if (accessor->type != type || (accessor->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalized))
+      return unusable(fmt::format("stores {} in a layout phongc does not read", what),
+                      fmt::format("{} as {} floats", what, components), accessor_pointer(index));
+    if (accessor->sparse.isSparse)
+      return unusable(fmt::format("stores {} sparsely", what), "dense accessors", accessor_pointer(index));
+    const std::size_t size = component_size(accessor->componentType);
+    auto elements = locate(index, *accessor, size * static_cast<std::size_t>(components), max_count, "vertices", what);
+    if (!elements) return elements.errors();
     std::vector<double> out;
-    out.reserve(accessor.count * static_cast<std::size_t>(components));
-    for (std::size_t i = 0; i < accessor.count; ++i) {
-      const unsigned char* at = data.data() + start + i * static_cast<std::size_t>(stride);
-      for (int c = 0; c < components; ++c) out.push_back(component(at + c * size, accessor.componentType));
-    }
+    out.reserve(elements->count * static_cast<std::size_t>(components));
+    for (std::size_t i = 0; i < elements->count; ++i)
+      for (int c = 0; c < components; ++c)
+        out.push_back(component(elements->at(i) + static_cast<std::size_t>(c) * size, accessor->componentType));
     return out;
+  }
+
+  // The bytes of one component of the types read here (float, unsigned byte, short, int).
+  static std::size_t component_size(int type) {
+    if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) return 1;
+    if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) return 2;
+    return 4;
   }
 
   static double component(const unsigned char* at, int type) {
@@ -167,53 +228,48 @@ class GltfReader {
     return u / 65535.0;
   }
 
-  // The primitive's indices (0, 1, 2, ... without an accessor), offset by `base`.
+  // The primitive's indices (0, 1, 2, ... without an accessor), each below
+  // `count`, offset by `base`; at most `max_count` of them, a whole number
+  // of triangles.
   Result<std::vector<std::uint32_t>> read_indices(const tinygltf::Primitive& primitive, std::size_t count,
-                                                  std::uint32_t base) const {
+                                                  std::uint32_t base, std::size_t max_count) const {
     std::vector<std::uint32_t> out;
     if (primitive.indices < 0) {
+      if (count > max_count) return too_many(max_count / 3, "triangles");
       for (std::size_t i = 0; i < count; ++i) out.push_back(base + static_cast<std::uint32_t>(i));
-      return out;
+    } else {
+      auto raw = raw_indices(primitive.indices, max_count);
+      if (!raw) return raw.errors();
+      for (const std::uint32_t i : *raw) {
+        if (i >= count)
+          return unusable(fmt::format("has the index {} but {} vertices", i, count), "indices below it",
+                          accessor_pointer(primitive.indices));
+        out.push_back(base + i);
+      }
     }
-    if (static_cast<std::size_t>(primitive.indices) >= model_.accessors.size())
-      return unusable("has no accessor for its indices", "a valid file");
-    const tinygltf::Accessor& accessor = model_.accessors[static_cast<std::size_t>(primitive.indices)];
-    const int type = accessor.componentType;
-    if (accessor.type != TINYGLTF_TYPE_SCALAR || accessor.sparse.isSparse ||
-        (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-         type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
-      return unusable("stores indices in a layout phongc does not read", "unsigned byte, short or int scalars");
-    auto raw = raw_indices(accessor);
-    if (!raw) return raw.errors();
-    for (const std::uint32_t i : *raw) {
-      if (i >= count) return unusable(fmt::format("has the index {} but {} vertices", i, count), "indices below it");
-      out.push_back(base + i);
-    }
+    if (out.size() % 3 != 0)
+      return unusable(fmt::format("has a triangle primitive of {} indices", out.size()), "a multiple of 3");
     return out;
   }
 
-  Result<std::vector<std::uint32_t>> raw_indices(const tinygltf::Accessor& accessor) const {
-    // Read through elements() as normalised values would lose nothing for
-    // bytes and shorts, but not for ints: read the words directly.
-    if (accessor.bufferView < 0 || static_cast<std::size_t>(accessor.bufferView) >= model_.bufferViews.size())
-      return unusable("has indices without a buffer view", "a valid file");
-    const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(accessor.bufferView)];
-    if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size())
-      return unusable("has indices in a missing buffer", "a valid file");
-    const std::vector<unsigned char>& data = model_.buffers[static_cast<std::size_t>(view.buffer)].data;
-    const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType));
-    const int stride = accessor.ByteStride(view);
-    const std::size_t start = view.byteOffset + accessor.byteOffset;
-    if (stride <= 0 || accessor.count > kMaxMeshTriangles * 3 ||
-        (accessor.count > 0 &&
-         (start + (accessor.count - 1) * static_cast<std::size_t>(stride) + static_cast<std::size_t>(size) >
-              view.byteOffset + view.byteLength ||
-          view.byteOffset + view.byteLength > data.size())))
-      return unusable("has indices past the end of their buffer", "accessors inside their buffers");
+  // Read through elements() as normalised values would lose nothing for
+  // bytes and shorts, but not for ints: read the words directly.
+  Result<std::vector<std::uint32_t>> raw_indices(int index, std::size_t max_count) const {
+    const tinygltf::Accessor* accessor = accessor_at(index);
+    if (accessor == nullptr) return unusable("has no accessor for its indices", "a valid file");
+    const int type = accessor->componentType;
+    if (accessor->type != TINYGLTF_TYPE_SCALAR || accessor->sparse.isSparse ||
+        (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+         type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+      return unusable("stores indices in a layout phongc does not read", "unsigned byte, short or int scalars",
+                      accessor_pointer(index));
+    const std::size_t size = component_size(type);
+    auto elements = locate(index, *accessor, size, max_count, "indices (three per triangle)", "indices");
+    if (!elements) return elements.errors();
     std::vector<std::uint32_t> out;
-    out.reserve(accessor.count);
-    for (std::size_t i = 0; i < accessor.count; ++i) {
-      const unsigned char* at = data.data() + start + i * static_cast<std::size_t>(stride);
+    out.reserve(elements->count);
+    for (std::size_t i = 0; i < elements->count; ++i) {
+      const unsigned char* at = elements->at(i);
       std::uint32_t value = 0;
       if (size == 1) value = *at;
       if (size == 2) {
@@ -235,13 +291,12 @@ class GltfReader {
       return it == primitive.attributes.end() ? -1 : it->second;
     };
     if (attribute("POSITION") < 0) return unusable("has a primitive without POSITION", "every primitive with one");
-    auto positions = read_accessor(attribute("POSITION"), TINYGLTF_TYPE_VEC3, 3, "POSITION");
+    auto positions = read_accessor(attribute("POSITION"), TINYGLTF_TYPE_VEC3, 3,
+                                   kMaxMeshVertices - mesh_.positions.size(), "POSITION");
     if (!positions) return positions.errors().front();
     const std::size_t count = positions->size() / 3;
-    if (mesh_.positions.size() + count > kMaxMeshVertices)
-      return unusable(fmt::format("has more than {} vertices", kMaxMeshVertices), fmt::format("at most {}", kMaxMeshVertices));
     const auto base = static_cast<std::uint32_t>(mesh_.positions.size());
-    auto indices = read_indices(primitive, count, base);
+    auto indices = read_indices(primitive, count, base, kMaxMeshCorners - mesh_.indices.size());
     if (!indices) return indices.errors().front();
     for (std::size_t i = 0; i < count; ++i) mesh_.positions.push_back(transformed(world, &(*positions)[3 * i], 1));
     if (auto error = add_normals(attribute("NORMAL"), world, count, base, *indices)) return error;
@@ -262,7 +317,7 @@ class GltfReader {
       mesh_.normals.insert(mesh_.normals.end(), normals.begin(), normals.end());
       return std::nullopt;
     }
-    auto normals = read_accessor(accessor, TINYGLTF_TYPE_VEC3, 3, "NORMAL");
+    auto normals = read_accessor(accessor, TINYGLTF_TYPE_VEC3, 3, count, "NORMAL");
     if (!normals) return normals.errors().front();
     if (normals->size() != count * 3) return unusable("has a NORMAL count unlike its POSITION count", "one normal per vertex");
     const auto n = normal_matrix(world);
@@ -280,7 +335,7 @@ class GltfReader {
       missing_uvs_ = true;
       return std::nullopt;
     }
-    auto uvs = read_accessor(accessor, TINYGLTF_TYPE_VEC2, 2, "TEXCOORD_0");
+    auto uvs = read_accessor(accessor, TINYGLTF_TYPE_VEC2, 2, count, "TEXCOORD_0");
     if (!uvs) return uvs.errors().front();
     if (uvs->size() != count * 2) return unusable("has a TEXCOORD_0 count unlike its POSITION count", "one uv per vertex");
     for (std::size_t i = 0; i < count; ++i)
@@ -298,6 +353,7 @@ class GltfReader {
   std::string file_;
   Mesh mesh_;
   bool missing_uvs_ = false;  // Some primitive has none: the mesh has none.
+  std::size_t instances_ = 0;  // Nodes and primitives reached so far.
 };
 
 // Images are not needed: accept each without decoding it.
@@ -305,24 +361,169 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;
 }
 
+std::uint32_t little_endian_word(const std::string& bytes, std::size_t at) {
+  std::uint32_t word = 0;
+  for (int i = 3; i >= 0; --i) word = (word << 8) | static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(i)]);
+  return word;
+}
+
+// A .glb's container (header, JSON chunk, optional BIN chunk header and
+// data) checked to lie inside the bytes and within the header's length,
+// which tinygltf checks only in part (its BIN bound omits the chunk's own
+// 8-byte header). The JSON chunk's text, or why not.
+struct GlbLayout {
+  std::string_view json;
+  std::size_t length = 0;  // The container's bytes, the header's `length`.
+};
+Result<GlbLayout> glb_layout(const std::string& bytes, const std::string& file) {
+  const auto refuse = [&file](const std::string& why) { return make<diag::MeshParseFailed>(why).in(file); };
+  if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) return refuse("not a binary glTF (no 'glTF' header)");
+  if (little_endian_word(bytes, 4) != 2) return refuse("a binary glTF of a version other than 2");
+  const std::size_t length = little_endian_word(bytes, 8);
+  const std::size_t json_length = little_endian_word(bytes, 12);
+  if (length > bytes.size()) return refuse(fmt::format("the header's length {} is past the file's end", length));
+  if (little_endian_word(bytes, 16) != 0x4E4F534A || json_length == 0 || 20 + json_length > length)
+    return refuse("the first chunk is not a JSON chunk inside the file");
+  const std::size_t bin = 20 + json_length;
+  if (bin < length && (bin + 8 > length || bin + 8 + little_endian_word(bytes, bin) > length))
+    return refuse("the BIN chunk ends past the file's length");
+  return GlbLayout{std::string_view(bytes).substr(20, json_length), length};
+}
+
+// The JSON's nesting and number of values, bounded before tinygltf parses
+// it: its parser and its conversion of "extras" recurse per level (a deep
+// file overflows the stack), and each value costs it some 200 bytes. A
+// scan of the text outside strings: every value but the first follows a
+// '[', '{', ',' or ':', so their count bounds the values.
+std::optional<Diagnostic> json_shape_error(std::string_view json, const std::string& file) {
+  std::size_t depth = 0, values = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (in_string) {
+      in_string = escaped || c != '"';
+      escaped = !escaped && c == '\\';
+      continue;
+    }
+    in_string = c == '"';
+    if (c == ']' || c == '}') depth -= depth > 0;
+    if (c != '[' && c != '{' && c != ',' && c != ':') continue;
+    const auto where = [&] { return load::LineIndex(json).locate(i); };
+    if (++values > kMaxGltfJsonValues)
+      return over_limit(fmt::format("more than {} JSON values in its glTF", kMaxGltfJsonValues),
+                        fmt::format("{} values", kMaxGltfJsonValues), file)
+          .at(where());
+    if ((c == '[' || c == '{') && ++depth > load::kMaxDepth)
+      return make<diag::TooDeep>(load::kMaxDepth).in(file).at(where());
+  }
+  return std::nullopt;
+}
+
+// The percent-decoding tinygltf applies to a URI before it opens it.
+std::string decoded_uri(const std::string& uri) {
+  const auto hex = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return 0;
+  };
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '+') {
+      out += ' ';
+    } else if (uri[i] == '%' && uri.size() > i + 2) {
+      out += static_cast<char>(hex(uri[i + 1]) << 4 | hex(uri[i + 2]));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+// The glTF's JSON, read again only when a diagnostic is to be placed in it
+// (tinygltf keeps no positions).
+class JsonPlaces {
+ public:
+  explicit JsonPlaces(std::string_view json) : json_(json) {}
+
+  // `d` at the line:column of the value its pointer names; without the
+  // pointer where that value cannot be found (the JSON too deep, say).
+  Diagnostic place(Diagnostic d) {
+    if (!d.pointer) return d;
+    const auto offset = document().value_offsets.find(*d.pointer);
+    if (!document().complete || offset == document().value_offsets.end()) {
+      d.pointer.reset();
+      return d;
+    }
+    d.location = load::LineIndex(json_).locate(offset->second);
+    return d;
+  }
+
+  // The refusal at the first buffer or image URI that decodes to the refused one.
+  Diagnostic place(GltfFolder::Refusal refusal) {
+    for (const char* section : {"buffers", "images"}) {
+      const auto list = document().root.find(section);
+      if (refusal.uri.empty() || !document().complete || list == document().root.end() || !list->is_array()) continue;
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        const auto& item = (*list)[i];
+        const auto uri = item.is_object() ? item.find("uri") : item.end();
+        if (item.is_object() && uri != item.end() && uri->is_string() &&
+            decoded_uri(uri->get<std::string>()) == refusal.uri)
+          return place(std::move(refusal.diagnostic).about(fmt::format("/{}/{}/uri", section, i)));
+      }
+    }
+    return std::move(refusal.diagnostic);
+  }
+
+  std::vector<Diagnostic> place(std::vector<Diagnostic> diagnostics) {
+    for (Diagnostic& d : diagnostics) d = place(std::move(d));
+    return diagnostics;
+  }
+
+ private:
+  const load::LocatedJson& document() {
+    if (!document_) document_ = load::parse_located(json_);
+    return *document_;
+  }
+
+  std::string_view json_;
+  std::optional<load::LocatedJson> document_;
+};
+
 }  // namespace
 
 Result<Mesh> load_gltf(const std::string& bytes, bool binary, const std::filesystem::path& path) {
+  std::string_view json = bytes;
+  std::size_t length = bytes.size();
+  if (binary) {
+    auto layout = glb_layout(bytes, path.string());
+    if (!layout) return layout.errors();
+    json = layout->json;
+    length = layout->length;
+  }
+  if (auto error = json_shape_error(json, path.string())) return *error;
+  GltfFolder folder(path);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
+  loader.SetFsCallbacks(folder.callbacks());
   tinygltf::Model model;
   std::string error, warning;
-  const std::string base = path.parent_path().string();
   const bool ok =
       binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                           static_cast<unsigned int>(bytes.size()), base)
+                                           static_cast<unsigned int>(length), folder.base())
              : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
-                                          static_cast<unsigned int>(bytes.size()), base);
+                                          static_cast<unsigned int>(bytes.size()), folder.base());
+  // Images are read (and refused) even where their failure is only a warning to tinygltf.
+  JsonPlaces places(json);
+  if (folder.refusal()) return places.place(*folder.refusal());
   if (!ok) {
     if (error.empty()) error = "tinygltf refused it";
-    return make<diag::MeshParseFailed>(error.substr(0, error.find_last_not_of("\n") + 1)).in(path.string());
+    return make<diag::MeshParseFailed>(printable(error.substr(0, error.find_last_not_of("\n") + 1))).in(path.string());
   }
-  return GltfReader(model, path.string()).read();
+  auto mesh = GltfReader(model, path.string()).read();
+  if (!mesh) return places.place(mesh.errors());
+  return mesh;
 }
 
 }  // namespace phongc::mesh_detail

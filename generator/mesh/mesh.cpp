@@ -32,6 +32,10 @@ BoundingSphere bounding_sphere(const Mesh& mesh) {
 
 namespace mesh_detail {
 
+Diagnostic over_limit(const std::string& what, const std::string& limit, const std::string& file) {
+  return make<diag::MeshOverLimit>(what, limit).in(file);
+}
+
 std::vector<std::array<float, 3>> computed_normals(const std::vector<std::array<float, 3>>& positions,
                                                    const std::vector<std::uint32_t>& indices) {
   std::vector<std::array<double, 3>> sums(positions.size(), {0, 0, 0});
@@ -63,9 +67,9 @@ std::optional<Diagnostic> check_mesh(const Mesh& mesh, const std::string& file) 
   if (mesh.indices.empty() || mesh.indices.size() % 3 != 0)
     return unusable("has no triangles", "at least one triangle");
   if (mesh.positions.size() > kMaxMeshVertices)
-    return unusable(fmt::format("has {} vertices", mesh.positions.size()), fmt::format("at most {}", kMaxMeshVertices));
+    return over_limit(fmt::format("{} vertices", mesh.positions.size()), fmt::format("{} vertices", kMaxMeshVertices), file);
   if (mesh.triangles() > kMaxMeshTriangles)
-    return unusable(fmt::format("has {} triangles", mesh.triangles()), fmt::format("at most {}", kMaxMeshTriangles));
+    return over_limit(fmt::format("{} triangles", mesh.triangles()), fmt::format("{} triangles", kMaxMeshTriangles), file);
   if (mesh.normals.size() != mesh.positions.size() || (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size()))
     return make<diag::Misuse>("a mesh needs one normal (and one uv, if any) per position");
   const auto last = std::max_element(mesh.indices.begin(), mesh.indices.end());
@@ -84,20 +88,39 @@ std::optional<Diagnostic> check_mesh(const Mesh& mesh, const std::string& file) 
 
 }  // namespace mesh_detail
 
-Result<Mesh> load_mesh_file(const std::filesystem::path& path) {
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension != ".obj" && extension != ".gltf" && extension != ".glb")
-    return make<diag::UnknownMeshFormat>(path.string());
-  auto bytes = load::read_file(path, kMaxMeshFileBytes);
-  if (!bytes) return bytes.errors();
-  auto mesh = extension == ".obj" ? mesh_detail::load_obj(*bytes, path.string())
-                                  : mesh_detail::load_gltf(*bytes, extension == ".glb", path);
+  return extension;
+}
+
+bool known_extension(const std::string& extension) {
+  return extension == ".obj" || extension == ".gltf" || extension == ".glb";
+}
+
+}  // namespace
+
+Result<Mesh> load_mesh_bytes(const std::string& bytes, const std::filesystem::path& path) {
+  const std::string extension = lower_extension(path);
+  if (!known_extension(extension)) return make<diag::UnknownMeshFormat>(path.string());
+  if (bytes.size() > kMaxMeshFileBytes) return make<diag::InputTooLarge>(kMaxMeshFileBytes).in(path.string());
+  auto mesh = extension == ".obj" ? mesh_detail::load_obj(bytes, path.string())
+                                  : mesh_detail::load_gltf(bytes, extension == ".glb", path);
   if (!mesh) return mesh.errors();
   mesh->name = path.string();
   if (auto error = mesh_detail::check_mesh(*mesh, path.string())) return *error;
   return mesh;
+}
+
+Result<Mesh> load_mesh_file(const std::filesystem::path& path) {
+  // The format first, so that an unknown one is refused before it is read.
+  if (!known_extension(lower_extension(path))) return make<diag::UnknownMeshFormat>(path.string());
+  auto bytes = load::read_file(path, kMaxMeshFileBytes);
+  if (!bytes) return bytes.errors();
+  return load_mesh_bytes(*bytes, path);
 }
 
 }  // namespace phongc

@@ -4,12 +4,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <tuple>
 
 #include "common/limits.h"
+#include "common/printable.h"
 #include "mesh/mesh.h"
 
 namespace phongc::mesh_detail {
@@ -47,26 +50,104 @@ std::optional<std::string> bad_corner(const tinyobj::attrib_t& attrib, const std
   return std::nullopt;
 }
 
+// What an OBJ's lines ask tinyobjloader to store, counted in its text
+// before it is parsed, so that a file over a limit is refused before its
+// arrays are built or its polygons triangulated. Lines end at "\n", "\r\n"
+// or a lone "\r" and leading blanks are skipped, as tinyobjloader reads
+// them; each blank-separated word after "f", "l" or "p" is at most one
+// corner to it, so these counts bound what it stores. Every kind of line it
+// keeps something for is counted: vertex data, elements (a face, line or
+// point list costs a few dozen bytes even when empty) and the lines that
+// start a shape or name a material (each may add a shape or a warning).
+class ObjCensus {
+ public:
+  explicit ObjCensus(const std::string& file) : file_(file) {}
+
+  std::optional<Diagnostic> scan(std::string_view text) {
+    std::size_t start = 0;
+    int line = 1;
+    while (start < text.size()) {
+      const std::size_t end = std::min(text.find_first_of("\r\n", start), text.size());
+      if (auto error = count_line(text.substr(start, end - start), line)) return error;
+      start = end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
+      ++line;
+    }
+    return totals_error();
+  }
+
+ private:
+  std::optional<Diagnostic> count_line(std::string_view line, int number) {
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string_view::npos) return std::nullopt;
+    const std::string_view rest = line.substr(first);
+    const auto keyword = [&rest](std::string_view word) {
+      return rest.size() > word.size() && rest.starts_with(word) &&
+             (rest[word.size()] == ' ' || rest[word.size()] == '\t');
+    };
+    positions_ += keyword("v");
+    normals_ += keyword("vn");
+    uvs_ += keyword("vt");
+    weights_ += keyword("vw");
+    // tinyobjloader takes these two as prefixes, blank or not.
+    groups_ += keyword("g") || keyword("o") || rest.starts_with("usemtl") || rest.starts_with("mtllib");
+    if (!keyword("f") && !keyword("l") && !keyword("p")) return std::nullopt;
+    ++elements_;
+    const std::size_t corners = words(rest.substr(2));
+    corners_ += corners;
+    if (rest[0] != 'f') return std::nullopt;
+    if (corners > kMaxObjFaceCorners)
+      return over_limit(fmt::format("a face of {} corners", corners),
+                        fmt::format("{} corners in one face", kMaxObjFaceCorners), file_)
+          .at({number, static_cast<int>(first + 1)});
+    if (corners >= 3) triangles_ += corners - 2;
+    return std::nullopt;
+  }
+
+  static std::size_t words(std::string_view text) {
+    std::size_t count = 0;
+    bool in_word = false;
+    for (const char c : text) {
+      const bool blank = c == ' ' || c == '\t';
+      count += !blank && !in_word;
+      in_word = !blank;
+    }
+    return count;
+  }
+
+  std::optional<Diagnostic> totals_error() const {
+    const auto check = [this](std::size_t count, std::size_t limit, const char* what) -> std::optional<Diagnostic> {
+      if (count <= limit) return std::nullopt;
+      return over_limit(fmt::format("{} {}", count, what), fmt::format("{} {}", limit, what), file_);
+    };
+    if (auto e = check(positions_, kMaxMeshVertices, "positions (v lines)")) return e;
+    if (auto e = check(normals_, kMaxMeshVertices, "normals (vn lines)")) return e;
+    if (auto e = check(uvs_, kMaxMeshVertices, "texture coordinates (vt lines)")) return e;
+    if (auto e = check(weights_, kMaxMeshVertices, "vertex weights (vw lines)")) return e;
+    if (auto e = check(groups_, kMaxObjGroups, "g, o, usemtl and mtllib lines")) return e;
+    if (auto e = check(elements_, kMaxMeshTriangles, "faces, lines and point lists (f, l, p lines)")) return e;
+    if (auto e = check(triangles_, kMaxMeshTriangles, "triangles")) return e;
+    return check(corners_, kMaxMeshCorners, "corners of faces, lines and points");
+  }
+
+  const std::string& file_;
+  std::size_t positions_ = 0, normals_ = 0, uvs_ = 0, weights_ = 0, groups_ = 0;
+  std::size_t elements_ = 0, corners_ = 0, triangles_ = 0;
+};
+
 }  // namespace
 
 Result<Mesh> load_obj(const std::string& text, const std::string& file) {
+  if (auto error = ObjCensus(file).scan(text)) return *error;
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
   tinyobj::ObjReader reader;
   if (!reader.ParseFromString(text, "", config)) {
     const std::string error = reader.Error().empty() ? "tinyobjloader refused it" : reader.Error();
-    return make<diag::MeshParseFailed>(error.substr(0, error.find_last_not_of("\n") + 1)).in(file);
+    return make<diag::MeshParseFailed>(printable(error.substr(0, error.find_last_not_of("\n") + 1))).in(file);
   }
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const auto& shapes = reader.GetShapes();
-  std::size_t corners = 0;
-  for (const auto& shape : shapes) corners += shape.mesh.indices.size();
-  if (corners / 3 > kMaxMeshTriangles) {
-    return make<diag::MeshUnusable>(fmt::format("has {} triangles", corners / 3),
-                                    fmt::format("at most {}", kMaxMeshTriangles))
-        .in(file);
-  }
   if (auto bad = bad_corner(attrib, shapes))
     return make<diag::MeshUnusable>("has a face that " + *bad, "indices of what the file defines").in(file);
   const auto [has_normals, has_uvs] = every_corner_has(shapes);
@@ -78,6 +159,11 @@ Result<Mesh> load_obj(const std::string& text, const std::string& file) {
       const Key key{index.vertex_index, has_normals ? index.normal_index : -1, has_uvs ? index.texcoord_index : -1};
       const auto [it, added] = vertices.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
       if (added) {
+        // Distinct (position, normal, uv) triples may outnumber the
+        // positions: stop at the limit rather than build them all.
+        if (mesh.positions.size() == kMaxMeshVertices)
+          return over_limit(fmt::format("more than {} vertices", kMaxMeshVertices),
+                            fmt::format("{} vertices", kMaxMeshVertices), file);
         const auto v = static_cast<std::size_t>(index.vertex_index) * 3;
         mesh.positions.push_back({attrib.vertices[v], attrib.vertices[v + 1], attrib.vertices[v + 2]});
         if (has_normals) {

@@ -42,6 +42,32 @@ inline constexpr double kMaxShininess = kBinary32.max;
 inline constexpr std::size_t kMaxMeshFileBytes = std::size_t{64} << 20;
 inline constexpr std::size_t kMaxMeshVertices = std::size_t{1} << 20;
 inline constexpr std::size_t kMaxMeshTriangles = std::size_t{1} << 21;
+// The corners of all of an OBJ's faces, lines and points together: what a
+// mesh at the triangle limit has. Counted in the text before tinyobjloader
+// reads it, so that its index arrays stay within tens of MiB.
+inline constexpr std::size_t kMaxMeshCorners = 3 * kMaxMeshTriangles;
+// Corners of one OBJ face. tinyobjloader triangulates a polygon by ear
+// clipping, whose cost is quadratic in its corners; with this bound the
+// whole file's triangulation costs at most this many times its corners.
+inline constexpr std::size_t kMaxObjFaceCorners = 256;
+// An OBJ's g, o, usemtl and mtllib lines together: each may start a shape
+// of its own in tinyobjloader (some 200 bytes) or add a warning, and phongc
+// draws all shapes as one mesh.
+inline constexpr std::size_t kMaxObjGroups = std::size_t{1} << 16;
+// The files a glTF names (buffers, and images, which are read though never
+// decoded) together, besides the glTF itself.
+inline constexpr std::size_t kMaxGltfReferencedBytes = kMaxMeshFileBytes;
+// A glTF's node hierarchy: nested at most this deep (a valid file has no
+// cycles; this stops one that does), and at most this many nodes and
+// primitives reached in all, counting each time a shared node is reached
+// again (nodes may share children, so the walk could grow exponentially).
+inline constexpr int kMaxGltfNodeDepth = 64;
+// Values in a glTF's JSON (its nesting is bounded as a scene's, by
+// load::kMaxDepth): tinygltf holds each in two trees of its own, some 200
+// bytes, so the JSON's cost follows its values, not its bytes. Geometry
+// lives in buffers; a large scene's nodes and accessors are well within.
+inline constexpr std::size_t kMaxGltfJsonValues = std::size_t{1} << 20;
+inline constexpr std::size_t kMaxGltfInstances = std::size_t{1} << 16;
 
 // A rendered image's width and height: every covered pixel is evaluated by
 // the 113-bit oracle and its bound (up to ~45 us each: lantern_row, whose
@@ -55,6 +81,11 @@ inline constexpr std::uint32_t kMaxRenderSide = 2048;
 // maxImageDimension2D; 256 MiB as the RGBA32F texture phongc binds).
 inline constexpr std::size_t kMaxTextureFileBytes = std::size_t{64} << 20;
 inline constexpr std::uint32_t kMaxTextureSide = 4096;
+// Texels in all (2048 x 2048), checked from the PNG header before a pixel is
+// decoded: the decoded 8-bit RGBA rows are then at most 16 MiB and the
+// RGBA32F texture 64 MiB, whatever the file's compression ratio.
+inline constexpr std::size_t kMaxTextureTexels = std::size_t{1} << 22;
+inline constexpr std::size_t kMaxTextureDecodedBytes = kMaxTextureTexels * 4;
 
 // Vulkan's guaranteed minimum of maxUniformBufferRange: a values block no
 // larger runs on every device. Builds are checked against it; runs against

@@ -19,10 +19,13 @@ enum class PngColor { Rgb, Rgba };
 Result<std::string> encode_png(std::uint32_t width, std::uint32_t height, PngColor color,
                                const std::vector<std::uint8_t>& pixels);
 
-// A PNG read whole (libpng's simplified API), any colour type and depth,
-// as 8-bit RGBA rows from the top (grey and palette images expanded, 16-bit
-// channels reduced to 8, no alpha: 255). A refusal is ImageUnreadable
-// (an input error) naming `file`.
+// A PNG read whole (libpng's low-level API), any colour type, depth and
+// interlace, as 8-bit RGBA rows from the top, the file's codes unconverted
+// (README "Textures": palette and grey expanded, 16-bit channels rounded to
+// 8, tRNS as alpha, no alpha: 255; gAMA, cHRM, sRGB and iCCP ignored). The
+// header is checked against limits.h's texture limits before a pixel is
+// decoded. A refusal is ImageUnreadable or ImageOverLimit (input errors)
+// naming `file`.
 struct DecodedImage {
   std::uint32_t width = 0;
   std::uint32_t height = 0;

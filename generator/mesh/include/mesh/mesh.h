@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,12 +41,20 @@ Mesh floor_quad();
 // primitive of the default scene's nodes, with their transforms; POSITION,
 // NORMAL, TEXCOORD_0; images are not decoded). Normals a file lacks are
 // computed: at each vertex the sum of its triangles' cross products (area
-// weighted). UVs are kept only when every vertex has them. Refusals are
-// input diagnostics naming the file: CannotReadInput, InputTooLarge (limits.h
-// kMaxMeshFileBytes), MeshParseFailed (the loader's message), MeshUnusable
-// (no triangles, too many, an index out of range, a non-finite coordinate,
-// an unsupported layout), UnknownMeshFormat.
+// weighted). UVs are kept only when every vertex has them. Every limit is
+// limits.h's (README "Limits"). Refusals are input diagnostics naming the
+// file: CannotReadInput, InputTooLarge (kMaxMeshFileBytes), MeshParseFailed
+// (the loader's message), GltfReferenceRefused (a buffer or image outside
+// the glTF's folder), MeshOverLimit, MeshUnusable (no triangles, an index
+// out of range, an accessor outside its buffer, a non-finite coordinate, an
+// unsupported layout), UnknownMeshFormat.
 Result<Mesh> load_mesh_file(const std::filesystem::path& path);
+
+// The same from the file's bytes, already read: `path` picks the reader by
+// its extension and names the file in diagnostics, and a glTF's relative
+// URIs are read from its folder (nothing else is opened; the file itself
+// need not exist). For the fuzz targets and callers that hold the bytes.
+Result<Mesh> load_mesh_bytes(const std::string& bytes, const std::filesystem::path& path);
 
 // The mesh's bounding sphere: the centre of its axis-aligned box and the
 // largest distance of a vertex from it (in double).
@@ -62,6 +71,8 @@ std::vector<std::array<float, 3>> computed_normals(const std::vector<std::array<
 // The checks every loaded mesh passes (limits, indices, finiteness); the
 // diagnostics name `file`.
 std::optional<Diagnostic> check_mesh(const Mesh& mesh, const std::string& file);
+// MeshOverLimit: the mesh has `what`, at most `limit` allowed.
+Diagnostic over_limit(const std::string& what, const std::string& limit, const std::string& file);
 Result<Mesh> load_obj(const std::string& text, const std::string& file);
 Result<Mesh> load_gltf(const std::string& bytes, bool binary, const std::filesystem::path& path);
 }  // namespace mesh_detail
