@@ -4,11 +4,12 @@
 // tier, the properties: the shaders build and validate, the output is
 // finite, and every error lies inside the propagated bound.
 //
-// fuzz_scenes [--seed S] [--count N] [--samples M] [--precision fp16|fp32|fp64|all]
+// fuzz_scenes [--seed S] [--count N] [--samples M] [--precision fp16|fp32|fp64|all] [--timeout SECONDS]
 // Prints the seed of every failing scene, so `--seed S --count 1` reproduces it.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -24,12 +25,15 @@ using test::random_samples;
 using test::random_scene;
 
 int fuzz(std::uint64_t first_seed, int count, std::size_t sample_count, int max_lights,
-         const std::string& precision_name) {
+         const std::string& precision_name, double timeout_seconds) {
   auto runner = ProbeRunner::open();
   if (!runner) {
     fmt::print(stderr, "{}", format(runner.errors()));
     return 1;
   }
+  // A scene past it fails alone: the runner goes on on a new device.
+  (*runner)->set_timeout(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(timeout_seconds)));
   std::vector<Precision> tiers;
   for (auto p : {Precision::Fp16, Precision::Fp32, Precision::Fp64})
     if (precision_name == "all" || precision_name == name(p)) tiers.push_back(p);
@@ -81,6 +85,12 @@ int main(int argc, char** argv) {
   app.add_option("--precision", precision, "fp16, fp32, fp64 or all")
       ->check(CLI::IsMember({"fp16", "fp32", "fp64", "all"}))
       ->capture_default_str();
+  double timeout = phongc::kDefaultDeviceTimeout.count();
+  app.add_option("--timeout", timeout, "Seconds one scene's pipeline creation or dispatch may take")
+      ->check(CLI::Range(1e-3, double(phongc::kMaxDeviceTimeout.count())))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  return phongc::bench::fuzz(seed, count, samples, max_lights, precision);
+  const int status = phongc::bench::fuzz(seed, count, samples, max_lights, precision, timeout);
+  phongc::quick_exit_if_abandoned(status);
+  return status;
 }

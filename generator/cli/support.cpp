@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <set>
 
@@ -41,20 +43,49 @@ Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags) {
   return plan;
 }
 
+namespace {
+
+// Why --timeout's value is refused: it must be seconds, more than 0 and at
+// most kMaxDeviceTimeout ("" when it is).
+std::string timeout_refusal(const std::string& text) {
+  double seconds = 0;
+  const char* end = text.data() + text.size();
+  const auto parsed = std::from_chars(text.data(), end, seconds);
+  const auto max = kMaxDeviceTimeout.count();
+  if (parsed.ec == std::errc{} && parsed.ptr == end && seconds > 0 && seconds <= double(max)) return "";
+  return fmt::format("{} is not a timeout; allowed: a number of seconds more than 0 and at most {}", text, max);
+}
+
+template <class Runner>
+Result<std::unique_ptr<Runner>> with_timeout(Result<std::unique_ptr<Runner>> opened, double seconds) {
+  if (opened)
+    (*opened)->set_timeout(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(seconds)));
+  return opened;
+}
+
+}  // namespace
+
 void DeviceFlags::add_to(CLI::App& command) {
   command.add_option("--device", device, "Use the first Vulkan device whose name contains this");
   command.add_flag("--validation", validation,
                    "Run under the Khronos validation layer (with synchronisation validation and best practices): "
                    "any error it reports fails the run; also PHONGC_VALIDATION=1");
+  command
+      .add_option("--timeout", timeout_seconds,
+                  fmt::format("Seconds one pipeline creation, dispatch or draw may take (at most {}); past them it "
+                              "fails with P3005 and the device is abandoned",
+                              kMaxDeviceTimeout.count()))
+      ->check(CLI::Validator(timeout_refusal, "SECONDS"))
+      ->capture_default_str();
 }
 
 Result<std::unique_ptr<ProbeRunner>> DeviceFlags::open() const {
   // Without the flag the environment decides (the runner reads PHONGC_VALIDATION).
-  return ProbeRunner::open(device, validation ? std::optional<bool>(true) : std::nullopt);
+  return with_timeout(ProbeRunner::open(device, validation ? std::optional<bool>(true) : std::nullopt), timeout_seconds);
 }
 
 Result<std::unique_ptr<Renderer>> DeviceFlags::open_renderer() const {
-  return Renderer::open(device, validation ? std::optional<bool>(true) : std::nullopt);
+  return with_timeout(Renderer::open(device, validation ? std::optional<bool>(true) : std::nullopt), timeout_seconds);
 }
 
 namespace {

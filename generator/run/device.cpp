@@ -5,10 +5,14 @@
 #include <algorithm>
 #include <cstring>
 #include <exception>
+#include <future>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "run/keep_loaded.h"
+#include "run/run.h"
 #include "run/vulkan_call.h"
 
 namespace phongc::run_detail {
@@ -304,7 +308,50 @@ void create_device(Device& d, QueueUse use) {
   d.fence = vk_call("vkCreateFence", [&] { return vk::raii::Fence(d.device, vk::FenceCreateInfo()); });
 }
 
+// What abandon() keeps: allocated once and never freed, so no destructor at
+// exit reaches it (a pointer in a static keeps it reachable for leak checkers).
+struct Abandoned {
+  std::mutex mutex;
+  std::vector<std::shared_ptr<void>> owners;
+};
+Abandoned& abandoned() {
+  static auto* const kept = new Abandoned;  // NOLINT: leaked on purpose.
+  return *kept;
+}
+
 }  // namespace
+
+void abandon(std::shared_ptr<void> owner) {
+  Abandoned& a = abandoned();
+  const std::lock_guard lock(a.mutex);
+  a.owners.push_back(std::move(owner));
+}
+
+bool abandoned_any() {
+  Abandoned& a = abandoned();
+  const std::lock_guard lock(a.mutex);
+  return !a.owners.empty();
+}
+
+std::string not_finished(const Device& d, std::chrono::nanoseconds timeout) {
+  return fmt::format("did not finish within {:g} s on \"{}\"", std::chrono::duration<double>(timeout).count(), d.name);
+}
+
+vk::raii::Pipeline create_pipeline_within(const std::shared_ptr<Device>& d, std::chrono::nanoseconds timeout,
+                                          const std::string& what, CreatePipeline create) {
+  // The thread holds the device and its own task: both outlive a late finish.
+  auto task = std::make_shared<std::packaged_task<vk::Pipeline()>>(
+      [d, create = std::move(create)] { return create(d->device).release(); });
+  std::future<vk::Pipeline> created = task->get_future();
+  std::thread worker([task] { (*task)(); });
+  if (created.wait_for(timeout) == std::future_status::ready) {
+    worker.join();
+    return vk::raii::Pipeline(d->device, created.get());
+  }
+  worker.detach();
+  d->broken = fmt::format("{} {}", what, not_finished(*d, timeout));
+  throw std::runtime_error(*d->broken);
+}
 
 void Device::wait_idle() noexcept {
   if (!*device) return;
@@ -359,9 +406,27 @@ Result<std::unique_ptr<Device>> open_device(const std::string& filter, std::opti
     return make<diag::NoDevice>("opening the Vulkan device failed with an unknown exception");
   }
   keep_driver_libraries_loaded();
+  d->filter = filter;
+  d->validation_requested = validation;
+  d->use = use;
   if (d->validation)
     if (auto errors = validation_errors(*d->validation); !errors.empty()) return errors;
   return d;
+}
+
+Result<std::unique_ptr<Device>> reopen_device(const Device& broken) {
+  return open_device(broken.filter, broken.validation_requested, broken.use);
+}
+
+Diagnostic unrecoverable(const Device& broken, const std::vector<Diagnostic>& why) {
+  std::vector<std::string> messages;
+  for (const Diagnostic& d : why) messages.push_back(d.message);
+  return make<diag::RunnerBroken>(
+      fmt::format("{}; no new device could take its place: {}", *broken.broken, fmt::join(messages, "; ")));
+}
+
+std::chrono::nanoseconds clamp_timeout(std::chrono::nanoseconds timeout) {
+  return std::clamp<std::chrono::nanoseconds>(timeout, std::chrono::nanoseconds(1), kMaxDeviceTimeout);
 }
 
 }  // namespace phongc::run_detail

@@ -26,9 +26,6 @@ using run_detail::DeviceImage;
 using run_detail::HostBuffer;
 using run_detail::vk_call;
 
-// A draw of a million triangles on lavapipe takes seconds; a wait this long
-// means the device is stuck.
-constexpr std::chrono::nanoseconds kFenceTimeout = std::chrono::seconds(120);
 constexpr vk::Format kAttachmentFormat = vk::Format::eR32G32B32A32Sfloat;
 constexpr vk::Format kTextureFormat = vk::Format::eR32G32B32A32Sfloat;
 constexpr vk::DeviceSize kTexelBytes = 4 * sizeof(float);
@@ -60,8 +57,6 @@ struct Frame {
   vk::raii::DescriptorPool pool{nullptr};
   vk::raii::DescriptorSet material_set{nullptr};
   vk::raii::DescriptorSet transform_set{nullptr};
-  vk::raii::ShaderModule vertex{nullptr};
-  vk::raii::ShaderModule fragment{nullptr};
   vk::raii::Pipeline pipeline{nullptr};
 };
 
@@ -80,22 +75,28 @@ const std::vector<run_detail::LayoutDescriptor> kTransformDescriptors{
 
 }  // namespace
 
-// The device comes first, so C++ destroys it last.
+// The device comes first, so C++ destroys it last. Once the device is
+// broken the whole Impl is abandoned, never destroyed (run_detail::retire).
 struct Renderer::Impl {
   std::shared_ptr<run_detail::Device> d;  // Shared with probe_runner()'s.
   // Read by run_detail::guarded(); they live in the device.
   run_detail::ValidationLog* validation = nullptr;
   std::optional<std::string>& broken;
+  // The longest a pipeline creation or a submission may take (set_timeout).
+  std::chrono::nanoseconds timeout = kDefaultDeviceTimeout;
   vk::Format depth_format = vk::Format::eUndefined;
   // Around the draw, for time_draws (unavailable where the queue has no timestamps).
   std::optional<run_detail::Timestamps> timestamps;
-  // A frame whose draw timed out: still in use by the device, so it lives
-  // until the device is idle (in the destructor).
+  // A frame whose draw timed out: still in use by the device, so it is
+  // abandoned with the Impl.
   std::vector<std::unique_ptr<Frame>> in_flight;
 
   explicit Impl(std::shared_ptr<run_detail::Device> device)
       : d(std::move(device)), validation(d->validation.get()), broken(d->broken) {}
   ~Impl() { d->wait_idle(); }
+
+  // The renderer's objects on `device`.
+  static Result<std::unique_ptr<Impl>> open(std::shared_ptr<run_detail::Device> device);
 
   bool supports(vk::Format format, vk::FormatFeatureFlags features) const {
     return (d->physical_device.getFormatProperties(format).optimalTilingFeatures & features) == features;
@@ -156,7 +157,6 @@ std::optional<Diagnostic> Renderer::Impl::check_device(const RenderJob& job) con
 
 // The job itself (misuse is a phongc bug), then the device.
 std::optional<Diagnostic> Renderer::Impl::check(const RenderJob& job) const {
-  if (broken) return make<diag::RunnerBroken>(*broken);
   const Mesh* mesh = job.mesh;
   if (mesh == nullptr || mesh->indices.empty() || mesh->indices.size() % 3 != 0)
     return make<diag::Misuse>("render needs a mesh with at least one triangle");
@@ -278,34 +278,47 @@ void Renderer::Impl::create_descriptors(Frame& f, const RenderJob& job) const {
   device.updateDescriptorSets(writes, nullptr);
 }
 
+namespace {
+
+// What a graphics pipeline is made of, by value: it is created on
+// create_pipeline_within's thread.
+struct GraphicsPipelineInputs {
+  std::vector<std::uint32_t> vertex_spirv, fragment_spirv;
+  std::string vertex_entry, fragment_entry;
+  bool uv = false;
+  std::uint32_t width = 0, height = 0, captures = 0;
+  vk::Format depth_format = vk::Format::eUndefined;
+  vk::PipelineLayout layout;
+};
+
 // Fixed-function state: triangles, no culling (a mesh seen from inside or a
 // floor from below still shows), depth test LESS with writes, no blending.
-// (Long: one create-info per pipeline stage, each a few lines.)
-void Renderer::Impl::create_pipeline(Frame& f, const RenderJob& job, const std::string& vertex_entry,
-                                     const std::string& fragment_entry) const {
-  const vk::raii::Device& device = d->device;
-  f.vertex = vk_call("vkCreateShaderModule", [&] {
-    return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, job.vertex_spirv));
+// The modules are made and destroyed with the pipeline (which does not need
+// them once created). (Long: one create-info per pipeline stage, each a few
+// lines.)
+vk::raii::Pipeline create_graphics_pipeline(const vk::raii::Device& device, const GraphicsPipelineInputs& in) {
+  const vk::raii::ShaderModule vertex = vk_call("vkCreateShaderModule", [&] {
+    return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, in.vertex_spirv));
   });
-  f.fragment = vk_call("vkCreateShaderModule", [&] {
-    return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, job.fragment_spirv));
+  const vk::raii::ShaderModule fragment = vk_call("vkCreateShaderModule", [&] {
+    return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, in.fragment_spirv));
   });
   const std::array<vk::PipelineShaderStageCreateInfo, 2> stages{{
-      {{}, vk::ShaderStageFlagBits::eVertex, *f.vertex, vertex_entry.c_str()},
-      {{}, vk::ShaderStageFlagBits::eFragment, *f.fragment, fragment_entry.c_str()},
+      {{}, vk::ShaderStageFlagBits::eVertex, *vertex, in.vertex_entry.c_str()},
+      {{}, vk::ShaderStageFlagBits::eFragment, *fragment, in.fragment_entry.c_str()},
   }};
   std::vector<vk::VertexInputBindingDescription> bindings{{0, sizeof(float) * 3}, {1, sizeof(float) * 3}};
   std::vector<vk::VertexInputAttributeDescription> attributes{
       {si::kPositionAttribute.location, 0, vk::Format::eR32G32B32Sfloat, 0},
       {si::kNormalAttribute.location, 1, vk::Format::eR32G32B32Sfloat, 0}};
-  if (job.uv) {
+  if (in.uv) {
     bindings.push_back({2, sizeof(float) * 2});
     attributes.push_back({si::kUvAttribute.location, 2, vk::Format::eR32G32Sfloat, 0});
   }
   const vk::PipelineVertexInputStateCreateInfo vertex_input({}, bindings, attributes);
   const vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
-  const vk::Viewport viewport(0, 0, static_cast<float>(job.width), static_cast<float>(job.height), 0, 1);
-  const vk::Rect2D scissor({0, 0}, {job.width, job.height});
+  const vk::Viewport viewport(0, 0, static_cast<float>(in.width), static_cast<float>(in.height), 0, 1);
+  const vk::Rect2D scissor({0, 0}, {in.width, in.height});
   const vk::PipelineViewportStateCreateInfo viewports({}, viewport, scissor);
   vk::PipelineRasterizationStateCreateInfo raster;
   raster.setCullMode(vk::CullModeFlagBits::eNone).setFrontFace(vk::FrontFace::eCounterClockwise).setLineWidth(1.0f);
@@ -314,14 +327,25 @@ void Renderer::Impl::create_pipeline(Frame& f, const RenderJob& job, const std::
   using C = vk::ColorComponentFlagBits;
   vk::PipelineColorBlendAttachmentState no_blend;
   no_blend.setColorWriteMask(C::eR | C::eG | C::eB | C::eA);
-  const std::vector<vk::PipelineColorBlendAttachmentState> blends(1 + job.captures, no_blend);
+  const std::vector<vk::PipelineColorBlendAttachmentState> blends(1 + in.captures, no_blend);
   const vk::PipelineColorBlendStateCreateInfo blend({}, VK_FALSE, vk::LogicOp::eCopy, blends);
-  const std::vector<vk::Format> formats(1 + job.captures, kAttachmentFormat);
-  const vk::PipelineRenderingCreateInfo rendering(0, formats, depth_format);
+  const std::vector<vk::Format> formats(1 + in.captures, kAttachmentFormat);
+  const vk::PipelineRenderingCreateInfo rendering(0, formats, in.depth_format);
   vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewports, &raster, &multisample,
-                                      &depth, &blend, nullptr, *f.pipeline_layout);
+                                      &depth, &blend, nullptr, in.layout);
   info.pNext = &rendering;
-  f.pipeline = vk_call("vkCreateGraphicsPipelines", [&] { return vk::raii::Pipeline(device, nullptr, info); });
+  return vk_call("vkCreateGraphicsPipelines", [&] { return vk::raii::Pipeline(device, nullptr, info); });
+}
+
+}  // namespace
+
+void Renderer::Impl::create_pipeline(Frame& f, const RenderJob& job, const std::string& vertex_entry,
+                                     const std::string& fragment_entry) const {
+  GraphicsPipelineInputs inputs{job.vertex_spirv, job.fragment_spirv, vertex_entry, fragment_entry, job.uv,
+                                job.width,        job.height,         job.captures, depth_format,   *f.pipeline_layout};
+  f.pipeline = run_detail::create_pipeline_within(
+      d, timeout, "creating the graphics pipeline",
+      [inputs = std::move(inputs)](const vk::raii::Device& device) { return create_graphics_pipeline(device, inputs); });
 }
 
 namespace {
@@ -436,7 +460,13 @@ Result<std::unique_ptr<Frame>> Renderer::Impl::prepare(const RenderJob& job) {
   create_targets(*frame, job);
   if (job.texture) create_texture(*frame, *job.texture);
   create_descriptors(*frame, job);
-  create_pipeline(*frame, job, vertex->entry_point, fragment->entry_point);
+  try {
+    create_pipeline(*frame, job, vertex->entry_point, fragment->entry_point);
+  } catch (...) {
+    // A creation past its timeout still uses the frame's pipeline layout.
+    if (broken) in_flight.push_back(std::move(frame));
+    throw;
+  }
   return frame;
 }
 
@@ -444,13 +474,11 @@ template <class Record>
 void Renderer::Impl::submit(std::unique_ptr<Frame>& frame, Record record) {
   d->begin_commands();
   record(*frame);
-  const auto waited = d->submit_and_wait(kFenceTimeout);
+  const auto waited = d->submit_and_wait(timeout);
   if (waited.result != vk::Result::eSuccess) {
     // Still running: keep what it uses alive and stop using this device.
     in_flight.push_back(std::move(frame));
-    broken = fmt::format("a draw did not finish within {} s on \"{}\" ({})",
-                         std::chrono::duration_cast<std::chrono::seconds>(kFenceTimeout).count(), d->name,
-                         vk::to_string(waited.result));
+    broken = fmt::format("a draw {} ({})", run_detail::not_finished(*d, timeout), vk::to_string(waited.result));
     throw std::runtime_error(*broken);
   }
 }
@@ -489,12 +517,18 @@ Result<DeviceTiming> Renderer::Impl::time_draws(const RenderJob& job, int warmup
 }
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Renderer::~Renderer() = default;
+Renderer::~Renderer() { run_detail::retire(impl_); }
 
 Result<std::unique_ptr<Renderer>> Renderer::open(const std::string& device_filter, std::optional<bool> validation) {
   auto device = run_detail::open_device(device_filter, validation, run_detail::QueueUse::GraphicsAndCompute);
   if (!device) return device.errors();
-  auto impl = std::make_unique<Impl>(std::move(*device));
+  auto impl = Impl::open(std::move(*device));
+  if (!impl) return impl.errors();
+  return std::unique_ptr<Renderer>(new Renderer(std::move(*impl)));
+}
+
+Result<std::unique_ptr<Renderer::Impl>> Renderer::Impl::open(std::shared_ptr<run_detail::Device> device) {
+  auto impl = std::make_unique<Impl>(std::move(device));
   try {
     impl->timestamps.emplace(*impl->d);
   } catch (const std::exception& e) {
@@ -509,8 +543,11 @@ Result<std::unique_ptr<Renderer>> Renderer::open(const std::string& device_filte
   }
   if (impl->validation)
     if (auto errors = run_detail::validation_errors(*impl->validation); !errors.empty()) return errors;
-  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+  return impl;
 }
+
+void Renderer::set_timeout(std::chrono::nanoseconds timeout) { impl_->timeout = run_detail::clamp_timeout(timeout); }
+std::chrono::nanoseconds Renderer::timeout() const { return impl_->timeout; }
 
 const std::string& Renderer::device_name() const { return impl_->d->name; }
 bool Renderer::validating() const { return impl_->validation != nullptr; }
@@ -521,11 +558,13 @@ std::vector<std::string> Renderer::take_validation_warnings() {
 }
 
 Result<RenderedImage> Renderer::render(const RenderJob& job) {
+  if (auto failed = run_detail::replace_if_broken(impl_)) return *failed;
   Impl& impl = *impl_;
   return run_detail::guarded<RenderedImage>(impl, "rendering", [&]() -> Result<RenderedImage> { return impl.render(job); });
 }
 
 Result<DeviceTiming> Renderer::time_draws(const RenderJob& job, int warmup, int repetitions) {
+  if (auto failed = run_detail::replace_if_broken(impl_)) return *failed;
   Impl& impl = *impl_;
   return run_detail::guarded<DeviceTiming>(impl, "timing draws", [&]() -> Result<DeviceTiming> {
     return impl.time_draws(job, warmup, repetitions);
@@ -533,8 +572,10 @@ Result<DeviceTiming> Renderer::time_draws(const RenderJob& job, int warmup, int 
 }
 
 Result<std::unique_ptr<ProbeRunner>> Renderer::probe_runner() {
-  if (impl_->broken) return make<diag::RunnerBroken>(*impl_->broken);
-  return ProbeRunner::open_on(impl_->d);
+  if (auto failed = run_detail::replace_if_broken(impl_)) return *failed;
+  auto runner = ProbeRunner::open_on(impl_->d);
+  if (runner) (*runner)->set_timeout(impl_->timeout);
+  return runner;
 }
 
 }  // namespace phongc

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <optional>
@@ -30,10 +32,6 @@ using run_detail::create_host_buffer;
 using run_detail::HostBuffer;
 using run_detail::vk_call;
 
-// A probe is a few hundred ALU ops per sample; even millions of samples on
-// lavapipe finish in seconds. A wait this long means the shader never returns.
-constexpr std::chrono::nanoseconds kFenceTimeout = std::chrono::seconds(120);
-
 // The colours buffer is filled with this before each dispatch, so a probe that
 // skips samples is reported instead of returning the previous run's colours.
 // A quiet NaN with a payload no arithmetic produces: one per component, of the
@@ -50,22 +48,42 @@ static_assert(sizeof(SampleRecord) >= probe_abi::color_element_bytes(ColorFormat
 constexpr vk::DeviceSize kMinValuesBytes = 256;
 
 // A pipeline built for one probe, with its inputs uploaded: what one or more
-// dispatches need. Declared in creation order, so the pipeline goes first.
+// dispatches need.
 struct PreparedProbe {
-  vk::raii::ShaderModule module{nullptr};
   vk::raii::Pipeline pipeline{nullptr};
   std::uint32_t count = 0;
 };
 
+// The compute pipeline of `spirv`, its module made and destroyed with it
+// (a pipeline does not need its module once created). Takes its inputs by
+// value: it runs on create_pipeline_within's thread.
+run_detail::CreatePipeline compute_pipeline(std::vector<std::uint32_t> spirv, std::string entry_point,
+                                            vk::PipelineLayout layout) {
+  return [spirv = std::move(spirv), entry_point = std::move(entry_point), layout](const vk::raii::Device& device) {
+    const vk::raii::ShaderModule module = vk_call("vkCreateShaderModule", [&] {
+      return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, spirv));
+    });
+    return vk_call("vkCreateComputePipelines", [&] {
+      const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *module,
+                                                    entry_point.c_str());
+      return vk::raii::Pipeline(device, nullptr, vk::ComputePipelineCreateInfo({}, stage, layout));
+    });
+  };
+}
+
 }  // namespace
 
 // The device comes first, so C++ destroys it last: everything below is made
-// from it (sets and buffers before the device, as Vulkan needs).
+// from it (sets and buffers before the device, as Vulkan needs). Once the
+// device is broken the whole Impl is abandoned, never destroyed
+// (run_detail::retire).
 struct ProbeRunner::Impl {
   std::shared_ptr<run_detail::Device> d;  // Shared with a Renderer's (Renderer::probe_runner).
   // Read by run_detail::guarded(); they live in the device.
   run_detail::ValidationLog* validation = nullptr;
   std::optional<std::string>& broken;
+  // The longest a pipeline creation or a dispatch may take (set_timeout).
+  std::chrono::nanoseconds timeout = kDefaultDeviceTimeout;
 
   // Around the dispatch (unavailable where the queue has no timestamps).
   std::optional<run_detail::Timestamps> timestamps;
@@ -86,14 +104,16 @@ struct ProbeRunner::Impl {
   vk::DeviceSize values_capacity = 0;
 
   // The pipeline of a dispatch that timed out: still in use by the device, so
-  // it lives until the device is idle (in the destructor).
+  // it is abandoned with the Impl.
   std::vector<vk::raii::Pipeline> in_flight_pipelines;
-  std::vector<vk::raii::ShaderModule> in_flight_modules;
 
   explicit Impl(std::shared_ptr<run_detail::Device> device)
       : d(std::move(device)), validation(d->validation.get()), broken(d->broken) {}
   // Nothing may be destroyed while the device still uses it.
   ~Impl() { d->wait_idle(); }
+
+  // The probe's objects on `device`.
+  static Result<std::unique_ptr<Impl>> open(std::shared_ptr<run_detail::Device> device);
 
   // The timestamp query pool and the ABI's layouts, set and values buffer.
   void create_probe_objects();
@@ -219,8 +239,6 @@ Result<run_detail::ProbeShader> ProbeRunner::Impl::check(const std::vector<std::
                                                          const std::vector<Sample>& samples,
                                                          const std::vector<std::byte>& values,
                                                          ColorFormat format) const {
-  if (broken) return make<diag::RunnerBroken>(*broken);
-
   auto shader = run_detail::check_probe_spirv(spirv, d->shader_support, format);
   if (!shader) return shader.errors();
 
@@ -272,14 +290,8 @@ PreparedProbe ProbeRunner::Impl::prepare(const std::vector<std::uint32_t>& spirv
   // The pipeline is per shader; everything it binds to is cached.
   PreparedProbe probe;
   probe.count = count;
-  probe.module = vk_call("vkCreateShaderModule", [&] {
-    return vk::raii::ShaderModule(d->device, vk::ShaderModuleCreateInfo({}, spirv));
-  });
-  probe.pipeline = vk_call("vkCreateComputePipelines", [&] {
-    const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *probe.module,
-                                                  shader.entry_point.c_str());
-    return vk::raii::Pipeline(d->device, nullptr, vk::ComputePipelineCreateInfo({}, stage, *pipeline_layout));
-  });
+  probe.pipeline = run_detail::create_pipeline_within(d, timeout, "creating the probe's compute pipeline",
+                                                      compute_pipeline(spirv, shader.entry_point, *pipeline_layout));
   return probe;
 }
 
@@ -300,14 +312,11 @@ std::optional<double> ProbeRunner::Impl::dispatch(PreparedProbe& probe, bool tim
   commands.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader, vk::PipelineStageFlagBits::eHost, {}, to_host,
                            nullptr, nullptr);
 
-  const auto waited = d->submit_and_wait(kFenceTimeout);
+  const auto waited = d->submit_and_wait(timeout);
   if (waited.result != vk::Result::eSuccess) {
     // Still running: keep what it uses alive and stop using this device.
     in_flight_pipelines.push_back(std::move(probe.pipeline));
-    in_flight_modules.push_back(std::move(probe.module));
-    broken = fmt::format("a probe dispatch did not finish within {} s on \"{}\" ({})",
-                         std::chrono::duration_cast<std::chrono::seconds>(kFenceTimeout).count(), d->name,
-                         vk::to_string(waited.result));
+    broken = fmt::format("a probe dispatch {} ({})", run_detail::not_finished(*d, timeout), vk::to_string(waited.result));
     throw std::runtime_error(*broken);
   }
   if (!timed) return std::nullopt;
@@ -358,7 +367,7 @@ std::vector<std::array<double, 3>> ProbeRunner::Impl::read_colors(std::uint32_t 
 }
 
 ProbeRunner::ProbeRunner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-ProbeRunner::~ProbeRunner() = default;
+ProbeRunner::~ProbeRunner() { run_detail::retire(impl_); }
 
 const std::string& ProbeRunner::device_name() const { return impl_->d->name; }
 
@@ -369,7 +378,7 @@ Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open(const std::string& device
   return open_on(std::move(*device));
 }
 
-Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open_on(std::shared_ptr<run_detail::Device> device) {
+Result<std::unique_ptr<ProbeRunner::Impl>> ProbeRunner::Impl::open(std::shared_ptr<run_detail::Device> device) {
   auto impl = std::make_unique<Impl>(std::move(device));
   try {
     impl->create_probe_objects();
@@ -378,7 +387,24 @@ Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open_on(std::shared_ptr<run_de
   }
   if (impl->validation)
     if (auto errors = run_detail::validation_errors(*impl->validation); !errors.empty()) return errors;
-  return std::unique_ptr<ProbeRunner>(new ProbeRunner(std::move(impl)));
+  return impl;
+}
+
+Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open_on(std::shared_ptr<run_detail::Device> device) {
+  auto impl = Impl::open(std::move(device));
+  if (!impl) return impl.errors();
+  return std::unique_ptr<ProbeRunner>(new ProbeRunner(std::move(*impl)));
+}
+
+void ProbeRunner::set_timeout(std::chrono::nanoseconds timeout) { impl_->timeout = run_detail::clamp_timeout(timeout); }
+std::chrono::nanoseconds ProbeRunner::timeout() const { return impl_->timeout; }
+
+bool device_work_abandoned() { return run_detail::abandoned_any(); }
+
+void quick_exit_if_abandoned(int status) {
+  if (!device_work_abandoned()) return;
+  std::fflush(nullptr);
+  std::_Exit(status);
 }
 
 bool ProbeRunner::validating() const { return impl_->validation != nullptr; }
@@ -391,6 +417,7 @@ Result<std::vector<std::array<double, 3>>> ProbeRunner::run(const std::vector<st
                                                             const std::vector<Sample>& samples,
                                                             const std::vector<std::byte>& values, ColorFormat format) {
   using Colors = std::vector<std::array<double, 3>>;
+  if (auto failed = run_detail::replace_if_broken(impl_)) return *failed;
   Impl& impl = *impl_;
   return run_detail::guarded<Colors>(impl, "running the probe", [&]() -> Result<Colors> {
     auto shader = impl.check(spirv, samples, values, format);
@@ -406,6 +433,7 @@ Result<ProbeRunner::DispatchTiming> ProbeRunner::time_dispatches(const std::vect
                                                                  const std::vector<Sample>& samples,
                                                                  const std::vector<std::byte>& values, int warmup,
                                                                  int repetitions, ColorFormat format) {
+  if (auto failed = run_detail::replace_if_broken(impl_)) return *failed;
   Impl& impl = *impl_;
   return run_detail::guarded<DispatchTiming>(impl, "timing the probe", [&]() -> Result<DispatchTiming> {
     if (repetitions <= 0) {

@@ -36,10 +36,11 @@ struct BuildFlags;
 // uber-shader's, if the scene fits it.
 Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags);
 
-// --device and --validation, shared by the commands that run shaders.
+// --device, --validation and --timeout, shared by the commands that run shaders.
 struct DeviceFlags {
   std::string device;
   bool validation = false;  // Or PHONGC_VALIDATION=1 in the environment.
+  double timeout_seconds = kDefaultDeviceTimeout.count();  // Checked by add_to's validator.
   void add_to(CLI::App& command);
   Result<std::unique_ptr<ProbeRunner>> open() const;
   Result<std::unique_ptr<Renderer>> open_renderer() const;

@@ -9,9 +9,11 @@
 // command buffer with its fence.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 #include <vulkan/vulkan_raii.hpp>
 
 #include "common/diagnostic.h"
@@ -29,7 +31,8 @@ enum class QueueUse {
 // is the order Vulkan needs (the device before the instance, the instance
 // before the loader). Whatever a runner creates from `device` must be
 // destroyed before the Device is: hold the Device first, and call
-// wait_idle() in the runner's destructor.
+// wait_idle() in the runner's destructor. A broken device is never destroyed
+// (retire(), below).
 struct Device {
   vk::raii::Context context;  // Loads libvulkan; throws if it is missing.
   // With validation: what the layer reports (the messenger's user data, so
@@ -54,8 +57,16 @@ struct Device {
   vk::raii::CommandBuffer command_buffer{nullptr};
   vk::raii::Fence fence{nullptr};
 
+  // What open_device() was given, so a runner can open one like it in its
+  // place when this one breaks.
+  std::string filter;
+  std::optional<bool> validation_requested;
+  QueueUse use = QueueUse::Compute;
+
   // Set when the device can no longer be trusted (lost, or work that never
-  // finished): later calls fail with this instead of touching it.
+  // finished): the next call replaces it instead of touching it
+  // (replace_if_broken), and neither it nor anything made from it is
+  // destroyed (retire()).
   std::optional<std::string> broken;
 
   ~Device() { wait_idle(); }
@@ -74,6 +85,37 @@ struct Device {
   Waited submit_and_wait(std::chrono::nanoseconds timeout);
 };
 
+// Keeps `owner` alive, never destroyed, until the process ends. Work that
+// never finished may still run on a broken device and use any object made
+// from it: destroying one frees memory under that work, and destroying the
+// device (or vkDeviceWaitIdle) waits for work that may never end. So a
+// broken device and everything made from it are leaked on purpose.
+void abandon(std::shared_ptr<void> owner);
+// Whether anything was abandoned in this process.
+bool abandoned_any();
+
+// Destroys a runner's state `impl` (whose `d` is its Device), or abandons it
+// when the device is broken.
+template <class Impl>
+void retire(std::unique_ptr<Impl>& impl) {
+  if (impl && impl->d->broken) abandon(std::shared_ptr<Impl>(std::move(impl)));
+  impl.reset();
+}
+
+// "did not finish within 1.5 s on \"llvmpipe ...\""
+std::string not_finished(const Device& d, std::chrono::nanoseconds timeout);
+
+// Creates a pipeline with `create` on a thread of its own and waits at most
+// `timeout` for it: vkCreate*Pipelines cannot be interrupted, and a driver may
+// compile a large shader for longer than any dispatch takes. In time: the
+// pipeline (or what `create` threw). Late: `d` is marked broken with a message
+// naming `what`, the thread is left to finish on its own (what it creates is
+// never destroyed: the device is abandoned) and that message is thrown.
+// `create` must own everything it reads: the caller may be gone when it runs.
+using CreatePipeline = std::function<vk::raii::Pipeline(const vk::raii::Device&)>;
+vk::raii::Pipeline create_pipeline_within(const std::shared_ptr<Device>& d, std::chrono::nanoseconds timeout,
+                                          const std::string& what, CreatePipeline create);
+
 // Opens a device: the first physical device whose name contains `filter`
 // (any, when empty). With `validation` (by default: when PHONGC_VALIDATION is
 // 1) under the Khronos layer; a missing layer is an error. Errors are device
@@ -81,5 +123,30 @@ struct Device {
 // match: the message lists the devices; no queue family for `use`), or the
 // layer's ValidationError.
 Result<std::unique_ptr<Device>> open_device(const std::string& filter, std::optional<bool> validation, QueueUse use);
+
+// A device opened as `broken` was, to take its place.
+Result<std::unique_ptr<Device>> reopen_device(const Device& broken);
+// RunnerBroken: why `broken` broke, and `why` no device could take its place.
+Diagnostic unrecoverable(const Device& broken, const std::vector<Diagnostic>& why);
+
+// A runner's state `impl` (its `d`, `broken` and `timeout`; Impl::open(device)
+// makes one) after a failure that broke its device: replaced by one on a new
+// device like it, with the same timeout, the old one retired. A diagnostic
+// when no new device opens (`impl` is then kept, for the next call to try).
+template <class Impl>
+std::optional<Diagnostic> replace_if_broken(std::unique_ptr<Impl>& impl) {
+  if (!impl->broken) return std::nullopt;
+  auto device = reopen_device(*impl->d);
+  if (!device) return unrecoverable(*impl->d, device.errors());
+  auto fresh = Impl::open(std::move(*device));
+  if (!fresh) return unrecoverable(*impl->d, fresh.errors());
+  (*fresh)->timeout = impl->timeout;
+  retire(impl);
+  impl = std::move(*fresh);
+  return std::nullopt;
+}
+
+// `timeout` within what set_timeout takes: 1 ns to kMaxDeviceTimeout (run.h).
+std::chrono::nanoseconds clamp_timeout(std::chrono::nanoseconds timeout);
 
 }  // namespace phongc::run_detail

@@ -6,6 +6,7 @@
 // (run.h): the same instance, validation, device selection and feature
 // negotiation, on one queue family with graphics and compute.
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -87,6 +88,11 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   const std::string& device_name() const;
+  // As ProbeRunner::set_timeout (run.h), for one pipeline creation or one
+  // submission (a draw with its uploads and read-backs): past it the call
+  // fails, the device is abandoned, and the next call runs on a new one.
+  void set_timeout(std::chrono::nanoseconds timeout);
+  std::chrono::nanoseconds timeout() const;
   bool validating() const;
   std::vector<std::string> take_validation_warnings();
   // VkPhysicalDeviceLimits::subTexelPrecisionBits: a texture coordinate
@@ -111,8 +117,9 @@ class Renderer {
 
   // A probe runner on this renderer's Vulkan instance and device (`check`
   // runs the probe and the renders on one device: one start-up, one
-  // validation log, whose warnings either object takes). Either may be
-  // destroyed first.
+  // validation log, whose warnings either object takes), with this
+  // renderer's timeout. Either may be destroyed first. When a failure breaks
+  // their device, each goes on on a new device of its own.
   Result<std::unique_ptr<ProbeRunner>> probe_runner();
 
  private:

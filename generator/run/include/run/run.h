@@ -2,6 +2,7 @@
 // Stage 6, run: executes a compute probe (see common/probe_abi.h) on a Vulkan
 // device and reads back the colours it wrote.
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -20,6 +21,23 @@ namespace run_detail {
 struct Device;
 }
 class Renderer;
+
+// The longest one pipeline creation, one dispatch or one draw may take
+// (ProbeRunner::set_timeout, Renderer::set_timeout; `--timeout`), by
+// default and at most.
+inline constexpr std::chrono::seconds kDefaultDeviceTimeout{120};
+inline constexpr std::chrono::seconds kMaxDeviceTimeout{86400};
+
+// True once a runner or renderer in this process abandoned a device with
+// work still running on it (a pipeline creation, dispatch or draw past its
+// timeout, or a lost device): at the call after the failure, or when it was
+// destroyed. Such a process should end with quick_exit_if_abandoned.
+bool device_work_abandoned();
+// Once device_work_abandoned(): flushes every C stream and ends the process
+// with std::_Exit(status), since exit() runs the destructors of static
+// objects (the driver's and LLVM's among them) beneath threads that still run
+// that work. Otherwise returns. For the end of main(), all outputs written.
+void quick_exit_if_abandoned(int status);
 
 class ProbeRunner {
  public:
@@ -43,6 +61,19 @@ class ProbeRunner {
 
   // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   const std::string& device_name() const;
+
+  // The longest one pipeline creation or one dispatch may take
+  // (kDefaultDeviceTimeout unless set; clamped to 1 ns .. kMaxDeviceTimeout).
+  // Past it the call fails with VulkanCallFailed ("... did not finish within
+  // N s"), returning at once: the work may never end, so the device is
+  // abandoned with everything made from it, never waited for nor destroyed
+  // (its threads keep running until the process exits: see
+  // device_work_abandoned). A lost device is abandoned the same way. Either
+  // way the next call opens a new device like it (the same filter and
+  // validation) and runs there; only when that fails does it fail with
+  // RunnerBroken. So one failed scene never fails the scenes after it.
+  void set_timeout(std::chrono::nanoseconds timeout);
+  std::chrono::nanoseconds timeout() const;
 
   bool validating() const;
   // The layer's warnings (best practices, performance) since the last call.
