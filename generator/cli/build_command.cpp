@@ -7,6 +7,8 @@
 #include "cli/build.h"
 #include "cli/commands.h"
 #include "common/atomic_output.h"
+#include "common/cpp_identifier.h"
+#include "common/printable.h"
 #include "common/limits.h"
 #include "load/read_file.h"
 
@@ -19,8 +21,8 @@ std::vector<Diagnostic> refusals(const BuildArguments& a) {
   std::vector<Diagnostic> errors;
   const bool stdin_scene = a.scenes.size() == 1 && a.scenes[0] == "-";
   if (!a.name.empty() && !stdin_scene) errors.push_back(make<diag::NameWithoutStdin>());
-  if (!a.embed_name.empty() && !is_identifier(a.embed_name))
-    errors.push_back(make<diag::InvalidIdentifier>(a.embed_name));
+  if (!a.embed_name.empty())
+    if (auto why = identifier_refusal(a.embed_name)) errors.push_back(make<diag::InvalidIdentifier>(printable(a.embed_name), *why));
   if (!a.out_dir.empty()) {
     const std::pair<bool, const char*> one_scene_only[] = {
         {!a.output.empty(), "-o"}, {!a.glsl.empty(), "--glsl"}, {!a.header.empty(), "--header"},
@@ -140,6 +142,8 @@ void add_build_command(CLI::App& app, int& status) {
   command->add_option("--cache-dir", args->cache_dir,
                       "Keep built shaders here and reuse them (also PHONGC_CACHE_DIR): README \"The C++ library\"");
   command->add_flag("--no-cache", args->no_cache, "Use no cache, whatever --cache-dir or PHONGC_CACHE_DIR say");
+  command->add_flag("-v,--verbose", args->verbose,
+                    "Say on stderr what the cache does: each hit, each miss and why, what it removes");
   args->flags.add_to(*command);
   command->callback([args, &status] { status = build(*args); });
 }

@@ -22,14 +22,17 @@ std::vector<std::string> stages_of(const BuildArguments& args) {
   return stages;
 }
 
-// One scene's files, from the results of its stages (in `stages` order).
+// One scene's files, from the results of its stages (in `stages` order);
+// without results, the same paths with no contents (to check them first).
 Result<std::vector<OutputFile>> outputs_of(const BuildArguments& args, const std::string& scene,
                                            const std::vector<std::string>& stages, const CompileResult* results) {
+  static const CompileResult kNone;
+  auto result = [&](std::size_t stage) -> const CompileResult& { return results ? results[stage] : kNone; };
   const fs::path base = fs::path(args.out_dir) / fs::path(scene).stem();
   auto named = [&](const std::string& suffix) { return fs::path(base.string() + "." + suffix); };
   std::vector<OutputFile> outputs;
   for (std::size_t s = 0; s < stages.size(); ++s) {
-    const CompileResult& r = results[s];
+    const CompileResult& r = result(s);
     outputs.push_back({named(stages[s] + ".spv"), bytes_of(r.spirv), "--out-dir"});
     if (args.with_glsl) outputs.push_back({named(stages[s] + ".glsl"), r.glsl, "--with-glsl"});
     if (args.with_embed) {
@@ -38,11 +41,11 @@ Result<std::vector<OutputFile>> outputs_of(const BuildArguments& args, const std
     }
   }
   // The values block is the plan's, the same for every stage.
-  if (args.with_header) outputs.push_back({named("values.h"), results[0].values_header, "--with-header"});
+  if (args.with_header) outputs.push_back({named("values.h"), result(0).values_header, "--with-header"});
   if (args.with_reflection) {
     const auto frag = std::find(stages.begin(), stages.end(), "frag");
     const std::size_t chosen = frag == stages.end() ? 0 : static_cast<std::size_t>(frag - stages.begin());
-    outputs.push_back({named("reflection.json"), results[chosen].reflection, "--with-reflection"});
+    outputs.push_back({named("reflection.json"), result(chosen).reflection, "--with-reflection"});
   }
   if (args.depfile) {
     std::vector<fs::path> targets;
@@ -68,10 +71,31 @@ std::vector<Diagnostic> once_each(std::span<const CompileResult> results,
   return out;
 }
 
+// Every file of every scene against every scene and every other file,
+// before anything is built: one scene's reflection must not overwrite
+// another scene given on the same command line, nor two scenes share a file.
+// A DIR yet to be made holds no input, and the names in it differ by stem.
+std::vector<Diagnostic> check_every_output(const BuildArguments& args, const std::vector<std::string>& stages,
+                                           const std::vector<fs::path>& inputs) {
+  std::error_code ec;
+  if (!fs::is_directory(args.out_dir, ec)) return {};
+  std::vector<OutputFile> all;
+  std::vector<Diagnostic> errors;
+  for (const auto& scene : args.scenes)
+    if (auto outputs = outputs_of(args, scene, stages, nullptr))
+      all.insert(all.end(), outputs->begin(), outputs->end());
+    else
+      errors.insert(errors.end(), outputs.errors().begin(), outputs.errors().end());
+  if (!errors.empty()) return errors;
+  return check_outputs(all, inputs);
+}
+
 }  // namespace
 
 int build_many(const BuildArguments& args) {
   const std::vector<std::string> stages = stages_of(args);
+  const std::vector<fs::path> inputs(args.scenes.begin(), args.scenes.end());
+  if (auto errors = check_every_output(args, stages, inputs); !errors.empty()) return fail(errors);
   std::vector<BuildRequest> requests;
   CompileOptions options = args.flags.compile_options();
   for (const auto& scene : args.scenes)
@@ -89,7 +113,7 @@ int build_many(const BuildArguments& args) {
     std::vector<Diagnostic> errors = once_each(scene_results, &CompileResult::diagnostics);
     if (errors.empty()) {
       auto outputs = outputs_of(args, args.scenes[i], stages, scene_results.data());
-      errors = outputs ? write_outputs(*outputs, {args.scenes[i]}) : outputs.errors();
+      errors = outputs ? write_outputs(*outputs, inputs) : outputs.errors();
     }
     if (!errors.empty()) status = std::max(status, fail(errors));
   }

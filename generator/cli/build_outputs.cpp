@@ -3,35 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 #include "cli/build.h"
-#include "load/printable.h"
+#include "common/cpp_identifier.h"
+#include "common/printable.h"
 
 namespace phongc::cli {
-namespace {
-
-// Make's syntax, as GNU Make and Ninja both read depfiles: spaces and '#'
-// escaped with a backslash, '$' doubled. A newline has no escape, and ':'
-// has one for Make (\:) that Ninja reads as two characters: both refused.
-Result<std::string> make_escaped(const std::string& path) {
-  if (path.find_first_of(std::string("\n\r:", 3)) != std::string::npos)
-    return make<diag::UnwritableDepfilePath>(load::printable(path));
-  std::string out;
-  for (char c : path) {
-    if (c == ' ' || c == '#') out += '\\';
-    if (c == '$') out += '$';
-    out += c;
-  }
-  return out;
-}
-
-bool identifier_char(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-}
-
-}  // namespace
-
 Stage stage_of(const std::string& name) {
   return name == "comp" ? Stage::Compute : name == "vert" ? Stage::Vertex : Stage::Fragment;
 }
@@ -41,29 +20,20 @@ std::optional<CacheSettings> cache_settings(const BuildArguments& args) {
   std::string directory = args.cache_dir;
   if (const char* env = std::getenv("PHONGC_CACHE_DIR"); directory.empty() && env != nullptr) directory = env;
   if (directory.empty()) return std::nullopt;
-  return CacheSettings{directory};
+  // Not diagnostics: the build is as asked either way, so -Werror has nothing
+  // to refuse, and the Compiler says an untrusted directory once, not once
+  // per scene. A line is one fprintf, whole even from build_many's threads.
+  auto notes = [verbose = args.verbose](const CacheNote& note) {
+    if (note.kind == CacheNote::Kind::Untrusted)
+      std::fprintf(stderr, "phongc: warning: %s\n", note.text.c_str());
+    else if (verbose)
+      std::fprintf(stderr, "phongc: note: %s\n", note.text.c_str());
+  };
+  return CacheSettings{directory, CacheSettings{}.max_bytes, notes};
 }
 
 std::string bytes_of(const std::vector<std::uint32_t>& words) {
   return std::string(reinterpret_cast<const char*>(words.data()), words.size() * sizeof(std::uint32_t));
-}
-
-Result<std::string> depfile_text(const std::vector<std::filesystem::path>& targets,
-                                 const std::vector<std::filesystem::path>& prerequisites) {
-  std::vector<std::string> escaped[2];
-  std::vector<Diagnostic> errors;
-  for (int side = 0; side < 2; ++side)
-    for (const auto& path : side == 0 ? targets : prerequisites) {
-      auto e = make_escaped(path.string());
-      if (e)
-        escaped[side].push_back(std::move(*e));
-      else
-        errors.insert(errors.end(), e.errors().begin(), e.errors().end());
-    }
-  if (!errors.empty()) return errors;
-  // No prerequisite (a scene from stdin) still makes a valid rule: `target:`.
-  const std::string separator = escaped[1].empty() ? ":" : ": ";
-  return fmt::format("{}{}{}\n", fmt::join(escaped[0], " "), separator, fmt::join(escaped[1], " "));
 }
 
 std::string embed_header(const std::vector<std::uint32_t>& words, const std::string& name) {
@@ -80,16 +50,7 @@ std::string embed_header(const std::vector<std::uint32_t>& words, const std::str
 }
 
 std::string identifier_for(const std::filesystem::path& file) {
-  std::string id = file.filename().stem().string();
-  for (char& c : id)
-    if (!identifier_char(c)) c = '_';
-  if (id.empty() || (id[0] >= '0' && id[0] <= '9')) id.insert(id.begin(), '_');
-  return id;
-}
-
-bool is_identifier(const std::string& name) {
-  return !name.empty() && !(name[0] >= '0' && name[0] <= '9') &&
-         std::all_of(name.begin(), name.end(), identifier_char);
+  return identifier_from(file.filename().stem().string(), "phongc_");
 }
 
 }  // namespace phongc::cli

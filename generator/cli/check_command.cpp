@@ -2,7 +2,6 @@
 // built-in spread, compare with the reference, then render the scene's
 // shaders on the sphere and the floor and check every pixel. One line per
 // scene, and on request the reports CI tools read (check_report.h).
-#include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <sys/ioctl.h>
 #include <unistd.h>
@@ -17,6 +16,7 @@
 #include "cli/commands.h"
 #include "cli/support.h"
 #include "common/atomic_output.h"
+#include "common/printable.h"
 #include "compare/spread.h"
 #include "load/load.h"
 #include "mesh/mesh.h"
@@ -46,7 +46,7 @@ class Progress {
 
   void show(std::size_t scene, const std::string& path, std::string_view check) {
     if (!enabled_) return;
-    std::string line = fmt::format("[{}/{}] checking {}: {}", scene + 1, scenes_, path, check);
+    std::string line = fmt::format("[{}/{}] checking {}: {}", scene + 1, scenes_, printable(path), check);
     // One row at most: "\r" goes back to the start of the last row only.
     // Bytes are at least columns, so the cut is safe; it keeps the end,
     // moved to the start of a UTF-8 sequence.
@@ -162,8 +162,8 @@ const Figures* figures_of(const SceneResult& scene, std::string_view check) {
 // figures and the renders'.
 std::string scene_line(const SceneResult& scene) {
   const auto diagnostics = scene.diagnostics();
-  if (!diagnostics.empty()) return fmt::format("FAIL {}: {}", scene.path, format(diagnostics.front()));
-  std::string line = fmt::format("{} {}: {}", scene.passed() ? "PASS" : "FAIL", scene.path,
+  if (!diagnostics.empty()) return fmt::format("FAIL {}: {}", printable(scene.path), format(diagnostics.front()));
+  std::string line = fmt::format("{} {}: {}", scene.passed() ? "PASS" : "FAIL", printable(scene.path),
                                  describe(*figures_of(scene, kProbeCheck)));
   const Figures* sphere = figures_of(scene, kSphereCheck);
   const Figures* floor = figures_of(scene, kFloorCheck);
@@ -230,7 +230,7 @@ int check(const CheckArguments& args) {
   fmt::print("device: {}{}\n", (*runner)->device_name(),
              (*runner)->validating() ? " (under VK_LAYER_KHRONOS_validation)" : "");
   CheckRun run{PHONGC_VERSION, (*runner)->device_name(), (*runner)->validating(), options_json(args),
-               fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(std::time(nullptr))), 0, {}};
+               local_iso8601(std::time(nullptr)), 0, {}};
   Progress progress(args.scenes.size());
   const auto start = Clock::now();
   int worst = kSuccess, passed = 0;
@@ -241,7 +241,9 @@ int check(const CheckArguments& args) {
     progress.clear();
     fmt::print("{}\n", scene_line(scene));
     report(scene.diagnostics());
-    report_validation_warnings(**runner);  // The renderer's too: they share the device's log.
+    report_validation_warnings(**runner);
+    // The same log as the runner's, until a failure gives either a new device.
+    if (renderer) report_validation_warnings(*renderer);
     if (scene.passed()) ++passed;
     worst = std::max(worst, status_of(scene));
     run.scenes.push_back(std::move(scene));

@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/support.h"
+#include "common/atomic_output.h"
 
 namespace {
 
@@ -26,6 +27,8 @@ int usage_error(const CLI::App& app, const CLI::ParseError& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before any thread starts: Ctrl-C never splits a command's outputs.
+  phongc::defer_interrupts_during_writes();
   CLI::App app{"phongc: turns a JSON scene (lights and a Phong material) into Vulkan shaders specialised for it"};
   // Also the glslang, SPIRV-Tools and Vulkan header versions, as glslc --version does.
   app.set_version_flag("--version", phongc::version());
@@ -67,5 +70,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return usage_error(app, e);
   }
+  // Work past its --timeout may still run on the driver's threads.
+  phongc::quick_exit_if_abandoned(status);
   return status;
 }

@@ -12,6 +12,7 @@
 #include "cli/support.h"
 #include "common/atomic_output.h"
 #include "common/limits.h"
+#include "common/printable.h"
 #include "image/heatmap.h"
 #include "image/png.h"
 #include "load/load.h"
@@ -154,7 +155,7 @@ int render(const RenderArguments& args) {
   const RenderVerification& r = *result;
   fmt::print("{} {}: {}x{} {} on \"{}\": {} pixels covered, max abs error {:.3g}, max rel error {:.3g}, worst at "
              "{:.3g} of bound{}\n",
-             r.passed() ? "PASS" : "FAIL", args.scene, r.width, r.height, args.mesh, r.device, r.pixels.size(),
+             r.passed() ? "PASS" : "FAIL", printable(args.scene), r.width, r.height, printable(args.mesh), r.device, r.pixels.size(),
              r.max_abs_error, r.max_rel_error, r.worst_bound_ratio,
              r.passed() ? "" : fmt::format(" ({} pixels outside their bound)", r.outside_bound));
   return r.passed() ? kSuccess : kCheckFailed;

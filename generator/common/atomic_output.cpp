@@ -1,15 +1,21 @@
 #include "common/atomic_output.h"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
+#include <mutex>
 #include <cstdio>
 #include <cstring>
 #include <optional>
 #include <system_error>
+#include <thread>
 
 namespace phongc {
 namespace {
@@ -23,7 +29,9 @@ struct Destination {
   const OutputFile* file = nullptr;
   fs::path target;  // The path written: the link's target for a symlink.
   Kind kind = Kind::Regular;
-  std::optional<mode_t> mode;  // An existing regular file's permission bits.
+  std::optional<mode_t> mode;  // An existing regular file's permission bits (never setuid, setgid or sticky).
+  uid_t owner = 0;             // Its owner and group, kept where the process may.
+  gid_t group = 0;
   // Identity, to find a path given twice or an input: the device and inode
   // of what exists, else the target's absolute, normalised path.
   std::optional<std::pair<dev_t, ino_t>> inode;
@@ -69,7 +77,9 @@ std::optional<Diagnostic> resolve(const OutputFile& file, Destination& d) {
     // A symlink's target is what is replaced, so the link stays.
     d.target = fs::canonical(file.path, ec);
     if (ec) return cannot_write(file.path, ec.value());
-    d.mode = st.st_mode & 07777;
+    d.mode = st.st_mode & 0777;
+    d.owner = st.st_uid;
+    d.group = st.st_gid;
     return std::nullopt;
   }
   if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
@@ -124,10 +134,24 @@ bool unchanged(const Destination& d) {
   return same;
 }
 
-// Creates a unique temporary file next to the target (same directory, so
-// the rename cannot cross a file system) holding the contents.
+// A unique, hidden name beside `target` (same directory, so a rename cannot
+// cross a file system) that fits the directory's NAME_MAX whatever the
+// target's own length: the target's name is shortened in it, never refused.
+std::string temporary_pattern(const fs::path& target) {
+  constexpr std::string_view kSuffix = ".phongc-XXXXXX";
+  long name_max = ::pathconf(target.parent_path().empty() ? "." : target.parent_path().c_str(), _PC_NAME_MAX);
+  if (name_max <= 0) name_max = 255;
+  std::string name = target.filename().string();
+  // One byte more is kept free for a backup's "~" (put_in_place).
+  const std::size_t room = static_cast<std::size_t>(name_max) - 2 - kSuffix.size();
+  if (name.size() > room) name.resize(room);
+  return (target.parent_path() / ("." + name + std::string(kSuffix))).string();
+}
+
+// Creates a temporary file beside the target holding the contents, with the
+// old file's permission bits, owner and group (a new one honours the umask).
 std::optional<Diagnostic> write_temporary(const Destination& d, std::string& temporary) {
-  std::string pattern = d.target.string() + ".tmp.XXXXXX";
+  std::string pattern = temporary_pattern(d.target);
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0) return cannot_write(d.file->path, errno);
   if (!write_all(fd, d.file->contents) || ::fsync(fd) != 0) {
@@ -136,10 +160,14 @@ std::optional<Diagnostic> write_temporary(const Destination& d, std::string& tem
     ::unlink(pattern.c_str());
     return cannot_write(d.file->path, error);
   }
-  // mkstemp creates 0600: an existing file keeps its mode, a new one honours the umask.
   mode_t mode = 0;
   if (d.mode) {
     mode = *d.mode;
+    // Best effort: only root may give a file away (a user may still keep
+    // the group), and failing costs only the old owner.
+    if (::fchown(fd, d.owner, d.group) != 0) {
+      [[maybe_unused]] const int group_only = ::fchown(fd, static_cast<uid_t>(-1), d.group);
+    }
   } else {
     const mode_t mask = ::umask(0);
     ::umask(mask);
@@ -170,6 +198,81 @@ std::optional<Diagnostic> write_direct(const Destination& d) {
   return std::nullopt;
 }
 
+std::mutex& writes_in_progress() {
+  static std::mutex m;
+  return m;
+}
+
+// A regular file's new contents, staged in a temporary file, and what its
+// commit did, so that it can be undone.
+struct Staged {
+  const Destination* destination;
+  std::string temporary;
+  enum class Done { Nothing, Exchanged, Created, Replaced } done = Done::Nothing;
+  std::string backup;  // Replaced: a hard link to the old file.
+};
+
+bool unsupported(int error) { return error == EINVAL || error == ENOSYS || error == EOPNOTSUPP; }
+
+// Puts one staged file in place, keeping the old one to restore: swapped
+// with the temporary in one step (RENAME_EXCHANGE), or, where the file
+// system cannot swap, linked to a backup name first. A new file is created
+// only if nothing took its name meanwhile (RENAME_NOREPLACE).
+std::optional<int> put_in_place(Staged& s) {
+  const char* target = s.destination->target.c_str();
+  if (!s.destination->mode) {
+    int r = ::renameat2(AT_FDCWD, s.temporary.c_str(), AT_FDCWD, target, RENAME_NOREPLACE);
+    if (r != 0 && unsupported(errno)) r = ::rename(s.temporary.c_str(), target);
+    if (r != 0) return errno;
+    s.done = Staged::Done::Created;
+    return std::nullopt;
+  }
+  if (::renameat2(AT_FDCWD, s.temporary.c_str(), AT_FDCWD, target, RENAME_EXCHANGE) == 0) {
+    s.done = Staged::Done::Exchanged;  // The temporary now holds the old file.
+    return std::nullopt;
+  }
+  if (!unsupported(errno)) return errno;
+  s.backup = s.temporary + "~";
+  if (::link(target, s.backup.c_str()) != 0) {
+    const int error = errno;
+    s.backup.clear();
+    return error;
+  }
+  if (::rename(s.temporary.c_str(), target) != 0) return errno;
+  s.done = Staged::Done::Replaced;
+  return std::nullopt;
+}
+
+// Undoes put_in_place, so the destination holds its old file again.
+void restore(const Staged& s) {
+  const char* target = s.destination->target.c_str();
+  switch (s.done) {
+    case Staged::Done::Exchanged:
+      ::renameat2(AT_FDCWD, s.temporary.c_str(), AT_FDCWD, target, RENAME_EXCHANGE);
+      break;
+    case Staged::Done::Created: ::unlink(target); break;
+    case Staged::Done::Replaced: ::rename(s.backup.c_str(), target); break;
+    case Staged::Done::Nothing: break;
+  }
+}
+
+// Every staged file in place, or (when one cannot be) none: those already
+// done are restored, in reverse order. Either way no temporary is left.
+std::optional<Diagnostic> commit(std::vector<Staged>& staged) {
+  std::optional<Diagnostic> failure;
+  for (auto& s : staged)
+    if (auto error = put_in_place(s)) {
+      failure = cannot_write(s.destination->file->path, *error);
+      for (auto it = staged.rbegin(); it != staged.rend(); ++it) restore(*it);
+      break;
+    }
+  for (const auto& s : staged) {
+    ::unlink(s.temporary.c_str());  // After an exchange it holds the old file.
+    if (!s.backup.empty()) ::unlink(s.backup.c_str());
+  }
+  return failure;
+}
+
 // 1. Resolves and checks every destination, touching none.
 std::vector<Diagnostic> check_destinations(const std::vector<OutputFile>& files, const std::vector<fs::path>& inputs,
                                            std::vector<Destination>& destinations) {
@@ -195,6 +298,27 @@ std::vector<Diagnostic> check_destinations(const std::vector<OutputFile>& files,
 
 }  // namespace
 
+void defer_interrupts_during_writes() {
+  sigset_t interrupts;
+  ::sigemptyset(&interrupts);
+  for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) ::sigaddset(&interrupts, signal);
+  // Blocked here, so in every thread started after this: only sigwait takes them.
+  ::pthread_sigmask(SIG_BLOCK, &interrupts, nullptr);
+  std::thread([interrupts] {
+    int signal = 0;
+    while (::sigwait(&interrupts, &signal) != 0) {
+    }
+    writes_in_progress().lock();  // Never released: the process ends with the signal.
+    std::signal(signal, SIG_DFL);
+    sigset_t one;
+    ::sigemptyset(&one);
+    ::sigaddset(&one, signal);
+    ::pthread_sigmask(SIG_UNBLOCK, &one, nullptr);
+    ::raise(signal);
+    ::_exit(128 + signal);  // Only if the default action did not end it (SIGQUIT's core may be off).
+  }).detach();
+}
+
 std::vector<Diagnostic> check_outputs(const std::vector<OutputFile>& files, const std::vector<fs::path>& inputs) {
   std::vector<Destination> destinations;
   return check_destinations(files, inputs, destinations);
@@ -204,28 +328,20 @@ std::vector<Diagnostic> write_outputs(const std::vector<OutputFile>& files, cons
   std::vector<Destination> destinations;
   if (auto errors = check_destinations(files, inputs, destinations); !errors.empty()) return errors;
 
-  // 2. Regular files through temporaries, renamed once all are written.
-  std::vector<std::pair<const Destination*, std::string>> temporaries;
-  auto discard = [&] {
-    for (const auto& [d, t] : temporaries) ::unlink(t.c_str());
-  };
+  // 2. Regular files through temporaries, committed once all are written;
+  // a deferred interrupt waits for both (defer_interrupts_during_writes).
+  std::lock_guard writing(writes_in_progress());
+  std::vector<Staged> staged;
   for (const auto& d : destinations) {
     if (d.kind != Kind::Regular || unchanged(d)) continue;
     std::string temporary;
     if (auto error = write_temporary(d, temporary)) {
-      discard();
+      for (const auto& s : staged) ::unlink(s.temporary.c_str());
       return {std::move(*error)};
     }
-    temporaries.emplace_back(&d, std::move(temporary));
+    staged.push_back({&d, std::move(temporary), Staged::Done::Nothing, {}});
   }
-  for (std::size_t i = 0; i < temporaries.size(); ++i) {
-    const auto& [d, temporary] = temporaries[i];
-    if (std::rename(temporary.c_str(), d->target.c_str()) != 0) {
-      const int error = errno;
-      for (std::size_t j = i; j < temporaries.size(); ++j) ::unlink(temporaries[j].second.c_str());
-      return {cannot_write(d->file->path, error)};
-    }
-  }
+  if (auto error = commit(staged)) return {std::move(*error)};
 
   // 3. Devices, FIFOs and stdout last, in the order given.
   for (const auto& d : destinations)

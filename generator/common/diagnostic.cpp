@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/printable.h"
+
 #include <algorithm>
 #include <array>
 
@@ -22,6 +24,21 @@ constexpr bool ids_unique_and_ascending() {
 static_assert(ids_unique_and_ascending(), "diagnostic_table.h: ids must be unique and in ascending order");
 
 constexpr std::string_view kAllowed = "; allowed: ";
+
+// The message as one line, whatever text it quotes; an internal error keeps
+// the lines of its compiler log (phongc's own GLSL, never input text), each
+// made printable.
+std::string printable_message(const Diagnostic& d) {
+  if (d.kind != DiagnosticKind::Internal) return printable(d.message);
+  std::string out;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = d.message.find('\n', start);
+    out += printable(std::string_view(d.message).substr(start, end - start));
+    if (end == std::string::npos) return out;
+    out += '\n';
+    start = end + 1;
+  }
+}
 
 }  // namespace
 
@@ -54,13 +71,13 @@ std::string code(std::uint16_t id) { return fmt::format("P{:04}", id); }
 std::string format(const Diagnostic& d) {
   std::string out;
   if (!d.file.empty()) {
-    out += d.file;
+    out += printable(d.file);
     if (d.location.line > 0) out += fmt::format(":{}:{}", d.location.line, d.location.column);
     out += ": ";
   }
   out += fmt::format("{} {}: ", d.kind == DiagnosticKind::Warning ? "warning" : "error", code(d.id));
-  if (d.pointer) out += (d.pointer->empty() ? std::string("(root)") : *d.pointer) + ": ";
-  out += d.message;
+  if (d.pointer) out += (d.pointer->empty() ? std::string("(root)") : printable(*d.pointer)) + ": ";
+  out += printable_message(d);
   return out;
 }
 

@@ -1,8 +1,8 @@
-#include "load/printable.h"
+#include "common/printable.h"
 
 #include <fmt/format.h>
 
-namespace phongc::load {
+namespace phongc {
 namespace {
 
 bool continuation(unsigned char c) { return (c & 0xC0) == 0x80; }
@@ -44,7 +44,7 @@ std::string printable(std::string_view text) {
     } else if (c == '\t') {
       out += "\\t";
     } else if (c < 0x20 || c == 0x7F) {
-      out += fmt::format("\\u{:04x}", c);
+      out += fmt::format("\\x{:02X}", c);
     } else {
       out.append(text.substr(i, length));
     }
@@ -53,4 +53,4 @@ std::string printable(std::string_view text) {
   return out;
 }
 
-}  // namespace phongc::load
+}  // namespace phongc

@@ -2,18 +2,15 @@
 
 #include <fmt/format.h>
 
+#include "common/cpp_identifier.h"
 #include "common/shader_interface.h"
 
 namespace phongc {
 namespace {
 
-// The scene name is [A-Za-z0-9][A-Za-z0-9_.-]* (the loader checks): mapping
-// '.' and '-' to '_' gives an identifier.
-std::string namespace_for(const std::string& scene_name) {
-  std::string id = "phongc_";
-  for (char c : scene_name) id += (c == '.' || c == '-') ? '_' : c;
-  return id;
-}
+// The scene name is [A-Za-z0-9][A-Za-z0-9_.-]* (the loader checks): made an
+// identifier, "a.b-c" gives phongc_a_b_c (and "a__b" phongc_a_b: no "__").
+std::string namespace_for(const std::string& scene_name) { return identifier_from("phongc_" + scene_name, ""); }
 
 std::string cpp_type(const std::string& glsl_type) {
   if (glsl_type == "uint") return "std::uint32_t";

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "common/json_pointer.h"
-#include "load/printable.h"
+#include "common/printable.h"
 #include "load/suggest.h"
 
 namespace phongc::load {

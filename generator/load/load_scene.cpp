@@ -9,7 +9,7 @@
 #include "common/probe_abi.h"
 #include "load/checker.h"
 #include "load/load.h"
-#include "load/printable.h"
+#include "common/printable.h"
 #include "load/read_file.h"
 
 namespace phongc {
@@ -41,7 +41,7 @@ void read_name(Checker& c, const json& value, Scene& scene) {
   if (name.size() > 64)
     c.error<diag::NameTooLong>(pointer, name.size(), kNameRule);
   else if (!valid_name(name))
-    c.error<diag::InvalidName>(pointer, load::printable(name), kNameRule);
+    c.error<diag::InvalidName>(pointer, printable(name), kNameRule);
   else
     scene.name = name;
 }
@@ -229,7 +229,7 @@ void read_precision(Checker& c, const json& value, const json* tolerance, Scene&
     scene.precision = precision;
   } else {
     c.error<diag::InvalidPrecision>("/precision",
-                                    value.is_string() ? "'" + load::printable(text) + "'" : load::kind(value));
+                                    value.is_string() ? "'" + printable(text) + "'" : load::kind(value));
   }
 }
 

@@ -8,7 +8,7 @@
 #include <unordered_set>
 #include <utility>
 
-#include "load/printable.h"
+#include "common/printable.h"
 
 namespace phongc::load {
 namespace {

@@ -2,8 +2,14 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <linux/fs.h>
+#include <sys/ioctl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
+#include <random>
 
 #include <fstream>
 #include <optional>
@@ -162,6 +168,101 @@ TEST_F(AtomicOutput, AFileThatIsAPrefixOrLongerIsReplaced) {
   for (const std::string contents : {"abc", "abcdef", "abc", ""}) {
     ASSERT_TRUE(write_outputs({{f, contents, "-o"}}).empty());
     EXPECT_EQ(read(f), contents);
+  }
+}
+
+// Sets or clears a file's immutable flag (what chattr +i does): renaming
+// over the file then fails, even for root. False where the process or the
+// file system cannot (not root, tmpfs before Linux 6.0).
+bool set_immutable(const fs::path& p, bool on) {
+  const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  int flags = 0;
+  bool ok = ::ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0;
+  flags = on ? flags | FS_IMMUTABLE_FL : flags & ~FS_IMMUTABLE_FL;
+  ok = ok && ::ioctl(fd, FS_IOC_SETFLAGS, &flags) == 0;
+  ::close(fd);
+  return ok;
+}
+
+ino_t inode_of(const fs::path& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 ? st.st_ino : 0;
+}
+
+// The second destination cannot be replaced once the first already is: the
+// first is swapped back and a new third removed, so every old file is as it
+// was (the same inode: the old file itself, not a copy), and no temporary
+// is left.
+TEST_F(AtomicOutput, AFailedCommitRestoresEveryOldFile) {
+  std::ofstream(dir_ / "a.spv") << "old spv";
+  std::ofstream(dir_ / "b.glsl") << "old glsl";
+  const ino_t a_before = inode_of(dir_ / "a.spv");
+  if (!set_immutable(dir_ / "b.glsl", true)) GTEST_SKIP() << "cannot make a file immutable here (needs root on ext4)";
+  const auto errors = write_outputs(
+      {{dir_ / "a.spv", "new spv", "-o"}, {dir_ / "b.glsl", "new glsl", "--glsl"}, {dir_ / "c.h", "new", "--header"}});
+  set_immutable(dir_ / "b.glsl", false);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].id, diag::CannotWrite::def.id);
+  EXPECT_NE(errors[0].message.find("b.glsl"), std::string::npos) << errors[0].message;
+  EXPECT_EQ(read(dir_ / "a.spv"), "old spv");
+  EXPECT_EQ(inode_of(dir_ / "a.spv"), a_before);
+  EXPECT_EQ(read(dir_ / "b.glsl"), "old glsl");
+  EXPECT_FALSE(fs::exists(dir_ / "c.h"));
+  EXPECT_EQ(entries(), 2u);
+}
+
+// A name of NAME_MAX bytes is legal; its temporary's name is shortened, never the user's.
+TEST_F(AtomicOutput, ANameOfNameMaxBytesIsWrittenAndReplaced) {
+  const fs::path longest = dir_ / (std::string(251, 'n') + ".spv");
+  ASSERT_EQ(longest.filename().string().size(), 255u);
+  ASSERT_TRUE(write_outputs({{longest, "first", "-o"}}).empty());
+  ASSERT_TRUE(write_outputs({{longest, "second", "-o"}}).empty());
+  EXPECT_EQ(read(longest), "second");
+  EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(AtomicOutput, SetuidSetgidAndStickyAreNotKept) {
+  std::ofstream(dir_ / "x.spv") << "old";
+  ASSERT_EQ(::chmod((dir_ / "x.spv").c_str(), 07755), 0);
+  ASSERT_TRUE(write_outputs({{dir_ / "x.spv", "new", "-o"}}).empty());
+  struct stat st {};
+  ASSERT_EQ(::stat((dir_ / "x.spv").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0755u);
+}
+
+// A child process writes two outputs over and over, each round both with
+// the same new contents, and is sent SIGTERM at a random moment: it must
+// die of it, yet leave both files from one round and no temporary. Without
+// the deferral, most kills land while the temporaries are written or synced.
+TEST_F(AtomicOutput, AnInterruptNeverSplitsOutputsNorLeavesTemporaries) {
+  std::mt19937 random(12345);
+  for (int trial = 0; trial < 20; ++trial) {
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      ::close(ready[0]);
+      ::alarm(30);  // Should the parent fail before its kill, the child still ends.
+      defer_interrupts_during_writes();
+      [[maybe_unused]] const ssize_t told = ::write(ready[1], "r", 1);
+      for (unsigned round = 0;; ++round) {
+        const std::string contents = std::to_string(round) + std::string(64 << 10, 'x');
+        write_outputs({{dir_ / "a.spv", contents, "-o"}, {dir_ / "b.glsl", contents, "--glsl"}});
+      }
+    }
+    ::close(ready[1]);
+    char byte = 0;
+    ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+    ::close(ready[0]);
+    std::this_thread::sleep_for(std::chrono::microseconds(std::uniform_int_distribution(1000, 30000)(random)));
+    ASSERT_EQ(::kill(child, SIGTERM), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "trial " << trial << ": status " << status;
+    EXPECT_EQ(read(dir_ / "a.spv"), read(dir_ / "b.glsl")) << "trial " << trial;
+    EXPECT_LE(entries(), 2u) << "trial " << trial << ": a temporary was left";
   }
 }
 

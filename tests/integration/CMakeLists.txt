@@ -53,3 +53,8 @@ set_tests_properties(check_reports PROPERTIES ENVIRONMENT "PHONGC_VALIDATION=1")
 phongc_test(test_cli_build SOURCES cli_build_test.cpp LIBS)
 target_include_directories(test_cli_build PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_cli_build phongc)
+
+# --timeout on run, check and render: a scene far slower than the timeout.
+phongc_test(test_cli_timeout SOURCES cli_timeout_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_include_directories(test_cli_timeout PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(test_cli_timeout phongc)

@@ -117,9 +117,10 @@ TEST(JunitReport, CountsEveryCaseAndStatesEachFailure) {
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("<failure message=\"" + describe(render_figures(5)) + "\">"), std::string::npos) << xml;
-  // The diagnostic, formatted as on stderr, its control character replaced.
+  // The diagnostic, formatted as on stderr (its control character escaped);
+  // the class name, the file's name, with the character replaced.
   EXPECT_NE(xml.find("<testcase classname=\"bad&lt;" + kReplacement + "&gt;.json\" name=\"build\" time=\"0.001\">\n" +
-                     "      <failure message=\"bad&lt;" + kReplacement + "&gt;.json:1:1: error P1103: (root): "),
+                     "      <failure message=\"bad&lt;\\x01&gt;.json:1:1: error P1103: (root): "),
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("type=\"P1103\""), std::string::npos);

@@ -88,7 +88,7 @@ TEST_F(CliBuild, EmbedWritesTheModuleAsAnArray) {
   EXPECT_NE(read_file(header).find("std::uint32_t kStudio[] = {"), std::string::npos);
   auto bad = phongc("build " + example("studio") + " -o /dev/null --embed " + header.string() + " --embed-name 9lives");
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("error P1314: '9lives' is not a C++ identifier"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("error P1314: '9lives' is not an identifier"), std::string::npos) << bad.err;
 }
 
 TEST_F(CliBuild, VersionNamesTheTools) {
@@ -235,6 +235,28 @@ TEST_F(CliBuild, TheCacheGivesTheSameBytes) {
                     "PHONGC_CACHE_DIR=" + cache.string());
   ASSERT_EQ(off.status, 0) << off.err;
   EXPECT_EQ(std::distance(fs::directory_iterator(cache), {}), 2);
+}
+
+// --verbose says each miss and hit; an untrusted directory is said always,
+// as a warning that is no diagnostic: -Werror does not fail the build, which
+// is as asked, only uncached.
+TEST_F(CliBuild, TheCacheSaysWhatItDoes) {
+  const fs::path cache = dir_ / "cache";
+  const std::string flags = " --cache-dir " + cache.string() + " -o " + (dir_ / "s.spv").string();
+  auto miss = phongc("build " + example("studio") + " --verbose" + flags);
+  ASSERT_EQ(miss.status, 0) << miss.err;
+  EXPECT_EQ(miss.err, "phongc: note: cache miss for " + example("studio") + " (frag): no entry\n");
+  auto hit = phongc("build " + example("studio") + " -v" + flags);
+  EXPECT_EQ(hit.err, "phongc: note: cache hit for " + example("studio") + " (frag)\n");
+  EXPECT_EQ(phongc("build " + example("studio") + flags).err, "");  // Quiet without --verbose.
+  fs::permissions(cache, fs::perms::others_write, fs::perm_options::add);
+  auto untrusted = phongc("build " + example("studio") + " -Werror" + flags);
+  EXPECT_EQ(untrusted.status, 0) << untrusted.err;
+  EXPECT_EQ(untrusted.err.rfind("phongc: warning: the cache directory " + cache.string() + " is writable by others", 0),
+            0u)
+      << untrusted.err;
+  EXPECT_NE(untrusted.err.find("run `chmod go-w " + cache.string() + "`"), std::string::npos) << untrusted.err;
+  EXPECT_EQ(std::count(untrusted.err.begin(), untrusted.err.end(), '\n'), 1);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -94,18 +96,74 @@ TEST_F(CliOutputs, ThePathGivenTwiceOrTheInputIsRefused) {
   EXPECT_EQ(files_in_dir(), 1u);
 }
 
+// In a batch every output is checked against every input and every other
+// output first: the first scene's reflection must not overwrite the second
+// scene, whose stem is the first's reflection's name.
+TEST_F(CliOutputs, ABatchNeverWritesOverAnotherOfItsInputs) {
+  const fs::path a = dir_ / "a.json", second = dir_ / "a.reflection.json";
+  fs::copy_file(example("studio"), a);
+  fs::copy_file(example("sun_diffuse"), second);
+  auto o = phongc("build " + a.string() + " " + second.string() + " --out-dir " + dir_.string() + " --with-reflection");
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("error P1302: '" + second.string() + "' is an input"), std::string::npos) << o.err;
+  EXPECT_EQ(read_file(second), read_file(example("sun_diffuse")));
+  EXPECT_EQ(files_in_dir(), 2u);  // Nothing built, nothing written.
+}
+
+// chattr +i on the second output: the first, already replaced, is put back.
+TEST_F(CliOutputs, AnOutputThatCannotBeReplacedLeavesEveryOldFile) {
+  const fs::path spv = dir_ / "o.spv", glsl = dir_ / "o.glsl";
+  std::ofstream(spv) << "old spv";
+  std::ofstream(glsl) << "old glsl";
+  if (std::system(("chattr +i '" + glsl.string() + "' 2> /dev/null").c_str()) != 0)
+    GTEST_SKIP() << "chattr +i needs root on ext4";
+  auto o = phongc(build("-o " + spv.string() + " --glsl " + glsl.string()));
+  EXPECT_EQ(std::system(("chattr -i '" + glsl.string() + "'").c_str()), 0);
+  EXPECT_EQ(o.status, 1) << o.err;
+  EXPECT_NE(o.err.find("error P2001: cannot write '" + glsl.string() + "'"), std::string::npos) << o.err;
+  EXPECT_EQ(read_file(spv), "old spv");
+  EXPECT_EQ(read_file(glsl), "old glsl");
+  EXPECT_EQ(files_in_dir(), 2u);
+}
+
+// A scene or output name cannot forge a line: control characters are
+// escaped in text diagnostics and --name's newline stays on one line.
+TEST_F(CliOutputs, NamesCannotForgeLines) {
+  auto o = phongc("build - --name 'x.json:1:1: error P0000: forged\nPASS \x1b[2J' -o " + (dir_ / "o.spv").string() +
+                  " < /dev/null");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.err.find("\nPASS"), std::string::npos);
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  EXPECT_EQ(o.err.find('\x1b'), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("forged\\nPASS \\x1B[2J"), std::string::npos) << o.err;
+}
+
+// check's lines: a file whose name holds a forged result and summary is
+// still one FAIL line, and the only summary is the real one.
+TEST_F(CliOutputs, CheckLinesCannotBeForged) {
+  const std::string name = "bad.json\nPASS good.json: forged\n1 passed, 0 failed\n";
+  std::ofstream(dir_ / name) << "{}";
+  auto o = phongc("check --no-render 'bad.json\nPASS good.json: forged\n1 passed, 0 failed\n'");
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_EQ(o.out.find("\nPASS"), std::string::npos) << o.out;
+  EXPECT_EQ(o.out.find("\n1 passed"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("FAIL bad.json\\nPASS good.json: forged\\n1 passed, 0 failed\\n: "), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("\n0 passed, 1 failed\n"), std::string::npos) << o.out;
+}
+
 TEST_F(CliOutputs, DepfilePathsAreEscapedOrRefused) {
-  const fs::path spaced = dir_ / "with space#1$.spv";
+  const fs::path spaced = dir_ / "with space#1$:.spv";
   auto o = phongc(build("-o '" + spaced.string() + "' -MD"));
   ASSERT_EQ(o.status, 0) << o.err;
   std::string escaped;
   for (char c : spaced.string()) {
-    if (c == ' ' || c == '#') escaped += '\\';
+    if (c == ' ' || c == '#' || c == ':') escaped += '\\';
     if (c == '$') escaped += '$';
     escaped += c;
   }
   EXPECT_EQ(read_file(spaced.string() + ".d"), escaped + ": " + example("studio") + "\n");
-  for (const std::string bad : {"new\nline.spv", "colon: x.spv"}) {
+  // tests/cli/depfile_roundtrip_test.py tries every character with both tools.
+  for (const std::string bad : {"new\nline.spv", "semi;colon.spv", "a=b.spv"}) {
     auto refused = phongc(build("-o '" + (dir_ / bad).string() + "' -MD"));
     EXPECT_EQ(refused.status, 2) << bad;
     EXPECT_NE(refused.err.find("error P1305: "), std::string::npos) << refused.err;

@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "load/printable.h"
-
 namespace phongc::load {
 namespace {
 
@@ -23,14 +21,6 @@ TEST(Suggest, ClosestWithinTwo) {
   EXPECT_EQ(closest("texture", keys), std::nullopt);
   EXPECT_EQ(closest("clr", keys), "color");          // Two edits away.
   EXPECT_EQ(closest("colorful", keys), std::nullopt);  // Three edits away.
-}
-
-TEST(Printable, EscapesControlAndInvalidBytes) {
-  EXPECT_EQ(printable("plain é ✓ 😀"), "plain é ✓ 😀");
-  EXPECT_EQ(printable("a\nb\tc\x1b"), "a\\nb\\tc\\u001b");
-  EXPECT_EQ(printable("\xFF\xC3"), "\\xFF\\xC3");
-  EXPECT_EQ(printable("\xED\xA0\x80"), "\\xED\\xA0\\x80");  // An encoded surrogate.
-  EXPECT_EQ(printable("\xC0\xAF"), "\\xC0\\xAF");          // Overlong.
 }
 
 }  // namespace

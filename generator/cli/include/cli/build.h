@@ -39,6 +39,7 @@ struct BuildArguments {
   bool depfile = false;  // -MD
   std::string cache_dir;
   bool no_cache = false;
+  bool verbose = false;  // Say each cache hit, miss (and why), eviction and removal.
   BuildFlags flags;
 };
 
@@ -46,17 +47,19 @@ int build_many(const BuildArguments& args);  // With --out-dir.
 
 // What build_one and build_many share.
 Stage stage_of(const std::string& name);  // "frag", "vert", "comp"
-std::optional<CacheSettings> cache_settings(const BuildArguments& args);  // --cache-dir, PHONGC_CACHE_DIR, --no-cache
+// --cache-dir, PHONGC_CACHE_DIR, --no-cache; its notes printed to stderr: an
+// untrusted directory always, the rest with --verbose.
+std::optional<CacheSettings> cache_settings(const BuildArguments& args);
 std::string bytes_of(const std::vector<std::uint32_t>& words);
-// A Make/Ninja depfile: `targets: prerequisites`, escaped for both.
+// A Make/Ninja depfile: `targets: prerequisites`, escaped for both, or the
+// refusal of each path that no spelling gives both (depfile.cpp).
 Result<std::string> depfile_text(const std::vector<std::filesystem::path>& targets,
                                  const std::vector<std::filesystem::path>& prerequisites);
 // --embed's header: the module as `inline constexpr std::uint32_t name[]`.
 std::string embed_header(const std::vector<std::uint32_t>& words, const std::string& name);
-// The array's name for `file`: its name without the last extension, every
-// character that cannot be in an identifier replaced by '_' (and '_' put
-// first if it starts with a digit): studio.frag.spv.h -> studio_frag_spv.
+// The array's name for `file`: its name without the last extension made an
+// identifier (common/cpp_identifier.h): studio.frag.spv.h -> studio_frag_spv,
+// 3d.frag.spv.h -> phongc_3d_frag_spv, class.h -> class_.
 std::string identifier_for(const std::filesystem::path& file);
-bool is_identifier(const std::string& name);
 
 }  // namespace phongc::cli

@@ -4,19 +4,27 @@
 // 1. Every destination is checked before any is touched: a directory, a
 //    block device, an input of the command, or a path given twice (after
 //    resolving symlinks) is refused (kind input: exit 2).
-// 2. Regular files (new or existing) are written to temporary files beside
-//    their destination, which are renamed into place only once every one
-//    has been written. A symlink is resolved and its target replaced, so the
-//    link stays a link; an existing file keeps its permission bits. An
-//    existing file whose bytes already are the new contents is left
-//    untouched (its timestamp too), so nothing downstream of it rebuilds.
+// 2. Regular files (new or existing) are written to hidden temporary files
+//    beside their destination (".NAME.phongc-XXXXXX", NAME shortened to fit
+//    NAME_MAX), and only once every one has been written are they put in
+//    place, each swapped with the old file in one step (RENAME_EXCHANGE;
+//    where the file system cannot, the old file is hard-linked aside first).
+//    If one cannot be put in place (an immutable file, a bind mount), those
+//    already done are swapped back: a failure leaves every destination as it
+//    was, and no temporary file behind. A symlink is resolved and its target
+//    replaced, so the link stays a link; an existing file keeps its
+//    permission bits (never setuid, setgid or sticky) and, where the process
+//    may, its owner and group. An existing file whose bytes already are the
+//    new contents is left untouched (its timestamp too), so nothing
+//    downstream of it rebuilds.
 // 3. Character devices (/dev/null, a terminal), FIFOs and "-" (stdout) are
 //    written directly, last, so a failure before them leaves nothing behind.
 //    They are never renamed over: `-o /dev/null` leaves /dev/null a device.
 //
-// The renames of step 2 cannot fail for a reason the temporary files did
-// not already meet (same directory, same permissions), so a failure leaves
-// every destination as it was and no temporary file behind.
+// What an interrupt can leave: with defer_interrupts_during_writes(), a
+// SIGINT, SIGTERM, SIGHUP or SIGQUIT during step 2 ends the process only
+// after it, so nothing. SIGKILL, a crash or a power cut during step 2 can
+// leave some destinations new and others old, and temporaries beside them.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -35,6 +43,11 @@ struct OutputFile {
 // files the command read: no output may be one of them.
 std::vector<Diagnostic> write_outputs(const std::vector<OutputFile>& files,
                                       const std::vector<std::filesystem::path>& inputs = {});
+
+// For a program's main(), before it starts any thread: the interrupt signals
+// above are then taken by a thread of their own, which ends the process with
+// the signal as before, but never while write_outputs is in step 2.
+void defer_interrupts_during_writes();
 
 // Step 1 alone (the contents unused): what write_outputs would refuse before
 // writing anything, so a command that works for minutes first (check) can

@@ -30,6 +30,10 @@ PHONGC_DIAGNOSTIC(1006, Input, TooDeep, "nesting is too deep; at most {} nested 
 PHONGC_DIAGNOSTIC(1007, Input, NumberOutOfRange, "{} is out of range; allowed: a number with magnitude <= {}")
 PHONGC_DIAGNOSTIC(1008, Input, MeshParseFailed, "cannot load the mesh: {}")
 PHONGC_DIAGNOSTIC(1009, Input, ImageUnreadable, "cannot read the image: {}; allowed: a PNG file")
+PHONGC_DIAGNOSTIC(1010, Input, GltfReferenceRefused, "the glTF names the file '{}', {}; allowed: a data: URI or a "
+                  "relative path to a file inside the glTF's folder, without '..'")
+PHONGC_DIAGNOSTIC(1011, Input, MeshOverLimit, "the mesh has {}; allowed: at most {} (README \"Limits\")")
+PHONGC_DIAGNOSTIC(1012, Input, ImageOverLimit, "the image is {}; allowed: at most {} (README \"Limits\")")
 
 // Values in a scene or samples file.
 PHONGC_DIAGNOSTIC(1101, Input, WrongType, "expected {}, got {}")
@@ -84,8 +88,8 @@ PHONGC_DIAGNOSTIC(1302, Input, OutputIsInput, "'{}' is an input of this command;
 PHONGC_DIAGNOSTIC(1303, Input, OutputTwice, "'{}' is given as {} and as {}; allowed: each output its own path")
 PHONGC_DIAGNOSTIC(1304, Input, OutputIsDirectory, "'{}' is a directory; allowed: a file path")
 PHONGC_DIAGNOSTIC(1305, Input, UnwritableDepfilePath,
-                  "'{}' cannot be written in a depfile; allowed: a path without newlines or ':' (which no escape "
-                  "spells for both Make and Ninja)")
+                  "'{}' cannot be written in a depfile: {}; allowed: a path that GNU Make and Ninja both read as "
+                  "written (README \"Outputs\" lists the characters)")
 PHONGC_DIAGNOSTIC(1306, Input, UberLimitTooLarge,
                   "--uber-{} {} needs a {}-byte values block; allowed: at most {} lights ({} bytes, Vulkan's minimum "
                   "maxUniformBufferRange)")
@@ -100,7 +104,9 @@ PHONGC_DIAGNOSTIC(1311, Input, NotWithOutDir, "{} is not used with --out-dir; al
 PHONGC_DIAGNOSTIC(1312, Input, NoOutput, "build writes nothing; allowed: -o FILE (one scene) or --out-dir DIR")
 PHONGC_DIAGNOSTIC(1313, Input, NameWithoutStdin,
                   "--name names the scene read from standard input; allowed: --name with the scene -")
-PHONGC_DIAGNOSTIC(1314, Input, InvalidIdentifier, "'{}' is not a C++ identifier; allowed: [A-Za-z_][A-Za-z0-9_]*")
+PHONGC_DIAGNOSTIC(1314, Input, InvalidIdentifier,
+                  "'{}' {}; allowed: an identifier [A-Za-z][A-Za-z0-9_]* without \"__\", that is no C++ keyword "
+                  "and not std, posix, main or a name <cstdint> declares")
 PHONGC_DIAGNOSTIC(1315, Input, UberLimitOutOfRange, "{} is {}; allowed: at most {} lights")
 PHONGC_DIAGNOSTIC(1320, Input, ReportOnStandardOutput,
                   "{} cannot be '-': check prints its results there; allowed: a file path")

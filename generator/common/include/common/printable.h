@@ -2,11 +2,13 @@
 #include <string>
 #include <string_view>
 
-namespace phongc::load {
+namespace phongc {
 
-// `text` made safe to print in a diagnostic: control characters escaped
-// (\n, \t, \u001b, ...) and bytes that are not valid UTF-8 written as \xNN,
-// so a message never carries raw garbage from a hostile file to a terminal.
+// `text` made safe to print on one line of a terminal or a log: control
+// characters escaped as C writes them (\n, \r, \t, else \x1B) and bytes that
+// are not valid UTF-8 as \xNN, so a file name, a scene name or a hostile
+// file's text can neither start a line of its own nor reach a terminal raw.
+// It is idempotent: printable(printable(s)) == printable(s).
 std::string printable(std::string_view text);
 
-}  // namespace phongc::load
+}  // namespace phongc
