@@ -23,33 +23,15 @@
 #include "run/render.h"
 #include "run/run.h"
 #include "run/spirv_check.h"
+#include "support/test_probe.h"
 #include "spirv/module.h"
 
 namespace phongc {
 namespace {
 
-// The ABI's declarations, shared by every test probe; `body` computes `vec3 c`
-// from `SampleRecord s` and index `i`; `declarations` go before main.
 std::string probe(const std::string& body, const std::string& layout = "local_size_x = 64",
                   const std::string& declarations = "") {
-  return "#version 450\n"
-         "layout(" +
-         layout +
-         ") in;\n"
-         "struct SampleRecord { vec4 position; vec4 normal; vec4 color; };\n"
-         "layout(std430, set = 0, binding = 0) readonly buffer Samples { SampleRecord samples[]; };\n"
-         "layout(std430, set = 0, binding = 1) writeonly buffer Colors { vec4 colors[]; };\n"
-         "layout(push_constant) uniform Push { uint count; } pc;\n" +
-         declarations +
-         "void main() {\n"
-         "  uint i = gl_GlobalInvocationID.x;\n"
-         "  if (i >= pc.count) return;\n"
-         "  SampleRecord s = samples[i];\n"
-         "  vec3 c;\n" +
-         body +
-         "\n"
-         "  colors[i] = vec4(c, 1.0);\n"
-         "}\n";
+  return testing_support::test_probe(body, layout, declarations);
 }
 
 // The same probe writing `dvec4 colors[]` (probe_abi::ColorFormat::Float64):

@@ -19,6 +19,7 @@
 #include "compile/compile.h"
 #include "run/render.h"
 #include "run/run.h"
+#include "support/test_probe.h"
 
 namespace phongc {
 namespace {
@@ -26,25 +27,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Rgb = std::array<double, 3>;
 
-// The probe ABI (common/probe_abi.h) around `body`, which computes `vec3 c`
-// from `SampleRecord s`, with the run-time values block `values`.
+// `body` with the run-time values block `values`.
 std::string probe(const std::string& values, const std::string& body) {
-  return "#version 450\n"
-         "layout(local_size_x = 64) in;\n"
-         "struct SampleRecord { vec4 position; vec4 normal; vec4 color; };\n"
-         "layout(std430, set = 0, binding = 0) readonly buffer Samples { SampleRecord samples[]; };\n"
-         "layout(std430, set = 0, binding = 1) writeonly buffer Colors { vec4 colors[]; };\n"
-         "layout(push_constant) uniform Push { uint count; } pc;\n" +
-         values +
-         "void main() {\n"
-         "  uint i = gl_GlobalInvocationID.x;\n"
-         "  if (i >= pc.count) return;\n"
-         "  SampleRecord s = samples[i];\n"
-         "  vec3 c;\n" +
-         body +
-         "\n"
-         "  colors[i] = vec4(c, 1.0);\n"
-         "}\n";
+  return testing_support::test_probe(body, "local_size_x = 64", values);
 }
 
 // Each sample runs `steps` rounds of a non-linear integer hash, the count
