@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <numeric>
+#include <set>
 
 namespace phongc::cli {
 namespace {
@@ -45,24 +48,64 @@ std::string seconds(double s) { return fmt::format("{:.3f}", s); }
 // Counts as a JUnit testsuite states them.
 struct Counts {
   std::size_t tests = 0, failures = 0, errors = 0, skipped = 0;
+
+  Counts& operator+=(const Counts& o) {
+    tests += o.tests, failures += o.failures, errors += o.errors, skipped += o.skipped;
+    return *this;
+  }
 };
+
+Counts count(const SceneResult& scene) {
+  Counts c;
+  for (const auto& check : scene.checks) {
+    ++c.tests;
+    if (check.skipped) ++c.skipped;
+    else if (check.errored()) ++c.errors;
+    else if (!check.passed()) ++c.failures;
+  }
+  return c;
+}
 
 Counts count(const CheckRun& run) {
   Counts c;
-  for (const auto& scene : run.scenes)
-    for (const auto& check : scene.checks) {
-      ++c.tests;
-      if (check.skipped) ++c.skipped;
-      else if (check.errored()) ++c.errors;
-      else if (!check.passed()) ++c.failures;
-    }
+  for (const auto& scene : run.scenes) c += count(scene);
   return c;
+}
+
+// The counts junit-10.xsd allows on <testsuites>: no skipped there.
+std::string counted(const Counts& c) {
+  return fmt::format("tests=\"{}\" failures=\"{}\" errors=\"{}\"", c.tests, c.failures, c.errors);
+}
+
+// A <testsuite>'s: also the skipped.
+std::string counted_in_suite(const Counts& c) { return counted(c) + fmt::format(" skipped=\"{}\"", c.skipped); }
+
+double seconds_of(const SceneResult& scene) {
+  return std::accumulate(scene.checks.begin(), scene.checks.end(), 0.0,
+                         [](double sum, const CheckResult& c) { return sum + c.seconds; });
+}
+
+// A scene's classname before junit_classnames makes it unique.
+std::string classname_of(const std::string& path) {
+  const std::string without_extension = std::filesystem::path(path).replace_extension().string();
+  std::string name = "phongc";
+  bool after_separator = true;
+  for (const char c : without_extension) {
+    if (c == '/' || c == '.') {
+      after_separator = true;
+      continue;
+    }
+    if (after_separator) name += '.';
+    after_separator = false;
+    name += c;
+  }
+  return name;
 }
 
 // A failed check's <failure> or <error>: the message is its first
 // diagnostic, else its figures; the text, its figures and every diagnostic.
 std::string junit_outcome(const CheckResult& check) {
-  if (check.skipped) return "      <skipped message=\"not run: the build failed\"/>\n";
+  if (check.skipped) return "        <skipped message=\"not run: the build failed\"/>\n";
   const char* element = check.errored() ? "error" : "failure";
   std::string message, type, text;
   if (check.figures) text += describe(*check.figures) + "\n";
@@ -74,8 +117,23 @@ std::string junit_outcome(const CheckResult& check) {
   } else {
     message = describe(*check.figures);
   }
-  return fmt::format("      <{0} message=\"{1}\"{2}>{3}</{0}>\n", element, attribute(message), type,
+  return fmt::format("        <{0} message=\"{1}\"{2}>{3}</{0}>\n", element, attribute(message), type,
                      xml_escaped(text, false));
+}
+
+std::string junit_testcase(const std::string& classname, const CheckResult& check) {
+  std::string out = fmt::format("      <testcase classname=\"{}\" name=\"{}\" time=\"{}\"", attribute(classname),
+                                attribute(check.name), seconds(check.seconds));
+  return out + (check.passed() ? "/>\n" : ">\n" + junit_outcome(check) + "      </testcase>\n");
+}
+
+// A scene's own <testsuite>, which carries its `file`: junit-10.xsd has no
+// `file` on a <testcase> (README "Reports for CI").
+std::string junit_scene_suite(const SceneResult& scene, const std::string& classname) {
+  std::string out = fmt::format("    <testsuite name=\"{0}\" file=\"{0}\" {1} time=\"{2}\">\n", attribute(scene.path),
+                                counted_in_suite(count(scene)), seconds(seconds_of(scene)));
+  for (const auto& check : scene.checks) out += junit_testcase(classname, check);
+  return out + "    </testsuite>\n";
 }
 
 nlohmann::ordered_json figures_json(const Figures& f) {
@@ -160,14 +218,39 @@ std::string xml_escaped(std::string_view text, bool in_attribute) {
   return out;
 }
 
+std::string local_iso8601(std::time_t when) {
+  std::tm local{};
+  localtime_r(&when, &local);
+  char date_time[20], offset[6];
+  std::strftime(date_time, sizeof date_time, "%Y-%m-%dT%H:%M:%S", &local);
+  std::strftime(offset, sizeof offset, "%z", &local);
+  // %z is +hhmm; the extended form, as the date and time are, is +hh:mm.
+  const std::string_view zone = offset;
+  return fmt::format("{}{}:{}", date_time, zone.substr(0, 3), zone.substr(3));
+}
+
+std::vector<std::string> junit_classnames(const std::vector<SceneResult>& scenes) {
+  std::vector<std::string> names;
+  std::set<std::string> taken;  // As the XML holds them: two paths may differ only in bytes it replaces.
+  for (const auto& scene : scenes) {
+    const std::string base = classname_of(scene.path);
+    std::string name = base;
+    for (int n = 2; taken.count(attribute(name)) != 0; ++n) name = fmt::format("{}_{}", base, n);
+    taken.insert(attribute(name));
+    names.push_back(std::move(name));
+  }
+  return names;
+}
+
+// One suite for the run, holding its properties, and in it one per scene:
+// the layout PHPUnit writes, which Jenkins, GitLab and GitHub's reporters read.
 std::string junit_report(const CheckRun& run) {
   const Counts c = count(run);
-  const std::string totals =
-      fmt::format("tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"{}\" time=\"{}\" timestamp=\"{}\"", c.tests,
-                  c.failures, c.errors, c.skipped, seconds(run.seconds), attribute(run.started));
+  const std::string time = fmt::format("time=\"{}\"", seconds(run.seconds));
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += fmt::format("<testsuites name=\"phongc check\" {}>\n", totals);
-  out += fmt::format("  <testsuite name=\"phongc check\" {}>\n", totals);
+  out += fmt::format("<testsuites name=\"phongc check\" {} {}>\n", counted(c), time);
+  out += fmt::format("  <testsuite name=\"phongc check\" {} {} timestamp=\"{}\">\n", counted_in_suite(c), time,
+                     attribute(run.started));
   out += "    <properties>\n";
   auto property = [&](std::string_view name, std::string_view value) {
     out += fmt::format("      <property name=\"{}\" value=\"{}\"/>\n", attribute(name), attribute(value));
@@ -178,18 +261,15 @@ std::string junit_report(const CheckRun& run) {
   for (const auto& [name, value] : run.options.items())
     property(name, value.is_string() ? value.get<std::string>() : value.dump());
   out += "    </properties>\n";
-  for (const auto& scene : run.scenes)
-    for (const auto& check : scene.checks) {
-      out += fmt::format("    <testcase classname=\"{}\" name=\"{}\" time=\"{}\"", attribute(scene.path),
-                         attribute(check.name), seconds(check.seconds));
-      out += check.passed() ? "/>\n" : ">\n" + junit_outcome(check) + "    </testcase>\n";
-    }
+  const std::vector<std::string> classnames = junit_classnames(run.scenes);
+  for (std::size_t i = 0; i < run.scenes.size(); ++i) out += junit_scene_suite(run.scenes[i], classnames[i]);
   out += "  </testsuite>\n</testsuites>\n";
   return out;
 }
 
 std::string json_report(const CheckRun& run) {
   nlohmann::ordered_json out;
+  out["format_version"] = kReportFormatVersion;
   out["phongc"] = run.phongc_version;
   out["device"] = run.device;
   out["validation"] = run.validation;

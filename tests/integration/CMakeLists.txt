@@ -42,6 +42,9 @@ add_test(NAME readme_diagnostics
 # check's JUnit and JSON reports: the writers from results made by hand
 # (failures the command line cannot cause), then the command end to end
 # (Python's XML parser, line-buffered stdout, progress on a terminal only).
+# Both validate each report (report_schemas.py): the JUnit against Jenkins
+# xunit's schemas/junit-10.xsd by xmllint (libxml2-utils), the JSON against
+# schemas/check-report.schema.json by python3-jsonschema.
 phongc_test(test_check_report SOURCES check_report_test.cpp ${PROJECT_SOURCE_DIR}/generator/cli/check_report.cpp
   LIBS phongc_common nlohmann_json::nlohmann_json)
 target_include_directories(test_check_report PRIVATE ${PROJECT_SOURCE_DIR}/generator/cli/include)

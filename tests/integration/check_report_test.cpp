@@ -1,17 +1,24 @@
 // check's reports from results made by hand: the failures a real run cannot
 // be made to produce from the command line (a probe outside its bound, a
 // render with pixels outside, a device error), and escaping of what no file
-// name carries. The XML is also read by Python's parser, independent of the
-// writer; check_report_test.py runs the command end to end.
+// name carries. Both reports are read by tools independent of the writer:
+// Python's XML parser, xmllint against Jenkins xunit's junit-10.xsd and
+// python3-jsonschema against schemas/check-report.schema.json
+// (report_schemas.py); check_report_test.py runs the command end to end.
 #include "cli/check_report.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -43,7 +50,7 @@ CheckRun sample_run() {
   run.phongc_version = "1.0";
   run.device = "llvmpipe <&>";
   run.options = {{"precision", nullptr}, {"uber", false}, {"target_env", "vulkan1.1"}};
-  run.started = "2024-01-02T03:04:05";
+  run.started = "2024-01-02T03:04:05+01:00";
   run.seconds = 4.5;
   run.scenes.push_back({"good.json",
                         {CheckResult{"build", 0.25, {}, {}, false}, ran(kProbeCheck, probe_figures(0)), ran(kSphereCheck, render_figures(0)),
@@ -60,15 +67,23 @@ CheckRun sample_run() {
   return run;
 }
 
-// Python's XML parser accepts `xml` (well-formed, valid UTF-8, XML 1.0 characters only).
-bool python_parses(const std::string& xml) {
-  const auto path = std::filesystem::temp_directory_path() / ("phongc_junit_" + std::to_string(::getpid()) + ".xml");
-  std::ofstream(path, std::ios::binary) << xml;
-  const int status =
-      std::system(("python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' " + path.string())
-                      .c_str());
+// `command FILE` exits 0 for a file holding `text`.
+bool accepted_by(const std::string& command, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("phongc_report_" + std::to_string(::getpid()));
+  std::ofstream(path, std::ios::binary) << text;
+  const int status = std::system((command + " " + path.string()).c_str());
   std::filesystem::remove(path);
   return status == 0;
+}
+
+// Python's XML parser accepts `xml` (well-formed, valid UTF-8, XML 1.0 characters only).
+bool python_parses(const std::string& xml) {
+  return accepted_by("python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])'", xml);
+}
+
+// The report is valid against its schema (`kind`: junit or json), as report_schemas.py judges.
+bool schema_accepts(std::string_view kind, const std::string& report) {
+  return accepted_by(fmt::format("python3 {}/tests/integration/report_schemas.py {}", PHONGC_SOURCE_DIR, kind), report);
 }
 
 TEST(XmlEscaped, EntitiesForMarkupAndReferencesForLineEndsInAttributes) {
@@ -105,29 +120,87 @@ TEST(Describe, StatesTheCountsThatFailed) {
 TEST(JunitReport, CountsEveryCaseAndStatesEachFailure) {
   const std::string xml = junit_report(sample_run());
   EXPECT_TRUE(python_parses(xml)) << xml;
-  const std::string totals = "tests=\"14\" failures=\"3\" errors=\"1\" skipped=\"3\" time=\"4.500\" "
-                             "timestamp=\"2024-01-02T03:04:05\"";
-  EXPECT_NE(xml.find("<testsuites name=\"phongc check\" " + totals + ">"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<testsuite name=\"phongc check\" " + totals + ">"), std::string::npos) << xml;
+  // junit-10.xsd has no skipped or timestamp on <testsuites>.
+  EXPECT_NE(xml.find("<testsuites name=\"phongc check\" tests=\"14\" failures=\"3\" errors=\"1\" time=\"4.500\">"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<testsuite name=\"phongc check\" tests=\"14\" failures=\"3\" errors=\"1\" skipped=\"3\" "
+                     "time=\"4.500\" timestamp=\"2024-01-02T03:04:05+01:00\">"),
+            std::string::npos)
+      << xml;
+  // A suite per scene: its file, its counts, the sum of its checks' times.
+  EXPECT_NE(xml.find("<testsuite name=\"outside.json\" file=\"outside.json\" tests=\"4\" failures=\"2\" errors=\"0\" "
+                     "skipped=\"0\" time=\"0.875\">"),
+            std::string::npos)
+      << xml;
   EXPECT_NE(xml.find("<property name=\"device\" value=\"llvmpipe &lt;&amp;&gt;\"/>"), std::string::npos) << xml;
   EXPECT_NE(xml.find("<property name=\"precision\" value=\"null\"/>"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<testcase classname=\"good.json\" name=\"render-floor\" time=\"0.250\"/>"), std::string::npos);
-  EXPECT_NE(xml.find("<testcase classname=\"outside.json\" name=\"probe\" time=\"0.250\">\n      <failure message=\"" +
+  EXPECT_NE(xml.find("<testcase classname=\"phongc.good\" name=\"render-floor\" time=\"0.250\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("<testcase classname=\"phongc.outside\" name=\"probe\" time=\"0.250\">\n        <failure message=\"" +
                      describe(probe_figures(3)) + "\">"),
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("<failure message=\"" + describe(render_figures(5)) + "\">"), std::string::npos) << xml;
   // The diagnostic, formatted as on stderr (its control character escaped);
-  // the class name, the file's name, with the character replaced.
-  EXPECT_NE(xml.find("<testcase classname=\"bad&lt;" + kReplacement + "&gt;.json\" name=\"build\" time=\"0.001\">\n" +
-                     "      <failure message=\"bad&lt;\\x01&gt;.json:1:1: error P1103: (root): "),
+  // the class name, from the file's name, with the character replaced.
+  EXPECT_NE(xml.find("<testcase classname=\"phongc.bad&lt;" + kReplacement + "&gt;\" name=\"build\" time=\"0.001\">\n" +
+                     "        <failure message=\"bad&lt;\\x01&gt;.json:1:1: error P1103: (root): "),
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("type=\"P1103\""), std::string::npos);
-  EXPECT_NE(xml.find("name=\"render-floor\" time=\"0.000\">\n      <skipped message=\"not run: the build failed\"/>"),
+  EXPECT_NE(xml.find("name=\"render-floor\" time=\"0.000\">\n        <skipped message=\"not run: the build failed\"/>"),
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("<error message=\"error P3002: device lost\" type=\"P3002\">"), std::string::npos) << xml;
+}
+
+TEST(JunitReport, ValidAgainstJenkinsXunitSchema) {
+  const std::string xml = junit_report(sample_run());
+  EXPECT_TRUE(schema_accepts("junit", xml)) << xml;
+  // What the schema refuses, so that its verdict means something: the
+  // attributes the writer leaves out.
+  const std::string suites = "<testsuites name=\"phongc check\"";
+  for (const std::string attribute : {" skipped=\"3\"", " timestamp=\"2024-01-02T03:04:05+01:00\""}) {
+    std::string refused = xml;
+    refused.insert(xml.find(suites) + suites.size(), attribute);
+    EXPECT_FALSE(schema_accepts("junit", refused)) << attribute;
+  }
+  const std::string testcase = "<testcase classname=\"phongc.good\"";
+  std::string with_file = xml;
+  with_file.insert(xml.find(testcase) + testcase.size(), " file=\"good.json\"");
+  EXPECT_FALSE(schema_accepts("junit", with_file));
+}
+
+TEST(JunitClassnames, PathWithoutExtensionDottedAndUniquePerScene) {
+  std::vector<SceneResult> scenes;
+  for (const char* path : {"examples/studio.json", "/tmp/a.b/c.json", "../scenes/./lit", "examples/studio.json",
+                           "examples.studio.obj", "examples/studio_2.json", "x\x01.json", "x\x02.json"})
+    scenes.push_back({path, {}});
+  EXPECT_EQ(junit_classnames(scenes),
+            (std::vector<std::string>{"phongc.examples.studio", "phongc.tmp.a.b.c", "phongc.scenes.lit",
+                                      "phongc.examples.studio_2", "phongc.examples.studio_3",
+                                      "phongc.examples.studio_2_2", "phongc.x\x01",
+                                      // The XML replaces both control characters alike.
+                                      "phongc.x\x02_2"}));
+}
+
+// Runs `body` with the time zone set to `tz` (a POSIX TZ string: no tzdata needed).
+template <typename Body>
+void in_time_zone(const char* tz, Body body) {
+  const char* saved = std::getenv("TZ");
+  const std::optional<std::string> previous = saved ? std::optional<std::string>(saved) : std::nullopt;
+  ::setenv("TZ", tz, 1);
+  ::tzset();
+  body();
+  previous ? ::setenv("TZ", previous->c_str(), 1) : ::unsetenv("TZ");
+  ::tzset();
+}
+
+TEST(LocalIso8601, LocalTimeWithItsOffsetInTheExtendedForm) {
+  const std::time_t noon_2026_12_18 = 1797595200;  // 2026-12-18T12:00:00Z.
+  in_time_zone("UTC0", [&] { EXPECT_EQ(local_iso8601(noon_2026_12_18), "2026-12-18T12:00:00+00:00"); });
+  in_time_zone("IST-5:30", [&] { EXPECT_EQ(local_iso8601(noon_2026_12_18), "2026-12-18T17:30:00+05:30"); });
+  in_time_zone("EST5", [&] { EXPECT_EQ(local_iso8601(noon_2026_12_18 - 43200), "2026-12-17T19:00:00-05:00"); });
 }
 
 TEST(JsonReport, GivesEveryCheckItsFiguresAndDiagnostics) {
@@ -135,6 +208,10 @@ TEST(JsonReport, GivesEveryCheckItsFiguresAndDiagnostics) {
   run.scenes[1].checks[1].figures->worst_bound_ratio = std::numeric_limits<double>::infinity();
   run.scenes[0].path = "g\xFFood.json";
   const auto json = nlohmann::json::parse(json_report(run));
+  // First, for a reader that checks it before it reads on.
+  EXPECT_EQ(nlohmann::ordered_json::parse(json_report(run)).begin().key(), "format_version");
+  EXPECT_EQ(json["format_version"], kReportFormatVersion);
+  EXPECT_EQ(json["started"], "2024-01-02T03:04:05+01:00");
   EXPECT_EQ(json["device"], "llvmpipe <&>");
   EXPECT_EQ(json["options"]["target_env"], "vulkan1.1");
   EXPECT_TRUE(json["options"]["precision"].is_null());
@@ -166,6 +243,19 @@ TEST(JsonReport, GivesEveryCheckItsFiguresAndDiagnostics) {
   EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["file"], "bad<\x01>.json");
   EXPECT_EQ(bad["checks"][3]["status"], "skipped");
   EXPECT_EQ(json["scenes"][3]["checks"][1]["diagnostics"][0]["kind"], "device");
+}
+
+TEST(JsonReport, ValidAgainstItsSchema) {
+  CheckRun run = sample_run();
+  run.scenes[1].checks[1].figures->worst_bound_ratio = std::numeric_limits<double>::infinity();  // null.
+  const std::string report = json_report(run);
+  EXPECT_TRUE(schema_accepts("json", report)) << report;
+  auto changed = nlohmann::ordered_json::parse(report);
+  changed["format_version"] = 2;
+  EXPECT_FALSE(schema_accepts("json", changed.dump()));
+  changed = nlohmann::ordered_json::parse(report);
+  changed["scenes"][0]["checks"][1]["figures"].erase("worst_sample");
+  EXPECT_FALSE(schema_accepts("json", changed.dump()));
 }
 
 }  // namespace

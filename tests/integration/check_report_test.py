@@ -1,5 +1,7 @@
 """phongc check as a CI job runs it: its JUnit report read by Python's XML
-parser (not the writer's code), its JSON report, a report path refused
+parser (not the writer's code) and validated against Jenkins xunit's
+junit-10.xsd, its JSON report validated against
+schemas/check-report.schema.json (report_schemas.py), a report path refused
 before anything runs, each scene's line on a pipe as soon as it is known,
 and the progress line on a terminal only.
 
@@ -21,13 +23,16 @@ import time
 import unittest
 import xml.etree.ElementTree as ElementTree
 
+import report_schemas
+
 PHONGC = sys.argv[1].encode()
-STUDIO = os.path.join(sys.argv[2], "examples", "studio.json").encode()
+SOURCE_DIR = sys.argv[2]
+STUDIO = os.path.join(SOURCE_DIR, "examples", "studio.json").encode()
 CHECKS = ["build", "probe", "render-sphere", "render-floor"]
 
 
-def phongc(*args, stderr=subprocess.PIPE, timeout=600):
-    return subprocess.run([PHONGC, b"check", *args], stdout=subprocess.PIPE, stderr=stderr, timeout=timeout)
+def phongc(*args, stderr=subprocess.PIPE, timeout=600, cwd=None):
+    return subprocess.run([PHONGC, b"check", *args], stdout=subprocess.PIPE, stderr=stderr, timeout=timeout, cwd=cwd)
 
 
 def read_line(stream, deadline):
@@ -55,45 +60,69 @@ class CheckReports(unittest.TestCase):
         return os.path.join(self.dir, name)
 
     def test_reports_give_every_scene_and_check(self):
-        # A path with markup characters, non-ASCII, a control character and
-        # a byte that is not UTF-8; a scene that does not load; a missing file.
+        # Two examples by their paths from the source folder, as a CI job
+        # names them; a path with markup characters, non-ASCII, a control
+        # character and a byte that is not UTF-8; a scene that does not
+        # load; a missing file.
         odd = self.path("odd <&\"'> sc\xc3\xa8ne \x01 \xff.json".encode("latin-1"))
         shutil.copy(STUDIO, odd)
         bad = self.path(b"bad.json")
         with open(bad, "w") as f:
             f.write('{"camera": [0, 0, 1]}')
         missing = self.path(b"missing.json")
+        studio, sun = b"examples/studio.json", b"examples/sun_diffuse.json"
         junit, report = self.path(b"junit.xml"), self.path(b"report.json")
-        run = phongc(STUDIO, odd, bad, missing, b"--junit", junit, b"--report-json", report)
+        run = phongc(studio, odd, bad, missing, sun, b"--junit", junit, b"--report-json", report, cwd=SOURCE_DIR)
         out = run.stdout.decode("utf-8", "replace")
         self.assertEqual(run.returncode, 2, out + run.stderr.decode("utf-8", "replace"))
-        self.assertIn("PASS " + STUDIO.decode(), out)
+        self.assertIn("PASS examples/studio.json", out)
         self.assertRegex(out, r"\nFAIL .*bad\.json: .*error P1103")
         self.assertRegex(out, r"\nFAIL .*missing\.json: .*error P1001")
-        self.assertIn("2 passed, 2 failed", out)
+        self.assertIn("PASS examples/sun_diffuse.json", out)
+        self.assertIn("3 passed, 2 failed", out)
+
+        # Valid as Jenkins' xunit plugin validates it, and the JSON as its schema says.
+        self.assertEqual(report_schemas.junit_problems(junit), [])
+        self.assertEqual(report_schemas.json_problems(report), [])
 
         suites = ElementTree.parse(junit.decode()).getroot()
         self.assertEqual(suites.tag, "testsuites")
         [suite] = suites.findall("testsuite")
         self.assertEqual(suite.get("name"), "phongc check")
-        cases = suite.findall("testcase")
+        self.assertRegex(suite.get("timestamp"), r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d[+-]\d\d:\d\d$")
         # XML holds the path as UTF-8, U+FFFD for the control character and the stray byte.
         odd_text = odd.decode("utf-8", "replace").replace("\x01", "\ufffd")
-        scenes = [STUDIO.decode(), odd_text, bad.decode(), missing.decode()]
-        self.assertEqual([(c.get("classname"), c.get("name")) for c in cases],
-                         [(s, check) for s in scenes for check in CHECKS])
-        self.assertEqual(suite.get("tests"), "16")
+        paths = [studio.decode(), odd_text, bad.decode(), missing.decode(), sun.decode()]
+        # A suite per scene, with its file; in it a case per check, all of one class.
+        scene_suites = suite.findall("testsuite")
+        self.assertEqual([(s.get("name"), s.get("file")) for s in scene_suites], [(p, p) for p in paths])
+        classnames = []
+        for scene in scene_suites:
+            self.assertEqual([c.get("name") for c in scene.findall("testcase")], CHECKS)
+            [classname] = {c.get("classname") for c in scene.findall("testcase")}
+            classnames.append(classname)
+        self.assertEqual(classnames[0], "phongc.examples.studio")
+        self.assertEqual(classnames[4], "phongc.examples.sun_diffuse")
+        for classname, end in zip(classnames[1:4], [".odd <&\"'> sc\xe8ne \ufffd \ufffd", ".bad", ".missing"]):
+            self.assertTrue(classname.startswith("phongc."), classname)
+            self.assertTrue(classname.endswith(end), classname)
+        self.assertEqual(len(set(classnames)), len(classnames))
+        self.assertEqual([(s.get("tests"), s.get("failures"), s.get("skipped")) for s in scene_suites],
+                         [("4", "0", "0"), ("4", "0", "0"), ("4", "1", "3"), ("4", "1", "3"), ("4", "0", "0")])
+        cases = list(suite.iter("testcase"))
+        self.assertEqual(suite.get("tests"), "20")
         self.assertEqual(suite.get("failures"), "2")
         self.assertEqual(suite.get("errors"), "0")
         self.assertEqual(suite.get("skipped"), "6")
+        self.assertEqual([suites.get(n) for n in ("tests", "failures", "errors")], ["20", "2", "0"])
         self.assertGreaterEqual(float(suite.get("time")) + 0.01, sum(float(c.get("time")) for c in cases))
-        for case in cases[:8]:
+        for case in cases[:8] + cases[16:]:
             self.assertEqual(list(case), [], case.get("classname"))
-        for case in (cases[8], cases[12]):
+        for case, path in ((cases[8], bad), (cases[12], missing)):
             [failure] = list(case)
             self.assertEqual(failure.tag, "failure")
             self.assertIn("error P1", failure.get("message"))
-            self.assertIn(case.get("classname"), failure.text)
+            self.assertIn(path.decode(), failure.text)
         for case in cases[9:12] + cases[13:16]:
             self.assertEqual([child.tag for child in case], ["skipped"])
         properties = {p.get("name"): p.get("value") for p in suite.find("properties")}
@@ -102,7 +131,9 @@ class CheckReports(unittest.TestCase):
 
         with open(report, "rb") as f:
             document = json.load(f)
-        self.assertEqual((document["passed"], document["failed"]), (2, 2))
+        self.assertEqual(document["format_version"], 1)
+        self.assertEqual(document["started"], suite.get("timestamp"))
+        self.assertEqual((document["passed"], document["failed"]), (3, 2))
         self.assertTrue(document["options"]["render"])
         self.assertEqual(document["scenes"][1]["path"], odd.decode("utf-8", "replace"))
         studio = document["scenes"][0]

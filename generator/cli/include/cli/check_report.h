@@ -2,10 +2,12 @@
 // What `phongc check` found, scene by scene and check by check, and the two
 // reports CI tools read: a JUnit XML file (--junit) and a JSON document
 // (--report-json). Plain data: check_command.cpp fills it from the stages'
-// results, so the writers are tested without a device.
+// results, so the writers are tested without a device. README "Reports for
+// CI" describes both and the schemas in schemas/ that validate them.
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <ctime>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -74,13 +76,29 @@ struct CheckRun {
   std::string device;
   bool validation = false;       // Under the Khronos validation layer.
   nlohmann::ordered_json options;  // An object: the command line's settings, by name.
-  std::string started;           // Local time, ISO 8601 without a zone (JUnit's timestamp).
+  std::string started;           // local_iso8601() of the start.
   double seconds = 0;            // From the first scene to the last.
   std::vector<SceneResult> scenes;
 };
 
+// The JSON report's "format_version": raised when a field is removed or
+// renamed or changes its meaning (schemas/check-report.schema.json follows).
+inline constexpr int kReportFormatVersion = 1;
+
 std::string junit_report(const CheckRun& run);
 std::string json_report(const CheckRun& run);
+
+// `when` in local time as ISO 8601 with its UTC offset in the extended form,
+// always 25 characters: `2026-12-18T14:12:00+01:00`.
+std::string local_iso8601(std::time_t when);
+
+// Each scene's JUnit classname, in order: the path without its file's
+// extension, each run of '/' and '.' one '.', under "phongc."
+// (`examples/studio.json` gives `phongc.examples.studio`), so that a reader
+// splitting at the last dot (Jenkins: package and class) gets the scene's
+// folders and name. A name an earlier scene has taken gets `_2`, `_3`...:
+// one class per scene, also for a scene given twice.
+std::vector<std::string> junit_classnames(const std::vector<SceneResult>& scenes);
 
 // `text` as XML 1.0 character data (`in_attribute`: an attribute value):
 // markup characters as entities, and every byte sequence that is not UTF-8
