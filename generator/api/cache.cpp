@@ -36,6 +36,13 @@ namespace fs = std::filesystem;
 constexpr std::string_view kMagic = "phongc cache entry 2\n";
 constexpr std::string_view kSuffix = ".phongc";
 constexpr std::string_view kTemporaryInfix = ".tmp.";
+constexpr std::size_t kKeyDigits = 32;  // hash_hex's 128 bits.
+// What the six characters that end a temporary's name are drawn from (as
+// mkstemp draws them, which phongc 1 used).
+constexpr std::string_view kRandomCharacters = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+// How much of another key --verbose shows: a planted entry's may be as large
+// as the cache allows.
+constexpr std::size_t kShownKeyBytes = 80;
 constexpr mode_t kWritableByOthers = S_IWGRP | S_IWOTH;
 // A temporary lives for the one write of its entry. Its name says which
 // process writes it, so one whose writer has died goes at the next scan; one
@@ -74,9 +81,10 @@ void put_u64(std::string& out, std::uint64_t x) {
   for (int i = 0; i < 8; ++i) out += static_cast<char>((x >> (8 * i)) & 0xff);
 }
 
-// Reads a u64 at `at`, advancing it; none past the end.
-std::optional<std::uint64_t> get_u64(std::string_view bytes, std::size_t& at) {
-  if (bytes.size() - at < 8) return std::nullopt;
+// Reads a u64 at `at`, advancing it; none unless its 8 bytes lie before
+// `end` (at most bytes.size()).
+std::optional<std::uint64_t> get_u64(std::string_view bytes, std::size_t& at, std::size_t end) {
+  if (at > end || end - at < 8) return std::nullopt;
   std::uint64_t x = 0;
   for (int i = 0; i < 8; ++i) x |= std::uint64_t(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
   at += 8;
@@ -94,24 +102,33 @@ std::string serialise(const std::string& key, const CompileResult& r) {
   return out;
 }
 
+// A key read from an entry, as --verbose shows it: printable, and cut short.
+std::string shown_key(std::string_view key) {
+  if (key.size() <= kShownKeyBytes) return printable(key);
+  return printable(key.substr(0, kShownKeyBytes)) + "…";
+}
+
 // The outputs `bytes` hold, if they are a whole entry recorded for `key`.
 std::variant<CompileResult, Refusal> parse(std::string_view bytes, const std::string& key) {
   if (bytes.size() < kMagic.size() + 8 || bytes.substr(0, kMagic.size()) != kMagic)
     return Refusal{"not a phongc cache entry of this format"};
-  std::size_t end = bytes.size() - 8;
-  if (auto sum = get_u64(bytes, end); !sum || *sum != checksum(bytes.substr(0, bytes.size() - 8)))
+  // The parts end where the checksum starts: each length and part is read
+  // before `end`, whatever the lengths say.
+  const std::size_t end = bytes.size() - 8;
+  std::size_t sum_at = end;
+  if (auto sum = get_u64(bytes, sum_at, bytes.size()); !sum || *sum != checksum(bytes.substr(0, end)))
     return Refusal{"its checksum does not hold (truncated or corrupt)"};
   std::array<std::string, 5> parts;  // The key, then the outputs.
   std::size_t at = kMagic.size();
   for (auto& part : parts) {
-    auto size = get_u64(bytes, at);
-    if (!size || *size > bytes.size() - 8 - at) return Refusal{"its lengths do not add up"};
+    auto size = get_u64(bytes, at, end);
+    if (!size || *size > end - at) return Refusal{"its lengths do not add up"};
     part = bytes.substr(at, *size);
     at += *size;
   }
-  if (at != bytes.size() - 8) return Refusal{"its lengths do not add up"};
+  if (at != end) return Refusal{"its lengths do not add up"};
   // A renamed or copied entry is another build's: the name proves nothing.
-  if (parts[0] != key) return Refusal{fmt::format("it is the entry of another key ({})", printable(parts[0]))};
+  if (parts[0] != key) return Refusal{fmt::format("it is the entry of another key ({})", shown_key(parts[0]))};
   if (parts[1].empty() || parts[1].size() % sizeof(std::uint32_t) != 0)
     return Refusal{"its SPIR-V is not a whole number of words"};
   CompileResult r;
@@ -257,10 +274,9 @@ bool write_all(int fd, std::string_view bytes) {
 // ".<key>.tmp.<pid>.<6 random characters>": hidden, not ending in kSuffix
 // (no scan counts or evicts it half-written), and naming its writer.
 std::string temporary_name(const std::string& key) {
-  static constexpr std::string_view kChars = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
   thread_local std::mt19937 random{std::random_device{}()};
   std::string name = fmt::format(".{}{}{}.", key, kTemporaryInfix, ::getpid());
-  for (int i = 0; i < 6; ++i) name += kChars[random() % kChars.size()];
+  for (int i = 0; i < 6; ++i) name += kRandomCharacters[random() % kRandomCharacters.size()];
   return name;
 }
 
@@ -287,8 +303,25 @@ bool write_entry(int directory, const std::string& key, std::string_view bytes) 
 
 // ---- Scanning ----
 
+bool all_of(std::string_view text, std::string_view allowed) {
+  return text.find_first_not_of(allowed) == std::string_view::npos;
+}
+
+// Whether `name` is a temporary as temporary_name makes it, or as phongc 1
+// made it (".<key>.tmp.<6 random characters>"): a cache directory may be one
+// other programs use too, and their hidden files are never removed.
 bool is_temporary(std::string_view name) {
-  return name.starts_with('.') && name.find(kTemporaryInfix) != std::string_view::npos;
+  static constexpr std::string_view kDigits = "0123456789";
+  if (name.size() < 1 + kKeyDigits || name[0] != '.' || !all_of(name.substr(1, kKeyDigits), "0123456789abcdef"))
+    return false;
+  std::string_view rest = name.substr(1 + kKeyDigits);
+  if (!rest.starts_with(kTemporaryInfix)) return false;
+  rest.remove_prefix(kTemporaryInfix.size());
+  // The writer's pid and a dot: phongc 1's names have none.
+  if (const std::size_t dot = rest.find('.'); dot != std::string_view::npos && dot > 0 &&
+                                               all_of(rest.substr(0, dot), kDigits))
+    rest.remove_prefix(dot + 1);
+  return rest.size() == 6 && all_of(rest, kRandomCharacters);
 }
 
 // Why the temporary `name` is a dead writer's, if it is. Removing a live
@@ -320,10 +353,13 @@ std::optional<std::string> cache_key(const Scene& scene, const CompileOptions& o
 
 ShaderCache::ShaderCache(CacheSettings settings) : settings_(std::move(settings)) {
   auto opened = open_own_directory(settings_.directory);
-  if (const int* fd = std::get_if<int>(&opened))
+  if (const int* fd = std::get_if<int>(&opened)) {
     directory_ = *fd;
-  else
+    // Stores scan too; this one removes stale temporaries in a run of hits only.
+    scan();
+  } else {
     note(std::get<CacheNote>(opened).kind, std::move(std::get<CacheNote>(opened).text));
+  }
 }
 
 ShaderCache::~ShaderCache() {

@@ -74,7 +74,8 @@ std::vector<Diagnostic> once_each(std::span<const CompileResult> results,
 // Every file of every scene against every scene and every other file,
 // before anything is built: one scene's reflection must not overwrite
 // another scene given on the same command line, nor two scenes share a file.
-// A DIR yet to be made holds no input, and the names in it differ by stem.
+// A DIR yet to be made holds no input, and no two scenes share a stem
+// (refused first, P1309), so no two of its files share a name.
 std::vector<Diagnostic> check_every_output(const BuildArguments& args, const std::vector<std::string>& stages,
                                            const std::vector<fs::path>& inputs) {
   std::error_code ec;

@@ -32,9 +32,19 @@ std::string at(std::string_view path, std::size_t i, std::string_view why) {
 std::optional<std::string> obstacle(std::string_view path, Side side) {
   if (path.empty()) return "an empty path names nothing";
   if (path[0] == '~') return at(path, 0, "at the start is a home directory to Make");
-  if (path.back() == ')' && path.find('(') != std::string_view::npos)
-    return "NAME(MEMBER) is an archive member to Make";
+  // Make's ar_name(): the first '(', not the first byte, and a ')' at the end
+  // with a member between them. "(b)" and "a()" are plain names to Make (the
+  // round-trip test reads both back), so only NAME(MEMBER) is refused, named
+  // and located by that '(' like every other refusal.
+  if (const auto open = path.find('(');
+      path.back() == ')' && open != std::string_view::npos && open > 0 && open + 2 < path.size())
+    return at(path, open, "with ')' at the end makes NAME(MEMBER), an archive member to Make");
   if (path.back() == '\\') return at(path, path.size() - 1, "at the end continues the line for Make");
+  // Ninja keeps the backslash of "\:" before white space or the end of the
+  // line, which is where a prerequisite's last byte stands (a target is
+  // followed by the rule's ':' instead).
+  if (side == Side::Prerequisite && path.back() == ':')
+    return at(path, path.size() - 1, "at the end of a prerequisite is read as \\: by Ninja");
   for (std::size_t i = 0; i < path.size(); ++i) {
     const auto c = static_cast<unsigned char>(path[i]);
     if (c == '\n' || c == '\r') return at(path, i, "ends the rule");

@@ -11,7 +11,7 @@ namespace phongc {
 namespace {
 
 // C++20's keywords and alternative tokens ([lex.key], [lex.digraph]).
-constexpr std::array<std::string_view, 97> kKeywords{
+constexpr std::array<std::string_view, 99> kKeywords{
     "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
     "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
     "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
@@ -22,11 +22,12 @@ constexpr std::array<std::string_view, 97> kKeywords{
     "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename", "union",
     "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
     // Not keywords, but a global variable of these names is ill-formed or
-    // reserved: the namespaces std and posix, and main.
-    "std", "posix", "main"};
+    // reserved (the namespaces std and posix, and main), or a macro GCC and
+    // Clang define in their default GNU modes (linux, unix).
+    "std", "posix", "main", "linux", "unix"};
 
 // What <cstdint> (with <stdint.h>, which it includes) declares at global
-// scope: int8_t ... uintptr_t and their limit and constant macros.
+// scope: int8_t ... uintptr_t and their limit, width and constant macros.
 const std::vector<std::string>& cstdint_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
@@ -34,7 +35,7 @@ const std::vector<std::string>& cstdint_names() {
       out.push_back(type + "_t");
       std::string macro = type;
       for (char& c : macro) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-      for (const char* suffix : {"_MIN", "_MAX", "_C"}) out.push_back(macro + suffix);
+      for (const char* suffix : {"_MIN", "_MAX", "_WIDTH", "_C"}) out.push_back(macro + suffix);
     };
     for (const char* sign : {"", "u"}) {
       for (const char* kind : {"", "_least", "_fast"})
@@ -42,7 +43,7 @@ const std::vector<std::string>& cstdint_names() {
       for (const char* width : {"max", "ptr"}) add(fmt::format("{}int{}", sign, width));
     }
     for (const char* limit : {"PTRDIFF", "SIZE", "SIG_ATOMIC", "WCHAR", "WINT"})
-      for (const char* suffix : {"_MIN", "_MAX"}) out.push_back(std::string(limit) + suffix);
+      for (const char* suffix : {"_MIN", "_MAX", "_WIDTH"}) out.push_back(std::string(limit) + suffix);
     return out;
   }();
   return names;

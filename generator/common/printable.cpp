@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
+
 namespace phongc {
 namespace {
 
@@ -25,6 +27,28 @@ std::size_t sequence_length(std::string_view text, std::size_t i) {
   return 0;
 }
 
+// The code point of one well-formed UTF-8 sequence.
+char32_t code_point(std::string_view sequence) {
+  const auto byte = [&](std::size_t k) { return static_cast<char32_t>(static_cast<unsigned char>(sequence[k])); };
+  switch (sequence.size()) {
+    case 2: return (byte(0) & 0x1F) << 6 | (byte(1) & 0x3F);
+    case 3: return (byte(0) & 0x0F) << 12 | (byte(1) & 0x3F) << 6 | (byte(2) & 0x3F);
+    case 4: return (byte(0) & 0x07) << 18 | (byte(1) & 0x3F) << 12 | (byte(2) & 0x3F) << 6 | (byte(3) & 0x3F);
+    default: return byte(0);
+  }
+}
+
+// Characters beyond ASCII that a terminal acts on rather than shows: the C1
+// controls (U+009B is CSI, U+0085 a new line) and Unicode's line and
+// paragraph separators and bidirectional controls, which can make a line
+// read as another.
+bool moves_or_reorders_text(std::string_view sequence) {
+  if (sequence.size() < 2) return false;
+  const char32_t c = code_point(sequence);
+  return (c >= 0x80 && c <= 0x9F) || c == 0x2028 || c == 0x2029 || c == 0x200E || c == 0x200F ||
+         (c >= 0x202A && c <= 0x202E) || (c >= 0x2066 && c <= 0x2069);
+}
+
 }  // namespace
 
 std::string printable(std::string_view text) {
@@ -45,6 +69,8 @@ std::string printable(std::string_view text) {
       out += "\\t";
     } else if (c < 0x20 || c == 0x7F) {
       out += fmt::format("\\x{:02X}", c);
+    } else if (moves_or_reorders_text(text.substr(i, length))) {
+      out += fmt::format("\\u{:04X}", static_cast<std::uint32_t>(code_point(text.substr(i, length))));
     } else {
       out.append(text.substr(i, length));
     }

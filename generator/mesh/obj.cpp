@@ -57,8 +57,14 @@ std::optional<std::string> bad_corner(const tinyobj::attrib_t& attrib, const std
 // them; each blank-separated word after "f", "l" or "p" is at most one
 // corner to it, so these counts bound what it stores. Every kind of line it
 // keeps something for is counted: vertex data, elements (a face, line or
-// point list costs a few dozen bytes even when empty) and the lines that
-// start a shape or name a material (each may add a shape or a warning).
+// point list costs a few dozen bytes even when empty), the lines that
+// start a shape or name a material (each may add a shape or a warning) and
+// the names on g and mtllib lines (each a string of its own, however short).
+// Tag lines ("t") are refused: phongc has no use for them, and each asks
+// tinyobjloader for thousands of values that it then copies into every shape.
+// The rest keep no more than a few bytes for each byte of their line (the
+// weights of a vw line, the name of an o or usemtl line), nothing ("#", "s")
+// or are ignored.
 class ObjCensus {
  public:
   explicit ObjCensus(const std::string& file) : file_(file) {}
@@ -84,12 +90,17 @@ class ObjCensus {
       return rest.size() > word.size() && rest.starts_with(word) &&
              (rest[word.size()] == ' ' || rest[word.size()] == '\t');
     };
+    if (keyword("t"))
+      return make<diag::MeshUnusable>("has a tag line ('t')", "no 't' lines (phongc does not read tags)")
+          .in(file_)
+          .at({number, static_cast<int>(first + 1)});
     positions_ += keyword("v");
     normals_ += keyword("vn");
     uvs_ += keyword("vt");
     weights_ += keyword("vw");
     // tinyobjloader takes these two as prefixes, blank or not.
     groups_ += keyword("g") || keyword("o") || rest.starts_with("usemtl") || rest.starts_with("mtllib");
+    if (keyword("g") || keyword("mtllib")) names_ += words(rest) - 1;
     if (!keyword("f") && !keyword("l") && !keyword("p")) return std::nullopt;
     ++elements_;
     const std::size_t corners = words(rest.substr(2));
@@ -124,13 +135,14 @@ class ObjCensus {
     if (auto e = check(uvs_, kMaxMeshVertices, "texture coordinates (vt lines)")) return e;
     if (auto e = check(weights_, kMaxMeshVertices, "vertex weights (vw lines)")) return e;
     if (auto e = check(groups_, kMaxObjGroups, "g, o, usemtl and mtllib lines")) return e;
+    if (auto e = check(names_, kMaxObjGroupNames, "names on g and mtllib lines")) return e;
     if (auto e = check(elements_, kMaxMeshTriangles, "faces, lines and point lists (f, l, p lines)")) return e;
     if (auto e = check(triangles_, kMaxMeshTriangles, "triangles")) return e;
     return check(corners_, kMaxMeshCorners, "corners of faces, lines and points");
   }
 
   const std::string& file_;
-  std::size_t positions_ = 0, normals_ = 0, uvs_ = 0, weights_ = 0, groups_ = 0;
+  std::size_t positions_ = 0, normals_ = 0, uvs_ = 0, weights_ = 0, groups_ = 0, names_ = 0;
   std::size_t elements_ = 0, corners_ = 0, triangles_ = 0;
 };
 

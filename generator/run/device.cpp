@@ -7,6 +7,7 @@
 #include <exception>
 #include <future>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -313,6 +314,9 @@ void create_device(Device& d, QueueUse use) {
 struct Abandoned {
   std::mutex mutex;
   std::vector<std::shared_ptr<void>> owners;
+  // Counted by address, so runners sharing a device count it once (a broken
+  // device is never freed, so its address is never reused).
+  std::set<const Device*> broken_devices;
 };
 Abandoned& abandoned() {
   static auto* const kept = new Abandoned;  // NOLINT: leaked on purpose.
@@ -331,6 +335,20 @@ bool abandoned_any() {
   Abandoned& a = abandoned();
   const std::lock_guard lock(a.mutex);
   return !a.owners.empty();
+}
+
+std::size_t broken_devices_with(const Device& d) {
+  Abandoned& a = abandoned();
+  const std::lock_guard lock(a.mutex);
+  a.broken_devices.insert(&d);
+  return a.broken_devices.size();
+}
+
+Diagnostic too_many_abandoned(const Device& broken) {
+  return make<diag::RunnerBroken>(
+      fmt::format("{}; no new device takes its place: this process has abandoned {} devices, the most it abandons "
+                  "(README \"Limits\")",
+                  *broken.broken, kMaxAbandonedDevices));
 }
 
 std::string not_finished(const Device& d, std::chrono::nanoseconds timeout) {
@@ -426,7 +444,7 @@ Diagnostic unrecoverable(const Device& broken, const std::vector<Diagnostic>& wh
 }
 
 std::chrono::nanoseconds clamp_timeout(std::chrono::nanoseconds timeout) {
-  return std::clamp<std::chrono::nanoseconds>(timeout, std::chrono::nanoseconds(1), kMaxDeviceTimeout);
+  return std::clamp<std::chrono::nanoseconds>(timeout, kMinDeviceTimeout, kMaxDeviceTimeout);
 }
 
 }  // namespace phongc::run_detail

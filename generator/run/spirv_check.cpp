@@ -20,41 +20,6 @@
 namespace phongc::run_detail {
 namespace {
 
-// A SPIR-V capability that needs a device feature.
-struct CapabilityFeature {
-  spv::Capability capability;
-  const char* name;  // For messages: spirv-headers has no names, SPIRV-Tools none public.
-  Feature feature;
-};
-
-// Capabilities that need a device feature (the Vulkan spec's SPIR-V
-// environment appendix).
-constexpr std::array<CapabilityFeature, kFeatureCount> kCapabilityFeatures{{
-    {spv::Capability::Float16, "Float16", Feature::ShaderFloat16},
-    {spv::Capability::Float64, "Float64", Feature::ShaderFloat64},
-    {spv::Capability::Int64, "Int64", Feature::ShaderInt64},
-    {spv::Capability::Int16, "Int16", Feature::ShaderInt16},
-    {spv::Capability::Int8, "Int8", Feature::ShaderInt8},
-    {spv::Capability::StorageBuffer16BitAccess, "StorageBuffer16BitAccess", Feature::StorageBuffer16BitAccess},
-    {spv::Capability::UniformAndStorageBuffer16BitAccess, "UniformAndStorageBuffer16BitAccess",
-     Feature::UniformAndStorageBuffer16BitAccess},
-    {spv::Capability::StoragePushConstant16, "StoragePushConstant16", Feature::StoragePushConstant16},
-    {spv::Capability::StorageInputOutput16, "StorageInputOutput16", Feature::StorageInputOutput16},
-    {spv::Capability::StorageBuffer8BitAccess, "StorageBuffer8BitAccess", Feature::StorageBuffer8BitAccess},
-    {spv::Capability::UniformAndStorageBuffer8BitAccess, "UniformAndStorageBuffer8BitAccess",
-     Feature::UniformAndStorageBuffer8BitAccess},
-    {spv::Capability::StoragePushConstant8, "StoragePushConstant8", Feature::StoragePushConstant8},
-}};
-// Each feature once, so every one is reachable from a capability.
-static_assert([] {
-  std::array<int, kFeatureCount> seen{};
-  for (const auto& c : kCapabilityFeatures) ++seen[static_cast<std::size_t>(c.feature)];
-  for (const int n : seen) {
-    if (n != 1) return false;
-  }
-  return true;
-}());
-
 // How a module is refused: ProbeSpirvInvalid, or GraphicsSpirvInvalid naming the stage.
 using Invalid = spirv::Refusal;
 
@@ -262,18 +227,15 @@ std::optional<Diagnostic> check_workgroup(const ModuleFacts& facts, const EntryP
 std::optional<Diagnostic> check_capabilities(const std::vector<std::uint32_t>& capabilities,
                                              const ShaderSupport& support) {
   for (const std::uint32_t capability : capabilities) {
-    const auto known =
-        std::find_if(kCapabilityFeatures.begin(), kCapabilityFeatures.end(), [capability](const CapabilityFeature& c) {
-          return c.capability == static_cast<spv::Capability>(capability);
-        });
-    if (known == kCapabilityFeatures.end()) continue;
-    const FeatureState state = support[known->feature];
+    const spirv::CapabilityInfo* known = spirv::capability_info(static_cast<spv::Capability>(capability));
+    if (!known || !known->feature) continue;
+    const FeatureState state = support[*known->feature];
     if (!state.offered) {
-      return make<diag::MissingFeature>(feature_name(known->feature), known->name, support.device_name,
+      return make<diag::MissingFeature>(feature_name(*known->feature), known->name, support.device_name,
                                         "does not offer");
     }
     if (!state.enabled) {
-      return make<diag::MissingFeature>(feature_name(known->feature), known->name, support.device_name,
+      return make<diag::MissingFeature>(feature_name(*known->feature), known->name, support.device_name,
                                         "offers but the runner did not enable");
     }
   }
@@ -396,23 +358,6 @@ std::optional<DescriptorKind> probe_descriptor(std::uint32_t set, std::uint32_t 
 
 }  // namespace
 
-const char* feature_name(Feature feature) {
-  switch (feature) {
-    case Feature::ShaderFloat64: return "shaderFloat64";
-    case Feature::ShaderInt64: return "shaderInt64";
-    case Feature::ShaderInt16: return "shaderInt16";
-    case Feature::ShaderFloat16: return "shaderFloat16";
-    case Feature::ShaderInt8: return "shaderInt8";
-    case Feature::StorageBuffer16BitAccess: return "storageBuffer16BitAccess";
-    case Feature::UniformAndStorageBuffer16BitAccess: return "uniformAndStorageBuffer16BitAccess";
-    case Feature::StoragePushConstant16: return "storagePushConstant16";
-    case Feature::StorageInputOutput16: return "storageInputOutput16";
-    case Feature::StorageBuffer8BitAccess: return "storageBuffer8BitAccess";
-    case Feature::UniformAndStorageBuffer8BitAccess: return "uniformAndStorageBuffer8BitAccess";
-    case Feature::StoragePushConstant8: return "storagePushConstant8";
-  }
-  return "(unknown feature)";
-}
 
 
 Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support,

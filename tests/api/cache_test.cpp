@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "api/cache.h"
+#include "api/hash.h"
 #include "example.h"
 #include "load/load.h"
 #include "load/read_file.h"
@@ -84,6 +85,13 @@ class Cache : public ::testing::Test {
     phongc::api::ShaderCache(CacheSettings{dir_}).store(key, outputs);
   }
   static std::string read(const fs::path& path) { return phongc::load::read_file(path, 1 << 24).value(); }
+  // A file `name` in the cache directory, last written `age` ago.
+  fs::path aged(const std::string& name, std::chrono::hours age) const {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << "half an entry";
+    fs::last_write_time(p, fs::file_time_type::clock::now() - age);
+    return p;
+  }
 
   fs::path dir_;
   std::mutex notes_mutex_;
@@ -299,6 +307,53 @@ TEST_F(Cache, JunkBehindARightChecksumIsAMissAndIsReplaced) {
   EXPECT_EQ(direct.statistics().hits, 0u);
 }
 
+// Entries whose checksum holds but whose lengths run onto or past it: each
+// a miss, read without a byte outside the entry.
+TEST_F(Cache, LengthsReachingTheChecksumAreMisses) {
+  const std::string magic = "phongc cache entry 2\n";  // The cache's format, as cache.cpp writes it.
+  const auto u64 = [](std::uint64_t x) {
+    std::string out;
+    for (int i = 0; i < 8; ++i) out += static_cast<char>((x >> (8 * i)) & 0xff);
+    return out;
+  };
+  const auto sealed = [&u64](const std::string& body) { return body + u64(phongc::api::checksum(body)); };
+  const std::string key(32, 'a');
+  std::string four_parts = magic;  // The key and three outputs; the fifth length would be the checksum.
+  for (const std::string& part : {key, std::string(8, 's'), std::string("glsl"), std::string("{}")})
+    four_parts += u64(part.size()) + part;
+  const std::string planted[] = {
+      sealed(magic + u64(0)),                              // The key's length, then the checksum.
+      sealed(magic + u64(3) + "abc"),                      // A key, then the checksum as the next length.
+      sealed(magic + u64(32) + key),                       // The right key alone.
+      sealed(four_parts),                                  // One output short.
+      sealed(four_parts + "\x01\x02\x03\x04"),             // Half a length before the checksum.
+      sealed(magic + u64(~std::uint64_t{0}) + "abc"),      // A length past any entry.
+      sealed(magic + u64(std::uint64_t{1} << 63) + key),  // One that wraps when added.
+  };
+  fs::create_directories(dir_);
+  const phongc::api::ShaderCache cache(noted(dir_));
+  for (const std::string& bytes : planted) {
+    std::ofstream(dir_ / (key + ".phongc"), std::ios::binary | std::ios::trunc) << bytes;
+    EXPECT_FALSE(cache.lookup(key, {}, "studio.json"));
+    const std::string misses = take_notes(CacheNote::Kind::Miss);
+    EXPECT_NE(misses.find("its lengths do not add up"), std::string::npos) << misses;
+  }
+}
+
+TEST_F(Cache, AnotherKeyIsShownCutShort) {
+  // Another entry's key may be as large as an entry: --verbose shows its
+  // start. (This one is short enough to name a file, so plant() can store it.)
+  const std::string key = entry_of("studio").stem().string();
+  const std::string planted_key(200, 'k');
+  plant(planted_key, uncached(SceneSource::file(example("studio"))));
+  fs::rename(dir_ / (planted_key + ".phongc"), dir_ / (key + ".phongc"));
+  EXPECT_FALSE(phongc::api::ShaderCache(noted(dir_)).lookup(key, {}, "studio.json"));
+  const std::string misses = take_notes(CacheNote::Kind::Miss);
+  EXPECT_NE(misses.find("it is the entry of another key (" + std::string(80, 'k') + "…)"), std::string::npos)
+      << misses.substr(0, 200);
+  EXPECT_EQ(misses.find(std::string(81, 'k')), std::string::npos) << misses;
+}
+
 TEST_F(Cache, AFifoALinkOrADirectoryInAnEntrysPlaceIsAMiss) {
   const SceneSource studio = SceneSource::file(example("studio"));
   const CompileResult expected = uncached(studio);
@@ -415,12 +470,7 @@ TEST_F(Cache, StaleTemporariesAreRemovedAndCounted) {
     return child;
   }();
   const std::string self = std::to_string(::getpid());
-  auto temporary = [&](const std::string& name, std::chrono::hours age) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << "half an entry";
-    fs::last_write_time(p, fs::file_time_type::clock::now() - age);
-    return p;
-  };
+  const auto temporary = [this](const std::string& name, std::chrono::hours age) { return aged(name, age); };
   using std::chrono::hours;
   const fs::path stale[] = {
       temporary("." + key + ".tmp." + std::to_string(dead) + ".abcdef", hours(0)),  // Its writer has died.
@@ -440,6 +490,37 @@ TEST_F(Cache, StaleTemporariesAreRemovedAndCounted) {
   const std::string removed = take_notes(CacheNote::Kind::Removed);
   EXPECT_NE(removed.find("process " + std::to_string(dead) + ", is no longer running"), std::string::npos) << removed;
   EXPECT_NE(removed.find("more than an hour old"), std::string::npos) << removed;
+}
+
+TEST_F(Cache, OnlyPhongcsOwnTemporariesAreRemoved) {
+  // The directory may be one other programs keep hidden files in too.
+  fs::create_directories(dir_);
+  const std::string key = entry_of("studio").stem().string();
+  using std::chrono::hours;
+  const fs::path foreign[] = {
+      aged(".foo.tmp.123.abcdef", hours(2)),
+      aged("." + key + ".tmp.123.abcdef.swp", hours(2)),
+      aged("." + key + ".tmp.123.abcde", hours(2)),
+      aged("." + key + ".tmp.12a.abcdef", hours(2)),
+      aged("." + key.substr(1) + ".tmp.123.abcdef", hours(2)),
+      aged(".x" + key + ".tmp.Xy12Zq", hours(2)),
+  };
+  const fs::path own = aged("." + key + ".tmp.123.abcdef", hours(2));
+  phongc::api::ShaderCache cache(noted(dir_));
+  cache.store(key, uncached(SceneSource::file(example("studio"))));
+  for (const auto& p : foreign) EXPECT_TRUE(fs::exists(p)) << p;
+  EXPECT_FALSE(fs::exists(own));
+  EXPECT_EQ(cache.statistics().stale_temporaries_removed, 1u);
+}
+
+TEST_F(Cache, ARunOfHitsOnlyRemovesStaleTemporariesToo) {
+  const SceneSource studio = SceneSource::file(example("studio"));
+  ASSERT_TRUE(Compiler(CacheSettings{dir_}).build(studio).ok());
+  const fs::path stale = aged("." + entry_of("studio").stem().string() + ".tmp.1.abcdef", std::chrono::hours(2));
+  const Compiler compiler(noted(dir_));
+  ASSERT_TRUE(compiler.build(studio).ok());
+  EXPECT_NE(take_notes(CacheNote::Kind::Hit), "");
+  EXPECT_FALSE(fs::exists(stale));
 }
 
 TEST_F(Cache, ALinkToAHugeFileEvictsNothing) {

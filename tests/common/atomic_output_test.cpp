@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <random>
 
@@ -264,6 +265,78 @@ TEST_F(AtomicOutput, AnInterruptNeverSplitsOutputsNorLeavesTemporaries) {
     EXPECT_EQ(read(dir_ / "a.spv"), read(dir_ / "b.glsl")) << "trial " << trial;
     EXPECT_LE(entries(), 2u) << "trial " << trial << ": a temporary was left";
   }
+}
+
+// A direct output that fails after the regular ones are in place (a full
+// device) puts the old regular files back.
+TEST_F(AtomicOutput, AFailedDirectWriteRestoresTheRegularFiles) {
+  std::ofstream(dir_ / "a.spv") << "old spv";
+  const auto errors = write_outputs({{dir_ / "a.spv", "new spv", "-o"}, {"/dev/full", "glsl", "--glsl"}});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].id, diag::CannotWrite::def.id);
+  EXPECT_EQ(read(dir_ / "a.spv"), "old spv");
+  EXPECT_EQ(entries(), 1u);
+}
+
+// Waits up to `limit` for `child` to end; its wait status, or none.
+std::optional<int> wait_for(pid_t child, std::chrono::milliseconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  for (int status = 0; std::chrono::steady_clock::now() < until;
+       std::this_thread::sleep_for(std::chrono::milliseconds(10)))
+    if (::waitpid(child, &status, WNOHANG) == child) return status;
+  return std::nullopt;
+}
+
+// A child that has put its regular output in place and waits to open a FIFO
+// nobody reads: SIGTERM still ends it at once, and the old file is back.
+TEST_F(AtomicOutput, AnInterruptWhileAFifoWaitsRestoresTheOldFilesAndEnds) {
+  std::ofstream(dir_ / "a.spv") << "old spv";
+  const fs::path fifo = dir_ / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::alarm(30);
+    defer_interrupts_during_writes();
+    write_outputs({{dir_ / "a.spv", "new spv", "-o"}, {fifo, "never read", "--glsl"}});
+    ::_exit(0);
+  }
+  for (int i = 0; i < 500 && read(dir_ / "a.spv") != "new spv"; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(read(dir_ / "a.spv"), "new spv") << "the child never reached the FIFO";
+  ASSERT_EQ(::kill(child, SIGTERM), 0);
+  const auto status = wait_for(child, std::chrono::seconds(10));
+  if (!status) ::kill(child, SIGKILL);
+  ASSERT_TRUE(status) << "SIGTERM waited for the FIFO's reader";
+  EXPECT_TRUE(WIFSIGNALED(*status) && WTERMSIG(*status) == SIGTERM) << *status;
+  EXPECT_EQ(read(dir_ / "a.spv"), "old spv");
+  EXPECT_EQ(entries(), 2u);  // a.spv and the FIFO: no temporary.
+}
+
+// nohup's SIGHUP (and a background job's SIGINT) stays ignored.
+TEST_F(AtomicOutput, AnIgnoredInterruptStaysIgnored) {
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::alarm(30);
+    std::signal(SIGHUP, SIG_IGN);
+    defer_interrupts_during_writes();
+    [[maybe_unused]] const ssize_t told = ::write(ready[1], "r", 1);
+    for (;;) ::pause();
+  }
+  char byte = 0;
+  ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+  ::close(ready[0]);
+  ::close(ready[1]);
+  ASSERT_EQ(::kill(child, SIGHUP), 0);
+  EXPECT_FALSE(wait_for(child, std::chrono::milliseconds(300))) << "SIGHUP ended a process that ignored it";
+  ASSERT_EQ(::kill(child, SIGTERM), 0);
+  const auto status = wait_for(child, std::chrono::seconds(10));
+  if (!status) ::kill(child, SIGKILL);
+  ASSERT_TRUE(status);
+  EXPECT_TRUE(WIFSIGNALED(*status) && WTERMSIG(*status) == SIGTERM) << *status;
 }
 
 }  // namespace

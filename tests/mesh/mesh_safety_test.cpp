@@ -399,6 +399,32 @@ TEST_F(ObjLimits, EveryKindOfLineTinyobjloaderKeepsIsCounted) {
     expect_refused(load_mesh_file(obj(triangle + lines)), diag::MeshOverLimit::def.id, path, words);
 }
 
+TEST_F(ObjLimits, TagLinesAreRefusedBeforeParsing) {
+  // Each asks tinyobjloader for 8192 ints, floats and strings, which it then
+  // copies into every shape: a file of a few KiB would take gigabytes.
+  std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  for (int i = 0; i < 20; ++i) text += "  t a 8192/8192/8192\n";
+  const fs::path path = obj(text);
+  auto mesh = load_mesh_file(path);
+  expect_refused(mesh, diag::MeshUnusable::def.id, path, "has a tag line ('t')");
+  EXPECT_EQ(mesh.errors()[0].location.line, 5);
+  EXPECT_EQ(mesh.errors()[0].location.column, 3);
+  // A word that only starts with "t" is no tag line: tinyobjloader ignores it.
+  EXPECT_TRUE(load_mesh_file(obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\ntag a 1/1/1\n")).ok());
+}
+
+TEST_F(ObjLimits, NamesOnGroupAndMaterialLibraryLinesAreCounted) {
+  // One line of many short names: a string (and for mtllib a warning) each.
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::string names;
+  for (std::size_t i = 0; i <= kMaxObjGroupNames; ++i) names += " a";
+  const fs::path path = obj("");
+  for (const std::string keyword : {"g", "mtllib"})
+    expect_refused(load_mesh_file(obj(triangle + keyword + names + "\n")), diag::MeshOverLimit::def.id, path,
+                   "65537 names on g and mtllib lines");
+  EXPECT_TRUE(load_mesh_file(obj(triangle + "mtllib a.mtl b.mtl\ng left arm\n")).ok());
+}
+
 TEST_F(ObjLimits, DistinctCornersOverTheVertexLimitAreRefused) {
   // Few positions, but each corner a new (position, uv) pair.
   std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";

@@ -16,7 +16,9 @@
 #include <vector>
 
 #include "common/diagnostic.h"
+#include "common/limits.h"
 #include "compile/compile.h"
+#include "run/device.h"
 #include "run/render.h"
 #include "run/run.h"
 #include "support/test_probe.h"
@@ -117,21 +119,45 @@ TEST(RunTimeout, ADispatchPastItsTimeoutFailsAtOnceAndTheNextRunsOnANewDevice) {
   EXPECT_LT(seconds_since(start), std::chrono::duration<double>(kPromptly).count());
 }
 
-// No pipeline is created within a nanosecond: the creation is left to
-// finish on its thread, and the runner goes on without it.
+// A creation past its timeout is left to finish on its thread, its device
+// marked broken. (lavapipe creates pipelines at once and compiles at the
+// first dispatch, so the slow creation here is a stand-in.)
 TEST(RunTimeout, APipelineCreationPastItsTimeoutIsLeftBehind) {
+  auto opened = run_detail::open_device("", std::nullopt, run_detail::QueueUse::Compute);
+  ASSERT_TRUE(opened.ok()) << errors_of(opened);
+  const std::shared_ptr<run_detail::Device> device(std::move(*opened));
+  const auto start = Clock::now();
+  try {
+    run_detail::create_pipeline_within(device, kMinDeviceTimeout, "creating a slow pipeline", [](const auto&) {
+      std::this_thread::sleep_for(std::chrono::seconds(2));
+      return vk::raii::Pipeline(nullptr);
+    });
+    ADD_FAILURE() << "the slow creation was waited for";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("creating a slow pipeline did not finish within 0.1 s"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(seconds_since(start), 1.0) << "the creation was waited for";
+  EXPECT_TRUE(device->broken.has_value());
+  run_detail::abandon(device);  // Its thread may still use it.
+}
+
+// Each abandoned device may keep a core busy until the process ends: after
+// kMaxAbandonedDevices no new one is opened, and later runs fail at once.
+TEST(RunTimeout, AProcessAbandonsAtMostItsLimitOfDevices) {
   auto opened = ProbeRunner::open();
   ASSERT_TRUE(opened.ok()) << errors_of(opened);
   ProbeRunner& runner = **opened;
-  runner.set_timeout(std::chrono::nanoseconds(1));
+  for (std::size_t i = 0; i < kMaxAbandonedDevices; ++i) expect_timeout(runner);
+  const auto start = Clock::now();
   auto colors = runner.run(compile(kLinearProbe), kSamples);
-  ASSERT_FALSE(colors.ok());
-  EXPECT_EQ(colors.errors().front().id, diag::VulkanCallFailed::def.id) << errors_of(colors);
-  EXPECT_NE(colors.errors().front().message.find("creating the probe's compute pipeline did not finish within 1e-09 s"),
+  ASSERT_FALSE(colors.ok()) << "a new device was opened past the limit";
+  EXPECT_EQ(colors.errors().front().id, diag::RunnerBroken::def.id) << errors_of(colors);
+  EXPECT_NE(colors.errors().front().message.find("this process has abandoned 3 devices, the most it abandons"),
             std::string::npos)
       << errors_of(colors);
-  runner.set_timeout(std::chrono::seconds(30));
-  expect_linear_run(runner);
+  EXPECT_LT(seconds_since(start), 1.0);
+  EXPECT_FALSE(runner.run(compile(kLinearProbe), kSamples).ok()) << "the limit holds for every later run";
 }
 
 TEST(RunTimeout, ClosingARunnerRightAfterATimeoutDoesNotWait) {
@@ -168,7 +194,7 @@ TEST(RunTimeout, TheTimeoutIsClampedToWhatItTakes) {
   ASSERT_TRUE(opened.ok()) << errors_of(opened);
   EXPECT_EQ((*opened)->timeout(), kDefaultDeviceTimeout);
   (*opened)->set_timeout(std::chrono::nanoseconds(0));
-  EXPECT_EQ((*opened)->timeout(), std::chrono::nanoseconds(1));
+  EXPECT_EQ((*opened)->timeout(), kMinDeviceTimeout);
   (*opened)->set_timeout(std::chrono::hours(1000));
   EXPECT_EQ((*opened)->timeout(), kMaxDeviceTimeout);
   // A short timeout that the work fits in changes nothing.

@@ -11,8 +11,9 @@ namespace phongc {
 // Why `name`, as given by a user, cannot be declared at global scope, or
 // nothing when it can: not an identifier, a keyword or alternative token,
 // an identifier the standard reserves (a leading '_' at global scope,
-// '_' + capital or "__" anywhere), `std`, `posix` or `main`, or a name
-// <cstdint> declares there (uint32_t, INT8_MAX, ...).
+// '_' + capital or "__" anywhere), `std`, `posix`, `main`, the GNU modes'
+// `linux` and `unix`, or a name <cstdint> declares there (uint32_t,
+// INT8_MAX, INT8_WIDTH, ...).
 std::optional<std::string> identifier_refusal(std::string_view name);
 
 // `text` (a file's stem, a scene name) made into a name identifier_refusal

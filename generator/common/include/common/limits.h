@@ -54,6 +54,16 @@ inline constexpr std::size_t kMaxObjFaceCorners = 256;
 // of its own in tinyobjloader (some 200 bytes) or add a warning, and phongc
 // draws all shapes as one mesh.
 inline constexpr std::size_t kMaxObjGroups = std::size_t{1} << 16;
+// The names on an OBJ's g and mtllib lines together: tinyobjloader keeps
+// each as a string of its own, many times the bytes of a short name, and
+// adds a warning for each mtllib name it cannot read as a material file.
+inline constexpr std::size_t kMaxObjGroupNames = std::size_t{1} << 16;
+
+// Vulkan devices a process abandons (work past its timeout, or a lost
+// device) before it opens no more: the work on each may never end and keeps
+// a core busy until the process exits, so `check` over many scenes that all
+// time out would otherwise load the machine with one device per scene.
+inline constexpr std::size_t kMaxAbandonedDevices = 3;
 // The files a glTF names (buffers, and images, which are read though never
 // decoded) together, besides the glTF itself.
 inline constexpr std::size_t kMaxGltfReferencedBytes = kMaxMeshFileBytes;

@@ -17,6 +17,7 @@
 #include <vulkan/vulkan_raii.hpp>
 
 #include "common/diagnostic.h"
+#include "common/limits.h"
 #include "run/spirv_check.h"
 #include "run/validation.h"
 
@@ -93,6 +94,11 @@ struct Device {
 void abandon(std::shared_ptr<void> owner);
 // Whether anything was abandoned in this process.
 bool abandoned_any();
+// The broken devices this process has seen, `d` (which is broken) counted.
+std::size_t broken_devices_with(const Device& d);
+// RunnerBroken: `broken` is one of kMaxAbandonedDevices abandoned in this
+// process, after which none is replaced.
+Diagnostic too_many_abandoned(const Device& broken);
 
 // Destroys a runner's state `impl` (whose `d` is its Device), or abandons it
 // when the device is broken.
@@ -132,10 +138,12 @@ Diagnostic unrecoverable(const Device& broken, const std::vector<Diagnostic>& wh
 // A runner's state `impl` (its `d`, `broken` and `timeout`; Impl::open(device)
 // makes one) after a failure that broke its device: replaced by one on a new
 // device like it, with the same timeout, the old one retired. A diagnostic
-// when no new device opens (`impl` is then kept, for the next call to try).
+// when no new device opens (`impl` is then kept, for the next call to try),
+// or when this process already broke kMaxAbandonedDevices.
 template <class Impl>
 std::optional<Diagnostic> replace_if_broken(std::unique_ptr<Impl>& impl) {
   if (!impl->broken) return std::nullopt;
+  if (broken_devices_with(*impl->d) >= kMaxAbandonedDevices) return too_many_abandoned(*impl->d);
   auto device = reopen_device(*impl->d);
   if (!device) return unrecoverable(*impl->d, device.errors());
   auto fresh = Impl::open(std::move(*device));
@@ -146,7 +154,8 @@ std::optional<Diagnostic> replace_if_broken(std::unique_ptr<Impl>& impl) {
   return std::nullopt;
 }
 
-// `timeout` within what set_timeout takes: 1 ns to kMaxDeviceTimeout (run.h).
+// `timeout` within what set_timeout takes: kMinDeviceTimeout to
+// kMaxDeviceTimeout (run.h).
 std::chrono::nanoseconds clamp_timeout(std::chrono::nanoseconds timeout);
 
 }  // namespace phongc::run_detail

@@ -24,8 +24,10 @@ class Renderer;
 
 // The longest one pipeline creation, one dispatch or one draw may take
 // (ProbeRunner::set_timeout, Renderer::set_timeout; `--timeout`), by
-// default and at most.
+// default, at least and at most. At least a tenth of a second: a timeout
+// shorter than any work abandons a device per scene.
 inline constexpr std::chrono::seconds kDefaultDeviceTimeout{120};
+inline constexpr std::chrono::milliseconds kMinDeviceTimeout{100};
 inline constexpr std::chrono::seconds kMaxDeviceTimeout{86400};
 
 // True once a runner or renderer in this process abandoned a device with
@@ -63,7 +65,8 @@ class ProbeRunner {
   const std::string& device_name() const;
 
   // The longest one pipeline creation or one dispatch may take
-  // (kDefaultDeviceTimeout unless set; clamped to 1 ns .. kMaxDeviceTimeout).
+  // (kDefaultDeviceTimeout unless set; clamped to kMinDeviceTimeout ..
+  // kMaxDeviceTimeout).
   // Past it the call fails with VulkanCallFailed ("... did not finish within
   // N s"), returning at once: the work may never end, so the device is
   // abandoned with everything made from it, never waited for nor destroyed

@@ -13,30 +13,15 @@
 
 #include "common/diagnostic.h"
 #include "common/probe_abi.h"
+#include "spirv/capabilities.h"
 
 namespace phongc::run_detail {
 
-// The device features that SPIR-V capabilities a probe may declare depend on
-// (Vulkan spec, "SPIR-V Environment": the capabilities table).
-enum class Feature {
-  ShaderFloat64,                       // VkPhysicalDeviceFeatures
-  ShaderInt64,                         // VkPhysicalDeviceFeatures
-  ShaderInt16,                         // VkPhysicalDeviceFeatures
-  ShaderFloat16,                       // VkPhysicalDeviceShaderFloat16Int8Features / Vulkan12Features
-  ShaderInt8,                          // VkPhysicalDeviceShaderFloat16Int8Features / Vulkan12Features
-  StorageBuffer16BitAccess,            // VkPhysicalDevice16BitStorageFeatures / Vulkan11Features
-  UniformAndStorageBuffer16BitAccess,  // ditto
-  StoragePushConstant16,               // ditto
-  StorageInputOutput16,                // ditto
-  StorageBuffer8BitAccess,             // VkPhysicalDevice8BitStorageFeatures / Vulkan12Features
-  UniformAndStorageBuffer8BitAccess,   // ditto
-  StoragePushConstant8,                // ditto
-};
-inline constexpr std::size_t kFeatureCount = 12;
-static_assert(static_cast<std::size_t>(Feature::StoragePushConstant8) + 1 == kFeatureCount);
-
-// The Vulkan member name, e.g. "shaderFloat64".
-const char* feature_name(Feature feature);
+// The device features SPIR-V capabilities depend on, and their names: the
+// table the reflection JSON reads too (spirv/capabilities.h).
+using spirv::Feature;
+using spirv::feature_name;
+using spirv::kFeatureCount;
 
 // Whether the device has a feature, and whether the runner turned it on when
 // it created the logical device (it turns on every one the device has).

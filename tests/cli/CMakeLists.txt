@@ -1,0 +1,11 @@
+# Depfiles round-trip through GNU Make and Ninja: every printable ASCII
+# character and a tab in a scene's name and in -MT's target, each read back
+# unchanged as one rule with one prerequisite, or refused (P1305) where no
+# spelling reads right for both (issue 19, item 4). Python 3 stdlib only;
+# setup.sh installs make and ninja-build.
+find_program(PHONGC_GNU_MAKE NAMES make gmake REQUIRED)
+find_program(PHONGC_NINJA NAMES ninja ninja-build REQUIRED)
+add_test(NAME depfile_roundtrip
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/depfile_roundtrip_test.py $<TARGET_FILE:phongc> ${PROJECT_SOURCE_DIR}
+          --make ${PHONGC_GNU_MAKE} --ninja ${PHONGC_NINJA})
+set_tests_properties(depfile_roundtrip PROPERTIES TIMEOUT 300)
