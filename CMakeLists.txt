@@ -41,10 +41,25 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_path(KAINJOW_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 
+# Before 1.0 a minor release may break the interface (semantic versioning's
+# 0.y.z): 0.1 then accepts 0.1.x only. From 1.0 on, the major version decides.
+# One rule for the package's version check and the shared library's SONAME.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(PHONGC_COMPATIBILITY SameMinorVersion)
+  set(PHONGC_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(PHONGC_COMPATIBILITY SameMajorVersion)
+  set(PHONGC_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+
 include(GNUInstallDirs)
 add_subdirectory(generator)
 include(cmake/phongc_add_shaders.cmake)
 include(cmake/phongc_package.cmake)
+# cpack -G DEB; a parent project that adds phongc keeps its own packaging.
+if(PROJECT_IS_TOP_LEVEL)
+  include(cmake/phongc_cpack.cmake)
+endif()
 
 # A parent project that adds phongc gets its targets and phongc_add_shaders,
 # not its tests (nor CTest's BUILD_TESTING) or benchmarks.

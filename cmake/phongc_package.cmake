@@ -2,9 +2,13 @@
 #   P/bin/phongc
 #   P/include/phongc/phongc.hpp                the library's one public header
 #   P/lib/libphongc_*.a                        phongc_library and the stages it links
+#   P/lib/libphongc.so*                        phongc_shared, with those stages inside
 #   P/share/phongc/schemas/*.json
 #   P/lib/cmake/phongc/                        phongcConfig.cmake and its version file,
-#                                              phongc::phongc, phongc::library, phongc_add_shaders
+#                                              phongc_add_shaders and a targets file per
+#                                              component: tool (phongc::phongc), library
+#                                              (phongc::library and its stages), shared (phongc::shared)
+#   P/share/doc/phongc/                        LICENSE, CHANGELOG.md
 # Included once every target exists (after generator/).
 include(CMakePackageConfigHelpers)
 
@@ -33,8 +37,9 @@ function(_phongc_package_of target out)
 endfunction()
 
 # Walks what `root` links: the project's targets (installed and exported
-# with it) and the find_dependency() lines for the imported ones.
-function(_phongc_link_closure root targets_out dependencies_out)
+# with it), the packages that define the imported ones (their names) and
+# the find_dependency() lines that find them.
+function(_phongc_link_closure root targets_out names_out dependencies_out)
   set(targets)
   set(packages)
   set(pending ${root})
@@ -70,32 +75,39 @@ function(_phongc_link_closure root targets_out dependencies_out)
     endif()
   endwhile()
   list(REMOVE_DUPLICATES packages)
+  set(names ${packages})
+  list(TRANSFORM names REPLACE " .*" "")
   list(TRANSFORM packages PREPEND "find_dependency(")
   list(TRANSFORM packages APPEND ")")
   list(JOIN packages "\n" dependencies)
   set(${targets_out} ${targets} PARENT_SCOPE)
+  set(${names_out} ${names} PARENT_SCOPE)
   set(${dependencies_out} "${dependencies}" PARENT_SCOPE)
 endfunction()
 
+# One export set per component (phongcConfig.cmake.in): only the static
+# library's links need other packages found. The executable and the shared
+# library link theirs in, so neither names another package.
 set_target_properties(phongc_library PROPERTIES EXPORT_NAME library)
-_phongc_link_closure(phongc_library phongc_exported PHONGC_FIND_DEPENDENCIES)
-# phongc (the executable) joins the set in generator/cli.
-install(TARGETS ${phongc_exported} EXPORT phongcTargets)
+set_target_properties(phongc_shared PROPERTIES EXPORT_NAME shared)
+# PHONGC_DEPENDENCY_PACKAGES: the packages' names, which tests/consumer disables.
+_phongc_link_closure(phongc_library phongc_exported PHONGC_DEPENDENCY_PACKAGES PHONGC_FIND_DEPENDENCIES)
+install(TARGETS phongc EXPORT phongc_tool)
+install(TARGETS ${phongc_exported} EXPORT phongc_library)
+install(TARGETS phongc_shared EXPORT phongc_shared)
+foreach(component tool library shared)
+  install(EXPORT phongc_${component} NAMESPACE phongc:: FILE phongc-${component}-targets.cmake
+          DESTINATION ${PHONGC_CONFIG_DIR})
+endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/generator/api/include/ TYPE INCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/schemas/ DESTINATION ${PHONGC_SCHEMA_DIR} FILES_MATCHING PATTERN "*.json")
-install(EXPORT phongcTargets NAMESPACE phongc:: DESTINATION ${PHONGC_CONFIG_DIR})
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CHANGELOG.md TYPE DOC)
 
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/phongcConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/phongcConfig.cmake
                               INSTALL_DESTINATION ${PHONGC_CONFIG_DIR} PATH_VARS PHONGC_SCHEMA_DIR)
-# Before 1.0 a minor release may break the interface (semantic versioning's
-# 0.y.z): 0.1 then accepts 0.1.x only. From 1.0 on, the major version decides.
-if(PROJECT_VERSION_MAJOR EQUAL 0)
-  set(compatibility SameMinorVersion)
-else()
-  set(compatibility SameMajorVersion)
-endif()
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/phongcConfigVersion.cmake COMPATIBILITY ${compatibility})
+# PHONGC_COMPATIBILITY: the top-level CMakeLists.txt's rule.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/phongcConfigVersion.cmake COMPATIBILITY ${PHONGC_COMPATIBILITY})
 install(FILES ${PROJECT_BINARY_DIR}/phongcConfig.cmake ${PROJECT_BINARY_DIR}/phongcConfigVersion.cmake
               ${CMAKE_CURRENT_LIST_DIR}/phongc_add_shaders.cmake
         DESTINATION ${PHONGC_CONFIG_DIR})

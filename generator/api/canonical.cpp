@@ -65,10 +65,13 @@ std::string canonical_form(const Scene& s) {
 
 std::string canonical_form(const CompileOptions& o) {
   // warnings_as_errors is left out: only builds without a warning are kept,
-  // and it changes none of those.
-  return fmt::format("stage={};env={};opt={};precision={};power={};normalize={};sum={};mixed={};uber={}:{}:{}",
-                     int(o.stage), int(o.target_env), int(o.optimisation), int(o.precision), int(o.power),
-                     int(o.normalize), int(o.sum), int(o.mixed), int(o.uber), o.uber_directional, o.uber_point);
+  // and it changes none of those. -g changes the module; -S only adds its
+  // text to the result, yet is kept apart too, so that an entry is exactly
+  // the result of the options that asked for it.
+  return fmt::format(
+      "stage={};env={};opt={};precision={};power={};normalize={};sum={};mixed={};uber={}:{}:{};g={};S={}",
+      int(o.stage), int(o.target_env), int(o.optimisation), int(o.precision), int(o.power), int(o.normalize),
+      int(o.sum), int(o.mixed), int(o.uber), o.uber_directional, o.uber_point, int(o.debug_info), int(o.assembly));
 }
 
 }  // namespace phongc::api

@@ -9,6 +9,7 @@
 #include "emit/reflection.h"
 #include "emit/values_header.h"
 #include "load/load.h"
+#include "optimise/optimise.h"
 
 namespace phongc {
 namespace {
@@ -21,6 +22,16 @@ CompileResult failure(const std::vector<Diagnostic>& errors) {
 
 Result<Scene> load(const SceneSource& source) {
   return source.json ? load_scene(*source.json, source.name) : load_scene_file(source.name);
+}
+
+// -S: the module as SPIR-V assembly beside it, made on every build, a cache
+// hit too: an entry holds the binary alone, and the text is the binary's.
+CompileResult with_assembly(CompileResult r, const CompileOptions& options) {
+  if (!r.ok() || !options.assembly) return r;
+  auto text = disassemble(r.spirv, api::build_options(options).target_env);
+  if (!text) return failure(text.errors());
+  r.assembly = std::move(*text);
+  return r;
 }
 
 }  // namespace
@@ -48,19 +59,21 @@ CompileResult Compiler::build(const SceneSource& source, const CompileOptions& o
   if (!scene) return failure(scene.errors());
   const auto key = impl_->cache && impl_->cache->usable() ? api::cache_key(*scene, options) : std::nullopt;
   if (key)
-    if (auto hit = impl_->cache->lookup(*key, options, source.name)) return std::move(*hit);
+    if (auto hit = impl_->cache->lookup(*key, options, source.name)) return with_assembly(std::move(*hit), options);
   auto plan = api::plan_for(*scene, options);
   if (!plan) return failure(plan.errors());
   const ShaderStage stage = api::shader_stage(options.stage);
   auto shader = build_shader(*plan, stage, api::build_options(options));
   if (!shader) return failure(shader.errors());
-  CompileResult r{std::move(shader->spirv), std::move(shader->glsl), emit_reflection(*plan, stage),
-                  emit_values_header(*plan), {}, {}};
+  auto reflection = emit_reflection(*plan, stage, shader->spirv);
+  if (!reflection) return failure(reflection.errors());
+  CompileResult r{std::move(shader->spirv), std::move(shader->glsl), std::move(*reflection), emit_values_header(*plan),
+                  {}, {}};
   for (const auto& w : plan->warnings) r.warnings.push_back(api::message_of(w));
   // An entry holds no warnings: only a build without any is kept, so a hit
   // is what a fresh build would say in full.
   if (key && r.warnings.empty()) impl_->cache->store(*key, r);
-  return r;
+  return with_assembly(std::move(r), options);
 }
 
 std::vector<CompileResult> Compiler::build_many(const std::vector<BuildRequest>& requests, unsigned threads) const {

@@ -123,7 +123,7 @@ ShaderStage shader_stage(Stage stage) {
 }
 
 BuildOptions build_options(const CompileOptions& options) {
-  return BuildOptions{target_env_of(options.target_env), optimisation_of(options.optimisation)};
+  return BuildOptions{target_env_of(options.target_env), optimisation_of(options.optimisation), options.debug_info};
 }
 
 namespace {
@@ -175,13 +175,23 @@ Result<Plan> plan_for(const Scene& scene, const CompileOptions& options) {
 }
 
 DiagnosticMessage message_of(const Diagnostic& d) {
-  return DiagnosticMessage{d.file,  d.location.line,           d.location.column, d.pointer, d.id, code(d.id),
-                           kind_of(d.kind), std::string(name_of(d.id)), d.message, format(d)};
+  MessageParts parts = split_allowed(d.message);
+  return DiagnosticMessage{.file = d.file,
+                           .line = d.location.line,
+                           .column = d.location.column,
+                           .pointer = d.pointer,
+                           .id = d.id,
+                           .code = code(d.id),
+                           .kind = kind_of(d.kind),
+                           .name = std::string(name_of(d.id)),
+                           .message = std::move(parts.what),
+                           .allowed = std::move(parts.allowed),
+                           .text = format(d)};
 }
 
 Diagnostic diagnostic_of(const DiagnosticMessage& m) {
   const auto id = static_cast<std::uint16_t>(m.id);
-  return Diagnostic{id, kind_of(m.kind), m.message, m.file, {m.line, m.column}, m.pointer};
+  return Diagnostic{id, kind_of(m.kind), joined({m.message, m.allowed}), m.file, {m.line, m.column}, m.pointer};
 }
 
 std::vector<Diagnostic> diagnostics_of(const std::vector<DiagnosticMessage>& messages) {

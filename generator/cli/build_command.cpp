@@ -1,4 +1,4 @@
-// phongc build SCENE.json|- -o OUT.spv [--glsl F] [--header F] [--reflection F] [--embed F] [-MD] [-MF F] [-MT T]
+// phongc build SCENE.json|- -o OUT.spv [-S] [-g] [--glsl F] [--header F] [--reflection F] [--embed F] [-MD] [-MF F] [-MT T]
 // phongc build SCENE.json... --out-dir DIR [--stage S]... [-j N] [--with-glsl|header|reflection|embed] [-MD]
 #include <map>
 #include <memory>
@@ -27,7 +27,7 @@ std::vector<Diagnostic> refusals(const BuildArguments& a) {
     const std::pair<bool, const char*> one_scene_only[] = {
         {!a.output.empty(), "-o"}, {!a.glsl.empty(), "--glsl"}, {!a.header.empty(), "--header"},
         {!a.reflection.empty(), "--reflection"}, {!a.embed.empty(), "--embed"},
-        {!a.depfile_path.empty(), "-MF"}, {!a.depfile_target.empty(), "-MT"}};
+        {!a.depfile_path.empty(), "-MF"}, {!a.depfile_target.empty(), "-MT"}, {a.assembly, "-S"}};
     for (const auto& [given, flag] : one_scene_only)
       if (given)
         errors.push_back(make<diag::NotWithOutDir>(
@@ -39,7 +39,8 @@ std::vector<Diagnostic> refusals(const BuildArguments& a) {
     for (const auto& scene : a.scenes) {
       const std::string stem = std::filesystem::path(scene).stem().string();
       if (auto [it, fresh] = by_stem.emplace(stem, scene); !fresh)
-        errors.push_back(make<diag::SameStem>(it->second, scene, (std::filesystem::path(a.out_dir) / stem).string()));
+        errors.push_back(
+            make<diag::SameStem>(it->second, scene, (std::filesystem::path(a.out_dir) / stem).string()).in(scene));
     }
     return errors;
   }
@@ -74,10 +75,11 @@ int build_one(const BuildArguments& args) {
   if (!source) return fail(source.errors());
   CompileOptions options = args.flags.compile_options();
   if (!args.stages.empty()) options.stage = stage_of(args.stages[0]);
+  options.assembly = args.assembly;
   const CompileResult built = Compiler(cache_settings(args)).build(*source, options);
   report(api::diagnostics_of(built.warnings));
   if (!built.ok()) return fail(api::diagnostics_of(built.diagnostics));
-  std::vector<OutputFile> outputs{{args.output, bytes_of(built.spirv), "-o"}};
+  std::vector<OutputFile> outputs{{args.output, args.assembly ? built.assembly : bytes_of(built.spirv), "-o"}};
   if (!args.glsl.empty()) outputs.push_back({args.glsl, built.glsl, "--glsl"});
   if (!args.header.empty()) outputs.push_back({args.header, built.values_header, "--header"});
   if (!args.reflection.empty()) outputs.push_back({args.reflection, built.reflection, "--reflection"});
@@ -110,7 +112,8 @@ void add_build_command(CLI::App& app, int& status) {
   CLI::App* command = app.add_subcommand(
       "build", "Generate, compile, optimise and validate one shader (-o), or every scene x stage (--out-dir)");
   command->add_option("scenes", args->scenes, "Scene files (JSON); - reads one from standard input")->required();
-  command->add_option("--name", args->name, "What diagnostics call the scene read from - (default <stdin>)");
+  command->add_option("--name", args->name, "What diagnostics call the scene read from - (default <stdin>)")
+      ->type_name("NAME");
   command->add_option("-o,--output", args->output, "SPIR-V output file (- is standard output)");
   command->add_option("--stage", args->stages,
                       "Which shader: frag (default), vert (the vertex shader that feeds it) or comp (the probe); "
@@ -118,20 +121,26 @@ void add_build_command(CLI::App& app, int& status) {
       ->check(CLI::IsMember({"frag", "vert", "comp"}))
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command->add_flag("-S", args->assembly,
+                    "Write SPIR-V assembly text to -o instead of the binary, as glslc -S (spirv-as reads it back)");
   command->add_option("--glsl", args->glsl, "Also write the generated GLSL here");
   command->add_option("--header", args->header, "Also write the C++ header of the run-time values block");
   command->add_option("--reflection", args->reflection,
-                      "Also write the module's reflection as JSON: descriptors, values block, stage interface");
+                      "Also write the module's reflection as JSON (schemas/reflection.schema.json): capabilities and "
+                      "the device features they need, descriptors, the pipeline layout's sets, values block, stage "
+                      "interface");
   CLI::Option* embed = command->add_option(
       "--embed", args->embed, "Also write the module as a C++ header: inline constexpr std::uint32_t NAME[]");
   command->add_option("--embed-name", args->embed_name, "The array's NAME (default: from the --embed file's name)")
+      ->type_name("NAME")
       ->needs(embed);
   command->add_flag("--MD", args->depfile, "Write a Make depfile: to OUTPUT.d (or -MF); with --out-dir, DIR/<scene>.d");
   command->add_option("--MF", args->depfile_path, "Depfile path (implies -MD)");
-  command->add_option("--MT", args->depfile_target, "The depfile's target (default: the -o path)");
+  command->add_option("--MT", args->depfile_target, "The depfile's target (default: the -o path)")->type_name("TARGET");
   command->add_option("--out-dir", args->out_dir,
                       "Build every scene x --stage into DIR: <scene>.<stage>.spv (and .glsl, .spv.h), "
-                      "<scene>.values.h, <scene>.reflection.json, <scene>.d");
+                      "<scene>.values.h, <scene>.reflection.json, <scene>.d")
+      ->type_name("DIR");
   command->add_option("-j,--jobs", args->jobs, "With --out-dir: threads (default: the hardware's)")
       ->check(CLI::Range(1u, 1024u));
   command->add_flag("--with-glsl", args->with_glsl, "With --out-dir: also DIR/<scene>.<stage>.glsl");
@@ -140,7 +149,8 @@ void add_build_command(CLI::App& app, int& status) {
                     "With --out-dir: also DIR/<scene>.reflection.json (the frag stage's, else the first stage's)");
   command->add_flag("--with-embed", args->with_embed, "With --out-dir: also DIR/<scene>.<stage>.spv.h (as --embed)");
   command->add_option("--cache-dir", args->cache_dir,
-                      "Keep built shaders here and reuse them (also PHONGC_CACHE_DIR): README \"The C++ library\"");
+                      "Keep built shaders here and reuse them (also PHONGC_CACHE_DIR): README \"The C++ library\"")
+      ->type_name("DIR");
   command->add_flag("--no-cache", args->no_cache, "Use no cache, whatever --cache-dir or PHONGC_CACHE_DIR say");
   command->add_flag("-v,--verbose", args->verbose,
                     "Say on stderr what the cache does: each hit, each miss and why, what it removes");

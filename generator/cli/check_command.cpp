@@ -158,11 +158,12 @@ const Figures* figures_of(const SceneResult& scene, std::string_view check) {
 }
 
 // The scene's line: FAIL whatever went wrong. A check that could not run
-// gives its first diagnostic (all of them go to stderr), else the probe's
-// figures and the renders'.
+// gives its first diagnostic's body (all of them go to stderr in full; a
+// second `file:line:col: error:` here would be matched twice by an editor),
+// else the probe's figures and the renders'.
 std::string scene_line(const SceneResult& scene) {
   const auto diagnostics = scene.diagnostics();
-  if (!diagnostics.empty()) return fmt::format("FAIL {}: {}", printable(scene.path), format(diagnostics.front()));
+  if (!diagnostics.empty()) return fmt::format("FAIL {}: {}", printable(scene.path), format_body(diagnostics.front()));
   std::string line = fmt::format("{} {}: {}", scene.passed() ? "PASS" : "FAIL", printable(scene.path),
                                  describe(*figures_of(scene, kProbeCheck)));
   const Figures* sphere = figures_of(scene, kSphereCheck);

@@ -44,7 +44,8 @@ std::string readable(std::string_view format) {
 int list(const DiagnosticsArguments& args) {
   if (args.json) {
     for (const auto& d : diagnostic_table())
-      fmt::print("{}\n", nlohmann::json{{"id", code(d.id)},
+      fmt::print("{}\n", nlohmann::json{{"code", code(d.id)},
+                                        {"id", d.id},
                                         {"kind", std::string(name(d.kind))},
                                         {"exit_status", exit_status(d.kind)},
                                         {"name", std::string(d.name)},
@@ -53,7 +54,7 @@ int list(const DiagnosticsArguments& args) {
     return kSuccess;
   }
   if (args.markdown) {
-    fmt::print("| id | kind (exit) | name | message |\n| --- | --- | --- | --- |\n");
+    fmt::print("| code | kind (exit) | name | message |\n| --- | --- | --- | --- |\n");
     for (const auto& d : diagnostic_table())
       fmt::print("| {} | {} ({}) | {} | {} |\n", code(d.id), name(d.kind), exit_status(d.kind), d.name,
                  readable(d.format));
@@ -68,7 +69,7 @@ int list(const DiagnosticsArguments& args) {
 
 void add_diagnostics_command(CLI::App& app, int& status) {
   auto args = std::make_shared<DiagnosticsArguments>();
-  CLI::App* command = app.add_subcommand("diagnostics", "List every diagnostic phongc can emit: id, kind, message");
+  CLI::App* command = app.add_subcommand("diagnostics", "List every diagnostic phongc can emit: code, kind, message");
   auto* markdown = command->add_flag("--markdown", args->markdown, "As a Markdown table (README's)");
   command->add_flag("--json", args->json, "One JSON object a line")->excludes(markdown);
   command->callback([args, &status] { status = list(*args); });

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/help.h"
 #include "cli/support.h"
 #include "common/atomic_output.h"
 
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
   app.fallthrough();
   std::string diagnostics_format = "text";
   app.add_option("--diagnostics-format", diagnostics_format,
-                 "How errors are printed on stderr: text (file:line:col: error P1104: ...) or json (one object a line)")
+                 "How errors are printed on stderr: text (file:line:col: error: ... [P1104]) or json (one object a line)")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str()
       ->each([](const std::string& f) {
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
   phongc::cli::add_explain_command(app, status);
   phongc::cli::add_diagnostics_command(app, status);
   phongc::cli::add_render_command(app, status);
+  phongc::cli::use_help_formatter(app);
   // glslc spells its depfile flags -MD, -MF and -MT, and compilers -Werror;
   // CLI11 allows only one letter after a single dash, so they are registered
   // as --MD, --MF, --MT and --Werror.

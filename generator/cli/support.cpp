@@ -45,15 +45,16 @@ Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags) {
 
 namespace {
 
-// Why --timeout's value is refused: it must be seconds, more than 0 and at
-// most kMaxDeviceTimeout ("" when it is).
+// Why --timeout's value is refused: it must be seconds, at least
+// kMinDeviceTimeout and at most kMaxDeviceTimeout ("" when it is).
 std::string timeout_refusal(const std::string& text) {
   double seconds = 0;
   const char* end = text.data() + text.size();
   const auto parsed = std::from_chars(text.data(), end, seconds);
+  const double min = std::chrono::duration<double>(kMinDeviceTimeout).count();
   const auto max = kMaxDeviceTimeout.count();
-  if (parsed.ec == std::errc{} && parsed.ptr == end && seconds > 0 && seconds <= double(max)) return "";
-  return fmt::format("{} is not a timeout; allowed: a number of seconds more than 0 and at most {}", text, max);
+  if (parsed.ec == std::errc{} && parsed.ptr == end && seconds >= min && seconds <= double(max)) return "";
+  return fmt::format("{} is not a timeout; allowed: a number of seconds at least {:g} and at most {}", text, min, max);
 }
 
 template <class Runner>
@@ -66,15 +67,15 @@ Result<std::unique_ptr<Runner>> with_timeout(Result<std::unique_ptr<Runner>> ope
 }  // namespace
 
 void DeviceFlags::add_to(CLI::App& command) {
-  command.add_option("--device", device, "Use the first Vulkan device whose name contains this");
+  command.add_option("--device", device, "Use the first Vulkan device whose name contains this")->type_name("NAME");
   command.add_flag("--validation", validation,
                    "Run under the Khronos validation layer (with synchronisation validation and best practices): "
                    "any error it reports fails the run; also PHONGC_VALIDATION=1");
   command
       .add_option("--timeout", timeout_seconds,
-                  fmt::format("Seconds one pipeline creation, dispatch or draw may take (at most {}); past them it "
-                              "fails with P3005 and the device is abandoned",
-                              kMaxDeviceTimeout.count()))
+                  fmt::format("Seconds one pipeline creation, dispatch or draw may take (at least {:g}, at most {}); "
+                              "past them it fails with P3005 and the device is abandoned",
+                              std::chrono::duration<double>(kMinDeviceTimeout).count(), kMaxDeviceTimeout.count()))
       ->check(CLI::Validator(timeout_refusal, "SECONDS"))
       ->capture_default_str();
 }
@@ -126,6 +127,7 @@ void BuildFlags::add_to(CLI::App& command) {
       ->capture_default_str();
   command.add_option("-O", optimisation, "Optimisation: -O (performance, default), -Os (size), -O0 (none)")
       ->expected(0, 1)
+      ->option_text("[s|0]")  // -O, -Os, -O0: CLI11 would print its Transformer's map.
       ->default_str("performance")
       ->transform(CLI::Transformer({{"", "performance"}, {"s", "size"}, {"0", "none"}}, CLI::ignore_case))
       ->check(CLI::IsMember({"performance", "size", "none"}));
@@ -155,6 +157,9 @@ void BuildFlags::add_to(CLI::App& command) {
                    "branches at run time");
   command.add_flag("--Werror", warnings_as_errors,
                    "-Werror: a warning (the tier's error bound promises nothing, P1401) refuses the build (exit 2)");
+  command.add_flag("-g", debug_info,
+                   "Source-level debug information, as glslc -g: the GLSL's text (OpSource) and lines (OpLine), "
+                   "kept through -O and -Os, for RenderDoc and other debuggers (names, OpName, are there without it)");
   // At most a list's limit each; the block they make is checked against
   // Vulkan's minimum maxUniformBufferRange when the plan is made.
   command.add_option("--uber-directional", uber_limits.directional, "Directional lights the uber-shader handles")
@@ -188,6 +193,7 @@ CompileOptions BuildFlags::compile_options() const {
   o.mixed = mixed == "none" ? O::Mixed::None : O::Mixed::Automatic;
   o.uber = uber;
   o.warnings_as_errors = warnings_as_errors;
+  o.debug_info = debug_info;
   o.uber_directional = uber_limits.directional;
   o.uber_point = uber_limits.point;
   return o;

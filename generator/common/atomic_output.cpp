@@ -43,7 +43,7 @@ struct Destination {
 std::string role_of(const OutputFile& f) { return f.role.empty() ? std::string("an output") : f.role; }
 
 Diagnostic cannot_write(const fs::path& path, int error) {
-  return make<diag::CannotWrite>(path.string(), std::strerror(error));
+  return make<diag::CannotWrite>(path.string(), std::strerror(error)).in(path.string());
 }
 
 // Resolves `file` to where it will be written, or says why it cannot be.
@@ -72,7 +72,7 @@ std::optional<Diagnostic> resolve(const OutputFile& file, Destination& d) {
   }
   d.inode = std::pair{st.st_dev, st.st_ino};
   d.target = file.path;
-  if (S_ISDIR(st.st_mode)) return make<diag::OutputIsDirectory>(file.path.string());
+  if (S_ISDIR(st.st_mode)) return make<diag::OutputIsDirectory>(file.path.string()).in(file.path.string());
   if (S_ISREG(st.st_mode)) {
     // A symlink's target is what is replaced, so the link stays.
     d.target = fs::canonical(file.path, ec);
@@ -89,7 +89,8 @@ std::optional<Diagnostic> resolve(const OutputFile& file, Destination& d) {
     d.character_device = S_ISCHR(st.st_mode);
     return std::nullopt;
   }
-  return make<diag::UnsupportedOutputKind>(file.path.string(), S_ISBLK(st.st_mode) ? "a block device" : "a socket");
+  return make<diag::UnsupportedOutputKind>(file.path.string(), S_ISBLK(st.st_mode) ? "a block device" : "a socket")
+      .in(file.path.string());
 }
 
 bool same(const Destination& a, const Destination& b) {
@@ -118,10 +119,12 @@ bool write_all(int fd, const std::string& contents) {
 // output did not change makes nothing downstream of it rebuild.
 bool unchanged(const Destination& d) {
   if (!d.mode) return false;  // A new file.
-  const int fd = ::open(d.target.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: a FIFO swapped in since the check must not hang the read.
+  const int fd = ::open(d.target.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return false;
   struct stat st {};
-  bool same = ::fstat(fd, &st) == 0 && static_cast<std::size_t>(st.st_size) == d.file->contents.size();
+  bool same = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+              static_cast<std::size_t>(st.st_size) == d.file->contents.size();
   char buffer[1 << 16];
   for (std::size_t at = 0; same && at < d.file->contents.size();) {
     const ssize_t n = ::read(fd, buffer, sizeof buffer);
@@ -132,6 +135,17 @@ bool unchanged(const Destination& d) {
   }
   ::close(fd);
   return same;
+}
+
+// The umask, read once: umask() can only be read by setting it, and a file
+// another thread created meanwhile would get the mode of the moment.
+mode_t process_umask() {
+  static const mode_t mask = [] {
+    const mode_t m = ::umask(0);
+    ::umask(m);
+    return m;
+  }();
+  return mask;
 }
 
 // A unique, hidden name beside `target` (same directory, so a rename cannot
@@ -169,9 +183,7 @@ std::optional<Diagnostic> write_temporary(const Destination& d, std::string& tem
       [[maybe_unused]] const int group_only = ::fchown(fd, static_cast<uid_t>(-1), d.group);
     }
   } else {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    mode = 0666 & ~mask;
+    mode = 0666 & ~process_umask();
   }
   if (::fchmod(fd, mode) != 0 || ::close(fd) != 0) {
     const int error = errno;
@@ -209,15 +221,17 @@ struct Staged {
   const Destination* destination;
   std::string temporary;
   enum class Done { Nothing, Exchanged, Created, Replaced } done = Done::Nothing;
-  std::string backup;  // Replaced: a hard link to the old file.
+  std::string backup;  // Replaced: the old file, hard-linked or renamed aside.
 };
 
 bool unsupported(int error) { return error == EINVAL || error == ENOSYS || error == EOPNOTSUPP; }
 
 // Puts one staged file in place, keeping the old one to restore: swapped
-// with the temporary in one step (RENAME_EXCHANGE), or, where the file
-// system cannot swap, linked to a backup name first. A new file is created
-// only if nothing took its name meanwhile (RENAME_NOREPLACE).
+// with the temporary in one step (RENAME_EXCHANGE); where the file system
+// cannot swap, hard-linked to a backup name first (the destination never
+// goes missing); where it has no hard links either (vfat), renamed to the
+// backup name (then it is missing for a moment). A new file is created only
+// if nothing took its name meanwhile (RENAME_NOREPLACE).
 std::optional<int> put_in_place(Staged& s) {
   const char* target = s.destination->target.c_str();
   if (!s.destination->mode) {
@@ -233,12 +247,16 @@ std::optional<int> put_in_place(Staged& s) {
   }
   if (!unsupported(errno)) return errno;
   s.backup = s.temporary + "~";
-  if (::link(target, s.backup.c_str()) != 0) {
+  if (::link(target, s.backup.c_str()) != 0 && ::rename(target, s.backup.c_str()) != 0) {
     const int error = errno;
     s.backup.clear();
     return error;
   }
-  if (::rename(s.temporary.c_str(), target) != 0) return errno;
+  if (::rename(s.temporary.c_str(), target) != 0) {
+    const int error = errno;
+    ::rename(s.backup.c_str(), target);  // Back, if it was renamed rather than linked.
+    return error;
+  }
   s.done = Staged::Done::Replaced;
   return std::nullopt;
 }
@@ -256,21 +274,37 @@ void restore(const Staged& s) {
   }
 }
 
+// Every staged file back as it was, in reverse order.
+void restore_all(const std::vector<Staged>& staged) {
+  for (auto it = staged.rbegin(); it != staged.rend(); ++it) restore(*it);
+}
+
 // Every staged file in place, or (when one cannot be) none: those already
-// done are restored, in reverse order. Either way no temporary is left.
-std::optional<Diagnostic> commit(std::vector<Staged>& staged) {
-  std::optional<Diagnostic> failure;
+// done are restored.
+std::optional<Diagnostic> put_all_in_place(std::vector<Staged>& staged) {
   for (auto& s : staged)
     if (auto error = put_in_place(s)) {
-      failure = cannot_write(s.destination->file->path, *error);
-      for (auto it = staged.rbegin(); it != staged.rend(); ++it) restore(*it);
-      break;
+      restore_all(staged);
+      return cannot_write(s.destination->file->path, *error);
     }
+  return std::nullopt;
+}
+
+// Removes what staging left: the temporaries (after an exchange, the old
+// files) and the backups.
+void discard(const std::vector<Staged>& staged) {
   for (const auto& s : staged) {
-    ::unlink(s.temporary.c_str());  // After an exchange it holds the old file.
+    ::unlink(s.temporary.c_str());
     if (!s.backup.empty()) ::unlink(s.backup.c_str());
   }
-  return failure;
+}
+
+// What the interrupt thread must undo if a signal comes while direct outputs
+// are written (the regular ones already in place), one entry for each
+// write_outputs there: guarded by writes_in_progress().
+std::vector<const std::vector<Staged>*>& staged_in_place() {
+  static std::vector<const std::vector<Staged>*> in_place;
+  return in_place;
 }
 
 // 1. Resolves and checks every destination, touching none.
@@ -286,13 +320,14 @@ std::vector<Diagnostic> check_destinations(const std::vector<OutputFile>& files,
     if (::stat(input.c_str(), &st) != 0) continue;  // Not a file (stdin): nothing to overwrite.
     for (const auto& d : destinations)
       if (d.inode && *d.inode == std::pair{st.st_dev, st.st_ino})
-        errors.push_back(make<diag::OutputIsInput>(d.file->path.string()));
+        errors.push_back(make<diag::OutputIsInput>(d.file->path.string()).in(d.file->path.string()));
   }
   for (std::size_t i = 0; i < destinations.size(); ++i)
     for (std::size_t j = i + 1; j < destinations.size(); ++j)
       // /dev/null may take several outputs: each write goes nowhere, in order.
       if (same(destinations[i], destinations[j]) && !destinations[i].character_device)
-        errors.push_back(make<diag::OutputTwice>(files[j].path.string(), role_of(files[i]), role_of(files[j])));
+        errors.push_back(
+            make<diag::OutputTwice>(files[j].path.string(), role_of(files[i]), role_of(files[j])).in(files[j].path.string()));
   return errors;
 }
 
@@ -301,7 +336,13 @@ std::vector<Diagnostic> check_destinations(const std::vector<OutputFile>& files,
 void defer_interrupts_during_writes() {
   sigset_t interrupts;
   ::sigemptyset(&interrupts);
-  for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) ::sigaddset(&interrupts, signal);
+  for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+    // One the process was started ignoring (nohup, a background job) stays
+    // ignored: blocked, it would be queued for sigwait instead.
+    struct sigaction current {};
+    if (::sigaction(signal, nullptr, &current) == 0 && current.sa_handler == SIG_IGN) continue;
+    ::sigaddset(&interrupts, signal);
+  }
   // Blocked here, so in every thread started after this: only sigwait takes them.
   ::pthread_sigmask(SIG_BLOCK, &interrupts, nullptr);
   std::thread([interrupts] {
@@ -309,6 +350,10 @@ void defer_interrupts_during_writes() {
     while (::sigwait(&interrupts, &signal) != 0) {
     }
     writes_in_progress().lock();  // Never released: the process ends with the signal.
+    for (const auto* staged : staged_in_place()) {
+      restore_all(*staged);
+      discard(*staged);
+    }
     std::signal(signal, SIG_DFL);
     sigset_t one;
     ::sigemptyset(&one);
@@ -328,25 +373,38 @@ std::vector<Diagnostic> write_outputs(const std::vector<OutputFile>& files, cons
   std::vector<Destination> destinations;
   if (auto errors = check_destinations(files, inputs, destinations); !errors.empty()) return errors;
 
-  // 2. Regular files through temporaries, committed once all are written;
-  // a deferred interrupt waits for both (defer_interrupts_during_writes).
-  std::lock_guard writing(writes_in_progress());
+  // 2. Regular files through temporaries, put in place once all are
+  // written; a deferred interrupt waits until they are, or are restored.
+  std::unique_lock writing(writes_in_progress());
   std::vector<Staged> staged;
   for (const auto& d : destinations) {
     if (d.kind != Kind::Regular || unchanged(d)) continue;
     std::string temporary;
     if (auto error = write_temporary(d, temporary)) {
-      for (const auto& s : staged) ::unlink(s.temporary.c_str());
+      discard(staged);
       return {std::move(*error)};
     }
     staged.push_back({&d, std::move(temporary), Staged::Done::Nothing, {}});
   }
-  if (auto error = commit(staged)) return {std::move(*error)};
+  if (auto error = put_all_in_place(staged)) {
+    discard(staged);
+    return {std::move(*error)};
+  }
 
-  // 3. Devices, FIFOs and stdout last, in the order given.
+  // 3. Devices, FIFOs and stdout last, in the order given, without the
+  // lock: opening a FIFO waits for its reader, and an interrupt must not
+  // wait with it. Should one fail, or an interrupt come meanwhile, the
+  // regular files are restored: the old ones are kept until then.
+  staged_in_place().push_back(&staged);
+  writing.unlock();
+  std::optional<Diagnostic> failure;
   for (const auto& d : destinations)
-    if (d.kind == Kind::Direct)
-      if (auto error = write_direct(d)) return {std::move(*error)};
+    if (d.kind == Kind::Direct && !failure) failure = write_direct(d);
+  writing.lock();
+  std::erase(staged_in_place(), &staged);
+  if (failure) restore_all(staged);
+  discard(staged);
+  if (failure) return {std::move(*failure)};
   return {};
 }
 

@@ -40,6 +40,16 @@ std::string printable_message(const Diagnostic& d) {
   }
 }
 
+// GCC's prefix, which editors and CI parse: `file:line:col`, `file` when the
+// position is unknown, or the tool's name when no file is at fault (as glslc
+// says `glslc: error:`).
+std::string origin(const Diagnostic& d) {
+  if (d.file.empty()) return "phongc";
+  std::string out = printable(d.file);
+  if (d.location.line > 0) out += fmt::format(":{}:{}", d.location.line, d.location.column);
+  return out;
+}
+
 }  // namespace
 
 int exit_status(DiagnosticKind kind) {
@@ -68,17 +78,28 @@ std::span<const DiagnosticDef> diagnostic_table() { return kTable; }
 
 std::string code(std::uint16_t id) { return fmt::format("P{:04}", id); }
 
-std::string format(const Diagnostic& d) {
+MessageParts split_allowed(std::string_view message) {
+  const std::size_t split = message.find(kAllowed);
+  if (split == std::string_view::npos) return {std::string(message), std::nullopt};
+  return {std::string(message.substr(0, split)), std::string(message.substr(split + kAllowed.size()))};
+}
+
+std::string joined(const MessageParts& parts) {
+  return parts.allowed ? parts.what + std::string(kAllowed) + *parts.allowed : parts.what;
+}
+
+std::string format_body(const Diagnostic& d) {
   std::string out;
-  if (!d.file.empty()) {
-    out += printable(d.file);
-    if (d.location.line > 0) out += fmt::format(":{}:{}", d.location.line, d.location.column);
-    out += ": ";
-  }
-  out += fmt::format("{} {}: ", d.kind == DiagnosticKind::Warning ? "warning" : "error", code(d.id));
   if (d.pointer) out += (d.pointer->empty() ? std::string("(root)") : printable(*d.pointer)) + ": ";
-  out += printable_message(d);
-  return out;
+  std::string message = printable_message(d);
+  // The code ends the diagnostic's one primary line, where clang puts its
+  // [-Wflag]; an internal error's compiler log follows on lines of its own.
+  message.insert(std::min(message.find('\n'), message.size()), fmt::format(" [{}]", code(d.id)));
+  return out + message;
+}
+
+std::string format(const Diagnostic& d) {
+  return fmt::format("{}: {}: {}", origin(d), d.kind == DiagnosticKind::Warning ? "warning" : "error", format_body(d));
 }
 
 std::string format(const std::vector<Diagnostic>& diagnostics) {
@@ -94,13 +115,13 @@ std::string format_json(const Diagnostic& d) {
   out["line"] = d.location.line > 0 ? nlohmann::json(d.location.line) : nlohmann::json(nullptr);
   out["column"] = d.location.line > 0 ? nlohmann::json(d.location.column) : nlohmann::json(nullptr);
   out["pointer"] = d.pointer ? nlohmann::json(*d.pointer) : nlohmann::json(nullptr);
-  out["id"] = code(d.id);
+  out["code"] = code(d.id);
+  out["id"] = d.id;
   out["kind"] = std::string(name(d.kind));
   out["name"] = def == kTable.end() ? std::string() : std::string(def->name);
-  const std::size_t split = d.message.find(kAllowed);
-  out["message"] = d.message.substr(0, split);
-  out["allowed"] = split == std::string::npos ? nlohmann::json(nullptr)
-                                              : nlohmann::json(d.message.substr(split + kAllowed.size()));
+  auto [what, allowed] = split_allowed(d.message);
+  out["message"] = std::move(what);
+  out["allowed"] = allowed ? nlohmann::json(*allowed) : nlohmann::json(nullptr);
   // Messages may carry bytes that are not UTF-8 (a compiler log); replace them.
   return out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }

@@ -38,7 +38,10 @@ EShLanguage language_of(ShaderStage stage) {
   return EShLangFragment;
 }
 
-const auto kMessages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
+// EShMsgDebugInfo keeps each source's name and text for the debug information.
+EShMessages messages_for(bool debug_info) {
+  return static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules | (debug_info ? EShMsgDebugInfo : 0));
+}
 
 // One stage's shader with the strings glslang keeps pointers to, alive as long as it.
 struct Unit {
@@ -55,9 +58,10 @@ struct Unit {
 
 // Parses every source into `units` and links them as one program, so
 // glslang checks the interfaces between the stages (names, types, locations).
-Result<bool> parse_and_link(const std::vector<StageSource>& sources, TargetEnv env,
+Result<bool> parse_and_link(const std::vector<StageSource>& sources, TargetEnv env, bool debug_info,
                             std::vector<std::unique_ptr<Unit>>& units, glslang::TProgram& program) {
   initialise_glslang_once();
+  const EShMessages messages = messages_for(debug_info);
   for (const auto& source : sources) {
     const EShLanguage language = language_of(source.stage);
     Unit& unit = *units.emplace_back(std::make_unique<Unit>(source));
@@ -66,19 +70,21 @@ Result<bool> parse_and_link(const std::vector<StageSource>& sources, TargetEnv e
     shader->setEnvInput(glslang::EShSourceGlsl, language, glslang::EShClientVulkan, 100);
     shader->setEnvClient(glslang::EShClientVulkan, client_version(env));
     shader->setEnvTarget(glslang::EShTargetSpv, target_spirv_version(env));
-    if (!shader->parse(GetDefaultResources(), 450, ENoProfile, false, false, kMessages))
+    if (!shader->parse(GetDefaultResources(), 450, ENoProfile, false, false, messages))
       return make<diag::GlslDoesNotCompile>(shader->getInfoLog());
     program.addShader(shader);
   }
-  if (!program.link(kMessages)) return make<diag::GlslDoesNotLink>(program.getInfoLog());
+  if (!program.link(messages)) return make<diag::GlslDoesNotLink>(program.getInfoLog());
   return true;
 }
 
-Result<std::vector<std::uint32_t>> to_spirv(glslang::TProgram& program, ShaderStage stage) {
+Result<std::vector<std::uint32_t>> to_spirv(glslang::TProgram& program, ShaderStage stage, bool debug_info) {
   std::vector<std::uint32_t> spirv;
   spv::SpvBuildLogger logger;
   glslang::SpvOptions options;
-  options.generateDebugInfo = false;  // No source text or paths: output is machine independent.
+  // The source is named "generated.<stage>", never a path: the output stays
+  // machine independent with debug information too.
+  options.generateDebugInfo = debug_info;
   options.disableOptimizer = true;    // The optimise stage runs SPIRV-Tools itself.
   options.validate = false;           // So does validation.
   glslang::GlslangToSpv(*program.getIntermediate(language_of(stage)), spirv, &logger, &options);
@@ -88,20 +94,21 @@ Result<std::vector<std::uint32_t>> to_spirv(glslang::TProgram& program, ShaderSt
 
 }  // namespace
 
-Result<std::vector<std::uint32_t>> compile_glsl(const std::string& glsl, ShaderStage stage, TargetEnv env) {
-  auto modules = compile_linked({{stage, glsl}}, env);
+Result<std::vector<std::uint32_t>> compile_glsl(const std::string& glsl, ShaderStage stage, TargetEnv env,
+                                                bool debug_info) {
+  auto modules = compile_linked({{stage, glsl}}, env, debug_info);
   if (!modules) return modules.errors();
   return std::move(modules->front());
 }
 
 Result<std::vector<std::vector<std::uint32_t>>> compile_linked(const std::vector<StageSource>& sources,
-                                                                TargetEnv env) {
+                                                                TargetEnv env, bool debug_info) {
   std::vector<std::unique_ptr<Unit>> units;  // Outlive the program, which points into them.
   glslang::TProgram program;
-  if (auto linked = parse_and_link(sources, env, units, program); !linked) return linked.errors();
+  if (auto linked = parse_and_link(sources, env, debug_info, units, program); !linked) return linked.errors();
   std::vector<std::vector<std::uint32_t>> modules;
   for (const auto& source : sources) {
-    auto spirv = to_spirv(program, source.stage);
+    auto spirv = to_spirv(program, source.stage, debug_info);
     if (!spirv) return spirv.errors();
     modules.push_back(std::move(*spirv));
   }

@@ -14,5 +14,5 @@ add_custom_command(
   VERBATIM)
 
 phongc_stage(emit SOURCES emit.cpp print_graph.cpp glsl_literal.cpp values_header.cpp interface.cpp reflection.cpp ${embedded}
-  DEPENDS phongc_common phongc_analyse phongc_graph fmt::fmt nlohmann_json::nlohmann_json)
+  DEPENDS phongc_common phongc_analyse phongc_graph phongc_spirv fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(phongc_emit PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})

@@ -50,7 +50,8 @@ StageInterface stage_interface(const Plan& plan, ShaderStage stage, FragmentVari
       values();
       if (texel)
         i.descriptors.push_back(
-            {si::kMaterialSet, plan.texture_binding, DescriptorType::CombinedImageSampler, si::kTextureName, 0});
+            {si::kMaterialSet, plan.texture_binding, DescriptorType::CombinedImageSampler, si::kTextureName, 0, 1,
+             si::kTextureDimension});
       break;
     case ShaderStage::Compute:
       i.descriptors.push_back({si::kMaterialSet, probe_abi::kSamplesBinding, DescriptorType::StorageBuffer,

@@ -105,7 +105,7 @@ bool known_extension(const std::string& extension) {
 
 Result<Mesh> load_mesh_bytes(const std::string& bytes, const std::filesystem::path& path) {
   const std::string extension = lower_extension(path);
-  if (!known_extension(extension)) return make<diag::UnknownMeshFormat>(path.string());
+  if (!known_extension(extension)) return make<diag::UnknownMeshFormat>(path.string()).in(path.string());
   if (bytes.size() > kMaxMeshFileBytes) return make<diag::InputTooLarge>(kMaxMeshFileBytes).in(path.string());
   auto mesh = extension == ".obj" ? mesh_detail::load_obj(bytes, path.string())
                                   : mesh_detail::load_gltf(bytes, extension == ".glb", path);
@@ -117,7 +117,7 @@ Result<Mesh> load_mesh_bytes(const std::string& bytes, const std::filesystem::pa
 
 Result<Mesh> load_mesh_file(const std::filesystem::path& path) {
   // The format first, so that an unknown one is refused before it is read.
-  if (!known_extension(lower_extension(path))) return make<diag::UnknownMeshFormat>(path.string());
+  if (!known_extension(lower_extension(path))) return make<diag::UnknownMeshFormat>(path.string()).in(path.string());
   auto bytes = load::read_file(path, kMaxMeshFileBytes);
   if (!bytes) return bytes.errors();
   return load_mesh_bytes(*bytes, path);

@@ -18,7 +18,7 @@ namespace phongc {
 Result<BuiltShader> build_shader(const Plan& plan, ShaderStage stage, const BuildOptions& options) {
   auto glsl = emit_glsl(plan, stage);
   if (!glsl) return glsl.errors();
-  auto compiled = compile_glsl(*glsl, stage, options.target_env);
+  auto compiled = compile_glsl(*glsl, stage, options.target_env, options.debug_info);
   if (!compiled) return compiled.errors();
   auto optimised = optimise_and_validate(*compiled, options.optimisation, options.target_env);
   if (!optimised) return optimised.errors();
@@ -31,8 +31,8 @@ Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOpti
   if (!vertex) return vertex.errors();
   auto fragment = emit_glsl(plan, ShaderStage::Fragment, variant);
   if (!fragment) return fragment.errors();
-  auto compiled =
-      compile_linked({{ShaderStage::Vertex, *vertex}, {ShaderStage::Fragment, *fragment}}, options.target_env);
+  auto compiled = compile_linked({{ShaderStage::Vertex, *vertex}, {ShaderStage::Fragment, *fragment}},
+                                 options.target_env, options.debug_info);
   if (!compiled) return compiled.errors();
   auto optimised_vertex = optimise_and_validate((*compiled)[0], options.optimisation, options.target_env);
   if (!optimised_vertex) return optimised_vertex.errors();

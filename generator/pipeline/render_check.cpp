@@ -337,9 +337,11 @@ Result<RenderJob> render_job(const Scene& scene, const Plan& plan, const Mesh& m
                              const GraphicsShaders& shaders, FragmentVariant variant) {
   const bool textured = plan.takes_texel();
   if (textured && mesh.uvs.empty()) {
+    // The built-in meshes have uvs: this is a mesh file, and names it.
     return make<diag::MeshUnusable>(fmt::format("'{}' has no texture coordinates, which the scene's texture needs",
                                                 mesh.name),
-                                    "a mesh with uvs (vt in OBJ, TEXCOORD_0 in glTF)");
+                                    "a mesh with uvs (vt in OBJ, TEXCOORD_0 in glTF)")
+        .in(mesh.name);
   }
   RenderJob job;
   job.vertex_spirv = shaders.vertex.spirv;

@@ -86,8 +86,8 @@ TEST(Analyse, RefusesConstantsBeyondFp32WithTheirPointer) {
   auto plan = analyse(s);
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(format(plan.errors()[0]),
-            "s.json:7:12: error P1201: /directional_lights/0/diffuse: m_d * l_d = (5e+38, 0.5, 0.5) does not fit in a "
-            "32-bit float shader constant; allowed: at most 3.40282347e+38");
+            "s.json:7:12: error: /directional_lights/0/diffuse: m_d * l_d = (5e+38, 0.5, 0.5) does not fit in a "
+            "32-bit float shader constant; allowed: at most 3.40282347e+38 [P1201]");
 }
 
 TEST(Analyse, RefusesScenesWhoseSumCanOverflowFp32) {

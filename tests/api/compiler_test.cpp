@@ -89,7 +89,7 @@ TEST(Compiler, ATierWhoseBoundPromisesNothingWarnsOrWithWerrorFails) {
     ASSERT_EQ(warned.warnings.size(), 1u) << pass;
     EXPECT_EQ(warned.warnings[0].kind, phongc::DiagnosticMessage::Kind::Warning);
     EXPECT_EQ(warned.warnings[0].code, "P1401");
-    EXPECT_NE(warned.warnings[0].text.find("sharp.json:1:1: warning P1401: /precision: the fp16 shader's error bound"),
+    EXPECT_NE(warned.warnings[0].text.find("sharp.json:1:1: warning: /precision: the fp16 shader's error bound"),
               std::string::npos) << warned.warnings[0].text;
     EXPECT_NE(warned.warnings[0].message.find("; fp32 bounds it by "), std::string::npos) << warned.warnings[0].message;
   }
@@ -123,8 +123,10 @@ TEST(Compiler, BadInputComesBackAsDiagnostics) {
   EXPECT_EQ(d.code, "P1104");
   EXPECT_EQ(d.kind, phongc::DiagnosticMessage::Kind::Input);
   EXPECT_EQ(d.name, "Negative");
-  EXPECT_EQ(d.message, "-1 is negative; allowed: a number >= 0");
-  EXPECT_EQ(d.text, "bad.json:3:27: error P1104: /material/diffuse: -1 is negative; allowed: a number >= 0");
+  // Named as the JSON form names them: what is wrong, and the rule apart.
+  EXPECT_EQ(d.message, "-1 is negative");
+  EXPECT_EQ(d.allowed, "a number >= 0");
+  EXPECT_EQ(d.text, "bad.json:3:27: error: /material/diffuse: -1 is negative; allowed: a number >= 0 [P1104]");
   EXPECT_EQ(r.diagnostics_text(), d.text + "\n");
 }
 
@@ -141,7 +143,7 @@ TEST(Compiler, UnreadableTextAndOptionsAreDiagnosedToo) {
   uber.uber_point = 100000;  // The CLI's range check stops this; the library says why too.
   const CompileResult limit = compiler.build(SceneSource::file(example("studio")), uber);
   ASSERT_EQ(limit.diagnostics.size(), 1u);
-  EXPECT_EQ(limit.diagnostics[0].text, "error P1315: uber_point is 100000; allowed: at most 256 lights");
+  EXPECT_EQ(limit.diagnostics[0].text, "phongc: error: uber_point is 100000; allowed: at most 256 lights [P1315]");
   EXPECT_EQ(limit.exit_status(), 2);
 }
 

@@ -1,9 +1,15 @@
 # Projects that use phongc (consumer_test.cmake runs each step):
 #  - consumer_install (fixture phongc_installed): this build tree installed into prefix/.
-#  - consumer_find_package: project/ against that prefix, find_package(phongc) +
-#    phongc_add_shaders(... HEADERS EMBED): the build graph, the build, and what
-#    Ninja reruns when nothing, one scene or phongc changes.
+#  - consumer_find_package: project/ against that prefix, find_package(phongc
+#    COMPONENTS tool) + phongc_add_shaders(... HEADERS EMBED) with every package
+#    the library needs disabled: the build graph, the build, and what Ninja
+#    reruns when nothing, one scene or phongc changes.
 #  - consumer_api_example: examples/api (phongc::library) against the prefix.
+#  - consumer_cxx17: cxx17/, a C++17 program, against phongc::library and
+#    phongc::shared; consumer_cxx17_shared_alone: against phongc::shared with
+#    the library's packages disabled.
+#  - package_deb (labels consumer, package): the .deb made, unpacked and
+#    project/ and cxx17/ built against it.
 #  - consumer_add_subdirectory: project/ with phongc's source tree as a subproject:
 #    the parent's cache and targets, and the build graph (its build: below).
 #  - consumer_error_<case>: the refusals of errors/.
@@ -11,6 +17,8 @@ set(driver ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
 find_program(PHONGC_NINJA NAMES ninja ninja-build)
 set(tools -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DMAKE_PROGRAM=${PHONGC_NINJA} -DCXX=${CMAKE_CXX_COMPILER})
+# What the library component finds (cmake/phongc_package.cmake), comma-separated.
+string(REPLACE ";" "," disable "-DDISABLE=${PHONGC_DEPENDENCY_PACKAGES}")
 
 add_test(NAME consumer_install
          COMMAND ${CMAKE_COMMAND} -DSTEP=install -DBINARY_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${prefix} -P ${driver})
@@ -18,11 +26,24 @@ set_tests_properties(consumer_install PROPERTIES FIXTURES_SETUP phongc_installed
 
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND} -DSTEP=consumer ${tools} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/find_package
-                 -DPREFIX=${prefix} -DBUILD=ON -P ${driver})
+                 -DPREFIX=${prefix} ${disable} -DBUILD=ON -P ${driver})
 add_test(NAME consumer_api_example
          COMMAND ${CMAKE_COMMAND} -DSTEP=example ${tools} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/api_example
                  -DPREFIX=${prefix} -P ${driver})
-set_tests_properties(consumer_find_package consumer_api_example PROPERTIES FIXTURES_REQUIRED phongc_installed)
+add_test(NAME consumer_cxx17
+         COMMAND ${CMAKE_COMMAND} -DSTEP=cxx17 ${tools} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cxx17
+                 -DPREFIX=${prefix} -DCOMPONENTS=library,shared -P ${driver})
+add_test(NAME consumer_cxx17_shared_alone
+         COMMAND ${CMAKE_COMMAND} -DSTEP=cxx17 ${tools} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cxx17_shared_alone
+                 -DPREFIX=${prefix} -DCOMPONENTS=shared ${disable} -P ${driver})
+set(installed_tests consumer_find_package consumer_api_example consumer_cxx17 consumer_cxx17_shared_alone)
+set_tests_properties(${installed_tests} PROPERTIES FIXTURES_REQUIRED phongc_installed)
+
+# The .deb that `cpack -G DEB` makes (cmake/phongc_cpack.cmake): unpacked,
+# and project/ and cxx17/ built against it.
+add_test(NAME package_deb
+         COMMAND ${CMAKE_COMMAND} -DSTEP=deb ${tools} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DCPACK=${CMAKE_CPACK_COMMAND}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/deb ${disable} -P ${driver})
 
 # The subproject's configuration and build graph; building it compiles
 # phongc again (unoptimised: the consumer sets no build type), which CI's
@@ -31,7 +52,7 @@ set_tests_properties(consumer_find_package consumer_api_example PROPERTIES FIXTU
 add_test(NAME consumer_add_subdirectory
          COMMAND ${CMAKE_COMMAND} -DSTEP=consumer ${tools} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory
                  -P ${driver})
-set(consumer_tests consumer_install consumer_find_package consumer_api_example consumer_add_subdirectory)
+set(consumer_tests consumer_install ${installed_tests} consumer_add_subdirectory package_deb)
 option(PHONGC_TEST_SUBDIRECTORY_BUILD "Also build the add_subdirectory consumer (compiles phongc again)" OFF)
 if(PHONGC_TEST_SUBDIRECTORY_BUILD)
   add_test(NAME consumer_add_subdirectory_build
@@ -48,19 +69,21 @@ foreach(error IN ITEMS "no_scenes|no scenes: give SCENES"
                        "missing_scene|no scene '[^']*/HEADER'"
                        "unexpected_argument|unexpected arguments:"
                        "no_phongc|no phongc::phongc here"
-                       "version_0_2|compatible with requested version \"0\\.2\"")
+                       "version_0_2|compatible with requested version \"0\\.2\""
+                       "library_needs_packages|because dependency [A-Za-z_-]+ could not be found")
   string(REPLACE "|" ";" error "${error}")
   list(GET error 0 case)
   list(GET error 1 message)
   add_test(NAME consumer_error_${case}
            COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/errors -B ${CMAKE_CURRENT_BINARY_DIR}/errors/${case}
-                   -DCASE=${case} -DPHONGC_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_PREFIX_PATH=${prefix})
+                   -DCASE=${case} -DPHONGC_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_PREFIX_PATH=${prefix} ${disable})
   # CMake wraps a message's lines: any space may be a line break.
   string(REPLACE " " "[ \n]+" message "${message}")
   set_tests_properties(consumer_error_${case} PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
   list(APPEND consumer_tests consumer_error_${case})
 endforeach()
-set_tests_properties(consumer_error_version_0_2 PROPERTIES FIXTURES_REQUIRED phongc_installed)
+set_tests_properties(consumer_error_version_0_2 consumer_error_library_needs_packages
+                     PROPERTIES FIXTURES_REQUIRED phongc_installed)
 
 # A sanitizer build's libraries need its runtime and flags, which a
 # consumer does not get from the package; these tests check the build
@@ -70,3 +93,4 @@ if(PHONGC_SANITIZE OR PHONGC_FUZZ)
   set_tests_properties(${consumer_tests} PROPERTIES DISABLED TRUE)
 endif()
 set_tests_properties(${consumer_tests} PROPERTIES LABELS consumer)
+set_tests_properties(package_deb PROPERTIES LABELS "consumer;package")

@@ -1,12 +1,20 @@
 # cmake -DSTEP=<step> ... -P consumer_test.cmake: the steps of tests/consumer.
 #   install   BINARY_DIR PREFIX: installs the build tree into a fresh PREFIX.
-#   consumer  SOURCE_DIR WORK MAKE_PROGRAM CXX [PREFIX] [BUILD]: configures
-#             tests/consumer/project in WORK against the package in PREFIX or,
+#   consumer  SOURCE_DIR WORK MAKE_PROGRAM CXX [PREFIX DISABLE] [BUILD]: configures
+#             tests/consumer/project in WORK against the package in PREFIX (its
+#             tool component, with the packages in DISABLE disabled) or,
 #             without PREFIX, with phongc's source tree as its subdirectory, and
 #             checks the build graph; with BUILD, builds it and checks what Ninja
 #             reruns when nothing, one scene or phongc changes.
 #   example   SOURCE_DIR WORK MAKE_PROGRAM CXX PREFIX: builds examples/api
 #             (phongc::library) against PREFIX and runs it.
+#   cxx17     SOURCE_DIR WORK MAKE_PROGRAM CXX PREFIX COMPONENTS [DISABLE]:
+#             builds tests/consumer/cxx17 (C++17) against the COMPONENTS of
+#             PREFIX, with the packages in DISABLE disabled, and runs each program.
+#   deb       SOURCE_DIR BINARY_DIR WORK MAKE_PROGRAM CXX CPACK: makes the .deb
+#             (cpack -G DEB), unpacks it with dpkg-deb -x and builds project/
+#             and cxx17/ against the unpacked tree.
+# Lists on the command line (COMPONENTS, DISABLE) are comma-separated.
 cmake_minimum_required(VERSION 3.25)
 
 # Runs a command; stops with its output when it fails.
@@ -68,29 +76,25 @@ function(expect_no_work what)
   endif()
 endfunction()
 
-if(STEP STREQUAL "install")
-  file(REMOVE_RECURSE ${PREFIX})
-  run(output ${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${PREFIX})
-  foreach(file bin/phongc include/phongc/phongc.hpp share/phongc/schemas/scene.schema.json
-               lib/cmake/phongc/phongcConfig.cmake lib/cmake/phongc/phongcConfigVersion.cmake)
-    if(NOT EXISTS ${PREFIX}/${file})
-      message(FATAL_ERROR "the install has no ${file}:\n${output}")
-    endif()
-  endforeach()
-  # The stage libraries' headers stay private.
-  file(GLOB_RECURSE headers RELATIVE ${PREFIX}/include ${PREFIX}/include/*)
-  if(NOT headers STREQUAL "phongc/phongc.hpp")
-    message(FATAL_ERROR "installed headers other than phongc/phongc.hpp: ${headers}")
-  endif()
+# -DCMAKE_DISABLE_FIND_PACKAGE_<name>=ON for each name in DISABLE.
+function(disabled_packages out)
+  string(REPLACE "," ";" names "${DISABLE}")
+  list(TRANSFORM names REPLACE "(.+)" "-DCMAKE_DISABLE_FIND_PACKAGE_\\1=ON")
+  set(${out} ${names} PARENT_SCOPE)
+endfunction()
 
-elseif(STEP STREQUAL "consumer")
+# tests/consumer/project in WORK: against the package in `prefix`, or with
+# phongc's source tree as its subdirectory when `prefix` is empty; checks
+# the build graph and, with `build`, the builds.
+function(consume_project prefix build)
   file(REMOVE_RECURSE ${WORK})
   # A copy of the project and its scenes, which the checks touch and edit.
   file(COPY ${SOURCE_DIR}/tests/consumer/project/ DESTINATION ${WORK}/src)
   file(COPY ${SOURCE_DIR}/examples/studio.json ${SOURCE_DIR}/examples/runtime_studio.json
        DESTINATION ${WORK}/src/scenes)
-  if(PREFIX)
-    configure(${WORK}/src -DCMAKE_PREFIX_PATH=${PREFIX})
+  if(prefix)
+    disabled_packages(disabled)
+    configure(${WORK}/src -DCMAKE_PREFIX_PATH=${prefix} ${disabled})
   else()
     # No build type: phongc as a subproject must keep the parent's (none),
     # and leave out its tests and benchmarks.
@@ -125,7 +129,7 @@ elseif(STEP STREQUAL "consumer")
       message(FATAL_ERROR "main.cpp compiles without waiting for ${scene}'s command:\n${inputs}")
     endif()
   endforeach()
-  if(NOT BUILD)
+  if(NOT build)
     return()
   endif()
 
@@ -155,6 +159,77 @@ elseif(STEP STREQUAL "consumer")
   expect_ran("studio.json edited" "^phongc: studio " "main\\.cpp\\.o$" "^Linking CXX executable consumer$")
   run(output ${WORK}/build/consumer)
   expect_no_work("after editing studio.json")
+
+endfunction()
+
+# tests/consumer/cxx17 in WORK against the package in `prefix`: built, and
+# each program run.
+function(cxx17_project prefix)
+  file(REMOVE_RECURSE ${WORK})
+  file(COPY ${SOURCE_DIR}/tests/consumer/cxx17/ ${SOURCE_DIR}/examples/studio.json DESTINATION ${WORK}/src)
+  string(REPLACE "," ";" components "${COMPONENTS}")
+  # An initial cache (-C): a list given as -D would be split on its way through configure().
+  file(WRITE ${WORK}/components.cmake "set(PHONGC_COMPONENTS \"${components}\" CACHE STRING \"\")\n")
+  disabled_packages(disabled)
+  configure(${WORK}/src -DCMAKE_PREFIX_PATH=${prefix} -C ${WORK}/components.cmake ${disabled})
+  build()
+  foreach(form IN LISTS components)
+    run(output ${WORK}/build/hello_${form})
+    file(SIZE ${WORK}/build/hello_${form} bytes)
+    message(STATUS "hello_${form}: ${bytes} bytes; ${output}")
+  endforeach()
+endfunction()
+
+if(STEP STREQUAL "install")
+  file(REMOVE_RECURSE ${PREFIX})
+  run(output ${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${PREFIX})
+  foreach(file bin/phongc include/phongc/phongc.hpp share/phongc/schemas/scene.schema.json
+               lib/cmake/phongc/phongcConfig.cmake lib/cmake/phongc/phongcConfigVersion.cmake)
+    if(NOT EXISTS ${PREFIX}/${file})
+      message(FATAL_ERROR "the install has no ${file}:\n${output}")
+    endif()
+  endforeach()
+  # The stage libraries' headers stay private.
+  file(GLOB_RECURSE headers RELATIVE ${PREFIX}/include ${PREFIX}/include/*)
+  if(NOT headers STREQUAL "phongc/phongc.hpp")
+    message(FATAL_ERROR "installed headers other than phongc/phongc.hpp: ${headers}")
+  endif()
+
+elseif(STEP STREQUAL "consumer")
+  consume_project("${PREFIX}" "${BUILD}")
+
+elseif(STEP STREQUAL "cxx17")
+  cxx17_project(${PREFIX})
+
+elseif(STEP STREQUAL "deb")
+  file(REMOVE_RECURSE ${WORK})
+  run_timed("made the .deb" output ${CPACK} -G DEB -B ${WORK}/package --config ${BINARY_DIR}/CPackConfig.cmake)
+  file(GLOB deb ${WORK}/package/*.deb)
+  run(output dpkg-deb -x ${deb} ${WORK}/root)
+  run(depends dpkg-deb -f ${deb} Depends)
+  string(STRIP "${depends}" depends)
+  message(STATUS "Depends: ${depends}")
+  # dpkg-shlibdeps' (the C++ runtime) and the Vulkan loader, which phongc opens at run time.
+  foreach(needed libstdc\\+\\+6 libvulkan1)
+    if(NOT depends MATCHES "(^|, )${needed}( |,|$)")
+      message(FATAL_ERROR "${deb} does not depend on ${needed}: Depends: ${depends}")
+    endif()
+  endforeach()
+  set(root ${WORK}/root/usr)
+  foreach(file bin/phongc include/phongc/phongc.hpp share/phongc/schemas/scene.schema.json
+               lib/cmake/phongc/phongcConfig.cmake share/doc/phongc/LICENSE lib/libphongc_library.a)
+    if(NOT EXISTS ${root}/${file})
+      message(FATAL_ERROR "${deb} has no /usr/${file}")
+    endif()
+  endforeach()
+  set(package ${WORK})
+  set(WORK ${package}/project)
+  consume_project(${root} "")
+  # The library's packages are installed here, as its users install them.
+  set(WORK ${package}/cxx17)
+  set(COMPONENTS "library,shared")
+  set(DISABLE "")
+  cxx17_project(${root})
 
 elseif(STEP STREQUAL "example")
   file(REMOVE_RECURSE ${WORK})

@@ -18,6 +18,10 @@ phongc_test(test_stage_interface SOURCES stage_interface_test.cpp
   LIBS phongc_load phongc_pipeline phongc_compile phongc_spirv)
 target_include_directories(test_stage_interface PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
+# `phongc --help` and each command's, as people read them.
+phongc_test(test_cli_help SOURCES cli_help_test.cpp)
+add_dependencies(test_cli_help phongc)
+
 # The reflection JSON against spirv-cross's reading of each module; skipped
 # (GTEST_SKIP) only where spirv-cross is not installed.
 phongc_test(test_reflection SOURCES reflection_test.cpp
@@ -51,6 +55,12 @@ target_include_directories(test_check_report PRIVATE ${PROJECT_SOURCE_DIR}/gener
 add_test(NAME check_reports
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_report_test.py $<TARGET_FILE:phongc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(check_reports PROPERTIES ENVIRONMENT "PHONGC_VALIDATION=1")
+
+# Every diagnostic in GCC's form, as VS Code's $gcc problem matcher and the
+# GitHub matcher phongc ships (.github/phongc-problem-matcher.json) read it,
+# over the malformed inputs of tests/load/data and a line from each id range.
+add_test(NAME gcc_form
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/gcc_form_test.py $<TARGET_FILE:phongc> ${PROJECT_SOURCE_DIR})
 
 # phongc build: stdin, -MT, --embed, --version, --out-dir against single builds, the cache.
 phongc_test(test_cli_build SOURCES cli_build_test.cpp LIBS)

@@ -144,14 +144,14 @@ TEST(JunitReport, CountsEveryCaseAndStatesEachFailure) {
   // The diagnostic, formatted as on stderr (its control character escaped);
   // the class name, from the file's name, with the character replaced.
   EXPECT_NE(xml.find("<testcase classname=\"phongc.bad&lt;" + kReplacement + "&gt;\" name=\"build\" time=\"0.001\">\n" +
-                     "        <failure message=\"bad&lt;\\x01&gt;.json:1:1: error P1103: (root): "),
+                     "        <failure message=\"bad&lt;\\x01&gt;.json:1:1: error: (root): "),
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("type=\"P1103\""), std::string::npos);
   EXPECT_NE(xml.find("name=\"render-floor\" time=\"0.000\">\n        <skipped message=\"not run: the build failed\"/>"),
             std::string::npos)
       << xml;
-  EXPECT_NE(xml.find("<error message=\"error P3002: device lost\" type=\"P3002\">"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<error message=\"phongc: error: device lost [P3002]\" type=\"P3002\">"), std::string::npos) << xml;
 }
 
 TEST(JunitReport, ValidAgainstJenkinsXunitSchema) {
@@ -237,7 +237,8 @@ TEST(JsonReport, GivesEveryCheckItsFiguresAndDiagnostics) {
   EXPECT_EQ(outside["figures"]["out_of_bound"], 3);
   EXPECT_TRUE(outside["figures"]["worst_bound_ratio"].is_null());  // JSON has no infinity.
   const auto& bad = json["scenes"][2];
-  EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["id"], "P1103");
+  EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["code"], "P1103");
+  EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["id"], 1103);
   EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["kind"], "input");
   EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["pointer"], "");
   EXPECT_EQ(bad["checks"][0]["diagnostics"][0]["file"], "bad<\x01>.json");

@@ -76,8 +76,8 @@ class CheckReports(unittest.TestCase):
         out = run.stdout.decode("utf-8", "replace")
         self.assertEqual(run.returncode, 2, out + run.stderr.decode("utf-8", "replace"))
         self.assertIn("PASS examples/studio.json", out)
-        self.assertRegex(out, r"\nFAIL .*bad\.json: .*error P1103")
-        self.assertRegex(out, r"\nFAIL .*missing\.json: .*error P1001")
+        self.assertRegex(out, r"\nFAIL [^\n]*bad\.json: \(root\): [^\n]* \[P1103\]\n")
+        self.assertRegex(out, r"\nFAIL [^\n]*missing\.json: cannot read the file: [^\n]* \[P1001\]\n")
         self.assertIn("PASS examples/sun_diffuse.json", out)
         self.assertIn("3 passed, 2 failed", out)
 
@@ -121,7 +121,7 @@ class CheckReports(unittest.TestCase):
         for case, path in ((cases[8], bad), (cases[12], missing)):
             [failure] = list(case)
             self.assertEqual(failure.tag, "failure")
-            self.assertIn("error P1", failure.get("message"))
+            self.assertRegex(failure.get("message"), r": error: .* \[P1\d{3}\]$")
             self.assertIn(path.decode(), failure.text)
         for case in cases[9:12] + cases[13:16]:
             self.assertEqual([child.tag for child in case], ["skipped"])
@@ -150,7 +150,8 @@ class CheckReports(unittest.TestCase):
         self.assertEqual(sphere["out_of_bound"], 0)
         refused = document["scenes"][2]["checks"][0]
         self.assertEqual(refused["status"], "failed")
-        self.assertEqual(refused["diagnostics"][0]["id"], "P1103")
+        self.assertEqual(refused["diagnostics"][0]["code"], "P1103")
+        self.assertEqual(refused["diagnostics"][0]["id"], 1103)
         self.assertEqual(refused["diagnostics"][0]["file"], bad.decode())
         self.assertEqual([c["status"] for c in document["scenes"][3]["checks"]],
                          ["failed", "skipped", "skipped", "skipped"])

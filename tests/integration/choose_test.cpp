@@ -65,7 +65,7 @@ TEST(ChoosePrecision, AnUnreachableGoalIsALocatedError) {
   const Scene impossible = with_goal(R"({"relative": 1e-30})");
   auto plan = choose_plan(impossible, *impossible.accuracy_goal);
   ASSERT_FALSE(plan.ok());
-  EXPECT_NE(format(plan.errors()).find("auto.json:1:57: error P1205: /tolerance: no tier meets relative error 1e-30"),
+  EXPECT_NE(format(plan.errors()).find("auto.json:1:57: error: /tolerance: no tier meets relative error 1e-30"),
             std::string::npos)
       << format(plan.errors());
 }

@@ -38,14 +38,14 @@ TEST_F(CliBuild, StandardInputIsTheSceneDash) {
   const fs::path bad = write("bad.json", "{\"camera\": [0, 0, 1], \"material\": {\"diffuse\": -1}}");
   auto unnamed = phongc("build - -o " + (dir_ / "x.spv").string() + " < " + bad.string());
   EXPECT_EQ(unnamed.status, 2);
-  EXPECT_EQ(unnamed.err.rfind("<stdin>:1:47: error P1104: ", 0), 0u) << unnamed.err;
+  EXPECT_EQ(unnamed.err.rfind("<stdin>:1:47: error: /material/diffuse: ", 0), 0u) << unnamed.err;
   auto named = phongc("build - --name studio.json -o " + (dir_ / "x.spv").string() + " < " + bad.string());
-  EXPECT_EQ(named.err.rfind("studio.json:1:47: error P1104: ", 0), 0u) << named.err;
+  EXPECT_EQ(named.err.rfind("studio.json:1:47: error: /material/diffuse: ", 0), 0u) << named.err;
   EXPECT_FALSE(fs::exists(dir_ / "x.spv"));
   // --name names standard input only.
   auto file = phongc("build " + example("studio") + " --name other.json -o " + (dir_ / "x.spv").string());
   EXPECT_EQ(file.status, 2);
-  EXPECT_NE(file.err.find("error P1313: "), std::string::npos) << file.err;
+  EXPECT_NE(file.err.find(" [P1313]"), std::string::npos) << file.err;
 }
 
 TEST_F(CliBuild, DepfileTargetFromMT) {
@@ -88,7 +88,7 @@ TEST_F(CliBuild, EmbedWritesTheModuleAsAnArray) {
   EXPECT_NE(read_file(header).find("std::uint32_t kStudio[] = {"), std::string::npos);
   auto bad = phongc("build " + example("studio") + " -o /dev/null --embed " + header.string() + " --embed-name 9lives");
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("error P1314: '9lives' is not an identifier"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("error: '9lives' is not an identifier"), std::string::npos) << bad.err;
 }
 
 TEST_F(CliBuild, VersionNamesTheTools) {
@@ -153,7 +153,7 @@ TEST_F(CliBuild, OneBadSceneStopsOnlyItself) {
   EXPECT_EQ(names_in(out), (std::vector<std::string>{"studio.frag.spv", "studio.values.h", "studio.vert.spv"}));
   // In scene order, each scene's once (both stages refuse it alike).
   const auto first = o.err.find(worse.string() + ":");
-  const auto second = o.err.find(bad.string() + ":1:47: error P1104: ");
+  const auto second = o.err.find(bad.string() + ":1:47: error: /material/diffuse: ");
   ASSERT_NE(first, std::string::npos) << o.err;
   ASSERT_NE(second, std::string::npos) << o.err;
   EXPECT_LT(first, second);
@@ -178,7 +178,8 @@ TEST_F(CliBuild, CombinationsThatCannotWorkAreRefusedBeforeAnything) {
   for (const auto& [args, id] : cases) {
     auto o = phongc(args + " < " + studio);
     EXPECT_EQ(o.status, 2) << args;
-    EXPECT_NE(o.err.find("error " + id + ": "), std::string::npos) << args << "\n" << o.err;
+    EXPECT_NE(o.err.find(": error: "), std::string::npos) << args << "\n" << o.err;
+    EXPECT_NE(o.err.find(" [" + id + "]\n"), std::string::npos) << args << "\n" << o.err;
     EXPECT_FALSE(fs::exists(out)) << args;
   }
   EXPECT_FALSE(fs::exists(dir_ / "x.spv") || fs::exists(fs::current_path() / "x.spv"));
@@ -195,27 +196,27 @@ TEST_F(CliBuild, AMeaninglessBoundWarnsAndWerrorRefuses) {
   const std::string half = "--precision fp16 --mixed none";
   auto warned = phongc("build " + sharp.string() + " " + half + " -o " + spv.string());
   EXPECT_EQ(warned.status, 0) << warned.err;
-  EXPECT_NE(warned.err.find("sharp.json:1:1: warning P1401: /precision: the fp16 shader's error bound"), std::string::npos)
+  EXPECT_NE(warned.err.find("sharp.json:1:1: warning: /precision: the fp16 shader's error bound"), std::string::npos)
       << warned.err;
   EXPECT_TRUE(fs::exists(spv));
   fs::remove(spv);
   for (const std::string werror : {"-Werror", "--Werror"}) {
     auto refused = phongc("build " + sharp.string() + " " + half + " " + werror + " -o " + spv.string());
     EXPECT_EQ(refused.status, 2) << werror;
-    EXPECT_NE(refused.err.find("error P1401: "), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find("error: /precision: the fp16 shader's error bound"), std::string::npos) << refused.err;
     EXPECT_FALSE(fs::exists(spv));
   }
   // Said once a scene, not once a stage; the vertex shader computes no lighting and is not judged.
   auto many = phongc("build " + sharp.string() + " " + half + " --stage frag --stage vert --stage comp --out-dir " +
                      (dir_ / "many").string());
   EXPECT_EQ(many.status, 0) << many.err;
-  const auto first = many.err.find("warning P1401");
+  const auto first = many.err.find(" [P1401]");
   EXPECT_NE(first, std::string::npos) << many.err;
-  EXPECT_EQ(many.err.find("warning P1401", first + 1), std::string::npos) << many.err;
+  EXPECT_EQ(many.err.find(" [P1401]", first + 1), std::string::npos) << many.err;
   auto run = phongc("run " + sharp.string() + " " + half + " -Werror");
   EXPECT_EQ(run.status, 2) << run.err;
   auto check = phongc("check " + sharp.string() + " " + half);
-  EXPECT_NE(check.err.find("warning P1401"), std::string::npos) << check.err;
+  EXPECT_NE(check.err.find(" [P1401]"), std::string::npos) << check.err;
   auto fp32 = phongc("build " + sharp.string() + " -Werror -o " + spv.string());
   EXPECT_EQ(fp32.status, 0) << fp32.err;
   EXPECT_EQ(fp32.err, "");

@@ -73,7 +73,7 @@ TEST_F(CliOutputs, ADirectoryAmongTheOutputsTouchesNothing) {
   for (const std::string flag : {"--glsl", "-MF"}) {
     auto o = phongc(build("-o " + (dir_ / "out.spv").string() + " " + flag + " " + (dir_ / "somedir").string()));
     EXPECT_EQ(o.status, 2) << flag;
-    EXPECT_NE(o.err.find("error P1304: "), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find(" [P1304]"), std::string::npos) << o.err;
     EXPECT_EQ(read_file(dir_ / "out.spv"), "old") << flag;
   }
   EXPECT_EQ(files_in_dir(), 2u);  // out.spv and somedir: no temporary left.
@@ -83,7 +83,7 @@ TEST_F(CliOutputs, ThePathGivenTwiceOrTheInputIsRefused) {
   const std::string same = (dir_ / "same.spv").string();
   auto twice = phongc(build("-o " + same + " --glsl " + same));
   EXPECT_EQ(twice.status, 2);
-  EXPECT_NE(twice.err.find("error P1303: '" + same + "' is given as -o and as --glsl"), std::string::npos) << twice.err;
+  EXPECT_NE(twice.err.find("error: '" + same + "' is given as -o and as --glsl"), std::string::npos) << twice.err;
   auto header = phongc("build " + example("runtime_studio") + " -o " + (dir_ / "x.spv").string() + " --header " +
                        (dir_ / "v.h").string() + " --reflection " + (dir_ / "v.h").string());
   EXPECT_EQ(header.status, 2) << header.err;
@@ -91,7 +91,7 @@ TEST_F(CliOutputs, ThePathGivenTwiceOrTheInputIsRefused) {
   fs::copy_file(example("studio"), mine);
   auto clobber = phongc("build " + mine.string() + " -o " + mine.string());
   EXPECT_EQ(clobber.status, 2);
-  EXPECT_NE(clobber.err.find("error P1302: "), std::string::npos) << clobber.err;
+  EXPECT_NE(clobber.err.find(" [P1302]"), std::string::npos) << clobber.err;
   EXPECT_EQ(read_file(mine), read_file(example("studio")));
   EXPECT_EQ(files_in_dir(), 1u);
 }
@@ -105,7 +105,7 @@ TEST_F(CliOutputs, ABatchNeverWritesOverAnotherOfItsInputs) {
   fs::copy_file(example("sun_diffuse"), second);
   auto o = phongc("build " + a.string() + " " + second.string() + " --out-dir " + dir_.string() + " --with-reflection");
   EXPECT_EQ(o.status, 2) << o.err;
-  EXPECT_NE(o.err.find("error P1302: '" + second.string() + "' is an input"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("error: '" + second.string() + "' is an input"), std::string::npos) << o.err;
   EXPECT_EQ(read_file(second), read_file(example("sun_diffuse")));
   EXPECT_EQ(files_in_dir(), 2u);  // Nothing built, nothing written.
 }
@@ -120,7 +120,7 @@ TEST_F(CliOutputs, AnOutputThatCannotBeReplacedLeavesEveryOldFile) {
   auto o = phongc(build("-o " + spv.string() + " --glsl " + glsl.string()));
   EXPECT_EQ(std::system(("chattr -i '" + glsl.string() + "'").c_str()), 0);
   EXPECT_EQ(o.status, 1) << o.err;
-  EXPECT_NE(o.err.find("error P2001: cannot write '" + glsl.string() + "'"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("error: cannot write '" + glsl.string() + "'"), std::string::npos) << o.err;
   EXPECT_EQ(read_file(spv), "old spv");
   EXPECT_EQ(read_file(glsl), "old glsl");
   EXPECT_EQ(files_in_dir(), 2u);
@@ -129,13 +129,13 @@ TEST_F(CliOutputs, AnOutputThatCannotBeReplacedLeavesEveryOldFile) {
 // A scene or output name cannot forge a line: control characters are
 // escaped in text diagnostics and --name's newline stays on one line.
 TEST_F(CliOutputs, NamesCannotForgeLines) {
-  auto o = phongc("build - --name 'x.json:1:1: error P0000: forged\nPASS \x1b[2J' -o " + (dir_ / "o.spv").string() +
+  auto o = phongc("build - --name 'x.json:1:1: error: forged [P0000]\nPASS \x1b[2J' -o " + (dir_ / "o.spv").string() +
                   " < /dev/null");
   EXPECT_EQ(o.status, 2);
   EXPECT_EQ(o.err.find("\nPASS"), std::string::npos);
   EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
   EXPECT_EQ(o.err.find('\x1b'), std::string::npos) << o.err;
-  EXPECT_NE(o.err.find("forged\\nPASS \\x1B[2J"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("forged [P0000]\\nPASS \\x1B[2J"), std::string::npos) << o.err;
 }
 
 // check's lines: a file whose name holds a forged result and summary is
@@ -166,9 +166,16 @@ TEST_F(CliOutputs, DepfilePathsAreEscapedOrRefused) {
   for (const std::string bad : {"new\nline.spv", "semi;colon.spv", "a=b.spv"}) {
     auto refused = phongc(build("-o '" + (dir_ / bad).string() + "' -MD"));
     EXPECT_EQ(refused.status, 2) << bad;
-    EXPECT_NE(refused.err.find("error P1305: "), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find(" [P1305]"), std::string::npos) << refused.err;
     EXPECT_FALSE(fs::exists(dir_ / bad));
   }
+  // A scene whose name ends in ':': Ninja would read "x\:" as "x\".
+  const fs::path colon = dir_ / "scene:";
+  fs::copy_file(example("studio"), colon);
+  auto refused = phongc("build '" + colon.string() + "' -o " + (dir_ / "c.spv").string() + " -MD");
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("at the end of a prerequisite"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir_ / "c.spv"));
 }
 
 TEST_F(CliOutputs, EveryKindGivesItsExitStatus) {
@@ -176,20 +183,20 @@ TEST_F(CliOutputs, EveryKindGivesItsExitStatus) {
   const fs::path bad = write("bad.json", "{\"camera\": [0, 0, 1], \"material\": {\"diffuse\": -1}}");
   auto input = phongc("build " + bad.string() + " -o " + (dir_ / "x.spv").string());
   EXPECT_EQ(input.status, 2);
-  EXPECT_NE(input.err.find("bad.json:1:47: error P1104: /material/diffuse: -1 is negative"), std::string::npos)
+  EXPECT_NE(input.err.find("bad.json:1:47: error: /material/diffuse: -1 is negative"), std::string::npos)
       << input.err;
   // output: 1.
   auto output = phongc(build("-o " + (dir_ / "missing" / "x.spv").string()));
   EXPECT_EQ(output.status, 1);
-  EXPECT_NE(output.err.find("error P2001: "), std::string::npos) << output.err;
+  EXPECT_NE(output.err.find(" [P2001]"), std::string::npos) << output.err;
   // device: 1 (no device matches the name).
   auto device = phongc("check " + example("studio") + " --device no-such-device");
   EXPECT_EQ(device.status, 1);
-  EXPECT_NE(device.err.find("error P3002: "), std::string::npos) << device.err;
+  EXPECT_NE(device.err.find(" [P3002]"), std::string::npos) << device.err;
   // The command line: 2, and a missing subcommand lists them.
   auto none = phongc("");
   EXPECT_EQ(none.status, 2);
-  EXPECT_NE(none.err.find("error P1301: "), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find(" [P1301]"), std::string::npos) << none.err;
   EXPECT_NE(none.err.find("build|run|check|explain|diagnostics"), std::string::npos) << none.err;
   auto unknown = phongc("compile x");
   EXPECT_EQ(unknown.status, 2);
@@ -203,7 +210,7 @@ TEST_F(CliOutputs, ValidationWithoutTheLayerIsAnErrorNotASilentRun) {
   // The loader searches only VK_LAYER_PATH for explicit layers when it is set.
   auto missing = phongc("check " + example("studio") + " --validation", "VK_LAYER_PATH=" + dir_.string());
   EXPECT_EQ(missing.status, 1);
-  EXPECT_NE(missing.err.find("error P3007: validation needs VK_LAYER_KHRONOS_validation"), std::string::npos)
+  EXPECT_NE(missing.err.find("error: validation needs VK_LAYER_KHRONOS_validation"), std::string::npos)
       << missing.err;
   EXPECT_EQ(missing.out.find("PASS"), std::string::npos) << missing.out;
   auto environment = phongc("check " + example("studio"), "PHONGC_VALIDATION=1 VK_LAYER_PATH=" + dir_.string());
@@ -219,15 +226,15 @@ TEST_F(CliOutputs, LimitsAreLocatedInputErrors) {
   // minimum maxUniformBufferRange.
   auto block = phongc(build("-o " + (dir_ / "x.spv").string() + " --uber --uber-point 256 --uber-directional 256"));
   EXPECT_EQ(block.status, 2) << block.err;
-  EXPECT_NE(block.err.find("error P1306: --uber-point 256 needs a "), std::string::npos) << block.err;
+  EXPECT_NE(block.err.find("error: --uber-point 256 needs a "), std::string::npos) << block.err;
   // The uber-shader's refusal of a scene names the line and column of the list.
   auto fits = phongc(build("-o " + (dir_ / "x.spv").string() + " --uber --uber-point 0"));
   EXPECT_EQ(fits.status, 2);
   EXPECT_NE(fits.err.find(example("studio") + ":"), std::string::npos) << fits.err;
-  EXPECT_NE(fits.err.find(": error P1204: /point_lights: "), std::string::npos) << fits.err;
+  EXPECT_NE(fits.err.find(": error: /point_lights: "), std::string::npos) << fits.err;
   auto endless = phongc("explain /dev/zero");
   EXPECT_EQ(endless.status, 2);
-  EXPECT_NE(endless.err.find("/dev/zero: error P1002: "), std::string::npos) << endless.err;
+  EXPECT_NE(endless.err.find("/dev/zero: error: the file is larger than "), std::string::npos) << endless.err;
   EXPECT_EQ(files_in_dir(), 0u);
 }
 
@@ -240,7 +247,8 @@ TEST_F(CliOutputs, JsonDiagnosticsForTools) {
   EXPECT_EQ(line["line"], 2);
   EXPECT_EQ(line["column"], 26);
   EXPECT_EQ(line["pointer"], "/material/diffuse");
-  EXPECT_EQ(line["id"], "P1104");
+  EXPECT_EQ(line["code"], "P1104");
+  EXPECT_EQ(line["id"], 1104);
   EXPECT_EQ(line["kind"], "input");
   EXPECT_EQ(line["message"], "-1 is negative");
   EXPECT_EQ(line["allowed"], "a number >= 0");

@@ -41,7 +41,7 @@ TEST_F(Cli, BadSceneExitsTwoWithLocatedErrorAndWritesNothing) {
   auto o = phongc("build " + scene.string() + " -o " + (dir_ / "out.spv").string() + " --glsl " +
                   (dir_ / "out.frag").string() + " -MD");
   EXPECT_EQ(o.status, 2);
-  EXPECT_NE(o.err.find(scene.string() + ":3:27: error P1104: /material/diffuse: "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find(scene.string() + ":3:27: error: /material/diffuse: "), std::string::npos) << o.err;
   EXPECT_EQ(files_in_dir(), 1u);  // Only bad.json: no output, no temporary.
 }
 
@@ -99,7 +99,7 @@ TEST_F(Cli, CheckReportsABadSceneAndGoesOn) {
   EXPECT_EQ(o.status, 2);
   EXPECT_NE(o.out.find("PASS " + example("studio")), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("1 passed, 1 failed"), std::string::npos) << o.out;
-  EXPECT_NE(o.err.find("bad.json:1:1: error P1103: (root): "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("bad.json:1:1: error: (root): "), std::string::npos) << o.err;
 }
 
 TEST_F(Cli, RunFillsTheBlockFromValuesOrRunsTheUberShader) {
@@ -125,7 +125,7 @@ TEST_F(Cli, RunFillsTheBlockFromValuesOrRunsTheUberShader) {
   auto bad = phongc("run " + example("runtime_studio") + " --samples " + samples.string() + " --values " +
                     example("sun_diffuse"));
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find(example("sun_diffuse") + ":4:27: error P1207: /material/diffuse: the shader was built for an RGB 'diffuse'"),
+  EXPECT_NE(bad.err.find(example("sun_diffuse") + ":4:27: error: /material/diffuse: the shader was built for an RGB 'diffuse'"),
             std::string::npos)
       << bad.err;
 }

@@ -61,7 +61,7 @@ TEST_F(CliTimeout, RunPastItsTimeoutFailsWithP3005AndExitsAtOnce) {
   double seconds = 0;
   const Outcome o = timed("run slow.json --samples samples.json --timeout 1", seconds);
   EXPECT_EQ(o.status, 1) << o.err;  // A device error.
-  EXPECT_NE(o.err.find("error P3005: "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find(" [P3005]"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("did not finish within 1 s"), std::string::npos) << o.err;
   EXPECT_EQ(o.out, "");
   EXPECT_LT(seconds, kPromptly);
@@ -73,7 +73,10 @@ TEST_F(CliTimeout, CheckGoesOnWithTheNextSceneOnANewDevice) {
   double seconds = 0;
   const Outcome o = timed("check slow.json " + example("studio") + " --no-render --timeout 1", seconds);
   EXPECT_EQ(o.status, 1) << o.out << o.err;
-  EXPECT_NE(o.out.find("FAIL slow.json: error P3005: "), std::string::npos) << o.out;
+  // The line states what went wrong, not a second `file: error:` line for a matcher to count.
+  EXPECT_NE(o.out.find("FAIL slow.json: "), std::string::npos) << o.out;
+  EXPECT_EQ(o.out.find("FAIL slow.json: phongc: error:"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find(" [P3005]\n"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("PASS " + example("studio") + ": "), std::string::npos) << o.out << o.err;
   EXPECT_NE(o.out.find("1 passed, 1 failed"), std::string::npos) << o.out;
   EXPECT_EQ(o.err.find("P3006"), std::string::npos) << "a later scene failed for the earlier one: " << o.err;
@@ -86,7 +89,7 @@ TEST_F(CliTimeout, RenderPastItsTimeoutFailsWithP3005AndWritesNothing) {
   double seconds = 0;
   const Outcome o = timed("render slow.json -o out.png --width 16 --height 16 --timeout 1", seconds);
   EXPECT_EQ(o.status, 1) << o.out << o.err;
-  EXPECT_NE(o.err.find("error P3005: "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find(" [P3005]"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("did not finish within 1 s"), std::string::npos) << o.err;
   EXPECT_EQ(files_in_dir(), 1u) << "only the scene";
   EXPECT_LT(seconds, kPromptly);
@@ -97,10 +100,10 @@ TEST_F(CliTimeout, TheTimeoutIsAPositiveNumberOfSecondsWithinTheMaximum) {
   write("samples.json", kOneSample);
   for (const std::string command : {"run " + example("studio") + " --samples samples.json",
                                     "check " + example("studio"), "render " + example("studio") + " -o out.png"}) {
-    for (const char* bad : {"0", "-1", "abc", "86401", "inf", "nan", "1e400", "2s", "''"}) {
+    for (const char* bad : {"0", "0.09", "-1", "abc", "86401", "inf", "nan", "1e400", "2s", "''"}) {
       const Outcome o = phongc(command + " --timeout " + bad);
       EXPECT_EQ(o.status, 2) << command << " --timeout " << bad << ": " << o.err;
-      EXPECT_NE(o.err.find("error P1301: --timeout: "), std::string::npos) << o.err;
+      EXPECT_NE(o.err.find("error: --timeout: "), std::string::npos) << o.err;
       EXPECT_NE(o.err.find("at most 86400"), std::string::npos) << o.err;
     }
     // Work that fits the timeout runs as without it.

@@ -2,21 +2,28 @@
 // declares, as spirv-cross reads it from the SPIR-V: every descriptor's set,
 // binding, type and name; the uniform blocks' members with offsets, sizes
 // and strides; the push constants; the vertex inputs and fragment outputs
-// with their types. Skipped only when spirv-cross is not installed.
+// with their types; the vertex outputs and fragment inputs; each descriptor's
+// count and image dimension; the pipeline layout's sets. Capabilities,
+// interpolation and the empty sets, which spirv-cross's reflection does not
+// report, are checked against modules made to need them. Skipped only when
+// spirv-cross is not installed.
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <unistd.h>
 
+#include "compile/compile.h"
 #include "emit/reflection.h"
 #include "pipeline/pipeline.h"
 #include "support/example_plans.h"
@@ -27,6 +34,15 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+json reflection_of(const Plan& plan, ShaderStage stage, const std::vector<std::uint32_t>& spirv) {
+  auto text = emit_reflection(plan, stage, spirv);
+  if (!text) {
+    ADD_FAILURE() << format(text.errors());
+    return json::object();
+  }
+  return json::parse(*text);
+}
 
 std::string run_and_capture(const std::string& command, int& status) {
   std::string out;
@@ -112,7 +128,8 @@ void expect_block_matches(const json& block, const json& cross, const std::strin
                        where + " " + block["block"].get<std::string>());
 }
 
-void expect_variables_match(const json& ours, const json& theirs, const std::string& where) {
+void expect_variables_match(const json& ours, const json& theirs_or_null, const std::string& where) {
+  const json theirs = theirs_or_null.is_null() ? json::array() : theirs_or_null;  // spirv-cross leaves out an empty list.
   static const std::map<std::string, std::string> formats{
       {"vec2", "R32G32_SFLOAT"}, {"vec3", "R32G32B32_SFLOAT"}, {"vec4", "R32G32B32A32_SFLOAT"}};
   std::map<int, json> by_location;
@@ -129,6 +146,47 @@ void expect_variables_match(const json& ours, const json& theirs, const std::str
   }
 }
 
+// spirv-cross gives an array of descriptors an "array" of sizes, and a
+// sampler its GLSL type ("sampler2D", "sampler3D", "samplerCube", ...).
+void expect_count_and_image_match(const json& ours, const json& theirs, const std::string& where) {
+  const int count = theirs.contains("array") ? theirs["array"][0].get<int>() : 1;
+  EXPECT_EQ(ours["count"], count) << where;
+  if (ours["type"] != "combined_image_sampler") {
+    EXPECT_FALSE(ours.contains("image_dimension")) << where;
+    return;
+  }
+  static const std::map<std::string, std::string> dimensions{
+      {"sampler1D", "1D"}, {"sampler2D", "2D"}, {"sampler3D", "3D"}, {"samplerCube", "Cube"}};
+  const auto it = dimensions.find(theirs["type"].get<std::string>());
+  ASSERT_NE(it, dimensions.end()) << where << ": " << theirs.dump();
+  EXPECT_EQ(ours["image_dimension"], it->second) << where;
+}
+
+// The stage's descriptors are in the pipeline layout, used by this stage,
+// which holds every set from 0 to the highest it uses, an empty one saying
+// why it is there.
+void expect_layout_holds(const json& ours, ShaderStage stage, const std::string& where) {
+  const json& layout = ours["pipeline_layout"];
+  const std::string name(stage_name(stage));
+  EXPECT_NE(std::find(layout["stages"].begin(), layout["stages"].end(), name), layout["stages"].end()) << where;
+  const json& sets = layout["sets"];
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    EXPECT_EQ(sets[i]["set"], i) << where;
+    EXPECT_EQ(sets[i]["empty"], sets[i]["bindings"].empty()) << where;
+    EXPECT_EQ(sets[i].contains("note"), sets[i]["bindings"].empty()) << where << " set " << i;
+  }
+  if (!sets.empty()) EXPECT_FALSE(sets.back()["empty"]) << where << ": a trailing empty set";
+  for (const json& d : ours["descriptors"]) {
+    const std::string at = where + " layout set " + d["set"].dump() + " binding " + d["binding"].dump();
+    ASSERT_LT(d["set"].get<std::size_t>(), sets.size()) << at;
+    const json& bindings = sets[d["set"].get<std::size_t>()]["bindings"];
+    const auto it = std::find_if(bindings.begin(), bindings.end(), [&](const json& b) { return b["binding"] == d["binding"]; });
+    ASSERT_NE(it, bindings.end()) << at;
+    for (const char* key : {"type", "name", "count"}) EXPECT_EQ((*it)[key], d[key]) << at << " " << key;
+    EXPECT_NE(std::find((*it)["stages"].begin(), (*it)["stages"].end(), name), (*it)["stages"].end()) << at;
+  }
+}
+
 void expect_reflection_matches(const json& ours, const json& cross, ShaderStage stage, const std::string& where) {
   EXPECT_EQ(ours["stage"], stage_name(stage)) << where;
   ASSERT_EQ(cross["entryPoints"].size(), 1u) << where;
@@ -141,9 +199,12 @@ void expect_reflection_matches(const json& ours, const json& cross, ShaderStage 
                 key == "ssbos" || key == "textures" || key == "push_constants")
         << where << ": spirv-cross reports " << key << ": " << value.dump();
   std::map<std::pair<int, int>, std::pair<std::string, std::string>> theirs;  // (set, binding) -> (type, name)
+  std::map<std::pair<int, int>, json> resources;                              // (set, binding) -> spirv-cross's
   auto collect = [&](const char* key, const char* type) {
-    for (const json& r : cross.value(key, json::array()))
+    for (const json& r : cross.value(key, json::array())) {
       theirs[{r["set"].get<int>(), r["binding"].get<int>()}] = {type, r["name"].get<std::string>()};
+      resources[{r["set"].get<int>(), r["binding"].get<int>()}] = r;
+    }
   };
   collect("ubos", "uniform_buffer");
   collect("ssbos", "storage_buffer");
@@ -161,6 +222,7 @@ void expect_reflection_matches(const json& ours, const json& cross, ShaderStage 
     ASSERT_TRUE(theirs.count(key)) << at << " is not in the module";
     EXPECT_EQ(d["type"], theirs[key].first) << at;
     EXPECT_EQ(d["name"], theirs[key].second) << at;
+    expect_count_and_image_match(d, resources[key], at);
     if (d["type"] == "uniform_buffer") {
       for (const json& u : cross["ubos"])
         if (u["set"] == key.first && u["binding"] == key.second) {
@@ -199,9 +261,17 @@ void expect_reflection_matches(const json& ours, const json& cross, ShaderStage 
   // The stage interface a renderer describes.
   EXPECT_EQ(ours.contains("vertex_inputs"), stage == ShaderStage::Vertex) << where;
   EXPECT_EQ(ours.contains("fragment_outputs"), stage == ShaderStage::Fragment) << where;
-  if (stage == ShaderStage::Vertex) expect_variables_match(ours["vertex_inputs"], cross["inputs"], where + " inputs");
-  if (stage == ShaderStage::Fragment)
-    expect_variables_match(ours["fragment_outputs"], cross["outputs"], where + " outputs");
+  EXPECT_EQ(ours.contains("vertex_outputs"), stage == ShaderStage::Vertex) << where;
+  EXPECT_EQ(ours.contains("fragment_inputs"), stage == ShaderStage::Fragment) << where;
+  if (stage == ShaderStage::Vertex) {
+    expect_variables_match(ours["vertex_inputs"], cross.value("inputs", json()), where + " inputs");
+    expect_variables_match(ours["vertex_outputs"], cross.value("outputs", json()), where + " outputs");
+  }
+  if (stage == ShaderStage::Fragment) {
+    expect_variables_match(ours["fragment_inputs"], cross.value("inputs", json()), where + " inputs");
+    expect_variables_match(ours["fragment_outputs"], cross.value("outputs", json()), where + " outputs");
+  }
+  expect_layout_holds(ours, stage, where);
 }
 
 class Reflection : public ::testing::Test {
@@ -241,7 +311,7 @@ TEST_F(Reflection, AgreesWithSpirvCrossForEveryExampleAndStage) {
       const std::string where = name + " " + std::string(stage_name(stage));
       auto shader = build_shader(plan, stage, BuildOptions{});
       ASSERT_TRUE(shader.ok()) << where << ": " << format(shader.errors());
-      const json ours = json::parse(emit_reflection(plan, stage));
+      const json ours = reflection_of(plan, stage, shader->spirv);
       expect_reflection_matches(ours, reflect(shader->spirv), stage, where);
       ++checked;
     }
@@ -259,9 +329,10 @@ TEST_F(Reflection, AWrongReflectionIsCaught) {
   auto shader = build_shader(uber->plan, ShaderStage::Fragment, BuildOptions{});
   ASSERT_TRUE(shader.ok());
   const json cross = reflect(shader->spirv);
-  const json good = json::parse(emit_reflection(uber->plan, ShaderStage::Fragment));
+  const json good = reflection_of(uber->plan, ShaderStage::Fragment, shader->spirv);
   for (const char* pointer : {"/values_block/members/2/offset", "/descriptors/0/binding",
-                                     "/values_block/members/10/members/1/offset", "/fragment_outputs/0/location"}) {
+                              "/values_block/members/10/members/1/offset", "/fragment_outputs/0/location",
+                              "/fragment_inputs/1/location", "/descriptors/1/count", "/pipeline_layout/sets/0/set"}) {
     json bad = good;
     bad[json::json_pointer(pointer)] = bad[json::json_pointer(pointer)].get<int>() + 4;
     ::testing::TestPartResultArray failures;
@@ -272,6 +343,104 @@ TEST_F(Reflection, AWrongReflectionIsCaught) {
     }
     EXPECT_GT(failures.size(), 0) << pointer << " changed, yet nothing failed";
   }
+}
+
+// What spirv-cross's reflection does not say, against modules made to need it.
+
+const Plan& example_plan(const std::vector<test::NamedPlan>& plans, const std::string& name) {
+  const auto it = std::find_if(plans.begin(), plans.end(), [&](const auto& p) { return p.name == name; });
+  if (it == plans.end()) throw std::runtime_error("no example plan " + name);
+  return it->plan;
+}
+
+json built_reflection(const Plan& plan, ShaderStage stage) {
+  auto shader = build_shader(plan, stage, BuildOptions{});
+  if (!shader) throw std::runtime_error(format(shader.errors()));
+  return reflection_of(plan, stage, shader->spirv);
+}
+
+const json* capability(const json& reflection, const std::string& name) {
+  for (const json& c : reflection["capabilities"])
+    if (c["capability"] == name) return &c;
+  return nullptr;
+}
+
+TEST(ReflectionOfTheModule, EachCapabilityNamesTheFeatureItNeeds) {
+  std::vector<std::string> errors;
+  const auto plans = test::example_plans(errors);
+  const json fp32 = built_reflection(example_plan(plans, "studio fp32"), ShaderStage::Fragment);
+  const json fp16 = built_reflection(example_plan(plans, "studio fp16"), ShaderStage::Fragment);
+  const json fp64 = built_reflection(example_plan(plans, "studio fp64"), ShaderStage::Fragment);
+  ASSERT_NE(capability(fp32, "Shader"), nullptr) << fp32["capabilities"].dump();
+  EXPECT_EQ((*capability(fp32, "Shader"))["feature"], nullptr);
+  EXPECT_EQ(capability(fp32, "Float16"), nullptr);
+  EXPECT_EQ(capability(fp32, "Float64"), nullptr);
+  const json* half = capability(fp16, "Float16");
+  ASSERT_NE(half, nullptr) << fp16["capabilities"].dump();
+  EXPECT_EQ((*half)["feature"], json::parse(R"({"name": "shaderFloat16",
+      "struct": "VkPhysicalDeviceShaderFloat16Int8Features", "extension": "VK_KHR_shader_float16_int8",
+      "core_version": "1.2", "core_struct": "VkPhysicalDeviceVulkan12Features"})"));
+  const json* dbl = capability(fp64, "Float64");
+  ASSERT_NE(dbl, nullptr) << fp64["capabilities"].dump();
+  EXPECT_EQ((*dbl)["feature"], json::parse(R"({"name": "shaderFloat64", "struct": "VkPhysicalDeviceFeatures",
+      "extension": null, "core_version": "1.0", "core_struct": null})"));
+  // Every capability of every example's modules is one the table names.
+  for (const auto& [name, plan] : plans)
+    for (ShaderStage stage : {ShaderStage::Vertex, ShaderStage::Fragment, ShaderStage::Compute})
+      for (const json& c : built_reflection(plan, stage)["capabilities"])
+        EXPECT_FALSE(std::isdigit(static_cast<unsigned char>(c["capability"].get<std::string>()[0])))
+            << name << " " << stage_name(stage) << ": " << c.dump();
+}
+
+// The interpolation is what the module decorates: a varying made flat says so.
+TEST(ReflectionOfTheModule, InterpolationIsTheModules) {
+  std::vector<std::string> errors;
+  const auto plans = test::example_plans(errors);
+  const Plan& plan = example_plan(plans, "studio fp32");
+  auto shader = build_shader(plan, ShaderStage::Fragment, BuildOptions{});
+  ASSERT_TRUE(shader.ok()) << format(shader.errors());
+  const json smooth = reflection_of(plan, ShaderStage::Fragment, shader->spirv);
+  for (const json& input : smooth["fragment_inputs"]) EXPECT_EQ(input["interpolation"], "smooth") << input.dump();
+
+  const std::string declaration = "layout(location = 1) in vec3 v_normal;";
+  std::string glsl = shader->glsl;
+  const auto at = glsl.find(declaration);
+  ASSERT_NE(at, std::string::npos) << glsl;
+  glsl.replace(at, declaration.size(), "layout(location = 1) flat in vec3 v_normal;");
+  auto flat_module = compile_glsl(glsl, ShaderStage::Fragment);
+  ASSERT_TRUE(flat_module.ok()) << format(flat_module.errors());
+  const json flat = reflection_of(plan, ShaderStage::Fragment, *flat_module);
+  EXPECT_EQ(flat["fragment_inputs"][0]["interpolation"], "smooth");
+  EXPECT_EQ(flat["fragment_inputs"][1]["interpolation"], "flat");
+}
+
+// A baked untextured scene's fragment shader binds nothing, yet its pipeline
+// layout needs set 0, empty, because the transform block is at set 1.
+TEST(ReflectionOfTheModule, AnEmptySetZeroBeforeTheTransformsIsListed) {
+  std::vector<std::string> errors;
+  const auto plans = test::example_plans(errors);
+  const Plan& plan = example_plan(plans, "studio fp32");
+  for (ShaderStage stage : {ShaderStage::Vertex, ShaderStage::Fragment}) {
+    const json reflection = built_reflection(plan, stage);
+    const json& sets = reflection["pipeline_layout"]["sets"];
+    ASSERT_EQ(sets.size(), 2u) << sets.dump();
+    EXPECT_EQ(sets[0]["empty"], true);
+    EXPECT_EQ(sets[0]["bindings"], json::array());
+    EXPECT_NE(sets[0]["note"].get<std::string>().find("set 1 holds PhongcTransform"), std::string::npos)
+        << sets[0]["note"];
+    EXPECT_EQ(sets[1]["bindings"][0]["name"], "PhongcTransform");
+    EXPECT_EQ(sets[1]["bindings"][0]["stages"], json::array({"vert"}));
+  }
+  EXPECT_EQ(built_reflection(plan, ShaderStage::Fragment)["descriptors"], json::array());
+}
+
+// A module that does not read is refused rather than half described.
+TEST(ReflectionOfTheModule, AnUnreadableModuleIsRefused) {
+  std::vector<std::string> errors;
+  const auto plans = test::example_plans(errors);
+  const Plan& plan = example_plan(plans, "studio fp32");
+  const std::vector<std::uint32_t> garbage{0x07230203, 0x00010000, 0, 10, 0, 0xFFFF0000};
+  EXPECT_FALSE(emit_reflection(plan, ShaderStage::Fragment, garbage).ok());
 }
 
 }  // namespace

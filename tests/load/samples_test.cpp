@@ -46,48 +46,48 @@ TEST(SamplesValid, LargestFloatFits) {
 }
 
 TEST(SamplesInvalid, Structure) {
-  EXPECT_EQ(errors("[]"), "p.json:1:1: error P1101: (root): expected a samples object, got an empty array\n");
-  EXPECT_EQ(errors(R"({"camera": [0, 0, 1]})"), "p.json:1:1: error P1103: (root): missing required key 'samples'\n");
-  EXPECT_EQ(errors(R"({"samples": {}})"), "p.json:1:13: error P1101: /samples: expected an array of samples, got an object\n");
+  EXPECT_EQ(errors("[]"), "p.json:1:1: error: (root): expected a samples object, got an empty array [P1101]\n");
+  EXPECT_EQ(errors(R"({"camera": [0, 0, 1]})"), "p.json:1:1: error: (root): missing required key 'samples' [P1103]\n");
+  EXPECT_EQ(errors(R"({"samples": {}})"), "p.json:1:13: error: /samples: expected an array of samples, got an object [P1101]\n");
   EXPECT_EQ(errors(R"({"samples": [[]]})"),
-            "p.json:1:14: error P1101: /samples/0: expected a sample object, got an empty array\n");
+            "p.json:1:14: error: /samples/0: expected a sample object, got an empty array [P1101]\n");
   EXPECT_EQ(errors(R"({"samples": [{"position": [0, 0, 0]}]})"),
-            "p.json:1:14: error P1103: /samples/0: missing required key 'normal'\n");
+            "p.json:1:14: error: /samples/0: missing required key 'normal' [P1103]\n");
   EXPECT_EQ(errors(R"({"sample": []})"),
-            "p.json:1:1: error P1103: (root): missing required key 'samples'\n"
-            "p.json:1:2: error P1102: /sample: unknown key 'sample'; did you mean 'samples'? allowed keys: $schema, camera, samples\n");
+            "p.json:1:1: error: (root): missing required key 'samples' [P1103]\n"
+            "p.json:1:2: error: /sample: unknown key 'sample'; did you mean 'samples'? allowed keys: $schema, camera, samples [P1102]\n");
   EXPECT_EQ(errors(R"({"samples": [{"position": [0, 0, 0], "normal": [0, 0, 1], "colour": [1, 1, 1]}]})"),
-            "p.json:1:59: error P1102: /samples/0/colour: unknown key 'colour'; did you mean 'color'? "
-            "allowed keys: color, normal, position\n");
+            "p.json:1:59: error: /samples/0/colour: unknown key 'colour'; did you mean 'color'? "
+            "allowed keys: color, normal, position [P1102]\n");
 }
 
 TEST(SamplesInvalid, Values) {
   EXPECT_EQ(errors(R"({"samples": [{"position": [0, 0], "normal": [0, "1", 0], "color": [1, -0.5, 1]}]})"),
-            "p.json:1:27: error P1101: /samples/0/position: expected an array of 3 numbers [x, y, z], "
-            "got an array of 2 elements\n"
-            "p.json:1:49: error P1101: /samples/0/normal/1: expected a number, got a string\n"
-            "p.json:1:71: error P1104: /samples/0/color/1: -0.5 is negative; allowed: a number >= 0\n");
+            "p.json:1:27: error: /samples/0/position: expected an array of 3 numbers [x, y, z], "
+            "got an array of 2 elements [P1101]\n"
+            "p.json:1:49: error: /samples/0/normal/1: expected a number, got a string [P1101]\n"
+            "p.json:1:71: error: /samples/0/color/1: -0.5 is negative; allowed: a number >= 0 [P1104]\n");
   EXPECT_EQ(errors(R"({"camera": [0, 0, "z"], "samples": []})"),
-            "p.json:1:19: error P1101: /camera/2: expected a number, got a string\n");
+            "p.json:1:19: error: /camera/2: expected a number, got a string [P1101]\n");
 }
 
 TEST(SamplesInvalid, DoesNotFitInFloat) {
   EXPECT_EQ(errors(R"({"samples": [{"position": [0, -3.5e38, 0], "normal": [0, 0, 1e300]}]})"),
-            "p.json:1:31: error P1106: /samples/0/position/1: -3.5e+38 does not fit in a 32-bit float; "
-            "allowed: |x| <= 3.40282347e+38\n"
-            "p.json:1:61: error P1106: /samples/0/normal/2: 1e+300 does not fit in a 32-bit float; "
-            "allowed: |x| <= 3.40282347e+38\n");
+            "p.json:1:31: error: /samples/0/position/1: -3.5e+38 does not fit in a 32-bit float; "
+            "allowed: |x| <= 3.40282347e+38 [P1106]\n"
+            "p.json:1:61: error: /samples/0/normal/2: 1e+300 does not fit in a 32-bit float; "
+            "allowed: |x| <= 3.40282347e+38 [P1106]\n");
   EXPECT_EQ(errors(R"({"camera": [1e39, 0, 0], "samples": []})"),
-            "p.json:1:13: error P1106: /camera/0: 1e+39 does not fit in a 32-bit float; allowed: |x| <= 3.40282347e+38\n");
+            "p.json:1:13: error: /camera/0: 1e+39 does not fit in a 32-bit float; allowed: |x| <= 3.40282347e+38 [P1106]\n");
 }
 
 TEST(SamplesInvalid, ParseErrorAndUnreadableFile) {
   EXPECT_EQ(errors("{\"samples\": [}"),
-            "p.json:1:14: error P1003: invalid JSON: syntax error while parsing value - unexpected '}'; "
-            "expected '[', '{', or a literal\n");
+            "p.json:1:14: error: invalid JSON: syntax error while parsing value - unexpected '}'; "
+            "expected '[', '{', or a literal [P1003]\n");
   Result<SampleSet> missing = load_samples_file("/nonexistent/p.json");
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(format(missing.errors()), "/nonexistent/p.json: error P1001: cannot read the file: No such file or directory\n");
+  EXPECT_EQ(format(missing.errors()), "/nonexistent/p.json: error: cannot read the file: No such file or directory [P1001]\n");
 }
 
 }  // namespace

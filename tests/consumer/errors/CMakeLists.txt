@@ -1,6 +1,7 @@
 # Refusals, one configure per CASE (tests/consumer): phongc_add_shaders'
 # (each must stop with its message before any command is added) and the
-# installed package's version check.
+# installed package's version check, and its library component, which
+# needs the packages its stages link.
 cmake_minimum_required(VERSION 3.25)
 project(phongc_add_shaders_errors LANGUAGES NONE)
 include(${PHONGC_SOURCE_DIR}/cmake/phongc_add_shaders.cmake)
@@ -25,6 +26,19 @@ elseif(CASE STREQUAL "no_phongc")
 elseif(CASE STREQUAL "version_0_2")
   # 0.1.0 is SameMinorVersion: a 0.2 request is refused.
   find_package(phongc 0.2 REQUIRED)
+elseif(CASE STREQUAL "library_needs_packages")
+  # DISABLE: what the library component finds, each disabled. (The tool
+  # configures with them disabled: the consumer tests' project/ does.)
+  string(REPLACE "," ";" packages "${DISABLE}")
+  foreach(package IN LISTS packages)
+    set(CMAKE_DISABLE_FIND_PACKAGE_${package} ON)
+  endforeach()
+  # Not REQUIRED: find_dependency would then refuse the disabled package
+  # itself, without saying that the library needs it.
+  find_package(phongc COMPONENTS library)
+  if(NOT phongc_FOUND)
+    message(FATAL_ERROR "${phongc_NOT_FOUND_MESSAGE}")
+  endif()
 elseif(CASE STREQUAL "unexpected_argument")
   phongc_add_shaders(shaders ${scene})
 else()

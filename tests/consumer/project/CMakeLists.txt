@@ -7,7 +7,9 @@ project(phongc_consumer LANGUAGES CXX)
 if(PHONGC_SOURCE_DIR)
   add_subdirectory(${PHONGC_SOURCE_DIR} phongc-build EXCLUDE_FROM_ALL)
 else()
-  find_package(phongc 0.1 REQUIRED)
+  # Only phongc_add_shaders: the tool, which needs no other package (the
+  # driver configures this with every package the library needs disabled).
+  find_package(phongc 0.1 REQUIRED COMPONENTS tool)
   if(NOT EXISTS ${phongc_SCHEMA_DIR}/scene.schema.json)
     message(FATAL_ERROR "phongc_SCHEMA_DIR (${phongc_SCHEMA_DIR}) has no scene.schema.json")
   endif()

@@ -11,6 +11,7 @@
 // includes only standard headers: an installed consumer needs nothing else
 // (CMake: find_package(phongc) and target_link_libraries(... phongc::library)).
 // Bad input never throws: it comes back as diagnostics, as the CLI prints them.
+// It compiles as C++17 and later.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -20,11 +21,20 @@
 #include <string>
 #include <vector>
 
+// What the shared library (phongc::shared) exports: it is built with every
+// other symbol hidden, so an engine sees this API and none of glslang's or
+// SPIRV-Tools' symbols. Harmless in the static library.
+#if defined(__GNUC__)
+#define PHONGC_API __attribute__((visibility("default")))
+#else
+#define PHONGC_API
+#endif
+
 namespace phongc {
 
 // "phongc 0.1.0" and, a line each, the glslang, SPIRV-Tools and Vulkan
 // header versions it was built with (`phongc --version`); no final newline.
-std::string version();
+PHONGC_API std::string version();
 
 // The scene to build: a file, or JSON text with the name its diagnostics
 // use. The name's stem is also the scene's default "name" (used in the
@@ -46,7 +56,7 @@ enum class Stage {
 };
 
 // The build options of `phongc build`, one member per flag (README "Command line").
-struct CompileOptions {
+struct PHONGC_API CompileOptions {
   Stage stage = Stage::Fragment;  // --stage frag|vert|comp
 
   enum class TargetEnv { Vulkan1_0, Vulkan1_1, Vulkan1_2, Vulkan1_3 };  // --target-env
@@ -78,10 +88,19 @@ struct CompileOptions {
   bool uber = false;
   // -Werror: a warning (P14xx) refuses the build, as an input error.
   bool warnings_as_errors = false;
+  // -g, as glslc means it: source-level debug information in the module (the
+  // GLSL's text in OpSource, OpLine before the instructions), kept by -O and
+  // -Os, for RenderDoc and other debuggers. (OpName is there without -g too.)
+  bool debug_info = false;
+  // -S, as glslc means it: CompileResult::assembly holds the module as SPIR-V
+  // assembly text, which `phongc build -S` writes instead of the binary.
+  bool assembly = false;
   std::size_t uber_directional = 8;
   std::size_t uber_point = 32;
 
-  bool operator==(const CompileOptions&) const = default;
+  // Member by member (compile_options.cpp), written out for C++17.
+  bool operator==(const CompileOptions& other) const;
+  bool operator!=(const CompileOptions& other) const { return !(*this == other); }
 };
 
 // One diagnostic, as `phongc build` prints it (README "Errors and exit status").
@@ -97,15 +116,22 @@ struct DiagnosticMessage {
   int line = 0;                        // 1-based; 0 when unknown.
   int column = 0;                      // 1-based, in bytes; 0 when unknown.
   std::optional<std::string> pointer;  // JSON pointer of the value at fault ("" is the whole document).
+  // The JSON form (--diagnostics-format json, the check report) names its
+  // fields alike: `code` is what is printed, searched for and matched (LSP's
+  // code, SARIF's ruleId), `id` its number.
   int id = 0;                          // 1104 for P1104: stable forever.
-  std::string code;                    // "P1104"
+  std::string code;                    // "P1104", as printed at the end of `text`.
   Kind kind = Kind::Internal;
-  std::string name;     // The table's name: "Negative".
-  std::string message;  // "-1 is negative; allowed: a number >= 0"
-  std::string text;     // The whole line: "scene.json:3:28: error P1104: /material/diffuse: ..."
+  std::string name;                    // The table's name: "Negative".
+  std::string message;                 // What is wrong: "-1 is negative".
+  std::optional<std::string> allowed;  // The rule, when one is stated: "a number >= 0".
+  // The whole diagnostic in GCC's form, which editors and CI parse:
+  // "scene.json:3:28: error: /material/diffuse: -1 is negative; allowed: a number >= 0 [P1104]"
+  // ("phongc: error: ..." when no file is at fault).
+  std::string text;
 };
 
-struct CompileResult {
+struct PHONGC_API CompileResult {
   std::vector<std::uint32_t> spirv;  // The validated module; empty on failure.
   std::string glsl;                  // The GLSL it was compiled from.
   std::string reflection;            // Its reflection JSON (`--reflection`).
@@ -114,6 +140,9 @@ struct CompileResult {
   // A successful build's warnings (the tier's error bound promises nothing,
   // say); with warnings_as_errors they are diagnostics and the build fails.
   std::vector<DiagnosticMessage> warnings;
+  // With CompileOptions::assembly: `spirv` as SPIR-V assembly text, as
+  // spirv-dis writes it and spirv-as reads it back; else empty.
+  std::string assembly;
 
   bool ok() const { return diagnostics.empty(); }
   // 0 on success, else the CLI's exit status: that of the most severe kind
@@ -176,7 +205,7 @@ struct BuildRequest {
 //
 // Thread safety: build and build_many may be called on one Compiler from
 // several threads at once; each result is the same bytes a lone build gives.
-class Compiler {
+class PHONGC_API Compiler {
  public:
   explicit Compiler(std::optional<CacheSettings> cache = std::nullopt);
   ~Compiler();

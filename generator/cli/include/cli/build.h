@@ -28,6 +28,7 @@ struct BuildArguments {
   std::string embed_name;
   std::string depfile_path;    // -MF
   std::string depfile_target;  // -MT
+  bool assembly = false;       // -S: -o gets SPIR-V assembly text.
   // Many scenes.
   std::string out_dir;
   unsigned jobs = 0;  // -j; 0: not given (the hardware's threads).

@@ -22,7 +22,7 @@ enum ExitStatus : int {
   kCheckFailed = 1,  // A shader ran but disagreed with the reference.
 };
 
-// --diagnostics-format: text (file:line:col: error P1104: ...) or json (one object a line).
+// --diagnostics-format: text (file:line:col: error: ... [P1104], GCC's form) or json (one object a line).
 enum class DiagnosticsFormat { Text, Json };
 void set_diagnostics_format(DiagnosticsFormat format);
 
@@ -66,6 +66,7 @@ struct BuildFlags {
   std::string optimisation = "performance";
   bool uber = false;
   bool warnings_as_errors = false;  // -Werror
+  bool debug_info = false;          // -g
   UberLimits uber_limits;
   std::string precision;  // Empty: the scene's "precision", else fp32.
   std::string power = "automatic";

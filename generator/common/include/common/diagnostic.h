@@ -1,7 +1,7 @@
 #pragma once
 // Diagnostics shared by every stage: one type, one table of what can be said
-// (diagnostic_table.h), one format
-// (`file:line:col: error P1104: /json/pointer: message`), so the CLI prints
+// (diagnostic_table.h), one format, GCC's, which editors and CI parse
+// (`file:line:col: error: /json/pointer: message [P1104]`), so the CLI prints
 // what a stage reports without knowing which stage it was, and the exit
 // status follows from the diagnostic's kind.
 #include <fmt/format.h>
@@ -95,12 +95,26 @@ Diagnostic make(Args&&... args) {
 
 std::string code(std::uint16_t id);  // "P1104"
 
-// `file:line:col: error P1104: pointer: message` ("warning P1401" for a
-// warning), omitting the parts that are unknown.
+// A message as the JSON form and the library give it: what is wrong, and the
+// rule after "; allowed: " (absent when the message states none).
+struct MessageParts {
+  std::string what;
+  std::optional<std::string> allowed;
+};
+MessageParts split_allowed(std::string_view message);
+std::string joined(const MessageParts& parts);  // The message again.
+
+// GCC's form, one primary line: `file:line:col: error: pointer: message
+// [P1104]` (`warning:` for a warning); `file: error: ...` when the position
+// is unknown and `phongc: error: ...` when no file is at fault.
 std::string format(const Diagnostic& diagnostic);
 std::string format(const std::vector<Diagnostic>& diagnostics);
-// One JSON object per line: file, line, column, pointer, id, kind, name,
-// message and allowed (the text after "; allowed: ", else null).
+// What follows `error: `: `pointer: message [P1104]`, for a line that names
+// the file itself (check's FAIL line) and must not read as a second diagnostic.
+std::string format_body(const Diagnostic& diagnostic);
+// One JSON object per line: file, line, column, pointer, code ("P1104"), id
+// (1104), kind, name, message and allowed (split_allowed's parts; allowed is
+// null when there is no rule) -- the library's DiagnosticMessage names them alike.
 std::string format_json(const Diagnostic& diagnostic);
 
 // The exit status of a failure: that of its most severe kind (internal over

@@ -3,7 +3,9 @@
 //
 //   PHONGC_DIAGNOSTIC(id, kind, Name, "format")
 //
-// - id: stable forever; printed as P<id> ("error P1104: ..."). Never reuse or
+// - id: stable forever; printed as the code P<id> at the end of the line, where
+//   clang puts its flag ("file:3:28: error: ...; allowed: ... [P1104]"; the
+//   JSON form's "code", and its "id" the number). Never reuse or
 //   renumber one: tools and people search for them. Ranges: 10xx the text of
 //   an input file, 11xx scene and samples values, 12xx what the analysis or
 //   the run-time values refuse, 13xx the command line, 14xx warnings, 20xx

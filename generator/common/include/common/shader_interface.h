@@ -56,6 +56,10 @@ inline constexpr std::uint32_t kMaterialSet = 0;
 inline constexpr std::uint32_t kValuesBinding = 2;
 inline constexpr std::string_view kValuesBlockName = "PhongcValues";
 inline constexpr std::string_view kTextureName = "u_color";
+// The texture's image: one sampler2D (fragment.glsl.mustache), not an array
+// of them; SPIR-V's Dim of it, which a renderer's image view matches
+// (VK_IMAGE_VIEW_TYPE_2D).
+inline constexpr std::string_view kTextureDimension = "2D";
 
 // Set 1: the vertex shader's transforms, a std140 uniform block (192 bytes,
 // beyond the 128 bytes of push constants Vulkan guarantees):

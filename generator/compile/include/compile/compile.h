@@ -13,8 +13,12 @@ namespace phongc {
 // Compiles one GLSL 450 translation unit. Errors are internal errors (the
 // GLSL is generated), carrying glslang's log with the offending source line.
 // Thread-compatible: glslang's process-wide tables are set up once, on first use.
+// `debug_info` (-g, as glslc means it) adds source-level debug information:
+// the GLSL's text (OpSource, its file named by an OpString "generated.frag")
+// and the line of each instruction (OpLine). Every variable and function has
+// its OpName either way: nothing strips them.
 Result<std::vector<std::uint32_t>> compile_glsl(const std::string& glsl, ShaderStage stage,
-                                                TargetEnv env = kDefaultTargetEnv);
+                                                TargetEnv env = kDefaultTargetEnv, bool debug_info = false);
 
 struct StageSource {
   ShaderStage stage = ShaderStage::Fragment;
@@ -26,6 +30,7 @@ struct StageSource {
 // next one's inputs (type or location of the same name) is a link error
 // (GlslDoesNotLink). One module per source, in order.
 Result<std::vector<std::vector<std::uint32_t>>> compile_linked(const std::vector<StageSource>& sources,
-                                                                TargetEnv env = kDefaultTargetEnv);
+                                                                TargetEnv env = kDefaultTargetEnv,
+                                                                bool debug_info = false);
 
 }  // namespace phongc

@@ -23,6 +23,9 @@ namespace phongc {
 struct BuildOptions {
   TargetEnv target_env = kDefaultTargetEnv;
   OptimisationLevel optimisation = OptimisationLevel::Performance;
+  // -g: source-level debug information (compile/compile.h), which the
+  // optimiser keeps, as glslc's -g keeps it through -O.
+  bool debug_info = false;
 };
 
 struct BuiltShader {
