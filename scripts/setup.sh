@@ -6,7 +6,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
 packages=(
-  cmake ninja-build make g++ pkg-config
+  cmake ninja-build make g++ pkg-config dpkg-dev
   glslang-dev glslang-tools spirv-tools libvulkan-dev mesa-vulkan-drivers vulkan-tools
   nlohmann-json3-dev libcli11-dev libfmt-dev libkainjow-mustache-dev libxxhash-dev
   libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libpng-dev libstb-dev
