@@ -386,10 +386,13 @@ TEST(ReflectionOfTheModule, EachCapabilityNamesTheFeatureItNeeds) {
       "extension": null, "core_version": "1.0", "core_struct": null})"));
   // Every capability of every example's modules is one the table names.
   for (const auto& [name, plan] : plans)
-    for (ShaderStage stage : {ShaderStage::Vertex, ShaderStage::Fragment, ShaderStage::Compute})
-      for (const json& c : built_reflection(plan, stage)["capabilities"])
+    for (ShaderStage stage : {ShaderStage::Vertex, ShaderStage::Fragment, ShaderStage::Compute}) {
+      // Held: a range-for over a member of a temporary reads freed memory.
+      const json reflection = built_reflection(plan, stage);
+      for (const json& c : reflection["capabilities"])
         EXPECT_FALSE(std::isdigit(static_cast<unsigned char>(c["capability"].get<std::string>()[0])))
             << name << " " << stage_name(stage) << ": " << c.dump();
+    }
 }
 
 // The interpolation is what the module decorates: a varying made flat says so.
