@@ -40,7 +40,7 @@ EShLanguage language_of(ShaderStage stage) {
 
 // EShMsgDebugInfo keeps each source's name and text for the debug information.
 EShMessages messages_for(bool debug_info) {
-  return static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules | (debug_info ? EShMsgDebugInfo : 0));
+  return static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules | (debug_info ? EShMsgDebugInfo : EShMsgDefault));
 }
 
 // One stage's shader with the strings glslang keeps pointers to, alive as long as it.

@@ -25,7 +25,7 @@ StageInterface stage_interface(const Plan& plan, ShaderStage stage, FragmentVari
   const auto values = [&] {
     if (!plan.block.empty())
       i.descriptors.push_back({si::kMaterialSet, si::kValuesBinding, DescriptorType::UniformBuffer,
-                               si::kValuesBlockName, plan.block.size});
+                               si::kValuesBlockName, plan.block.size, 1, {}});
   };
   switch (stage) {
     case ShaderStage::Vertex:
@@ -36,7 +36,7 @@ StageInterface stage_interface(const Plan& plan, ShaderStage stage, FragmentVari
         i.outputs.push_back(si::kUvVarying);
       }
       i.descriptors.push_back({si::kTransformSet, si::kTransformBinding, DescriptorType::UniformBuffer,
-                               si::kTransformBlockName, si::kTransformBlockSize});
+                               si::kTransformBlockName, si::kTransformBlockSize, 1, {}});
       break;
     case ShaderStage::Fragment:
       i.inputs = {si::kPositionVarying, si::kNormalVarying};
@@ -55,9 +55,9 @@ StageInterface stage_interface(const Plan& plan, ShaderStage stage, FragmentVari
       break;
     case ShaderStage::Compute:
       i.descriptors.push_back({si::kMaterialSet, probe_abi::kSamplesBinding, DescriptorType::StorageBuffer,
-                               probe_abi::kSamplesBlockName, 0});
+                               probe_abi::kSamplesBlockName, 0, 1, {}});
       i.descriptors.push_back({si::kMaterialSet, probe_abi::kColorsBinding, DescriptorType::StorageBuffer,
-                               probe_abi::kColorsBlockName, 0});
+                               probe_abi::kColorsBlockName, 0, 1, {}});
       values();
       static_assert(sizeof(probe_abi::PushConstants) == 4);
       i.push_constants.push_back({probe_abi::kPushConstantsName, 0, sizeof(probe_abi::PushConstants),

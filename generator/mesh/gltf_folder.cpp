@@ -12,6 +12,7 @@
 
 #include "common/limits.h"
 #include "common/printable.h"
+#include "load/read_file.h"
 #include "mesh/mesh.h"
 
 namespace phongc::mesh_detail {
@@ -92,26 +93,20 @@ bool GltfFolder::read(const fs::path& file, std::vector<unsigned char>& out, std
     return false;
   }
   const std::size_t allowed = kMaxGltfReferencedBytes - bytes_read_;
-  out.clear();
-  unsigned char buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(d.fd, buffer, std::min(sizeof buffer, allowed + 1 - out.size()));
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      error = std::strerror(errno);
-      return false;
-    }
-    if (n == 0) break;
-    out.insert(out.end(), buffer, buffer + n);
-    if (out.size() > allowed) {
+  auto bytes = load::read_file(d.fd, allowed, file.string());
+  if (!bytes) {
+    if (bytes.errors().front().id == diag::InputTooLarge::def.id) {
       // Not one reference's fault: the refusal names no URI.
       if (!refusal_)
         refusal_ = Refusal{"", over_limit(fmt::format("more than {} bytes in the files it names", kMaxGltfReferencedBytes),
                                           fmt::format("{} bytes of buffers and images", kMaxGltfReferencedBytes), file_)};
       error = "over the limit";
-      return false;
+    } else {
+      error = bytes.errors().front().message;
     }
+    return false;
   }
+  out.assign(bytes->begin(), bytes->end());
   bytes_read_ += out.size();
   return true;
 }

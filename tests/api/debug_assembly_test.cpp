@@ -15,6 +15,7 @@
 
 #include "example.h"
 #include "spirv/module.h"
+#include "support/run_command.h"
 #include "support/temp_dir.h"
 
 namespace {
@@ -69,12 +70,9 @@ TEST(DebugInfo, DashGPutsSourceLinesAndNamesInTheModuleThroughEveryOptimisation)
 }
 
 std::string run(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return out;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-  EXPECT_EQ(pclose(pipe), 0) << command;
+  int status = 0;
+  std::string out = phongc::testing_support::run_and_capture(command, status);
+  EXPECT_EQ(status, 0) << command;
   return out;
 }
 

@@ -21,6 +21,7 @@ target_include_directories(test_stage_interface PRIVATE ${PROJECT_SOURCE_DIR}/te
 # `phongc --help` and each command's, as people read them.
 phongc_test(test_cli_help SOURCES cli_help_test.cpp)
 add_dependencies(test_cli_help phongc)
+target_include_directories(test_cli_help PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The reflection JSON against spirv-cross's reading of each module; skipped
 # (GTEST_SKIP) only where spirv-cross is not installed.

@@ -9,16 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "support/run_command.h"
+
 namespace {
 
 std::string help_of(const std::string& arguments) {
   const std::string command = std::string("'") + PHONGC_BINARY + "' " + arguments + " --help 2>&1";
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return out;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-  EXPECT_EQ(pclose(pipe), 0) << command;
+  int status = 0;
+  std::string out = phongc::testing_support::run_and_capture(command, status);
+  EXPECT_EQ(status, 0) << command;
   return out;
 }
 

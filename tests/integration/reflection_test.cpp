@@ -27,6 +27,7 @@
 #include "emit/reflection.h"
 #include "pipeline/pipeline.h"
 #include "support/example_plans.h"
+#include "support/run_command.h"
 #include "support/temp_dir.h"
 
 namespace phongc {
@@ -44,18 +45,7 @@ json reflection_of(const Plan& plan, ShaderStage stage, const std::vector<std::u
   return json::parse(*text);
 }
 
-std::string run_and_capture(const std::string& command, int& status) {
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) {
-    status = -1;
-    return out;
-  }
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-  status = pclose(pipe);
-  return out;
-}
+using testing_support::run_and_capture;
 
 std::string spirv_cross() {
   int status = 0;
@@ -175,7 +165,9 @@ void expect_layout_holds(const json& ours, ShaderStage stage, const std::string&
     EXPECT_EQ(sets[i]["empty"], sets[i]["bindings"].empty()) << where;
     EXPECT_EQ(sets[i].contains("note"), sets[i]["bindings"].empty()) << where << " set " << i;
   }
-  if (!sets.empty()) EXPECT_FALSE(sets.back()["empty"]) << where << ": a trailing empty set";
+  if (!sets.empty()) {
+    EXPECT_FALSE(sets.back()["empty"]) << where << ": a trailing empty set";
+  }
   for (const json& d : ours["descriptors"]) {
     const std::string at = where + " layout set " + d["set"].dump() + " binding " + d["binding"].dump();
     ASSERT_LT(d["set"].get<std::size_t>(), sets.size()) << at;
