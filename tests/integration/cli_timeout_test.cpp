@@ -19,12 +19,13 @@ using testing_support::Cli;
 using testing_support::Outcome;
 using Clock = std::chrono::steady_clock;
 
-// 64 point lights in fp64: lavapipe compiles (at the first dispatch or
-// draw) and runs its shader for far longer than a second, while phongc
-// builds it in a few.
+// 256 point lights in fp16, whose arithmetic lavapipe does in software:
+// lavapipe compiles (at pipeline creation) and runs its shader for far longer
+// than a second (bench/results/compile-lavapipe.md), while phongc builds it in
+// a few.
 std::string slow_scene() {
   nlohmann::json lights = nlohmann::json::array();
-  for (int j = 0; j < 64; ++j) {
+  for (int j = 0; j < 256; ++j) {
     lights.push_back({{"position", {2.5 * std::cos(j * 0.1), 0.5 * (j % 4 - 1.5), 2.5 * std::sin(j * 0.1)}},
                       {"diffuse", {0.01, 0.012, 0.011}},
                       {"specular", {0.005, 0.005, 0.005}}});
@@ -32,7 +33,7 @@ std::string slow_scene() {
   const nlohmann::json scene{
       {"camera", {0, 1.5, 5}},
       {"material", {{"diffuse", {0.7, 0.6, 0.5}}, {"specular", {0.5, 0.5, 0.4}}, {"shininess", 12.5}}},
-      {"precision", "fp64"},
+      {"precision", "fp16"},
       {"point_lights", lights}};
   return scene.dump();
 }
