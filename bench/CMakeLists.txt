@@ -18,7 +18,7 @@ target_link_libraries(bench_accuracy PRIVATE phongc_bench_report phongc_pipeline
 
 # Randomised differential testing, the long run (tests/integration runs a short one).
 add_executable(fuzz_scenes fuzz_scenes.cpp)
-target_link_libraries(fuzz_scenes PRIVATE phongc_pipeline CLI11::CLI11 fmt::fmt)
+target_link_libraries(fuzz_scenes PRIVATE phongc_pipeline CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(fuzz_scenes PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # Frame time through the graphics pipeline, baked vs run-time vs uber.

@@ -5,13 +5,18 @@
 // finite, and every error lies inside the propagated bound.
 //
 // fuzz_scenes [--seed S] [--count N] [--samples M] [--precision fp16|fp32|fp64|all] [--timeout SECONDS]
+//             [--progress]
 // Prints the seed of every failing scene, so `--seed S --count 1` reproduces it.
+// --progress prints a JSON line before and after every run, flushed, so that
+// a runner (bench/campaign.py) can name the run a crash interrupted.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "bench_support.h"
@@ -24,8 +29,15 @@ using test::Random;
 using test::random_samples;
 using test::random_scene;
 
+// One JSON line of --progress, flushed: the runner reads it as it comes.
+void progress_line(bool enabled, const nlohmann::json& line) {
+  if (!enabled) return;
+  fmt::print("{}\n", line.dump());
+  std::fflush(stdout);
+}
+
 int fuzz(std::uint64_t first_seed, int count, std::size_t sample_count, int max_lights,
-         const std::string& precision_name, double timeout_seconds) {
+         const std::string& precision_name, double timeout_seconds, bool progress) {
   auto runner = ProbeRunner::open();
   if (!runner) {
     fmt::print(stderr, "{}", format(runner.errors()));
@@ -44,11 +56,21 @@ int fuzz(std::uint64_t first_seed, int count, std::size_t sample_count, int max_
     const Scene scene = random_scene(r, seed, max_lights);
     const auto samples = random_samples(r, sample_count);
     for (Precision tier : tiers) {
+      const nlohmann::json run_id = {{"seed", seed}, {"tier", name(tier)}};
+      progress_line(progress, {{"begin", run_id}});
+      const auto start = std::chrono::steady_clock::now();
+      const auto seconds = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      };
       AnalysisOptions options;
       options.precision = tier;
       auto plan = analyse(scene, options);
       if (!plan) {  // A refusal is a located diagnostic, not a failure.
         ++refused;
+        progress_line(progress, {{"end", run_id},
+                                 {"verdict", "refused"},
+                                 {"why", first_line(plan.errors())},
+                                 {"seconds", seconds()}});
         continue;
       }
       ++runs;
@@ -62,6 +84,8 @@ int fuzz(std::uint64_t first_seed, int count, std::size_t sample_count, int max_
         ++failures;
         fmt::print("FAIL seed {} {}: {}\n", seed, name(tier), why);
       }
+      progress_line(progress,
+                    {{"end", run_id}, {"verdict", why.empty() ? "pass" : "fail"}, {"why", why}, {"seconds", seconds()}});
     }
   }
   fmt::print("{} scenes from seed {}: {} runs, {} refused by the analysis, {} failed\n", count, first_seed, runs,
@@ -89,8 +113,10 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", timeout, "Seconds one scene's pipeline creation or dispatch may take")
       ->check(CLI::Range(1e-3, double(phongc::kMaxDeviceTimeout.count())))
       ->capture_default_str();
+  bool progress = false;
+  app.add_flag("--progress", progress, "A JSON line before and after every run (bench/campaign.py reads them)");
   CLI11_PARSE(app, argc, argv);
-  const int status = phongc::bench::fuzz(seed, count, samples, max_lights, precision, timeout);
+  const int status = phongc::bench::fuzz(seed, count, samples, max_lights, precision, timeout, progress);
   phongc::quick_exit_if_abandoned(status);
   return status;
 }
