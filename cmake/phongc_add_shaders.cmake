@@ -1,5 +1,6 @@
 # phongc_add_shaders(<target> SCENES <file>... [STAGES frag|vert|comp ...]
-#                    [OUTPUT_DIRECTORY <dir>] [HEADERS] [EMBED] [OPTIONS <option>...])
+#                    [OUTPUT_DIRECTORY <dir>] [HEADERS] [EMBED] [BATCH | PER_SCENE]
+#                    [OPTIONS <option>...])
 #
 # Builds each scene's shaders with phongc at build time and makes <target>,
 # an INTERFACE library: linking it gives the output directory as an include
@@ -14,6 +15,13 @@
 # ${CMAKE_CURRENT_BINARY_DIR}. OPTIONS go to `phongc build` as they are
 # (-Os, --precision fp16, ...).
 #
+# BATCH builds all the target's scenes in one `phongc build --out-dir`
+# process (on every core, glslang's start-up paid once); PER_SCENE runs one
+# process per scene, so touching a scene reruns only its own. Either way an
+# output whose bytes did not change keeps its time stamp, so what includes it
+# does not recompile. README "In a CMake build" has the measurement behind the
+# default.
+#
 # Works with both find_package(phongc) and add_subdirectory(phongc): either
 # defines phongc::phongc, the executable that runs here.
 
@@ -22,7 +30,7 @@
 cmake_policy(PUSH)
 cmake_policy(VERSION 3.20...3.25)
 function(phongc_add_shaders target)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "HEADERS;EMBED" "OUTPUT_DIRECTORY" "SCENES;STAGES;OPTIONS")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "HEADERS;EMBED;BATCH;PER_SCENE" "OUTPUT_DIRECTORY" "SCENES;STAGES;OPTIONS")
   set(context "phongc_add_shaders(${target})")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "${context}: unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
@@ -34,6 +42,10 @@ function(phongc_add_shaders target)
     message(FATAL_ERROR "${context}: no phongc::phongc here: find_package(phongc) or add_subdirectory(phongc) "
                         "in this directory or one above it first")
   endif()
+  if(ARG_BATCH AND ARG_PER_SCENE)
+    message(FATAL_ERROR "${context}: BATCH and PER_SCENE: give one of them")
+  endif()
+  set(per_scene ${ARG_PER_SCENE})
   if(NOT ARG_STAGES)
     set(ARG_STAGES frag)
   endif()
@@ -98,15 +110,30 @@ function(phongc_add_shaders target)
     if(ARG_HEADERS)
       list(APPEND outputs "${dir}/${stem}.values.h" "${dir}/${stem}.reflection.json")
     endif()
-    add_custom_command(
-      OUTPUT ${outputs}
-      COMMAND phongc::phongc build "${scene}" --out-dir "${dir}" ${batch_flags} --MD ${ARG_OPTIONS}
-      DEPENDS "${scene}" phongc::phongc
-      DEPFILE "${dir}/${stem}.d"
-      COMMENT "phongc: ${stem} (${stage_names})"
-      VERBATIM)
+    if(per_scene)
+      add_custom_command(
+        OUTPUT ${outputs}
+        COMMAND phongc::phongc build "${scene}" --out-dir "${dir}" ${batch_flags} --MD ${ARG_OPTIONS}
+        DEPENDS "${scene}" phongc::phongc
+        DEPFILE "${dir}/${stem}.d"
+        COMMENT "phongc: ${stem} (${stage_names})"
+        VERBATIM)
+    endif()
     list(APPEND all_outputs ${outputs})
   endforeach()
+  if(NOT per_scene)
+    # One command for all: its inputs are the scenes themselves (a scene's
+    # depfile names nothing else), so it needs no depfile. The build tree's
+    # cache makes a rerun rebuild only the scenes that changed.
+    list(LENGTH scenes count)
+    add_custom_command(
+      OUTPUT ${all_outputs}
+      COMMAND phongc::phongc build ${scenes} --out-dir "${dir}" ${batch_flags}
+              --cache-dir "${CMAKE_BINARY_DIR}/phongc-cache" ${ARG_OPTIONS}
+      DEPENDS ${scenes} phongc::phongc
+      COMMENT "phongc: ${target}: ${count} scene(s) (${stage_names})"
+      VERBATIM)
+  endif()
 
   # The outputs are the interface library's own sources (CMake 3.19+), so
   # its custom commands belong to <target>; `cmake --build --target <target>`

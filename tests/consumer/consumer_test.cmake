@@ -140,12 +140,12 @@ function(consume_project prefix build)
   file(TOUCH ${WORK}/src/scenes/studio.json)
   build()
   # Same bytes: phongc leaves the files as they were, so nothing recompiles.
-  expect_ran("studio.json touched" "^phongc: studio ")
+  expect_ran("studio.json touched" "^phongc: shaders: 1 scene")
   expect_no_work("after touching studio.json")
 
   file(TOUCH ${phongc})
   build()
-  expect_ran("phongc touched" "^phongc: studio " "^phongc: runtime_studio ")
+  expect_ran("phongc touched" "^phongc: shaders: 1 scene" "^phongc: runtime_studio ")
   expect_no_work("after touching phongc")
 
   file(READ ${WORK}/src/scenes/studio.json text)
@@ -156,7 +156,7 @@ function(consume_project prefix build)
   file(WRITE ${WORK}/src/scenes/studio.json "${edited}")
   build()
   # A new studio.frag.spv.h: main.cpp, which includes it, recompiles.
-  expect_ran("studio.json edited" "^phongc: studio " "main\\.cpp\\.o$" "^Linking CXX executable consumer$")
+  expect_ran("studio.json edited" "^phongc: shaders: 1 scene" "main\\.cpp\\.o$" "^Linking CXX executable consumer$")
   run(output ${WORK}/build/consumer)
   expect_no_work("after editing studio.json")
 

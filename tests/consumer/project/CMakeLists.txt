@@ -18,9 +18,10 @@ endif()
 # OPTIONS reach phongc: main.cpp checks the modules are SPIR-V 1.5 (Vulkan 1.1's default is 1.3).
 set(options --target-env vulkan1.2)
 phongc_add_shaders(shaders SCENES scenes/studio.json STAGES frag vert HEADERS EMBED OPTIONS ${options})
-# A relative OUTPUT_DIRECTORY is under this binary directory.
+# A relative OUTPUT_DIRECTORY is under this binary directory; PER_SCENE the
+# other way to run phongc (one process a scene, not one a target).
 phongc_add_shaders(runtime_shaders SCENES scenes/runtime_studio.json STAGES vert frag OUTPUT_DIRECTORY runtime
-                   HEADERS EMBED OPTIONS ${options})
+                   HEADERS EMBED PER_SCENE OPTIONS ${options})
 add_executable(consumer main.cpp)
 target_compile_features(consumer PRIVATE cxx_std_17)
 target_link_libraries(consumer PRIVATE shaders runtime_shaders)
