@@ -34,7 +34,15 @@ class Emitter {
     data root;
     root.set("takes_texel", plan_.takes_texel());
     set_interface(root);
-    root.set("fp16", plan_.precision == Precision::Fp16);
+    const bool fp16 = plan_.precision == Precision::Fp16;
+    root.set("fp16", fp16);
+    // The lowest GLSL version with what the shader uses: 4.50 for the
+    // float16 built-ins (glslang has them from 4.50 on), else 4.30, the
+    // first with compute shaders; the vertex shader is fp32 in every tier.
+    // glslang's start-up builds the built-in symbol tables of every stage
+    // its version has, so the lower version also builds faster (README
+    // "Many shaders in one process").
+    root.set("glsl_version", fp16 && stage_ != ShaderStage::Vertex ? "450" : "430");
     // The library functions the graph's operations call.
     using graph::Op;
     using graph::Width;

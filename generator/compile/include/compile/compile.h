@@ -10,8 +10,9 @@
 
 namespace phongc {
 
-// Compiles one GLSL 450 translation unit. Errors are internal errors (the
-// GLSL is generated), carrying glslang's log with the offending source line.
+// Compiles one GLSL translation unit (of the #version emit chose: 4.30, or
+// 4.50 for fp16). Errors are internal errors (the GLSL is generated),
+// carrying glslang's log with the offending source line.
 // Thread-compatible: glslang's process-wide tables are set up once, on first use.
 // `debug_info` (-g, as glslc means it) adds source-level debug information:
 // the GLSL's text (OpSource, its file named by an OpString "generated.frag")
