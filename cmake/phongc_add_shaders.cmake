@@ -1,26 +1,36 @@
 # phongc_add_shaders(<target> SCENES <file>... [STAGES frag|vert|comp ...]
-#                    [OUTPUT_DIRECTORY <dir>] [HEADERS] [EMBED] [BATCH | PER_SCENE]
+#                    [OUTPUT_DIRECTORY <dir>] [HEADERS] [REFLECTION] [EMBED]
+#                    [EMBED_NAMESPACE <namespace>] [BATCH | PER_SCENE]
 #                    [OPTIONS <option>...])
 #
 # Builds each scene's shaders with phongc at build time and makes <target>,
 # an INTERFACE library: linking it gives the output directory as an include
 # directory and builds the shaders before the linking target compiles.
 # Per scene (<stem>: the file name without its last extension) it writes
-#   <dir>/<stem>.<stage>.spv         for every stage (default: frag)
-#   <dir>/<stem>.values.h            HEADERS: the run-time values block as a C++ struct
-#   <dir>/<stem>.reflection.json     HEADERS: what a renderer binds
-#   <dir>/<stem>.<stage>.spv.h       EMBED: the SPIR-V as a C++ array
+#   <dir>/<stem>.<stage>.spv              for every stage (default: frag)
+#   <dir>/<stem>.values.h                 HEADERS: the run-time values block as a C++ struct
+#                                         (every scene has one; kHasValues says whether it is used)
+#   <dir>/<stem>.<stage>.reflection.json  REFLECTION: what a renderer binds, for every stage
+#   <dir>/<stem>.<stage>.spv.h            EMBED: the SPIR-V as a C++ array, <stem>_<stage>_spv,
+#                                         in namespace EMBED_NAMESPACE (default phongc_shaders)
 # <dir> defaults to ${CMAKE_CURRENT_BINARY_DIR}/phongc; relative scene paths
 # are read from ${CMAKE_CURRENT_SOURCE_DIR}, a relative <dir> is under
-# ${CMAKE_CURRENT_BINARY_DIR}. OPTIONS go to `phongc build` as they are
-# (-Os, --precision fp16, ...).
+# ${CMAKE_CURRENT_BINARY_DIR}. With a multi-configuration generator (Ninja
+# Multi-Config, Visual Studio, Xcode) each configuration has its own
+# <dir>/<config>. The target's PHONGC_OUTPUT_DIRECTORY property is the
+# directory, with $<CONFIG> in it where there is one, to find the .spv files
+# at run time: $<TARGET_GENEX_EVAL:<target>,$<TARGET_PROPERTY:<target>,PHONGC_OUTPUT_DIRECTORY>>
+# is the configuration's. OPTIONS go to `phongc build` as they are
+# (-Os, --precision fp16, ...), generator expressions included:
+# $<$<CONFIG:Debug>:-O0> builds Debug's shaders unoptimised; one that is
+# empty in a configuration passes nothing.
 #
-# BATCH builds all the target's scenes in one `phongc build --out-dir`
-# process (on every core, glslang's start-up paid once); PER_SCENE runs one
-# process per scene, so touching a scene reruns only its own. Either way an
-# output whose bytes did not change keeps its time stamp, so what includes it
-# does not recompile. README "In a CMake build" has the measurement behind the
-# default.
+# BATCH (the default) builds all the target's scenes in one `phongc build
+# --out-dir` process, on every core, with a cache in the build tree, so
+# glslang's start-up is paid once and a rerun rebuilds only the scenes that
+# changed; PER_SCENE runs one process per scene. Either way an output whose
+# bytes did not change keeps its time stamp, so what includes it does not
+# recompile. README "In a CMake build" has the measurement behind the default.
 #
 # Works with both find_package(phongc) and add_subdirectory(phongc): either
 # defines phongc::phongc, the executable that runs here.
@@ -28,9 +38,10 @@
 # A function runs under the policies in force where it was defined: these,
 # not the caller's (CMP0116: CMake rewrites the depfile's paths for Ninja).
 cmake_policy(PUSH)
-cmake_policy(VERSION 3.20...3.25)
+cmake_policy(VERSION 3.21...3.25)
 function(phongc_add_shaders target)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "HEADERS;EMBED;BATCH;PER_SCENE" "OUTPUT_DIRECTORY" "SCENES;STAGES;OPTIONS")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "HEADERS;REFLECTION;EMBED;BATCH;PER_SCENE"
+                        "OUTPUT_DIRECTORY;EMBED_NAMESPACE" "SCENES;STAGES;OPTIONS")
   set(context "phongc_add_shaders(${target})")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "${context}: unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
@@ -44,6 +55,9 @@ function(phongc_add_shaders target)
   endif()
   if(ARG_BATCH AND ARG_PER_SCENE)
     message(FATAL_ERROR "${context}: BATCH and PER_SCENE: give one of them")
+  endif()
+  if(DEFINED ARG_EMBED_NAMESPACE AND NOT ARG_EMBED)
+    message(FATAL_ERROR "${context}: EMBED_NAMESPACE without EMBED: there is no array to put in it")
   endif()
   set(per_scene ${ARG_PER_SCENE})
   if(NOT ARG_STAGES)
@@ -61,17 +75,34 @@ function(phongc_add_shaders target)
     cmake_path(ABSOLUTE_PATH ARG_OUTPUT_DIRECTORY BASE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" NORMALIZE
                OUTPUT_VARIABLE dir)
   endif()
-  file(MAKE_DIRECTORY "${dir}")
+  # phongc makes the directory it writes into; CMake would need it at
+  # configure time only without a configuration in its name.
+  get_property(multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+  if(multi_config)
+    string(APPEND dir "/$<CONFIG>")
+  else()
+    file(MAKE_DIRECTORY "${dir}")
+  endif()
 
   set(batch_flags)
   foreach(stage IN LISTS ARG_STAGES)
     list(APPEND batch_flags --stage ${stage})
   endforeach()
   if(ARG_HEADERS)
-    list(APPEND batch_flags --with-header --with-reflection)
+    list(APPEND batch_flags --with-header)
+  endif()
+  if(ARG_REFLECTION)
+    list(APPEND batch_flags --with-reflection)
   endif()
   if(ARG_EMBED)
+    if(NOT DEFINED ARG_EMBED_NAMESPACE)
+      set(ARG_EMBED_NAMESPACE phongc_shaders)
+    endif()
     list(APPEND batch_flags --with-embed)
+    # An empty EMBED_NAMESPACE: the global namespace.
+    if(NOT ARG_EMBED_NAMESPACE STREQUAL "")
+      list(APPEND batch_flags --embed-namespace ${ARG_EMBED_NAMESPACE})
+    endif()
   endif()
 
   set(all_outputs)
@@ -97,26 +128,31 @@ function(phongc_add_shaders target)
     list(APPEND stems "${stem}")
     list(APPEND scenes "${scene}")
 
-    # One process per scene builds every stage and extra, with one depfile
-    # naming all of them. In phongc's order: Ninja wants the depfile's first
-    # target to be the command's first output.
+    # In phongc's order: Ninja wants a depfile's first target to be the
+    # command's first output.
     set(outputs)
     foreach(stage IN LISTS ARG_STAGES)
       list(APPEND outputs "${dir}/${stem}.${stage}.spv")
       if(ARG_EMBED)
         list(APPEND outputs "${dir}/${stem}.${stage}.spv.h")
       endif()
+      if(ARG_REFLECTION)
+        list(APPEND outputs "${dir}/${stem}.${stage}.reflection.json")
+      endif()
     endforeach()
     if(ARG_HEADERS)
-      list(APPEND outputs "${dir}/${stem}.values.h" "${dir}/${stem}.reflection.json")
+      list(APPEND outputs "${dir}/${stem}.values.h")
     endif()
     if(per_scene)
+      # One process for the scene builds every stage and extra, with one
+      # depfile naming all of them.
       add_custom_command(
         OUTPUT ${outputs}
         COMMAND phongc::phongc build "${scene}" --out-dir "${dir}" ${batch_flags} --MD ${ARG_OPTIONS}
         DEPENDS "${scene}" phongc::phongc
         DEPFILE "${dir}/${stem}.d"
         COMMENT "phongc: ${stem} (${stage_names})"
+        COMMAND_EXPAND_LISTS
         VERBATIM)
     endif()
     list(APPEND all_outputs ${outputs})
@@ -132,6 +168,7 @@ function(phongc_add_shaders target)
               --cache-dir "${CMAKE_BINARY_DIR}/phongc-cache" ${ARG_OPTIONS}
       DEPENDS ${scenes} phongc::phongc
       COMMENT "phongc: ${target}: ${count} scene(s) (${stage_names})"
+      COMMAND_EXPAND_LISTS
       VERBATIM)
   endif()
 
@@ -140,5 +177,6 @@ function(phongc_add_shaders target)
   # builds just the shaders.
   add_library(${target} INTERFACE ${all_outputs})
   target_include_directories(${target} INTERFACE "${dir}")
+  set_target_properties(${target} PROPERTIES PHONGC_OUTPUT_DIRECTORY "${dir}")
 endfunction()
 cmake_policy(POP)

@@ -2,6 +2,7 @@
 // phongc build SCENE.json... --out-dir DIR [--stage S]... [-j N] [--with-glsl|header|reflection|embed] [-MD]
 #include <map>
 #include <memory>
+#include <string_view>
 
 #include "api/options.h"
 #include "cli/build.h"
@@ -23,6 +24,21 @@ std::vector<Diagnostic> refusals(const BuildArguments& a) {
   if (!a.name.empty() && !stdin_scene) errors.push_back(make<diag::NameWithoutStdin>());
   if (!a.embed_name.empty())
     if (auto why = identifier_refusal(a.embed_name)) errors.push_back(make<diag::InvalidIdentifier>(printable(a.embed_name), *why));
+  if (!a.embed_namespace.empty()) {
+    if (a.embed.empty() && !a.with_embed) errors.push_back(make<diag::NamespaceWithoutEmbed>());
+    // a::b: each name refused as a name at global scope would be.
+    std::string_view rest = a.embed_namespace;
+    for (;;) {
+      const std::size_t colons = rest.find("::");
+      const std::string part(rest.substr(0, colons));
+      if (auto why = identifier_refusal(part)) {
+        errors.push_back(make<diag::InvalidIdentifier>(printable(part), *why));
+        break;
+      }
+      if (colons == std::string_view::npos) break;
+      rest.remove_prefix(colons + 2);
+    }
+  }
   if (!a.out_dir.empty()) {
     const std::pair<bool, const char*> one_scene_only[] = {
         {!a.output.empty(), "-o"}, {!a.glsl.empty(), "--glsl"}, {!a.header.empty(), "--header"},
@@ -85,7 +101,7 @@ int build_one(const BuildArguments& args) {
   if (!args.reflection.empty()) outputs.push_back({args.reflection, built.reflection, "--reflection"});
   if (!args.embed.empty()) {
     const std::string name = args.embed_name.empty() ? identifier_for(args.embed) : args.embed_name;
-    outputs.push_back({args.embed, embed_header(built.spirv, name), "--embed"});
+    outputs.push_back({args.embed, embed_header(built.spirv, name, args.embed_namespace), "--embed"});
   }
   // The shader depends on the scene alone: templates are compiled into phongc.
   std::vector<std::filesystem::path> inputs;
@@ -134,19 +150,22 @@ void add_build_command(CLI::App& app, int& status) {
   command->add_option("--embed-name", args->embed_name, "The array's NAME (default: from the --embed file's name)")
       ->type_name("NAME")
       ->needs(embed);
+  command->add_option("--embed-namespace", args->embed_namespace,
+                      "Declare the --embed or --with-embed array in namespace NS (a name, or a::b)")
+      ->type_name("NS");
   command->add_flag("--MD", args->depfile, "Write a Make depfile: to OUTPUT.d (or -MF); with --out-dir, DIR/<scene>.d");
   command->add_option("--MF", args->depfile_path, "Depfile path (implies -MD)");
   command->add_option("--MT", args->depfile_target, "The depfile's target (default: the -o path)")->type_name("TARGET");
   command->add_option("--out-dir", args->out_dir,
                       "Build every scene x --stage into DIR: <scene>.<stage>.spv (and .glsl, .spv.h), "
-                      "<scene>.values.h, <scene>.reflection.json, <scene>.d")
+                      "<scene>.values.h, <scene>.<stage>.reflection.json, <scene>.d")
       ->type_name("DIR");
   command->add_option("-j,--jobs", args->jobs, "With --out-dir: threads (default: the hardware's)")
       ->check(CLI::Range(1u, 1024u));
   command->add_flag("--with-glsl", args->with_glsl, "With --out-dir: also DIR/<scene>.<stage>.glsl");
   command->add_flag("--with-header", args->with_header, "With --out-dir: also DIR/<scene>.values.h");
   command->add_flag("--with-reflection", args->with_reflection,
-                    "With --out-dir: also DIR/<scene>.reflection.json (the frag stage's, else the first stage's)");
+                    "With --out-dir: also DIR/<scene>.<stage>.reflection.json, one per stage");
   command->add_flag("--with-embed", args->with_embed, "With --out-dir: also DIR/<scene>.<stage>.spv.h (as --embed)");
   command->add_option("--cache-dir", args->cache_dir,
                       "Keep built shaders here and reuse them (also PHONGC_CACHE_DIR): README \"The C++ library\"")

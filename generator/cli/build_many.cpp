@@ -37,16 +37,13 @@ Result<std::vector<OutputFile>> outputs_of(const BuildArguments& args, const std
     if (args.with_glsl) outputs.push_back({named(stages[s] + ".glsl"), r.glsl, "--with-glsl"});
     if (args.with_embed) {
       const fs::path path = named(stages[s] + ".spv.h");
-      outputs.push_back({path, embed_header(r.spirv, identifier_for(path)), "--with-embed"});
+      outputs.push_back({path, embed_header(r.spirv, identifier_for(path), args.embed_namespace), "--with-embed"});
     }
+    if (args.with_reflection)
+      outputs.push_back({named(stages[s] + ".reflection.json"), r.reflection, "--with-reflection"});
   }
   // The values block is the plan's, the same for every stage.
   if (args.with_header) outputs.push_back({named("values.h"), result(0).values_header, "--with-header"});
-  if (args.with_reflection) {
-    const auto frag = std::find(stages.begin(), stages.end(), "frag");
-    const std::size_t chosen = frag == stages.end() ? 0 : static_cast<std::size_t>(frag - stages.begin());
-    outputs.push_back({named("reflection.json"), result(chosen).reflection, "--with-reflection"});
-  }
   if (args.depfile) {
     std::vector<fs::path> targets;
     for (const auto& o : outputs) targets.push_back(o.path);

@@ -86,6 +86,10 @@ std::string emit_values_header(const Plan& plan) {
       values.member(declaration, m.offset, m.array_count ? m.array_stride * m.array_count : m.size);
     }
     values.finish(plan.block.size);
+  } else {
+    // The type still exists, so that code written for every scene compiles
+    // for this one too; kHasValues says there is nothing to upload.
+    out += fmt::format("struct {} {{}};\n\n", shader_interface::kValuesBlockName);
   }
   out += fmt::format("}}  // namespace {}\n", namespace_for(plan.scene_name));
   return out;

@@ -4,6 +4,8 @@
 #    COMPONENTS tool) + phongc_add_shaders(... HEADERS EMBED) with every package
 #    the library needs disabled: the build graph, the build, and what Ninja
 #    reruns when nothing, one scene or phongc changes.
+#  - consumer_multi_config: project/ with Ninja Multi-Config, Debug (-O0 from a
+#    generator expression in OPTIONS) and Release in their own directories.
 #  - consumer_api_example: examples/api (phongc::library) against the prefix.
 #  - consumer_cxx17: cxx17/, a C++17 program, against phongc::library and
 #    phongc::shared; consumer_cxx17_shared_alone: against phongc::shared with
@@ -27,6 +29,9 @@ set_tests_properties(consumer_install PROPERTIES FIXTURES_SETUP phongc_installed
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND} -DSTEP=consumer ${tools} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/find_package
                  -DPREFIX=${prefix} ${disable} -DBUILD=ON -P ${driver})
+add_test(NAME consumer_multi_config
+         COMMAND ${CMAKE_COMMAND} -DSTEP=multi_config ${tools} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/multi_config
+                 -DPREFIX=${prefix} ${disable} -P ${driver})
 add_test(NAME consumer_api_example
          COMMAND ${CMAKE_COMMAND} -DSTEP=example ${tools} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/api_example
                  -DPREFIX=${prefix} -P ${driver})
@@ -36,7 +41,7 @@ add_test(NAME consumer_cxx17
 add_test(NAME consumer_cxx17_shared_alone
          COMMAND ${CMAKE_COMMAND} -DSTEP=cxx17 ${tools} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cxx17_shared_alone
                  -DPREFIX=${prefix} -DCOMPONENTS=shared ${disable} -P ${driver})
-set(installed_tests consumer_find_package consumer_api_example consumer_cxx17 consumer_cxx17_shared_alone)
+set(installed_tests consumer_find_package consumer_multi_config consumer_api_example consumer_cxx17 consumer_cxx17_shared_alone)
 set_tests_properties(${installed_tests} PROPERTIES FIXTURES_REQUIRED phongc_installed)
 
 # The .deb that `cpack -G DEB` makes (cmake/phongc_cpack.cmake): unpacked,
@@ -68,6 +73,8 @@ foreach(error IN ITEMS "no_scenes|no scenes: give SCENES"
                        "same_stem|have the same stem 'studio'"
                        "missing_scene|no scene '[^']*/HEADER'"
                        "unexpected_argument|unexpected arguments:"
+                       "batch_and_per_scene|BATCH and PER_SCENE: give one of them"
+                       "namespace_without_embed|EMBED_NAMESPACE without EMBED"
                        "no_phongc|no phongc::phongc here"
                        "version_0_2|compatible with requested version \"0\\.2\""
                        "library_needs_packages|because dependency [A-Za-z_-]+ could not be found")

@@ -6,6 +6,10 @@
 #             without PREFIX, with phongc's source tree as its subdirectory, and
 #             checks the build graph; with BUILD, builds it and checks what Ninja
 #             reruns when nothing, one scene or phongc changes.
+#   multi_config SOURCE_DIR WORK MAKE_PROGRAM CXX PREFIX [DISABLE]: project/ with
+#             Ninja Multi-Config against PREFIX: Debug (-O0 through a generator
+#             expression in OPTIONS) and Release built into their own
+#             directories, each consumer run, Debug's modules unoptimised.
 #   example   SOURCE_DIR WORK MAKE_PROGRAM CXX PREFIX: builds examples/api
 #             (phongc::library) against PREFIX and runs it.
 #   cxx17     SOURCE_DIR WORK MAKE_PROGRAM CXX PREFIX COMPONENTS [DISABLE]:
@@ -162,6 +166,50 @@ function(consume_project prefix build)
 
 endfunction()
 
+# project/ with Ninja Multi-Config against the package in `prefix`.
+function(multi_config_project prefix)
+  file(REMOVE_RECURSE ${WORK})
+  file(COPY ${SOURCE_DIR}/tests/consumer/project/ DESTINATION ${WORK}/src)
+  file(COPY ${SOURCE_DIR}/examples/studio.json ${SOURCE_DIR}/examples/runtime_studio.json
+       DESTINATION ${WORK}/src/scenes)
+  # An initial cache (-C): a list given as -D would be split on its way through run().
+  file(WRITE ${WORK}/configs.cmake "set(CMAKE_CONFIGURATION_TYPES \"Debug;Release\" CACHE STRING \"\")\n")
+  disabled_packages(disabled)
+  run_timed(configured output ${CMAKE_COMMAND} -S ${WORK}/src -B ${WORK}/build -G "Ninja Multi-Config"
+            -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix}
+            -C ${WORK}/configs.cmake ${disabled})
+  foreach(config Debug Release)
+    run_timed("built ${config}" output ${MAKE_PROGRAM} -C ${WORK}/build -f build-${config}.ninja)
+    run(output ${WORK}/build/${config}/consumer)
+    foreach(file studio.frag.spv studio.vert.spv studio.frag.spv.h studio.values.h studio.frag.reflection.json
+                 studio.vert.reflection.json)
+      if(NOT EXISTS ${WORK}/build/phongc/${config}/${file})
+        message(FATAL_ERROR "${config} has no phongc/${config}/${file}")
+      endif()
+    endforeach()
+    if(NOT EXISTS ${WORK}/build/runtime/${config}/runtime_studio.frag.spv)
+      message(FATAL_ERROR "${config} has no runtime/${config}/runtime_studio.frag.spv")
+    endif()
+    run(output ${MAKE_PROGRAM} -C ${WORK}/build -f build-${config}.ninja -n -d explain)
+    if(NOT output MATCHES "ninja: no work to do" OR output MATCHES "ninja explain:")
+      message(FATAL_ERROR "${config}: the next build is not a no-op:\n${output}")
+    endif()
+  endforeach()
+  # -O0 for Debug alone: its modules keep what Release's optimiser removes.
+  foreach(file studio.frag.spv runtime_studio.frag.spv)
+    set(dir phongc)
+    if(file MATCHES "^runtime")
+      set(dir runtime)
+    endif()
+    file(SIZE ${WORK}/build/${dir}/Debug/${file} debug)
+    file(SIZE ${WORK}/build/${dir}/Release/${file} release)
+    message(STATUS "${file}: Debug ${debug} bytes, Release ${release}")
+    if(NOT debug GREATER release)
+      message(FATAL_ERROR "${file}: Debug's module (${debug} bytes) is not the unoptimised one (Release ${release})")
+    endif()
+  endforeach()
+endfunction()
+
 # tests/consumer/cxx17 in WORK against the package in `prefix`: built, and
 # each program run.
 function(cxx17_project prefix)
@@ -200,6 +248,9 @@ elseif(STEP STREQUAL "consumer")
 
 elseif(STEP STREQUAL "cxx17")
   cxx17_project(${PREFIX})
+
+elseif(STEP STREQUAL "multi_config")
+  multi_config_project(${PREFIX})
 
 elseif(STEP STREQUAL "deb")
   file(REMOVE_RECURSE ${WORK})

@@ -91,6 +91,38 @@ TEST_F(CliBuild, EmbedWritesTheModuleAsAnArray) {
   EXPECT_NE(bad.err.find("error: '9lives' is not an identifier"), std::string::npos) << bad.err;
 }
 
+// --embed-namespace: the array inside it (a::b nests), each name checked as
+// --embed-name's is, and refused without an embedded header to put it in.
+TEST_F(CliBuild, EmbedNamespaceWrapsTheArray) {
+  const fs::path header = dir_ / "studio.frag.spv.h";
+  ASSERT_EQ(phongc("build " + example("studio") + " -o /dev/null --embed " + header.string() +
+                   " --embed-namespace engine::shaders")
+                .status,
+            0);
+  const std::string text = read_file(header);
+  EXPECT_NE(text.find("\nnamespace engine::shaders {\n\ninline constexpr std::uint32_t studio_frag_spv[] = {"),
+            std::string::npos)
+      << text;
+  const std::string end = "};\n\n}  // namespace engine::shaders\n";
+  EXPECT_EQ(text.substr(text.size() - end.size()), end);
+  for (const std::string bad : {"std", "engine::__x", "a::", "::a", "9lives"}) {
+    auto o = phongc("build " + example("studio") + " -o /dev/null --embed " + header.string() +
+                    " --embed-namespace " + bad);
+    EXPECT_EQ(o.status, 2) << bad;
+    EXPECT_NE(o.err.find(" [P1314]"), std::string::npos) << bad << ": " << o.err;
+  }
+  auto alone = phongc("build " + example("studio") + " -o /dev/null --embed-namespace engine");
+  EXPECT_EQ(alone.status, 2);
+  EXPECT_NE(alone.err.find("--embed-namespace names the namespace"), std::string::npos) << alone.err;
+  EXPECT_NE(alone.err.find(" [P1316]"), std::string::npos) << alone.err;
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(phongc("build " + example("studio") + " --out-dir " + out.string() +
+                   " --with-embed --embed-namespace phongc_shaders")
+                .status,
+            0);
+  EXPECT_NE(read_file(out / "studio.frag.spv.h").find("namespace phongc_shaders {"), std::string::npos);
+}
+
 TEST_F(CliBuild, VersionNamesTheTools) {
   auto o = phongc("--version");
   EXPECT_EQ(o.status, 0);
@@ -119,14 +151,15 @@ TEST_F(CliBuild, ManyScenesGiveTheBytesOfSingleBuildsWhateverTheThreads) {
         EXPECT_EQ(read_file(base + "." + stage + ".spv.h"),
                   built(example(s), "--stage " + stage + " -o /dev/null --embed-name " + s + "_" + stage +
                                         "_spv --embed"));
-        targets += base + "." + stage + ".spv " + base + "." + stage + ".glsl " + base + "." + stage + ".spv.h ";
+        EXPECT_EQ(read_file(base + "." + stage + ".reflection.json"),
+                  built(example(s), "--stage " + stage + " -o /dev/null --reflection"));
+        targets += base + "." + stage + ".spv " + base + "." + stage + ".glsl " + base + "." + stage + ".spv.h " +
+                   base + "." + stage + ".reflection.json ";
       }
       EXPECT_EQ(read_file(base + ".values.h"), built(example(s), "-o /dev/null --header"));
-      EXPECT_EQ(read_file(base + ".reflection.json"), built(example(s), "-o /dev/null --reflection"));
-      EXPECT_EQ(read_file(base + ".d"),
-                targets + base + ".values.h " + base + ".reflection.json: " + example(s) + "\n");
+      EXPECT_EQ(read_file(base + ".d"), targets + base + ".values.h: " + example(s) + "\n");
     }
-    EXPECT_EQ(names_in(out).size(), scenes.size() * 12);
+    EXPECT_EQ(names_in(out).size(), scenes.size() * 14);
   }
 }
 
@@ -134,9 +167,8 @@ TEST_F(CliBuild, ManyScenesDefaultToTheFragmentShader) {
   const fs::path out = dir_ / "out";
   auto o = phongc("build " + example("studio") + " --out-dir " + out.string() + " --stage vert --with-reflection");
   ASSERT_EQ(o.status, 0) << o.err;
-  EXPECT_EQ(names_in(out), (std::vector<std::string>{"studio.reflection.json", "studio.vert.spv"}));
-  // Without frag the reflection is the first stage's.
-  EXPECT_EQ(read_file(out / "studio.reflection.json"),
+  EXPECT_EQ(names_in(out), (std::vector<std::string>{"studio.vert.reflection.json", "studio.vert.spv"}));
+  EXPECT_EQ(read_file(out / "studio.vert.reflection.json"),
             built(example("studio"), "--stage vert -o /dev/null --reflection"));
   auto plain = phongc("build " + example("studio") + " --out-dir " + out.string());
   ASSERT_EQ(plain.status, 0) << plain.err;

@@ -100,7 +100,7 @@ TEST_F(CliOutputs, ThePathGivenTwiceOrTheInputIsRefused) {
 // output first: the first scene's reflection must not overwrite the second
 // scene, whose stem is the first's reflection's name.
 TEST_F(CliOutputs, ABatchNeverWritesOverAnotherOfItsInputs) {
-  const fs::path a = dir_ / "a.json", second = dir_ / "a.reflection.json";
+  const fs::path a = dir_ / "a.json", second = dir_ / "a.frag.reflection.json";
   fs::copy_file(example("studio"), a);
   fs::copy_file(example("sun_diffuse"), second);
   auto o = phongc("build " + a.string() + " " + second.string() + " --out-dir " + dir_.string() + " --with-reflection");

@@ -15,17 +15,22 @@ else()
   endif()
 endif()
 
-# OPTIONS reach phongc: main.cpp checks the modules are SPIR-V 1.5 (Vulkan 1.1's default is 1.3).
-set(options --target-env vulkan1.2)
-phongc_add_shaders(shaders SCENES scenes/studio.json STAGES frag vert HEADERS EMBED OPTIONS ${options})
+# OPTIONS reach phongc: main.cpp checks the modules are SPIR-V 1.5 (Vulkan 1.1's default is 1.3);
+# a multi-configuration build's Debug shaders are unoptimised (consumer_test.cmake compares them).
+set(options --target-env vulkan1.2 $<$<CONFIG:Debug>:-O0>)
+phongc_add_shaders(shaders SCENES scenes/studio.json STAGES frag vert HEADERS REFLECTION EMBED OPTIONS ${options})
 # A relative OUTPUT_DIRECTORY is under this binary directory; PER_SCENE the
 # other way to run phongc (one process a scene, not one a target).
 phongc_add_shaders(runtime_shaders SCENES scenes/runtime_studio.json STAGES vert frag OUTPUT_DIRECTORY runtime
-                   HEADERS EMBED PER_SCENE OPTIONS ${options})
+                   HEADERS EMBED EMBED_NAMESPACE engine::shaders PER_SCENE OPTIONS ${options})
 add_executable(consumer main.cpp)
 target_compile_features(consumer PRIVATE cxx_std_17)
 target_link_libraries(consumer PRIVATE shaders runtime_shaders)
-target_compile_definitions(consumer PRIVATE SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/phongc"
-                                            RUNTIME_DIR="${CMAKE_CURRENT_BINARY_DIR}/runtime")
+# Where the .spv files are, in every configuration (the property holds $<CONFIG>
+# under a multi-configuration generator: TARGET_GENEX_EVAL evaluates it).
+set(shader_dir $<TARGET_PROPERTY:shaders,PHONGC_OUTPUT_DIRECTORY>)
+set(runtime_dir $<TARGET_PROPERTY:runtime_shaders,PHONGC_OUTPUT_DIRECTORY>)
+target_compile_definitions(consumer PRIVATE SHADER_DIR="$<TARGET_GENEX_EVAL:shaders,${shader_dir}>"
+                                            RUNTIME_DIR="$<TARGET_GENEX_EVAL:runtime_shaders,${runtime_dir}>")
 # The driver touches the phongc that the shader commands run.
 file(GENERATE OUTPUT phongc_path.txt CONTENT "$<TARGET_FILE:phongc::phongc>")

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <type_traits>
 
 #include "runtime_studio.frag.spv.h"
 #include "runtime_studio.values.h"
@@ -16,6 +17,8 @@
 static_assert(!phongc_studio::kHasValues, "studio's values are constants");
 static_assert(phongc_runtime_studio::kHasValues, "runtime_studio's values are a uniform block");
 static_assert(sizeof(phongc_runtime_studio::PhongcValues) % 16 == 0, "std140 blocks are whole vec4s");
+// Every scene's header declares the type, so code written for all of them compiles.
+static_assert(std::is_empty_v<phongc_studio::PhongcValues>, "studio has no values to upload");
 
 template <std::size_t N>
 bool same_as_file(const std::uint32_t (&words)[N], const char* name) {
@@ -29,9 +32,10 @@ bool same_as_file(const std::uint32_t (&words)[N], const char* name) {
 }
 
 int main() {
-  const bool ok = same_as_file(studio_frag_spv, SHADER_DIR "/studio.frag.spv") &
-                  same_as_file(studio_vert_spv, SHADER_DIR "/studio.vert.spv") &
-                  same_as_file(runtime_studio_frag_spv, RUNTIME_DIR "/runtime_studio.frag.spv") &
-                  same_as_file(runtime_studio_vert_spv, RUNTIME_DIR "/runtime_studio.vert.spv");
+  // EMBED_NAMESPACE: phongc_shaders by default, engine::shaders as runtime_shaders asks.
+  const bool ok = same_as_file(phongc_shaders::studio_frag_spv, SHADER_DIR "/studio.frag.spv") &
+                  same_as_file(phongc_shaders::studio_vert_spv, SHADER_DIR "/studio.vert.spv") &
+                  same_as_file(engine::shaders::runtime_studio_frag_spv, RUNTIME_DIR "/runtime_studio.frag.spv") &
+                  same_as_file(engine::shaders::runtime_studio_vert_spv, RUNTIME_DIR "/runtime_studio.vert.spv");
   return ok ? 0 : 1;
 }

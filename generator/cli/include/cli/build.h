@@ -26,6 +26,7 @@ struct BuildArguments {
   std::string reflection;
   std::string embed;
   std::string embed_name;
+  std::string embed_namespace;  // --embed-namespace: a or a::b; none: the global namespace.
   std::string depfile_path;    // -MF
   std::string depfile_target;  // -MT
   bool assembly = false;       // -S: -o gets SPIR-V assembly text.
@@ -56,8 +57,10 @@ std::string bytes_of(const std::vector<std::uint32_t>& words);
 // refusal of each path that no spelling gives both (depfile.cpp).
 Result<std::string> depfile_text(const std::vector<std::filesystem::path>& targets,
                                  const std::vector<std::filesystem::path>& prerequisites);
-// --embed's header: the module as `inline constexpr std::uint32_t name[]`.
-std::string embed_header(const std::vector<std::uint32_t>& words, const std::string& name);
+// --embed's header: the module as `inline constexpr std::uint32_t name[]`,
+// inside `namespace_name` (a or a::b) unless it is empty.
+std::string embed_header(const std::vector<std::uint32_t>& words, const std::string& name,
+                         const std::string& namespace_name);
 // The array's name for `file`: its name without the last extension made an
 // identifier (common/cpp_identifier.h): studio.frag.spv.h -> studio_frag_spv,
 // 3d.frag.spv.h -> phongc_3d_frag_spv, class.h -> class_.

@@ -110,6 +110,9 @@ PHONGC_DIAGNOSTIC(1314, Input, InvalidIdentifier,
                   "'{}' {}; allowed: an identifier [A-Za-z][A-Za-z0-9_]* without \"__\", that is no C++ keyword "
                   "and not std, posix, main or a name <cstdint> declares")
 PHONGC_DIAGNOSTIC(1315, Input, UberLimitOutOfRange, "{} is {}; allowed: at most {} lights")
+PHONGC_DIAGNOSTIC(1316, Input, NamespaceWithoutEmbed,
+                  "--embed-namespace names the namespace of the embedded module's array; allowed: with --embed FILE "
+                  "or --with-embed")
 PHONGC_DIAGNOSTIC(1320, Input, ReportOnStandardOutput,
                   "{} cannot be '-': check prints its results there; allowed: a file path")
 
