@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """A long randomised campaign: bench/fuzz_scenes over many seeds, in chunks.
 
-Each chunk is one fuzz_scenes process (--progress), so a crash, a hang or a
-device the process had to give up ends one chunk, not the campaign: the run it
-interrupted is named from the last "begin" line, and the next chunk starts at
-the seed after it (the interrupted seed's later tiers are not run). Every run's verdict goes to a JSON-lines log, which also
+Each chunk is one fuzz_scenes process (--progress), so a crash or a hang ends
+one chunk, not the campaign: the run it interrupted is named from the last
+"begin" line, and the next chunk starts at the seed after it (the interrupted
+seed's later tiers are not run). A process that has abandoned all the devices
+it may (after timeouts) says so and stops; its seed goes again in a fresh
+process. Every run's verdict goes to a JSON-lines log, which also
 lets an interrupted campaign go on where it stopped (--resume).
 
 usage: campaign.py --fuzz-scenes build/bench/fuzz_scenes --first-seed 1 --count 10000
@@ -35,7 +37,7 @@ def run_chunk(args, first, count):
     env = dict(os.environ)
     if not args.disk_cache:  # Every scene is new: a cache would only fill the disk, and hide nothing.
         env["MESA_SHADER_CACHE_DISABLE"] = "true"
-    records, begun, hung = [], None, False
+    records, begun, hung, stopped = [], None, False, None
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     lines = queue.Queue()
     errors = []
@@ -55,7 +57,13 @@ def run_chunk(args, first, count):
         if not line.startswith("{"):
             continue
         entry = json.loads(line)
-        if "begin" in entry:
+        if "stopped" in entry:
+            # The process can run nothing more (fuzz_scenes' exit status 3):
+            # its seed goes again, whole, in a fresh process.
+            stopped = entry["seed"]
+            records = [r for r in records if r["seed"] < stopped]
+            begun = None
+        elif "begin" in entry:
             begun = entry["begin"]
         else:
             records.append({**entry["end"], "verdict": entry["verdict"], "why": entry["why"],
@@ -63,6 +71,12 @@ def run_chunk(args, first, count):
             begun = None
     status = process.wait()
     last = first + count
+    if stopped is not None and status == 3 and not hung:
+        if stopped > first or records:
+            return records, stopped
+        # Stopped before any run of its own: going again would go round for ever.
+        return [{"seed": stopped, "tier": "-", "verdict": "crash", "why": "the runner was unusable from the start",
+                 "seconds": None}], stopped + 1
     if hung or status not in (0, 1) or begun is not None:
         # The process ended inside a run: that run is the failure, and the
         # campaign goes on from the next seed.

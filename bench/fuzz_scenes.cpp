@@ -8,10 +8,13 @@
 //             [--progress]
 // Prints the seed of every failing scene, so `--seed S --count 1` reproduces it.
 // --progress prints a JSON line before and after every run, flushed, so that
-// a runner (bench/campaign.py) can name the run a crash interrupted.
+// a runner (bench/campaign.py) can name the run a crash interrupted. Exit
+// status: 0 all passed, 1 some failed, 3 the runner became unusable (a
+// "stopped" line names the seed to go on from).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -28,6 +31,11 @@ namespace phongc::bench {
 using test::Random;
 using test::random_samples;
 using test::random_scene;
+
+// The exit status when the runner can run nothing more (its process has
+// abandoned all the devices it may): the seeds from the one printed on were
+// not run.
+constexpr int kRunnerUnusable = 3;
 
 // One JSON line of --progress, flushed: the runner reads it as it comes.
 void progress_line(bool enabled, const nlohmann::json& line) {
@@ -75,6 +83,15 @@ int fuzz(std::uint64_t first_seed, int count, std::size_t sample_count, int max_
       }
       ++runs;
       auto v = verify(scene, *plan, samples, **runner, BuildOptions{});
+      // A runner past its limit of abandoned devices can run nothing more:
+      // not this scene's failure. The process stops, saying where to go on
+      // (bench/campaign.py starts a fresh process there).
+      if (!v && std::any_of(v.errors().begin(), v.errors().end(),
+                            [](const Diagnostic& d) { return d.id == diag::RunnerBroken::def.id; })) {
+        progress_line(progress, {{"stopped", first_line(v.errors())}, {"seed", seed}});
+        fmt::print(stderr, "stopped at seed {} {}: {}\n", seed, name(tier), first_line(v.errors()));
+        return kRunnerUnusable;
+      }
       std::string why;
       if (!v) why = first_line(v.errors());
       else if (v->comparison.non_finite) why = fmt::format("{} samples not finite", v->comparison.non_finite);

@@ -13,7 +13,8 @@ import tempfile
 
 # The stand-in: fuzz_scenes' --progress lines for seeds [--seed, --seed +
 # --count), three tiers each; seed 5 crashes in fp32, seed 9 hangs in fp16,
-# seed 13's fp64 fails, seed 14's fp16 is refused.
+# seed 13's fp64 fails, seed 14's fp16 is refused; at seed 11's fp64 the
+# first process to get there finds its runner unusable and stops (exit 3).
 STAND_IN = r'''#!/usr/bin/env python3
 import json, os, signal, sys, time
 a = sys.argv
@@ -28,6 +29,11 @@ for seed in range(first, first + count):
             os.kill(os.getpid(), signal.SIGSEGV)
         if (seed, tier) == (9, "fp16"):
             time.sleep(3600)
+        marker = os.environ["STAND_IN_LOG"] + ".stopped"
+        if (seed, tier) == (11, "fp64") and not os.path.exists(marker):
+            open(marker, "w").close()
+            print(json.dumps({"stopped": "the Vulkan runner is unusable [P3006]", "seed": seed}), flush=True)
+            sys.exit(3)
         verdict = "fail" if (seed, tier) == (13, "fp64") else "refused" if (seed, tier) == (14, "fp16") else "pass"
         why = {"fail": "2 samples outside their bound", "refused": "x.json:1:1: error: /a: b [P1104]"}.get(verdict, "")
         print(json.dumps({"end": run, "verdict": verdict, "why": why, "seconds": 0.01}), flush=True)
@@ -65,6 +71,11 @@ def main():
         hang = by_run.get((9, "fp16"), {})
         expect(hang.get("verdict") == "crash" and "no progress for 3 s" in hang.get("why", ""), f"the hang: {hang}")
         expect(by_run.get((13, "fp64"), {}).get("verdict") == "fail", "a failing run is kept")
+        # The stopped seed went again, whole, in a new process: each of its runs once.
+        expect(sum(r["seed"] == 11 for r in records) == 3 and by_run.get((11, "fp64"), {}).get("verdict") == "pass",
+               f"seed 11 after the stop: {[r for r in records if r['seed'] == 11]}")
+        with open(os.path.join(work, "calls")) as f:
+            expect("11 2" in f.read().splitlines(), "a fresh process from seed 11 to the chunk's end")
         expect(by_run.get((14, "fp16"), {}).get("verdict") == "refused", "a refusal is kept")
         # Every seed was reached: the campaign went on after the crash and the hang.
         seeds = {r["seed"] for r in records}
