@@ -20,9 +20,9 @@ using testing_support::Outcome;
 using Clock = std::chrono::steady_clock;
 
 // 256 point lights in fp16, whose arithmetic lavapipe does in software:
-// lavapipe compiles (at pipeline creation) and runs its shader for far longer
-// than a second (bench/results/compile-lavapipe.md), while phongc builds it in
-// a few.
+// lavapipe compiles (at the first dispatch or draw: llvmpipe JIT-compiles a
+// shader when first used) and runs its shader for far longer than a second,
+// while phongc builds it in a few.
 std::string slow_scene() {
   nlohmann::json lights = nlohmann::json::array();
   for (int j = 0; j < 256; ++j) {
