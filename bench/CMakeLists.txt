@@ -40,3 +40,8 @@ if(BUILD_TESTING)
   # A smoke run (one round, few samples) so the benchmark keeps building and both shaders keep their checks.
   add_test(NAME bench_handwritten_smoke COMMAND bench_handwritten --samples 4096 --rounds 1)
 endif()
+
+# The driver's compile (pipeline creation, cold and warm) against the light count, per tier and power form.
+add_executable(bench_compile bench_compile.cpp)
+target_compile_definitions(bench_compile PRIVATE PHONGC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_compile PRIVATE phongc_bench_report phongc_pipeline phongc_spirv phongc_mesh CLI11::CLI11 fmt::fmt)

@@ -4,8 +4,13 @@
 //     verify(), and measures its error against the 113-bit oracle at the
 //     values the tier holds (compare/metrics.h), with verify's verdict: the
 //     tier's tolerance and the propagated bound, as `phongc check` judges;
-//   - times the probe verify built, with the values it packed, on the Vulkan
-//     device over N samples: warm-up, then the median
+//   - times phongc's build of the probe and the driver's compile of its
+//     pipeline when verify() runs it, on a device opened with the driver's
+//     disk cache off (bench_report.h ProbeRunners: a cold compile, run/timing.h
+//     PipelineCreation), and the same creation again in each pass;
+//   - times the probe verify built, with the values it packed, on a second
+//     device over N samples, with the disk cache as the environment sets it:
+//     warm-up, then the median
 //     of R timed dispatches; that in P passes over all rows, reporting the
 //     lowest of the P medians. The machine this runs on is shared: another
 //     process busy on one of lavapipe's cores halves its throughput for as
@@ -84,21 +89,6 @@ const std::vector<Variant>& variants() {
 
 constexpr std::array kTiers = {Precision::Fp16, Precision::Fp32, Precision::Fp64};
 
-const char* power_name(SpecularPower p) {
-  switch (p) {
-    case SpecularPower::One: return "one";
-    case SpecularPower::Linear: return "linear";
-    case SpecularPower::Chain: return "chain";
-    case SpecularPower::Pow: return "pow";
-    case SpecularPower::Stable: return "stable";
-    case SpecularPower::Uniform: return "uniform";
-  }
-  return "?";
-}
-
-
-
-
 struct Row {
   std::string scene, tier, variant;
   std::string power;                   // The specular power form of the plan.
@@ -110,6 +100,9 @@ struct Row {
   std::vector<std::uint32_t> spirv;
   std::vector<std::byte> values;
   probe_abi::ColorFormat color_format = probe_abi::ColorFormat::Float32;
+  double build_s = 0;                            // phongc's build of the probe.
+  std::optional<PipelineCreation> creation;      // When verify() ran it.
+  std::vector<double> repeat_compile_s;          // The driver's compile in each pass (create + first use).
   Timed passes;                // One median per pass; the lowest is reported.
   double min_s = 0, max_s = 0;  // The extremes of every timed dispatch.
 };
@@ -172,7 +165,13 @@ Row prepare(const Scene& scene, Precision tier, const Variant& variant, const st
   }
   row.power = power_name(plan->specular_power);
 
-  auto verification = verify(scene, *plan, spread, runner, BuildOptions{});
+  auto [probe, build_s] = time_of([&] { return build_shader(*plan, ShaderStage::Compute, BuildOptions{}); });
+  if (!probe) {
+    row.failure = "build: " + first_line(probe.errors());
+    return row;
+  }
+  row.build_s = build_s;
+  auto verification = verify_probe(scene, *plan, std::move(*probe), spread, runner);
   if (!verification) {
     row.failure = "verify: " + first_line(verification.errors());
     return row;
@@ -183,6 +182,7 @@ Row prepare(const Scene& scene, Precision tier, const Variant& variant, const st
   row.spirv = std::move(verification->probe.spirv);
   row.values = std::move(verification->values);
   row.color_format = verification->color_format;
+  row.creation = verification->pipeline_creation;
   return row;
 }
 
@@ -192,6 +192,7 @@ Measurement time_pass(Row& row, const std::vector<Sample>& timed, ProbeRunner& r
   auto timing = runner.time_dispatches(row.spirv, timed, row.values, kWarmup, options.repetitions, row.color_format);
   if (!timing) return "timing: " + first_line(timing.errors());
   clocks.add(timing->clock);
+  row.repeat_compile_s.push_back(timing->pipeline_creation.total_seconds());
   const Spread spread = spread_of(timing->seconds);
   const bool first = row.passes.seconds.empty();
   row.min_s = first ? spread.min : std::min(row.min_s, spread.min);
@@ -204,7 +205,7 @@ double ms_per_million(double seconds, std::size_t samples) {
   return seconds * 1e9 / static_cast<double>(samples);
 }
 
-Table table_of(const std::vector<Row>& rows, std::size_t timed_samples) {
+Table table_of(const std::vector<Row>& rows, std::size_t timed_samples, const DriverShaderCache& cache) {
   std::vector<Column> columns = {
       {"scene", "scene"},
       {"tier", "tier"},
@@ -226,7 +227,10 @@ Table table_of(const std::vector<Row>& rows, std::size_t timed_samples) {
       {"ms per 1M samples", "ms_per_1M", Align::Right},
       {"samples/s", "samples_per_s", Align::Right},
       {"", "pass_medians_ms"},
+      {"build ms", "build_ms", Align::Right},
   };
+  for (Column& c : compile_columns()) columns.push_back(std::move(c));
+  columns.push_back({"", "repeat_compile_ms"});
   for (Column& c : verdict_columns()) columns.push_back(std::move(c));
   columns.push_back({"", "status"});
   const std::size_t column_count = columns.size();
@@ -260,6 +264,9 @@ Table table_of(const std::vector<Row>& rows, std::size_t timed_samples) {
     cells.push_back(number("{:.1f}", "{:.6f}", ms_per_million(best, timed_samples)));
     cells.push_back(number("{:.3e}", "{:.6e}", static_cast<double>(timed_samples) / best));
     cells.push_back(Cell("", passes));
+    cells.push_back(ms_cell(r.build_s));
+    add_compile_cells(cells, r.creation, cache);
+    cells.push_back(Cell("", r.repeat_compile_s.empty() ? "" : ms_cell(median(r.repeat_compile_s)).csv));
     add_verdict_cells(cells, r.verdict);
     // plot_accuracy.py leaves out rows whose status starts "failed": a row
     // outside its bound was still measured, and is plotted.
@@ -290,19 +297,12 @@ int run(const Options& options) {
     scenes.push_back(std::move(*scene));
   }
 
-  auto runner = ProbeRunner::open(options.device);
-  if (!runner) {
-    fmt::print(stderr, "bench_accuracy: no Vulkan device: {}\n", format(runner.errors()));
+  auto runners = open_probe_runners(options.device);
+  if (!runners) {
+    fmt::print(stderr, "bench_accuracy: no Vulkan device: {}\n", format(runners.errors()));
     return 1;
   }
   const std::vector<Sample> timed = timing_samples(options.samples);
-
-  // Half a second of untimed dispatches before anything is measured.
-  if (auto plan = analyse(scenes.front())) {
-    if (auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{}); probe && plan->block.empty())
-      warm_up(std::chrono::milliseconds(500),
-              [&] { return bool((*runner)->time_dispatches(probe->spirv, timed, {}, 0, 1)); });
-  }
 
   // Every row verified first; then the passes, each timing every row.
   std::vector<Row> rows;
@@ -320,7 +320,7 @@ int run(const Options& options) {
         if (!v.applies_to(tier)) continue;
         const std::string what = fmt::format("verify {} {} {}", scene.name, name(tier), v.name);
         progress.show(done, what);
-        rows.push_back(prepare(scene, tier, v, spread, **runner));
+        rows.push_back(prepare(scene, tier, v, spread, *runners->compile));
         const Row& r = rows.back();
         if (r.failure) progress.message(fmt::format("  {}: FAILED: {}", what, *r.failure));
         progress.row(++done, what,
@@ -334,12 +334,19 @@ int run(const Options& options) {
     if (r.failure) r.passes.failure = r.failure;
     entries.push_back(&r.passes);
   }
+  // Half a second of untimed dispatches before anything is timed (after the
+  // rows' verification, whose pipeline creations are the first of each probe).
+  if (auto plan = analyse(scenes.front())) {
+    if (auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{}); probe && plan->block.empty())
+      warm_up(std::chrono::milliseconds(500),
+              [&] { return bool(runners->timed->time_dispatches(probe->spirv, timed, {}, 0, 1)); });
+  }
   Clocks clocks;
   time_interleaved(entries, options.passes, [&](std::size_t i, int pass) -> Measurement {
     Row& r = rows[i];
     const std::string what = fmt::format("pass {}/{} {} {} {}", pass + 1, options.passes, r.scene, r.tier, r.variant);
     progress.show(done, what);
-    Measurement m = time_pass(r, timed, **runner, options, clocks);
+    Measurement m = time_pass(r, timed, *runners->timed, options, clocks);
     if (const auto* failure = std::get_if<std::string>(&m)) {
       r.failure = *failure;
       progress.message(fmt::format("  {}: FAILED: {}", what, *failure));
@@ -356,15 +363,18 @@ int run(const Options& options) {
   md += fmt::format(
       "Device: {}; clock: {}; N = {} samples; warm-up {} dispatches, then the median of {} timed dispatches; "
       "{} passes over all rows, the lowest pass median reported\n",
-      (*runner)->device_name(), clocks.text(), options.samples, kWarmup, options.repetitions, options.passes);
+      runners->timed->device_name(), clocks.text(), options.samples, kWarmup, options.repetitions, options.passes);
   md += record.host() + "\n";
+  md += driver_cache_line(*runners) +
+        "; build ms = phongc's build of the probe (emit, compile, optimise, validate), wall clock; the CSV's "
+        "repeat_compile_ms is the median of the same creation again in each pass, on the timed device\n";
   md += fmt::format(
       "Errors: the built-in spread (up to {} samples per scene) against the 113-bit oracle at the values each tier "
       "holds; ulp in the tier's format; lsb8 = error on an 8-bit target in codes; worst of tolerance = the largest "
       "error / the tier's tolerance; check = verify's verdict, as `phongc check` judges: within the tolerance and "
       "the propagated bound (worst of bound: the largest error / bound)\n\n",
       spread_samples);
-  const Table table = table_of(rows, timed.size());
+  const Table table = table_of(rows, timed.size(), runners->compile->driver_shader_cache());
   md += table.markdown();
   const std::string script = (std::filesystem::path(PHONGC_SOURCE_DIR) / "bench" / "plot_accuracy.py").string();
   md += options.csv.empty()

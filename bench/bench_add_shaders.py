@@ -14,7 +14,7 @@ The repetitions are interleaved (each times both modes in turn); the median,
 minimum and maximum are reported. Every build must succeed; after each, the
 modes' output directories must hold the same bytes.
 
-usage: bench_add_shaders.py --prefix PREFIX --scenes DIR [--repetitions 3]
+usage: bench_add_shaders.py --prefix PREFIX (--scenes DIR | --generate N) [--repetitions 3]
                             [--work DIR] [--jobs N] [--csv FILE] [--report FILE.md]
 PREFIX is an installed phongc (cmake --install BUILD --prefix PREFIX).
 """
@@ -60,7 +60,11 @@ def timed_build(build, jobs):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--prefix", required=True)
-    parser.add_argument("--scenes", required=True)
+    source = parser.add_mutually_exclusive_group(required=True)
+    source.add_argument("--scenes", help="a directory of scene files")
+    source.add_argument("--generate", type=int, metavar="N",
+                        help="N scenes from bench/limit_scenes.py's generator: 0-8 directional and 1-13 point "
+                             "lights, shininess 16, 12.5 and 500 and the three tiers in turn")
     parser.add_argument("--repetitions", type=int, default=3)
     parser.add_argument("--work")
     parser.add_argument("--jobs", type=int, default=os.cpu_count())
@@ -68,11 +72,19 @@ def main():
     parser.add_argument("--report")
     args = parser.parse_args()
 
+    if args.generate:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import limit_scenes
+        args.scenes = tempfile.mkdtemp(prefix="bench_add_shaders_scenes.")
+        for k in range(args.generate):
+            scene = limit_scenes.scene(k % 9, 1 + k % 13, (16, 12.5, 500)[k % 3], ("fp16", "fp32", "fp64")[k // 3 % 3])
+            with open(os.path.join(args.scenes, f"s{k:02d}.json"), "w") as f:
+                json.dump(scene, f)
     scenes = sorted(f for f in os.listdir(args.scenes) if f.endswith(".json"))
     if not scenes:
         sys.exit(f"no scenes in {args.scenes}")
     work = args.work or tempfile.mkdtemp(prefix="bench_add_shaders.")
-    env = {k: v for k, v in os.environ.items() if k != "PHONGC_CACHE_DIR"}  # No cache: the builds themselves.
+    env = {k: v for k, v in os.environ.items() if k != "PHONGC_CACHE_DIR"}  # Only the module's own cache.
     times = {(m, s): [] for m in MODES for s in STEPS}
     commands = {}
     for repetition in range(args.repetitions):
@@ -110,8 +122,9 @@ def main():
     version = run(["phongc", "--version"] if shutil.which("phongc") and not args.prefix else
                   [os.path.join(args.prefix, "bin", "phongc"), "--version"]).stdout.strip().splitlines()[0]
     lines = [
-        f"{len(scenes)} scenes from {args.scenes}; STAGES frag vert HEADERS EMBED; `ninja -j{args.jobs} shaders`; "
-        f"median of {args.repetitions} interleaved repetitions; no phongc cache",
+        f"{len(scenes)} scenes from {f'--generate {args.generate}' if args.generate else args.scenes}; STAGES frag vert HEADERS EMBED; `ninja -j{args.jobs} shaders`; "
+        f"median of {args.repetitions} interleaved repetitions; PHONGC_CACHE_DIR unset (BATCH uses the build "
+        f"tree's cache, which it fills in its clean build)",
         f"Host: {os.cpu_count()} hardware threads; 1-minute load average {load:.2f} at end; {version}",
         "",
         "| step | mode | phongc processes | wall s (median) | min | max |",

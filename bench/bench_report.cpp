@@ -164,6 +164,55 @@ std::string describe(const Verdict& verdict) {
                      verdict.worst_bound_ratio);
 }
 
+Result<ProbeRunners> open_probe_runners(const std::string& device_filter) {
+  // The driver reads its settings when a device opens.
+  auto compile = [&] {
+    const DriverShaderCachesOff off;
+    return ProbeRunner::open(device_filter);
+  }();
+  if (!compile) return compile.errors();
+  auto timed = ProbeRunner::open(device_filter);
+  if (!timed) return timed.errors();
+  return ProbeRunners{std::move(*compile), std::move(*timed)};
+}
+
+std::string driver_cache_line(const ProbeRunners& runners) {
+  const DriverShaderCache& compile = runners.compile->driver_shader_cache();
+  const DriverShaderCache& timed = runners.timed->driver_shader_cache();
+  return fmt::format(
+      "Driver's shader cache on disk: {} ({}) on the device where each probe is verified and its pipeline created, "
+      "{} ({}) on the device whose dispatches are timed. Driver compile = vkCreate*Pipelines from an empty "
+      "VkPipelineCache + the pipeline's first, empty dispatch (where lavapipe generates the machine code), host "
+      "steady clock; cold = the first of those stages in the process with the disk cache off",
+      name(compile.disk), compile.reason, name(timed.disk), timed.reason);
+}
+
+Cell ms_cell(double seconds, int shown) {
+  return Cell(fmt::format("{:.{}f}", seconds * 1e3, shown), fmt::format("{:.3f}", seconds * 1e3));
+}
+
+std::vector<Column> compile_columns() {
+  return {{"driver compile ms", "compile_ms", Align::Right},
+          {"", "create_ms"},
+          {"", "first_use_ms"},
+          {"", "compile_cold"}};
+}
+
+void add_compile_cells(std::vector<Cell>& cells, const std::optional<PipelineCreation>& creation,
+                       const DriverShaderCache& cache) {
+  if (!creation) {
+    cells.resize(cells.size() + compile_columns().size());
+    return;
+  }
+  const bool was_cold = cold(*creation, cache);
+  Cell total = ms_cell(creation->total_seconds());
+  if (!was_cold) total.shown += " (not cold)";
+  cells.push_back(std::move(total));
+  cells.push_back(Cell("", ms_cell(creation->seconds).csv));
+  cells.push_back(Cell("", ms_cell(creation->first_use_seconds).csv));
+  cells.push_back(Cell("", was_cold ? "true" : "false"));
+}
+
 std::string load_average() {
   std::ifstream in("/proc/loadavg");
   std::string one;

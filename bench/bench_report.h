@@ -12,11 +12,13 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
 #include "pipeline/pipeline.h"
 #include "pipeline/render_check.h"
+#include "run/timing.h"
 
 namespace phongc::bench {
 
@@ -139,6 +141,47 @@ std::vector<Cell> verdict_cells(const Verdict& verdict);
 // verdict_cells appended to `cells`, or two empty ones where no check ran.
 void add_verdict_cells(std::vector<Cell>& cells, const std::optional<Verdict>& verdict);
 std::string describe(const Verdict& verdict);  // One line for stderr.
+
+// ---------------------------------------------------------------------------
+// The driver's compile of a pipeline (run/timing.h PipelineCreation) and its
+// shader cache, stated beside phongc's build.
+
+// A benchmark that times dispatches opens two devices on the same physical
+// device: `compile`, with the driver's disk cache turned off
+// (turn_driver_shader_caches_off), where verify() runs each probe, so that its
+// pipeline creation is a cold compile; and `timed`, with the cache as the
+// environment sets it, whose dispatches are timed as an application's would
+// be. They differ where the driver compiles at dispatches too: lavapipe
+// inlines the values a shader's loops read from a uniform block and compiles
+// the shader again at every dispatch (unless that inlining removed less than
+// half of it), and with its disk cache on each of those is a lookup.
+struct ProbeRunners {
+  std::unique_ptr<ProbeRunner> compile;
+  std::unique_ptr<ProbeRunner> timed;
+};
+// Both open, or why not. Call it before any other device opens.
+Result<ProbeRunners> open_probe_runners(const std::string& device_filter);
+// For a report's header: both devices' disk caches and what the compile
+// columns mean.
+std::string driver_cache_line(const ProbeRunners& runners);
+
+// The build's time, shown in ms to `shown` decimals, the CSV to 3.
+Cell ms_cell(double seconds, int shown = 1);
+// The columns of a pipeline's compile: shown, the driver's compile in all
+// (creation + first use), marked "(not cold)" where it was not cold(); in
+// the CSV also its parts and whether it was cold. add_compile_cells fills
+// them (empty where nothing was created).
+std::vector<Column> compile_columns();
+void add_compile_cells(std::vector<Cell>& cells, const std::optional<PipelineCreation>& creation,
+                       const DriverShaderCache& cache);
+
+// The seconds `f` takes on the steady clock, and what it returned.
+template <class F>
+auto time_of(F&& f) {
+  const auto start = std::chrono::steady_clock::now();
+  auto result = std::forward<F>(f)();
+  return std::pair{std::move(result), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+}
 
 // ---------------------------------------------------------------------------
 // The run: how loaded the host was and how long it took.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analyse/plan.h"
 #include "common/diagnostic.h"
 #include "scene/scene.h"
 #include "spirv/module.h"
@@ -83,6 +84,11 @@ inline Scene lit(std::string name, std::size_t directional, std::size_t point, d
   return s;
 }
 
+// A scene no benchmark measures (two directional lights, shininess 7): for
+// warm-up work, whose modules must be none of the measured rows', so that
+// each row's pipeline creation is the first of its module in the process.
+inline Scene warm_up_scene() { return lit("warm_up", 2, 0, 7); }
+
 // The ladder of bench_variants and bench_frames, sparse to dense.
 
 // 1. One directional light, diffuse only, scalar material, constant colour.
@@ -121,6 +127,19 @@ inline std::size_t instruction_count(const std::vector<std::uint32_t>& words) {
   const auto module = spirv::read_module(words);
   if (!module) throw std::runtime_error(format(module.errors()));
   return module->instructions.size();
+}
+
+// The plan's specular power form, as the benchmarks' tables name it.
+inline const char* power_name(SpecularPower p) {
+  switch (p) {
+    case SpecularPower::One: return "one";
+    case SpecularPower::Linear: return "linear";
+    case SpecularPower::Chain: return "chain";
+    case SpecularPower::Pow: return "pow";
+    case SpecularPower::Stable: return "stable";
+    case SpecularPower::Uniform: return "uniform";
+  }
+  return "?";
 }
 
 inline std::string first_line(const std::vector<Diagnostic>& errors) {

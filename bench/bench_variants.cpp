@@ -12,7 +12,12 @@
 // the 113-bit oracle within the stated tolerance and the propagated bound,
 // as `phongc check` judges it. The verdict is printed next to the time; a
 // row that fails is not timed. What is timed is the probe verify built and
-// the values it packed.
+// the values it packed, on a device with the driver's disk cache as the
+// environment sets it; beside it, phongc's build of that probe and the
+// driver's compile of its pipeline when verify() ran it, on a device opened
+// with that cache off (bench_report.h ProbeRunners; run/timing.h
+// PipelineCreation: the uber-shader is one module for every scene, so only
+// its first row's is cold).
 //
 // bench_variants [--samples N] [--warmup W] [--repetitions R] [--csv FILE] [--device NAME] [--glsl-dir DIR]
 //                [--scene FILE]...
@@ -68,6 +73,8 @@ struct Row {
   std::optional<std::string> failure;  // Set when the row was not timed.
   std::optional<Verdict> verdict;      // Of verify(), when it ran.
   std::size_t instructions = 0;
+  double build_s = 0;                        // phongc's build of the probe.
+  std::optional<PipelineCreation> creation;  // When verify() ran it.
   Spread seconds;
   double samples_per_s = 0;
   std::optional<double> vs_uber;  // uber's median / this median: > 1 is faster than uber.
@@ -97,7 +104,7 @@ Row row_of(const Scene& scene, const std::string& variant) {
 // Verifies and times one variant. `values_scene` is what verify() is given:
 // the scene, or its run-time form, whose values fill the block.
 Row measure(const Scene& scene, const std::string& variant, const Plan& plan, const Scene& values_scene,
-            const std::vector<Sample>& bench_samples, ProbeRunner& runner, const Options& options, Clocks& clocks) {
+            const std::vector<Sample>& bench_samples, ProbeRunners& runners, const Options& options, Clocks& clocks) {
   Row row = row_of(scene, variant);
   auto fail = [&](std::string why) {
     fmt::print(stderr, "  {} {}: FAILED: {}\n", scene.name, variant, why);
@@ -108,10 +115,13 @@ Row measure(const Scene& scene, const std::string& variant, const Plan& plan, co
   std::vector<Sample> check = sample_spread(scene);
   const std::size_t stride = std::max<std::size_t>(1, bench_samples.size() / kCheckedTimedSamples);
   for (std::size_t i = 0; i < bench_samples.size(); i += stride) check.push_back(bench_samples[i]);
-  const auto check_started = std::chrono::steady_clock::now();
-  auto verification = verify(values_scene, plan, check, runner, BuildOptions{});
+  auto [built, build_s] = time_of([&] { return build_shader(plan, ShaderStage::Compute, BuildOptions{}); });
+  if (!built) return fail("build: " + first_line(built.errors()));
+  row.build_s = build_s;
+  auto [verification, check_s] =
+      time_of([&] { return verify_probe(values_scene, plan, std::move(*built), check, *runners.compile); });
   if (!verification) return fail("verify: " + first_line(verification.errors()));
-  const double check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - check_started).count();
+  row.creation = verification->pipeline_creation;
   const BuiltShader& probe = verification->probe;
   row.instructions = instruction_count(probe.spirv);
   if (!options.glsl_dir.empty()) {
@@ -121,15 +131,17 @@ Row measure(const Scene& scene, const std::string& variant, const Plan& plan, co
   row.verdict = verdict_of(*verification);
   if (!row.verdict->passed) return fail("check: " + describe(*row.verdict));
 
-  auto timing = runner.time_dispatches(probe.spirv, bench_samples, verification->values, options.warmup,
+  auto timing = runners.timed->time_dispatches(probe.spirv, bench_samples, verification->values, options.warmup,
                                        options.repetitions, verification->color_format);
   if (!timing) return fail("timing: " + first_line(timing.errors()));
   clocks.add(timing->clock);
   row.seconds = spread_of(timing->seconds);
   row.samples_per_s = static_cast<double>(bench_samples.size()) / row.seconds.median;
-  fmt::print(stderr, "  {} {}: {} instructions, median {:.3f} ms (min {:.3f}, max {:.3f}); check ({:.2f} s): {}\n",
-             scene.name, variant, row.instructions, row.seconds.median * 1e3, row.seconds.min * 1e3,
-             row.seconds.max * 1e3, check_s, describe(*row.verdict));
+  fmt::print(stderr,
+             "  {} {}: {} instructions, built in {:.1f} ms, driver compile {:.1f} ms, median {:.3f} ms (min {:.3f}, max "
+             "{:.3f}); check ({:.2f} s): {}\n",
+             scene.name, variant, row.instructions, build_s * 1e3, row.creation ? row.creation->total_seconds() * 1e3 : 0,
+             row.seconds.median * 1e3, row.seconds.min * 1e3, row.seconds.max * 1e3, check_s, describe(*row.verdict));
   if (options.verbose) {
     std::string all;
     for (double t : timing->seconds) all += fmt::format(" {:.3f}", t * 1e3);
@@ -138,18 +150,21 @@ Row measure(const Scene& scene, const std::string& variant, const Plan& plan, co
   return row;
 }
 
-Table table_of(const std::vector<Row>& rows) {
+Table table_of(const std::vector<Row>& rows, const DriverShaderCache& cache) {
   std::vector<Column> columns = {{"scene", "scene"},
                                  {"lights", ""},
                                  {"", "directional"},
                                  {"", "point"},
                                  {"variant", "variant"},
                                  {"SPIR-V instructions", "spirv_instructions", Align::Right},
-                                 {"median ms", "median_ms", Align::Right},
+                                 {"build ms", "build_ms", Align::Right}};
+  for (Column& c : compile_columns()) columns.push_back(std::move(c));
+  for (Column c : std::vector<Column>{{"median ms", "median_ms", Align::Right},
                                  {"min", "min_ms", Align::Right},
                                  {"max", "max_ms", Align::Right},
                                  {"samples/s", "samples_per_s", Align::Right},
-                                 {"vs uber", "vs_uber", Align::Right}};
+                                      {"vs uber", "vs_uber", Align::Right}})
+    columns.push_back(std::move(c));
   for (Column& c : verdict_columns()) columns.push_back(std::move(c));
   columns.push_back({"", "status"});
   Table table(std::move(columns));
@@ -160,6 +175,9 @@ Table table_of(const std::vector<Row>& rows) {
                                std::to_string(r.point),
                                r.variant,
                                r.instructions ? std::to_string(r.instructions) : ""};
+    if (r.instructions) cells.push_back(ms_cell(r.build_s));
+    else cells.emplace_back();
+    add_compile_cells(cells, r.creation, cache);
     if (r.failure) {
       add_failure_cells(cells, *r.failure, 5);
     } else {
@@ -188,16 +206,16 @@ int run(const Options& options) {
     return 2;
   }
 #endif
-  auto runner = ProbeRunner::open(options.device);
+  auto runners = open_probe_runners(options.device);
 #ifdef PHONGC_BENCH_HAS_MXCSR
   _mm_setcsr(mxcsr);
 #endif
-  if (!runner) {
-    fmt::print(stderr, "bench_variants: no Vulkan device: {}\n", format(runner.errors()));
+  if (!runners) {
+    fmt::print(stderr, "bench_variants: no Vulkan device: {}\n", format(runners.errors()));
     return 1;
   }
   if (!options.glsl_dir.empty()) std::filesystem::create_directories(options.glsl_dir);
-  fmt::print(stderr, "device: {}; generating {} samples\n", (*runner)->device_name(), options.samples);
+  fmt::print(stderr, "device: {}; generating {} samples\n", runners->timed->device_name(), options.samples);
   std::vector<Scene> scenes;
   if (options.scene_files.empty()) {
     scenes = ladder();
@@ -220,11 +238,12 @@ int run(const Options& options) {
   const std::vector<Sample> samples = timing_samples(options.samples);
   const UberLimits limits{};
   const Plan uber = uber_plan(limits);
-  // Half a second of untimed uber dispatches before anything is measured.
-  if (auto probe = build_shader(uber, ShaderStage::Compute, BuildOptions{})) {
-    if (auto values = pack_values(uber.block, scenes.front()))
+  // Half a second of untimed dispatches before anything is measured, of a
+  // probe no row has.
+  if (auto plan = analyse(warm_up_scene())) {
+    if (auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{}))
       warm_up(std::chrono::milliseconds(500),
-              [&] { return bool((*runner)->time_dispatches(probe->spirv, samples, *values, 0, 1)); });
+              [&] { return bool(runners->timed->time_dispatches(probe->spirv, samples, {}, 0, 1)); });
   }
 
   std::vector<Row> rows;
@@ -240,7 +259,7 @@ int run(const Options& options) {
     };
 
     if (auto plan = analyse(scene)) {
-      scene_rows.push_back(measure(scene, "baked", *plan, scene, samples, **runner, options, clocks));
+      scene_rows.push_back(measure(scene, "baked", *plan, scene, samples, *runners, options, clocks));
     } else {
       failed("baked", "analyse: " + first_line(plan.errors()));
     }
@@ -255,7 +274,7 @@ int run(const Options& options) {
                                std::pair{loops ? "runtime-unrolled" : "runtime-loop",
                                          loops ? Form::Unrolled : Form::Loop}}) {
       if (auto plan = analyse(runtime_scene, AnalysisOptions{.list_form = form})) {
-        scene_rows.push_back(measure(scene, label, *plan, runtime_scene, samples, **runner, options, clocks));
+        scene_rows.push_back(measure(scene, label, *plan, runtime_scene, samples, *runners, options, clocks));
       } else {
         failed(label, "analyse: " + first_line(plan.errors()));
       }
@@ -264,7 +283,7 @@ int run(const Options& options) {
     if (auto refusal = uber_refuses(scene, limits)) {
       failed("uber", "uber_refuses: " + format(*refusal));
     } else {
-      scene_rows.push_back(measure(scene, "uber", uber, scene, samples, **runner, options, clocks));
+      scene_rows.push_back(measure(scene, "uber", uber, scene, samples, *runners, options, clocks));
     }
 
     const Row& uber_row = scene_rows.back();
@@ -276,13 +295,15 @@ int run(const Options& options) {
   }
 
   fmt::print("Device: {}; clock: {}; N = {} samples; warm-up {} dispatches; median of {} timed dispatches{}\n",
-             (*runner)->device_name(), clocks.text(), options.samples, options.warmup, options.repetitions,
+             runners->timed->device_name(), clocks.text(), options.samples, options.warmup, options.repetitions,
              options.denormals_zero ? "; denormals flushed (FTZ/DAZ)" : "");
   fmt::print("Check: verify() on the built-in spread and {} of the timed samples, against the 113-bit oracle within "
              "the stated tolerance and the propagated bound (worst of bound: the largest error / bound)\n",
              std::min(options.samples, kCheckedTimedSamples));
-  fmt::print("{}\n\n", record.host());
-  const Table table = table_of(rows);
+  fmt::print("{}\n", record.host());
+  fmt::print("{}; build ms = phongc's build of the probe (emit, compile, optimise, validate), wall clock\n\n",
+             driver_cache_line(*runners));
+  const Table table = table_of(rows, runners->compile->driver_shader_cache());
   fmt::print("{}", table.markdown());
   fmt::print("\nSpeed-up over the uber-shader (uber median / variant median):\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -95,21 +95,32 @@ Result<Built> build(const std::string& path, const BuildFlags& flags, const Buil
 }
 
 // A sample passes within the stated tolerance and within its propagated bound.
-Result<Figures> check_probe(const Built& built, ProbeRunner& runner, const BuildOptions& options) {
+void check_probe(const Built& built, ProbeRunner& runner, const BuildOptions& options, CheckResult& check) {
   auto v = verify(built.scene, built.plan, sample_spread(built.scene), runner, options);
-  if (!v) return v.errors();
+  if (!v) {
+    check.diagnostics = v.errors();
+    return;
+  }
   const Comparison& c = v->comparison;
-  return Figures{c.samples, c.max_abs_error, c.max_rel_error, v->worst_bound_ratio, v->outside_bound,
-                 Figures::AgainstTolerance{c.worst_ratio, c.failures, c.non_finite, c.worst_sample}};
+  check.figures = Figures{c.samples, c.max_abs_error, c.max_rel_error, v->worst_bound_ratio, v->outside_bound,
+                          Figures::AgainstTolerance{c.worst_ratio, c.failures, c.non_finite, c.worst_sample}};
+  if (v->pipeline_creation)
+    check.pipeline_creation = pipeline_figures(*v->pipeline_creation, runner.driver_shader_cache());
 }
 
 // A rendered pixel passes within its bound. The floor is a grazing view from most cameras.
-Result<Figures> check_render(const Built& built, const Mesh& mesh, Renderer& renderer, const BuildOptions& options) {
+void check_render(const Built& built, const Mesh& mesh, Renderer& renderer, const BuildOptions& options,
+                  CheckResult& check) {
   RenderSettings settings;
   settings.width = settings.height = kRenderSize;
   auto r = render_and_verify(built.scene, built.plan, mesh, settings, renderer, options);
-  if (!r) return r.errors();
-  return Figures{r->pixels.size(), r->max_abs_error, r->max_rel_error, r->worst_bound_ratio, r->outside_bound, {}};
+  if (!r) {
+    check.diagnostics = r.errors();
+    return;
+  }
+  check.figures =
+      Figures{r->pixels.size(), r->max_abs_error, r->max_rel_error, r->worst_bound_ratio, r->outside_bound, {}};
+  check.pipeline_creation = pipeline_figures(r->pipeline_creation, renderer.driver_shader_cache());
 }
 
 // Runs every check of the scene at `path`, timing each; `progress` is told
@@ -128,10 +139,6 @@ SceneResult check_scene(const std::string& path, ProbeRunner& runner, Renderer* 
     check.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     result.checks.push_back(std::move(check));
   };
-  auto record = [](CheckResult& check, Result<Figures> figures) {
-    if (figures) check.figures = *figures;
-    else check.diagnostics = figures.errors();
-  };
   std::optional<Built> built;
   run(kBuildCheck, [&](CheckResult& check) {
     auto b = build(path, flags, options);
@@ -141,13 +148,13 @@ SceneResult check_scene(const std::string& path, ProbeRunner& runner, Renderer* 
   std::vector<std::string_view> later{kProbeCheck};
   if (renderer != nullptr) later.insert(later.end(), {kSphereCheck, kFloorCheck});
   if (!built) {
-    for (const auto name : later) result.checks.push_back(CheckResult{std::string(name), 0, {}, {}, true});
+    for (const auto name : later) result.checks.push_back(CheckResult{std::string(name), 0, {}, {}, true, {}});
     return result;
   }
-  run(kProbeCheck, [&](CheckResult& check) { record(check, check_probe(*built, runner, options)); });
+  run(kProbeCheck, [&](CheckResult& check) { check_probe(*built, runner, options, check); });
   if (renderer == nullptr) return result;
-  run(kSphereCheck, [&](CheckResult& check) { record(check, check_render(*built, uv_sphere(), *renderer, options)); });
-  run(kFloorCheck, [&](CheckResult& check) { record(check, check_render(*built, floor_quad(), *renderer, options)); });
+  run(kSphereCheck, [&](CheckResult& check) { check_render(*built, uv_sphere(), *renderer, options, check); });
+  run(kFloorCheck, [&](CheckResult& check) { check_render(*built, floor_quad(), *renderer, options, check); });
   return result;
 }
 
@@ -231,7 +238,7 @@ int check(const CheckArguments& args) {
   fmt::print("device: {}{}\n", (*runner)->device_name(),
              (*runner)->validating() ? " (under VK_LAYER_KHRONOS_validation)" : "");
   CheckRun run{PHONGC_VERSION, (*runner)->device_name(), (*runner)->validating(), options_json(args),
-               local_iso8601(std::time(nullptr)), 0, {}};
+               local_iso8601(std::time(nullptr)), 0, {}, driver_cache_figures((*runner)->driver_shader_cache())};
   Progress progress(args.scenes.size());
   const auto start = Clock::now();
   int worst = kSuccess, passed = 0;

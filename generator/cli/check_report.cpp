@@ -127,11 +127,35 @@ std::string junit_testcase(const std::string& classname, const CheckResult& chec
   return out + (check.passed() ? "/>\n" : ">\n" + junit_outcome(check) + "      </testcase>\n");
 }
 
+std::string junit_property(std::string_view name, std::string_view value, std::string_view indent) {
+  return fmt::format("{}<property name=\"{}\" value=\"{}\"/>\n", indent, attribute(name), attribute(value));
+}
+
+// Each check's pipeline creation, as properties of the scene's suite:
+// junit-10.xsd has no <properties> in a <testcase>. Empty when no check
+// created one.
+std::string junit_pipeline_properties(const SceneResult& scene) {
+  std::string properties;
+  for (const auto& check : scene.checks) {
+    if (!check.pipeline_creation) continue;
+    const PipelineFigures& p = *check.pipeline_creation;
+    const auto property = [&](std::string_view what, const std::string& value) {
+      properties += junit_property(fmt::format("{}.{}", check.name, what), value, "        ");
+    };
+    property("pipeline_seconds", fmt::format("{}", p.total_seconds()));
+    property("pipeline_create_seconds", fmt::format("{}", p.create_seconds));
+    property("pipeline_first_use_seconds", fmt::format("{}", p.first_use_seconds));
+    property("pipeline_cold", p.cold ? "true" : "false");
+  }
+  return properties.empty() ? "" : "      <properties>\n" + properties + "      </properties>\n";
+}
+
 // A scene's own <testsuite>, which carries its `file`: junit-10.xsd has no
 // `file` on a <testcase> (README "Reports for CI").
 std::string junit_scene_suite(const SceneResult& scene, const std::string& classname) {
   std::string out = fmt::format("    <testsuite name=\"{0}\" file=\"{0}\" {1} time=\"{2}\">\n", attribute(scene.path),
                                 counted_in_suite(count(scene)), seconds(seconds_of(scene)));
+  out += junit_pipeline_properties(scene);
   for (const auto& check : scene.checks) out += junit_testcase(classname, check);
   return out + "    </testsuite>\n";
 }
@@ -158,6 +182,9 @@ nlohmann::ordered_json check_json(const CheckResult& check) {
   out["status"] = check.skipped ? "skipped" : check.passed() ? "passed" : "failed";
   out["seconds"] = check.seconds;
   out["figures"] = check.figures ? figures_json(*check.figures) : nlohmann::ordered_json(nullptr);
+  out["pipeline_creation"] = check.pipeline_creation
+                                 ? pipeline_creation_json<nlohmann::ordered_json>(*check.pipeline_creation)
+                                 : nlohmann::ordered_json(nullptr);
   // The objects --diagnostics-format json prints, parsed back: one formatter.
   out["diagnostics"] = nlohmann::ordered_json::array();
   for (const auto& d : check.diagnostics) out["diagnostics"].push_back(nlohmann::ordered_json::parse(format_json(d)));
@@ -252,12 +279,12 @@ std::string junit_report(const CheckRun& run) {
   out += fmt::format("  <testsuite name=\"phongc check\" {} {} timestamp=\"{}\">\n", counted_in_suite(c), time,
                      attribute(run.started));
   out += "    <properties>\n";
-  auto property = [&](std::string_view name, std::string_view value) {
-    out += fmt::format("      <property name=\"{}\" value=\"{}\"/>\n", attribute(name), attribute(value));
-  };
+  auto property = [&](std::string_view name, std::string_view value) { out += junit_property(name, value, "      "); };
   property("phongc", run.phongc_version);
   property("device", run.device);
   property("validation", run.validation ? "true" : "false");
+  property("driver_shader_cache", run.driver_shader_cache.disk);
+  property("driver_shader_cache_reason", run.driver_shader_cache.reason);
   for (const auto& [name, value] : run.options.items())
     property(name, value.is_string() ? value.get<std::string>() : value.dump());
   out += "    </properties>\n";
@@ -273,6 +300,7 @@ std::string json_report(const CheckRun& run) {
   out["phongc"] = run.phongc_version;
   out["device"] = run.device;
   out["validation"] = run.validation;
+  out["driver_shader_cache"] = driver_shader_cache_json<nlohmann::ordered_json>(run.driver_shader_cache);
   out["options"] = run.options;
   out["started"] = run.started;
   out["seconds"] = run.seconds;

@@ -1,10 +1,13 @@
 // phongc render SCENE.json -o IMAGE.png: draws a mesh with the scene's vertex
 // and fragment shaders on Vulkan, checks every covered pixel against the
 // oracle within its bound, writes the picture (and the raw pixels, and the
-// heatmap of error / bound). One line of verdict.
+// heatmap of the error). One line of verdict; notes on stderr where phongc
+// chose something for the user (normals the mesh lacked, the framing).
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -33,6 +36,8 @@ struct RenderArguments {
   std::string values;
   std::string texture;  // BINDING=IMAGE.png
   std::string filter = "nearest";
+  std::string diff_scale{image::name(image::kDefaultDiffScale)};
+  std::string fov = "45";  // Degrees, or "auto".
   std::uint32_t width = 256;
   std::uint32_t height = 256;
   DeviceFlags device;
@@ -57,11 +62,29 @@ Result<std::string> picture_png(const RenderVerification& r) {
   return image::encode_png(picture.width, picture.height, image::PngColor::Rgba, picture.pixels);
 }
 
-Result<std::string> heatmap_png(const RenderVerification& r) {
-  std::vector<std::optional<double>> ratios(std::size_t{r.width} * r.height);
-  for (const PixelCheck& p : r.pixels) ratios[std::size_t{p.y} * r.width + p.x] = p.ratio;
-  const image::Rgba8 heatmap = image::bound_heatmap(r.width, r.height, ratios);
-  return image::encode_png(heatmap.width, heatmap.height, image::PngColor::Rgba, heatmap.pixels);
+// What the heatmap's title says was drawn: the scene's name (else its file's),
+// the tier, the mesh's file name (not its folder), the size.
+std::vector<std::string> heatmap_title(const Scene& scene, const RenderArguments& args, const RenderVerification& r) {
+  const auto file_name = [](const std::string& path) { return printable(std::filesystem::path(path).filename().string()); };
+  return {scene.name.empty() ? file_name(args.scene) : printable(scene.name),
+          fmt::format("{}{}", name(r.precision), args.flags.uber ? " uber-shader" : ""), file_name(args.mesh),
+          fmt::format("{}x{}", r.width, r.height)};
+}
+
+Result<std::string> heatmap_png(const RenderVerification& r, std::vector<std::string> title, image::DiffScale scale) {
+  image::HeatmapRequest request;
+  request.width = r.width;
+  request.height = r.height;
+  request.scale = scale;
+  request.pixels.resize(std::size_t{r.width} * r.height);
+  for (const PixelCheck& p : r.pixels) {
+    const double value = scale == image::DiffScale::Lsb8Log ? image::display_error_lsb8(p.color, p.reference) : p.ratio;
+    request.pixels[std::size_t{p.y} * r.width + p.x] = image::HeatmapPixel{value, !p.inside_bound()};
+  }
+  request.title = std::move(title);
+  auto heatmap = image::error_heatmap(request);
+  if (!heatmap) return heatmap.errors();
+  return image::encode_png(heatmap->width, heatmap->height, image::PngColor::Rgba, heatmap->pixels);
 }
 
 // The raw pixels, covered ones only, in the order of the image's rows.
@@ -112,6 +135,35 @@ Result<RenderTexture> texture_for(const std::string& argument, const Plan& plan,
   return texture_from_rgba8(decoded->width, decoded->height, decoded->rgba);
 }
 
+// --fov: degrees, more than 0 and less than 180, or "auto" (frame_mesh).
+std::optional<Diagnostic> set_fov(const std::string& fov, RenderSettings& settings) {
+  if (fov == "auto") {
+    settings.frame_mesh = true;
+    return std::nullopt;
+  }
+  double degrees = 0;
+  const auto parsed = std::from_chars(fov.data(), fov.data() + fov.size(), degrees);
+  if (parsed.ec != std::errc() || parsed.ptr != fov.data() + fov.size() || !(degrees > 0 && degrees < 180))
+    return make<diag::Usage>(fmt::format("--fov {}: expected degrees, more than 0 and less than 180, or auto", fov));
+  settings.vertical_fov_degrees = degrees;
+  return std::nullopt;
+}
+
+// Notes, not diagnostics: the render is as asked either way (so -Werror has
+// nothing to refuse), but the picture depends on what phongc chose.
+void print_notes(const Mesh& mesh, const RenderArguments& args, const View& view) {
+  if (const std::string_view how = computed_normals_note(mesh.normal_source); !how.empty())
+    std::fprintf(stderr, "%s: note: the mesh has no normals: %s\n", printable(mesh.name).c_str(), std::string(how).c_str());
+  if (args.fov != "auto") return;
+  const std::string text =
+      view.framed ? fmt::format("--fov auto: {:.3g} degrees frame the mesh from the scene's camera",
+                                view.vertical_fov_degrees)
+                  : fmt::format("--fov auto: the scene's camera is too close to the mesh to frame it from there; "
+                                "drawn as without it, {:g} degrees from a camera pulled back",
+                                view.vertical_fov_degrees);
+  std::fprintf(stderr, "phongc: note: %s\n", text.c_str());
+}
+
 int render(const RenderArguments& args) {
   auto scene = scene_with_values(args.scene, args.values, args.flags.uber);
   if (!scene) return fail(scene.errors());
@@ -121,6 +173,8 @@ int render(const RenderArguments& args) {
   settings.width = args.width;
   settings.height = args.height;
   settings.filter = args.filter == "linear" ? TextureFilter::Linear : TextureFilter::Nearest;
+  if (auto error = set_fov(args.fov, settings)) return fail({*error});
+  const image::DiffScale diff_scale = image::diff_scale_named(args.diff_scale).value_or(image::kDefaultDiffScale);
   auto mesh = mesh_for(args.mesh, settings);
   if (!mesh) return fail(mesh.errors());
   std::string texture_path;
@@ -142,7 +196,7 @@ int render(const RenderArguments& args) {
   outputs.push_back({args.output, std::move(*picture), "-o"});
   if (!args.raw.empty()) outputs.push_back({args.raw, raw_json(*result), "--raw"});
   if (!args.diff.empty()) {
-    auto heatmap = heatmap_png(*result);
+    auto heatmap = heatmap_png(*result, heatmap_title(*scene, args, *result), diff_scale);
     if (!heatmap) return fail(heatmap.errors());
     outputs.push_back({args.diff, std::move(*heatmap), "--diff"});
   }
@@ -153,6 +207,7 @@ int render(const RenderArguments& args) {
   if (auto errors = write_outputs(outputs, inputs); !errors.empty()) return fail(errors);
 
   const RenderVerification& r = *result;
+  print_notes(*mesh, args, r.view);
   fmt::print("{} {}: {}x{} {} on \"{}\": {} pixels covered, max abs error {:.3g}, max rel error {:.3g}, worst at "
              "{:.3g} of bound{}\n",
              r.passed() ? "PASS" : "FAIL", printable(args.scene), r.width, r.height, printable(args.mesh), r.device, r.pixels.size(),
@@ -180,7 +235,19 @@ void add_render_command(CLI::App& app, int& status) {
                       ".obj, .gltf or .glb file (scaled and moved onto the unit sphere)")
       ->capture_default_str();
   command->add_option("--raw", args->raw, "Every covered pixel's inputs, colour and reference (JSON)");
-  command->add_option("--diff", args->diff, "Each pixel's error as a fraction of its bound (PNG, with a legend)");
+  command->add_option("--diff", args->diff,
+                      "The heatmap: each pixel's error on the --diff-scale, the colour bar beside it, a title, the "
+                      "worst pixel ringed, pixels beyond their bound magenta (PNG)");
+  command->add_option("--diff-scale", args->diff_scale, "What --diff plots: " + image::diff_scales_described())
+      ->check(CLI::IsMember(image::diff_scale_names()))
+      ->capture_default_str();
+  command->add_option("--fov", args->fov,
+                      fmt::format("Vertical field of view in degrees, or auto: the view from the scene's camera "
+                                  "(whose position the lighting uses; never moved) turned and narrowed until the "
+                                  "mesh fills the picture, {:g}% of its size to spare on each side",
+                                  kFrameMargin * 100))
+      ->type_name("DEGREES|auto")
+      ->capture_default_str();
   command->add_option("--texture", args->texture,
                       "BINDING=IMAGE.png: the texture the shader samples at that binding (each 8-bit channel c as "
                       "c / 255, clamped to the edge); a checkerboard of 8 x 8 distinct texels by default");

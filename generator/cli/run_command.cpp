@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/check_report.h"
 #include "cli/commands.h"
 #include "cli/support.h"
 #include "load/load.h"
@@ -49,6 +50,11 @@ int run(const RunArguments& args) {
   out["reference"] = color_list(result->reference);
   out["max_abs_error"] = result->comparison.max_abs_error;
   out["max_rel_error"] = result->comparison.max_rel_error;
+  const DriverShaderCache& cache = (*runner)->driver_shader_cache();
+  if (result->pipeline_creation)
+    out["pipeline_creation"] =
+        pipeline_creation_json<nlohmann::json>(pipeline_figures(*result->pipeline_creation, cache));
+  out["driver_shader_cache"] = driver_shader_cache_json<nlohmann::json>(driver_cache_figures(cache));
   std::puts(out.dump().c_str());
   return kSuccess;
 }

@@ -2,5 +2,6 @@
 # from Debian's libstb-dev): what `phongc render` writes.
 find_package(PNG REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_easy_font.h REQUIRED)
-phongc_stage(image SOURCES png.cpp heatmap.cpp DEPENDS phongc_common fmt::fmt PNG::PNG)
+phongc_stage(image SOURCES png.cpp rgba8.cpp text.cpp diff_scale.cpp heatmap.cpp heatmap_layout.cpp
+             DEPENDS phongc_common fmt::fmt PNG::PNG)
 target_include_directories(phongc_image PRIVATE ${STB_INCLUDE_DIR})

@@ -1,11 +1,13 @@
 #include "image/heatmap.h"
 
-#include <stb/stb_easy_font.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <string>
-#include <vector>
+
+#include "common/limits.h"
+#include "heatmap_layout.h"
+#include "image/text.h"
 
 namespace phongc::image {
 namespace {
@@ -21,66 +23,116 @@ constexpr std::array<std::array<std::uint8_t, 3>, 9> kViridis{{
     {170, 220, 50},
     {253, 231, 37},
 }};
-constexpr std::array<std::uint8_t, 3> kLegendBackground{32, 32, 32};
-constexpr std::array<std::uint8_t, 3> kLegendText{240, 240, 240};
+constexpr std::array<std::uint8_t, 3> kText{240, 240, 240};
+constexpr std::array<std::uint8_t, 3> kWhite{255, 255, 255};
+constexpr std::array<std::uint8_t, 3> kBlack{0, 0, 0};
 
-int font_scale(std::uint32_t width) { return width >= 192 ? 2 : 1; }
-
-// Rows of stb_easy_font's digits and '>' (the legend's labels), from the top
-// of its line; letters with descenders reach 2 rows lower.
-constexpr int kLabelRows = 7;
-constexpr int kDescenderRows = 2;
-
-// stb_easy_font's quads for `text` at (0, 0), 4 vertices of (x, y, z, rgba)
-// each: axis-aligned rectangles on whole font pixels, corners 0 and 2 the
-// top left and bottom right. It reads only printable ASCII (32..126), so any
-// other byte becomes '?'.
-struct Quad {
-  int x0, y0, x1, y1;  // Font pixels, x1 and y1 exclusive.
+struct Worst {
+  std::uint32_t x = 0, y = 0;
+  HeatmapPixel pixel;
 };
-std::vector<Quad> text_quads(std::string_view text) {
-  std::string printable(text);
-  for (char& c : printable)
-    if (c < 32 || c > 126) c = '?';
-  constexpr std::size_t kMaxQuadsPerChar = 11;  // The most any glyph of the table has ('X').
-  struct Vertex {
-    float x, y, z;
-    std::uint8_t rgba[4];
-  };
-  static_assert(sizeof(Vertex) == 16, "stb_easy_font's vertex layout");
-  std::vector<Vertex> vertices(4 * kMaxQuadsPerChar * printable.size());
-  const int n = stb_easy_font_print(0, 0, printable.data(), nullptr, vertices.data(),
-                                    static_cast<int>(vertices.size() * sizeof(Vertex)));
-  std::vector<Quad> quads;
-  for (int q = 0; q < n; ++q) {
-    const Vertex& a = vertices[4 * q];
-    const Vertex& b = vertices[4 * q + 2];
-    quads.push_back({static_cast<int>(a.x), static_cast<int>(a.y), static_cast<int>(b.x), static_cast<int>(b.y)});
+
+// The largest value, NaN above all, the first in row order among equals.
+std::optional<Worst> worst_pixel(const HeatmapRequest& r) {
+  std::optional<Worst> worst;
+  const auto key = [](double v) { return std::isnan(v) ? HUGE_VAL : v; };
+  for (std::uint32_t y = 0; y < r.height; ++y) {
+    for (std::uint32_t x = 0; x < r.width; ++x) {
+      const auto& p = r.pixels[std::size_t{y} * r.width + x];
+      if (p && (!worst || key(p->value) > key(worst->pixel.value))) worst = Worst{x, y, *p};
+    }
   }
-  return quads;
+  return worst;
 }
 
-// Width of the text's ink, in image pixels.
-int text_width(std::string_view text, int scale) {
-  int right = 0;
-  for (const Quad& q : text_quads(text)) right = std::max(right, q.x1);
-  return right * scale;
+std::size_t beyond_bound(const HeatmapRequest& r) {
+  return static_cast<std::size_t>(
+      std::count_if(r.pixels.begin(), r.pixels.end(), [](const auto& p) { return p && p->outside_bound; }));
+}
+
+// The title's second part: what is plotted, the worst pixel, the failures.
+std::vector<std::string> plotted_phrases(const HeatmapRequest& r, const std::optional<Worst>& worst, std::size_t beyond) {
+  std::vector<std::string> phrases{std::string(plotted(r.scale))};
+  if (worst) {
+    phrases.push_back(fmt::format("worst {}", value_text(r.scale, worst->pixel.value)));
+    phrases.push_back(fmt::format("at ({}, {})", worst->x, worst->y));
+  } else {
+    phrases.emplace_back("no pixel covered");
+  }
+  if (beyond > 0) phrases.push_back(fmt::format("{} pixel{} beyond {} bound", beyond, beyond == 1 ? "" : "s",
+                                                beyond == 1 ? "its" : "their"));
+  return phrases;
+}
+
+std::array<std::uint8_t, 3> colour_of(DiffScale scale, const HeatmapPixel& p) {
+  return p.outside_bound ? kBeyondBound : viridis(bar_position(scale, p.value));
+}
+
+void fill(Rgba8& image, const Box& box, std::array<std::uint8_t, 3> rgb) {
+  for (int y = box.top; y < box.bottom; ++y)
+    for (int x = box.left; x < box.right; ++x) image.set(x, y, rgb);
+}
+
+// A ring around the worst pixel, white between black edges so that it shows
+// on every colour of the scale, clipped to the picture.
+void ring(Rgba8& image, const Box& picture, int x, int y, int scale) {
+  const double outer = 3 * scale + 2, inner = outer - scale;
+  const int reach = static_cast<int>(outer) + 1;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const int px = picture.left + x + dx, py = picture.top + y + dy;
+      if (!picture.contains(px, py)) continue;
+      const double d = std::hypot(dx, dy);
+      if (d >= inner && d < outer) image.set(px, py, kWhite);
+      else if ((d >= inner - 1 && d < inner) || (d >= outer && d < outer + 1)) image.set(px, py, kBlack);
+    }
+  }
+}
+
+// An arrow left of the bar, its tip at (tip_x, y), pointing right.
+void arrow(Rgba8& image, int tip_x, int y, int scale) {
+  const int half = 2 * scale;
+  for (int d = -half; d <= half; ++d)
+    for (int x = tip_x - 2 * scale + std::abs(d); x <= tip_x; ++x) image.set(x, y + d, kText);
+}
+
+void draw_legend(Rgba8& image, const HeatmapLayout& l, DiffScale scale, const std::optional<Worst>& worst) {
+  const Box& bar = l.bar;
+  const int rows = bar.bottom - bar.top;
+  for (int y = bar.top; y < bar.bottom; ++y) {
+    const double t = rows > 1 ? static_cast<double>(bar.bottom - 1 - y) / (rows - 1) : 0;
+    fill(image, {bar.left, y, bar.right, y + 1}, viridis(t));
+  }
+  const auto row_of = [&bar](double position) { return bar_row(bar, position); };
+  if (l.labelled) {
+    const int s = l.scale, thickness = std::max(1, s / 2);
+    // Minor ticks only where each stands apart from its neighbours.
+    const std::vector<Tick> all = ticks(scale);
+    std::vector<int> rows_of_ticks;
+    for (const Tick& tick : all) rows_of_ticks.push_back(row_of(tick.position));
+    std::sort(rows_of_ticks.begin(), rows_of_ticks.end());
+    bool minor_apart = true;
+    for (std::size_t i = 1; i < rows_of_ticks.size(); ++i)
+      minor_apart = minor_apart && rows_of_ticks[i] - rows_of_ticks[i - 1] >= 2 * thickness;
+    for (const Tick& tick : all) {
+      if (tick.label.empty() && !minor_apart) continue;
+      const int y = row_of(tick.position) - (thickness - 1) / 2;
+      const int length = tick.label.empty() ? l.minor_tick : l.major_tick;
+      fill(image, {bar.right, y, bar.right + length, y + thickness}, kText);
+    }
+    for (const PlacedLabel& label : l.labels) draw_text(image, l.label_left, label.top, label.text, kText, s);
+    fill(image, l.swatch, kBeyondBound);
+    draw_text(image, l.label_left, l.swatch.top, kBeyondLabel, kText, s);
+  }
+  if (!worst || rows < 1) return;
+  if (worst->pixel.outside_bound) {
+    if (l.labelled) arrow(image, bar.left - 1, (l.swatch.top + l.swatch.bottom) / 2, l.scale);
+  } else {
+    arrow(image, bar.left - 1, row_of(bar_position(scale, worst->pixel.value)), l.scale);
+  }
 }
 
 }  // namespace
-
-void Rgba8::set(int x, int y, std::array<std::uint8_t, 3> rgb, std::uint8_t alpha) {
-  if (x < 0 || y < 0 || x >= static_cast<int>(width) || y >= static_cast<int>(height)) return;
-  std::uint8_t* p = pixels.data() + (static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x)) * 4;
-  p[0] = rgb[0], p[1] = rgb[1], p[2] = rgb[2], p[3] = alpha;
-}
-
-std::uint8_t srgb8(double linear) {
-  if (!(linear > 0)) return 0;
-  const double v = std::min(linear, 1.0);
-  const double encoded = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
-  return static_cast<std::uint8_t>(std::lround(encoded * 255));
-}
 
 std::array<std::uint8_t, 3> viridis(double t) {
   if (!(t > 0)) return kViridis.front();
@@ -94,47 +146,27 @@ std::array<std::uint8_t, 3> viridis(double t) {
   return out;
 }
 
-void draw_text(Rgba8& image, int x, int y, std::string_view text, std::array<std::uint8_t, 3> rgb, int scale) {
-  for (const Quad& q : text_quads(text))
-    for (int py = q.y0 * scale; py < q.y1 * scale; ++py)
-      for (int px = q.x0 * scale; px < q.x1 * scale; ++px) image.set(x + px, y + py, rgb);
-}
-
-std::uint32_t legend_height(std::uint32_t width) {
-  const int scale = font_scale(width);
-  // Under the labels room for descenders too, so the strip has even margins.
-  const int labels = width >= 32 ? 2 * scale + (kLabelRows + kDescenderRows) * scale : 0;
-  return static_cast<std::uint32_t>(3 + 8 * scale + labels + 3);
-}
-
-Rgba8 bound_heatmap(std::uint32_t width, std::uint32_t height, const std::vector<std::optional<double>>& ratios) {
-  Rgba8 image(width, height + legend_height(width));
-  for (std::uint32_t y = 0; y < height; ++y) {
-    for (std::uint32_t x = 0; x < width; ++x) {
-      const auto& r = ratios.at(std::size_t{y} * width + x);
-      if (r) image.set(static_cast<int>(x), static_cast<int>(y), *r <= 1 ? viridis(*r) : kBeyondBound);
+Result<Rgba8> error_heatmap(const HeatmapRequest& r) {
+  if (r.width == 0 || r.height == 0 || r.width > kMaxRenderSide || r.height > kMaxRenderSide)
+    return make<diag::Misuse>(fmt::format("a heatmap of {}x{} pixels; allowed: 1 to {} a side", r.width, r.height,
+                                          kMaxRenderSide));
+  if (r.pixels.size() != std::size_t{r.width} * r.height)
+    return make<diag::Misuse>(fmt::format("a {}x{} heatmap given {} pixels", r.width, r.height, r.pixels.size()));
+  const std::optional<Worst> worst = worst_pixel(r);
+  const std::vector<std::string> plotted = plotted_phrases(r, worst, beyond_bound(r));
+  const HeatmapLayout l = heatmap_layout(r.width, r.height, r.scale, r.title, plotted);
+  Rgba8 image(static_cast<std::uint32_t>(l.size.right), static_cast<std::uint32_t>(l.size.bottom));
+  fill(image, l.size, kPanel);
+  for (std::uint32_t y = 0; y < r.height; ++y) {
+    for (std::uint32_t x = 0; x < r.width; ++x) {
+      const auto& p = r.pixels[std::size_t{y} * r.width + x];
+      image.set(l.picture.left + static_cast<int>(x), l.picture.top + static_cast<int>(y),
+                p ? colour_of(r.scale, *p) : kUncovered);
     }
   }
-  // The legend: background, bar [0, 1], the block beyond, labels.
-  const int w = static_cast<int>(width), top = static_cast<int>(height), scale = font_scale(width);
-  for (int y = top; y < static_cast<int>(image.height); ++y)
-    for (int x = 0; x < w; ++x) image.set(x, y, kLegendBackground);
-  const int margin = std::min(3 * scale, std::max(0, w / 8));
-  const int block = std::max(1, std::max(14 * scale, w / 6));
-  const int bar_end = std::max(margin + 1, w - margin - block - 2 * scale);  // Exclusive.
-  const int bar_top = top + 3, bar_bottom = bar_top + 8 * scale;
-  for (int x = margin; x < bar_end; ++x) {
-    const double t = bar_end - margin > 1 ? double(x - margin) / (bar_end - margin - 1) : 0;
-    for (int y = bar_top; y < bar_bottom; ++y) image.set(x, y, viridis(t));
-  }
-  for (int x = bar_end + 2 * scale; x < w - margin; ++x)
-    for (int y = bar_top; y < bar_bottom; ++y) image.set(x, y, kBeyondBound);
-  if (w < 32) return image;
-  const int label_top = bar_bottom + 2 * scale;
-  draw_text(image, margin, label_top, "0", kLegendText, scale);
-  draw_text(image, bar_end - 1 - text_width("1", scale) / 2, label_top, "1", kLegendText, scale);
-  const int block_centre = (bar_end + 2 * scale + w - margin) / 2;
-  draw_text(image, block_centre - text_width(">1", scale) / 2, label_top, ">1", kLegendText, scale);
+  if (worst) ring(image, l.picture, static_cast<int>(worst->x), static_cast<int>(worst->y), l.scale);
+  draw_legend(image, l, r.scale, worst);
+  for (const PlacedLabel& line : l.title) draw_text(image, l.title_left, line.top, line.text, kText, l.title_scale);
   return image;
 }
 

@@ -2,5 +2,5 @@
 # tinyobjloader (libtinyobjloader-dev) and tinygltf (libtinygltf-dev).
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
-phongc_stage(mesh SOURCES mesh.cpp procedural.cpp obj.cpp gltf.cpp gltf_folder.cpp
+phongc_stage(mesh SOURCES mesh.cpp procedural.cpp obj.cpp gltf.cpp gltf_folder.cpp framing.cpp
   DEPENDS phongc_common phongc_load fmt::fmt tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)

@@ -309,6 +309,7 @@ class GltfReader {
                                         const std::vector<std::uint32_t>& indices) {
     if (accessor < 0) {
       // Computed from this primitive's own triangles, in world space.
+      mesh_.normal_source = NormalSource::VertexNormals;
       std::vector<std::array<float, 3>> positions(mesh_.positions.begin() + base, mesh_.positions.end());
       std::vector<std::uint32_t> local;
       local.reserve(indices.size());

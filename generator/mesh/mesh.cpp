@@ -11,6 +11,17 @@
 
 namespace phongc {
 
+std::string_view computed_normals_note(NormalSource source) {
+  switch (source) {
+    case NormalSource::Given: return "";
+    case NormalSource::FaceNormals: return "face normals used (flat shading)";
+    case NormalSource::SmoothingGroups:
+      return "face normals used, shared within each smoothing group ('s' lines), flat outside them";
+    case NormalSource::VertexNormals: return "vertex normals computed (area-weighted, smooth shading)";
+  }
+  return "";
+}
+
 BoundingSphere bounding_sphere(const Mesh& mesh) {
   BoundingSphere sphere;
   if (mesh.positions.empty()) return sphere;
@@ -36,27 +47,30 @@ Diagnostic over_limit(const std::string& what, const std::string& limit, const s
   return make<diag::MeshOverLimit>(what, limit).in(file);
 }
 
+std::array<double, 3> face_cross(const std::array<float, 3>& a, const std::array<float, 3>& b,
+                                 const std::array<float, 3>& c) {
+  const std::array<double, 3> u{double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
+  const std::array<double, 3> v{double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
+  return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+}
+
+std::array<float, 3> unit_normal(const std::array<double, 3>& sum) {
+  const double l = std::hypot(sum[0], sum[1], sum[2]);
+  if (!(l > 0) || !std::isfinite(l)) return {0, 0, 0};
+  return {float(sum[0] / l), float(sum[1] / l), float(sum[2] / l)};
+}
+
 std::vector<std::array<float, 3>> computed_normals(const std::vector<std::array<float, 3>>& positions,
                                                    const std::vector<std::uint32_t>& indices) {
   std::vector<std::array<double, 3>> sums(positions.size(), {0, 0, 0});
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const auto& a = positions[indices[t]];
-    const auto& b = positions[indices[t + 1]];
-    const auto& c = positions[indices[t + 2]];
-    const std::array<double, 3> u{double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
-    const std::array<double, 3> v{double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
-    const std::array<double, 3> n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const auto n = face_cross(positions[indices[t]], positions[indices[t + 1]], positions[indices[t + 2]]);
     for (int k = 0; k < 3; ++k)
       for (int i = 0; i < 3; ++i) sums[indices[t + k]][i] += n[i];
   }
   std::vector<std::array<float, 3>> normals;
   normals.reserve(sums.size());
-  for (const auto& s : sums) {
-    // Unit length, so the shader's inputs are ordinary whatever the mesh's scale.
-    const double l = std::hypot(s[0], s[1], s[2]);
-    normals.push_back(l > 0 ? std::array<float, 3>{float(s[0] / l), float(s[1] / l), float(s[2] / l)}
-                            : std::array<float, 3>{0, 0, 0});
-  }
+  for (const auto& s : sums) normals.push_back(unit_normal(s));
   return normals;
 }
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <map>
 #include <optional>
 #include <string>
@@ -18,7 +19,9 @@
 namespace phongc::mesh_detail {
 namespace {
 
-using Key = std::tuple<int, int, int>;  // position, normal, uv index (-1: none).
+// A vertex: its position, normal and uv indices (-1: none), and the bits of
+// its computed normal (0 with the file's).
+using Key = std::tuple<int, int, int, std::uint32_t, std::uint32_t, std::uint32_t>;
 
 // Whether every corner of every face names a normal (and a uv).
 std::pair<bool, bool> every_corner_has(const std::vector<tinyobj::shape_t>& shapes) {
@@ -146,6 +149,56 @@ class ObjCensus {
   std::size_t elements_ = 0, corners_ = 0, triangles_ = 0;
 };
 
+// Normals for an OBJ without them, triangle by triangle in the order of the
+// shapes' indices: a triangle outside any smoothing group (tinyobjloader's
+// id 0: no 's' line, or 's off') gets its own face normal; one inside group
+// g gets, at each corner, the sum of the group's face normals at that
+// position (area weighted, across uv seams), at unit length.
+class FaceNormals {
+ public:
+  FaceNormals(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes, bool needed) {
+    if (!needed) return;
+    for (const auto& shape : shapes) {
+      const auto& indices = shape.mesh.indices;
+      // One id per triangle after triangulation; anything else is read as no groups.
+      const auto& ids = shape.mesh.smoothing_group_ids;
+      const bool grouped = ids.size() * 3 == indices.size();
+      for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+        const auto at = [&](std::size_t k) {
+          const auto v = static_cast<std::size_t>(indices[t + k].vertex_index) * 3;
+          return std::array<float, 3>{attrib.vertices[v], attrib.vertices[v + 1], attrib.vertices[v + 2]};
+        };
+        const std::array<double, 3> cross = face_cross(at(0), at(1), at(2));
+        const unsigned group = grouped ? ids[t / 3] : 0;
+        groups_.push_back(group);
+        faces_.push_back(unit_normal(cross));
+        if (group == 0) continue;
+        for (std::size_t k = 0; k < 3; ++k) {
+          auto& sum = sums_[{indices[t + k].vertex_index, group}];
+          for (int c = 0; c < 3; ++c) sum[c] += cross[c];
+        }
+      }
+    }
+    for (const auto& [corner, sum] : sums_) smooth_[corner] = unit_normal(sum);
+  }
+
+  bool smoothed() const { return !smooth_.empty(); }
+
+  // The normal of `triangle`'s corner at `position`.
+  std::array<float, 3> normal(std::size_t triangle, int position) const {
+    if (triangle >= groups_.size()) return {0, 0, 0};  // Not a whole triangle: check_mesh refuses the mesh.
+    if (groups_[triangle] == 0) return faces_[triangle];
+    const auto it = smooth_.find({position, groups_[triangle]});
+    return it == smooth_.end() ? std::array<float, 3>{0, 0, 0} : it->second;
+  }
+
+ private:
+  std::vector<unsigned> groups_;
+  std::vector<std::array<float, 3>> faces_;
+  std::map<std::pair<int, unsigned>, std::array<double, 3>> sums_;
+  std::map<std::pair<int, unsigned>, std::array<float, 3>> smooth_;
+};
+
 }  // namespace
 
 Result<Mesh> load_obj(const std::string& text, const std::string& file) {
@@ -163,45 +216,45 @@ Result<Mesh> load_obj(const std::string& text, const std::string& file) {
   if (auto bad = bad_corner(attrib, shapes))
     return make<diag::MeshUnusable>("has a face that " + *bad, "indices of what the file defines").in(file);
   const auto [has_normals, has_uvs] = every_corner_has(shapes);
+  const FaceNormals faces(attrib, shapes, !has_normals);
   Mesh mesh;
+  if (!has_normals) mesh.normal_source = faces.smoothed() ? NormalSource::SmoothingGroups : NormalSource::FaceNormals;
   std::map<Key, std::uint32_t> vertices;
-  std::vector<int> position_of;  // Each vertex's position index, for computed normals.
+  std::size_t triangle = 0;
   for (const auto& shape : shapes) {
-    for (const auto& index : shape.mesh.indices) {
-      const Key key{index.vertex_index, has_normals ? index.normal_index : -1, has_uvs ? index.texcoord_index : -1};
+    for (std::size_t corner = 0; corner < shape.mesh.indices.size(); ++corner) {
+      const tinyobj::index_t& index = shape.mesh.indices[corner];
+      // A computed normal is part of the vertex: corners of faces that meet
+      // at an angle are distinct vertices.
+      const std::array<float, 3> computed = has_normals ? std::array<float, 3>{} : faces.normal(triangle, index.vertex_index);
+      // (+ 0.0f: -0 and +0 are one normal.)
+      const auto bits = [&computed](int c) { return std::bit_cast<std::uint32_t>(computed[c] + 0.0f); };
+      const Key key{index.vertex_index, has_normals ? index.normal_index : -1, has_uvs ? index.texcoord_index : -1,
+                    bits(0), bits(1), bits(2)};
+      if (corner % 3 == 2) ++triangle;
       const auto [it, added] = vertices.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
       if (added) {
         // Distinct (position, normal, uv) triples may outnumber the
         // positions: stop at the limit rather than build them all.
         if (mesh.positions.size() == kMaxMeshVertices)
-          return over_limit(fmt::format("more than {} vertices", kMaxMeshVertices),
+          return over_limit(fmt::format("more than {} vertices{}", kMaxMeshVertices,
+                                        has_normals ? "" : " (each face's corners its own, with face normals)"),
                             fmt::format("{} vertices", kMaxMeshVertices), file);
         const auto v = static_cast<std::size_t>(index.vertex_index) * 3;
         mesh.positions.push_back({attrib.vertices[v], attrib.vertices[v + 1], attrib.vertices[v + 2]});
         if (has_normals) {
           const auto n = static_cast<std::size_t>(index.normal_index) * 3;
           mesh.normals.push_back({attrib.normals[n], attrib.normals[n + 1], attrib.normals[n + 2]});
+        } else {
+          mesh.normals.push_back(computed);
         }
         if (has_uvs) {
           const auto t = static_cast<std::size_t>(index.texcoord_index) * 2;
           mesh.uvs.push_back({attrib.texcoords[t], attrib.texcoords[t + 1]});
         }
-        position_of.push_back(index.vertex_index);
       }
       mesh.indices.push_back(it->second);
     }
-  }
-  if (!has_normals && !mesh.positions.empty()) {
-    // Smooth across vertices that share a position but not a uv: sum per
-    // position index, then hand each vertex its position's normal.
-    std::vector<std::uint32_t> position_indices;
-    position_indices.reserve(mesh.indices.size());
-    for (const std::uint32_t i : mesh.indices) position_indices.push_back(static_cast<std::uint32_t>(position_of[i]));
-    std::vector<std::array<float, 3>> positions(attrib.vertices.size() / 3);
-    for (std::size_t p = 0; p < positions.size(); ++p)
-      positions[p] = {attrib.vertices[3 * p], attrib.vertices[3 * p + 1], attrib.vertices[3 * p + 2]};
-    const auto by_position = computed_normals(positions, position_indices);
-    for (const int p : position_of) mesh.normals.push_back(by_position[static_cast<std::size_t>(p)]);
   }
   return mesh;
 }

@@ -109,6 +109,10 @@ BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::ve
   return summary;
 }
 
+probe_abi::ColorFormat probe_color_format(const Plan& plan) {
+  return plan.precision == Precision::Fp64 ? probe_abi::ColorFormat::Float64 : probe_abi::ColorFormat::Float32;
+}
+
 Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
                             ProbeRunner& runner, const BuildOptions& options) {
   auto probe = build_shader(plan, ShaderStage::Compute, options);
@@ -119,18 +123,18 @@ Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vec
 Result<Verification> verify_probe(const Scene& scene, const Plan& plan, BuiltShader probe,
                                   const std::vector<Sample>& samples, ProbeRunner& runner) {
   Verification v;
-  v.color_format =
-      plan.precision == Precision::Fp64 ? probe_abi::ColorFormat::Float64 : probe_abi::ColorFormat::Float32;
+  v.color_format = probe_color_format(plan);
   v.probe = std::move(probe);
   if (!plan.block.empty()) {
     auto packed = pack_values(plan.block, scene);
     if (!packed) return packed.errors();
     v.values = std::move(*packed);
   }
-  auto colors = runner.run(v.probe.spirv, samples, v.values, v.color_format);
-  if (!colors) return colors.errors();
+  auto run = runner.run_probe(v.probe.spirv, samples, v.values, v.color_format);
+  if (!run) return run.errors();
 
-  v.colors = std::move(*colors);
+  v.colors = std::move(run->colors);
+  v.pipeline_creation = run->pipeline_creation;
   const Scene held = held_by(scene, plan);
   v.reference = reference::oracle_colors(held, samples);
   v.bounds = error_bounds(plan, held, samples);

@@ -10,6 +10,7 @@
 
 #include "bound/bound.h"
 #include "common/matrix.h"
+#include "mesh/framing.h"
 #include "reference/oracle.h"
 #include "values/values.h"
 
@@ -106,8 +107,22 @@ View view_for(const Vec3& camera, const Mesh& mesh, const RenderSettings& settin
   v.up = std::sqrt(dot(c, c)) < 1e-6 ? Vec{0, 0, 1} : y;
   v.near = (eye_distance - v.radius) * 0.9;
   v.far = (eye_distance + v.radius) * 1.1;
+  v.target = v.centre;
+  if (settings.frame_mesh) {
+    const Vec eye{camera[0], camera[1], camera[2]};
+    const auto framed = frame_mesh(mesh, v.model_scale, v.model_offset, eye, v.centre, v.up, aspect, kFrameMargin);
+    if (framed) {
+      v.framed = true;
+      v.eye = eye;
+      for (int i = 0; i < 3; ++i) v.target[i] = eye[i] + framed->forward[i];
+      v.vertical_fov_degrees = framed->vertical_fov_degrees;
+      v.near = framed->near;
+      v.far = framed->far;
+    }
+  }
+  const double projected_fov = v.vertical_fov_degrees * std::numbers::pi / 180;
   const Matrix view_projection =
-      multiply(perspective(fov_y, aspect, v.near, v.far), look_at(v.eye, v.centre, v.up));
+      multiply(perspective(projected_fov, aspect, v.near, v.far), look_at(v.eye, v.target, v.up));
   store(model, v.transform.model);
   store(normal, v.transform.normal_matrix);
   store(view_projection, v.transform.view_projection);
@@ -385,6 +400,7 @@ Result<RenderVerification> render_and_verify(const Scene& scene, const Plan& pla
   if (!image) return image.errors();
 
   out.device = renderer.device_name();
+  out.pipeline_creation = image->pipeline_creation;
   out.precision = plan.precision;
   out.width = settings.width;
   out.height = settings.height;

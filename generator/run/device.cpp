@@ -1,20 +1,32 @@
 #include "run/device.h"
 
 #include <fmt/format.h>
+#include <strings.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <future>
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 #include <vector>
 
 #include "run/keep_loaded.h"
 #include "run/run.h"
 #include "run/vulkan_call.h"
+
+namespace phongc {
+namespace {
+// Mesa's switch for its disk cache; MESA_GLSL_CACHE_DISABLE is its older name.
+constexpr const char* kMesaShaderCacheDisable = "MESA_SHADER_CACHE_DISABLE";
+}  // namespace
+}  // namespace phongc
 
 namespace phongc::run_detail {
 namespace {
@@ -86,6 +98,70 @@ void create_instance(Device& d, const std::optional<ValidationSetup>& validation
   }
 }
 
+// Mesa's drivers, by their VkDriverId (every Mesa driver also says "Mesa"
+// in driverInfo: "Mesa 22.3.6"; the ids cover a build that does not).
+bool is_mesa(const vk::PhysicalDeviceDriverProperties& driver) {
+  using Id = vk::DriverId;
+  static constexpr std::array kMesa = {Id::eMesaRadv, Id::eIntelOpenSourceMESA, Id::eMesaLlvmpipe, Id::eMesaTurnip,
+                                       Id::eMesaV3Dv, Id::eMesaPanvk,          Id::eMesaVenus,    Id::eMesaDozen,
+                                       Id::eMesaNvk};
+  return std::find(kMesa.begin(), kMesa.end(), driver.driverID) != kMesa.end() ||
+         std::string_view(driver.driverInfo.data()).find("Mesa") != std::string_view::npos;
+}
+
+// Mesa's reading of a boolean variable (util's env_var_as_boolean): 1, true,
+// y, yes; 0, false, n, no (any case); anything else is the default.
+std::optional<bool> mesa_boolean(const char* value) {
+  const auto is = [&](const char* word) { return ::strcasecmp(value, word) == 0; };
+  if (is("1") || is("true") || is("y") || is("yes")) return true;
+  if (is("0") || is("false") || is("n") || is("no")) return false;
+  return std::nullopt;
+}
+
+// Where Mesa keeps its cache: MESA_SHADER_CACHE_DIR (MESA_GLSL_CACHE_DIR
+// before it), else $XDG_CACHE_HOME/mesa_shader_cache, else
+// $HOME/.cache/mesa_shader_cache.
+std::string mesa_cache_directory() {
+  for (const char* variable : {"MESA_SHADER_CACHE_DIR", "MESA_GLSL_CACHE_DIR"})
+    if (const char* dir = std::getenv(variable); dir != nullptr && *dir != '\0')
+      return fmt::format("{} ({})", dir, variable);
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0')
+    return fmt::format("{}/mesa_shader_cache", xdg);
+  const char* home = std::getenv("HOME");
+  return fmt::format("{}/.cache/mesa_shader_cache", home != nullptr ? home : "~");
+}
+
+// Mesa's disk cache as this process's environment sets it (Mesa 22.3's
+// disk_cache_enabled: off for a set-user-ID process, else as
+// MESA_SHADER_CACHE_DISABLE says, or MESA_GLSL_CACHE_DISABLE where that is
+// unset; on by default). Another driver's own cache cannot be seen from here.
+DriverShaderCache mesa_shader_cache() {
+  using Disk = DriverShaderCache::Disk;
+  if (::geteuid() != ::getuid()) return {Disk::Off, "Mesa turns it off in a set-user-ID process"};
+  for (const char* variable : {kMesaShaderCacheDisable, "MESA_GLSL_CACHE_DISABLE"}) {
+    const char* value = std::getenv(variable);
+    if (value == nullptr) continue;
+    const std::optional<bool> disabled = mesa_boolean(value);
+    if (disabled && *disabled) return {Disk::Off, fmt::format("{}={}", variable, value)};
+    const char* unread = disabled ? "" : " (not a boolean Mesa reads: its default)";
+    return {Disk::On, fmt::format("{}={}{}, in {}", variable, value, unread, mesa_cache_directory())};
+  }
+  return {Disk::On, fmt::format("Mesa's default (MESA_SHADER_CACHE_DISABLE unset), in {}", mesa_cache_directory())};
+}
+
+DriverShaderCache shader_cache_of(const vk::raii::PhysicalDevice& physical_device, std::uint32_t api_version) {
+  if (api_version < VK_API_VERSION_1_2) {
+    return {DriverShaderCache::Disk::Unknown,
+            "the device is older than Vulkan 1.2, which names its driver; drivers keep shader caches of their own"};
+  }
+  const auto properties =
+      physical_device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
+  const auto& driver = properties.get<vk::PhysicalDeviceDriverProperties>();
+  if (is_mesa(driver)) return mesa_shader_cache();
+  return {DriverShaderCache::Disk::Unknown,
+          fmt::format("{} keeps shader caches of its own, which phongc cannot see", driver.driverName.data())};
+}
+
 // The first device whose name contains the filter (any, without one).
 void select_physical_device(Device& d, const std::string& filter) {
   vk::raii::PhysicalDevices devices = vk_call("vkEnumeratePhysicalDevices", [&] {
@@ -113,6 +189,7 @@ void select_physical_device(Device& d, const std::string& filter) {
   d.shader_support.device_name = d.name;
   d.shader_support.vulkan_version = std::min(d.api_version, properties.apiVersion);
   d.timestamp_period_ns = properties.limits.timestampPeriod;
+  d.shader_cache = shader_cache_of(d.physical_device, d.shader_support.vulkan_version);
 }
 
 void select_queue_family(Device& d, QueueUse use) {
@@ -323,6 +400,18 @@ Abandoned& abandoned() {
   return *kept;
 }
 
+// The stages_key of every pipeline created in this process (whichever device).
+// Allocated once and never freed, as Abandoned is.
+bool first_creation_in_process(std::size_t key) {
+  struct Created {
+    std::mutex mutex;
+    std::set<std::size_t> keys;
+  };
+  static auto* const created = new Created;  // NOLINT: leaked on purpose.
+  const std::lock_guard lock(created->mutex);
+  return created->keys.insert(key).second;
+}
+
 }  // namespace
 
 void abandon(std::shared_ptr<void> owner) {
@@ -355,18 +444,47 @@ std::string not_finished(const Device& d, std::chrono::nanoseconds timeout) {
   return fmt::format("did not finish within {:g} s on \"{}\"", std::chrono::duration<double>(timeout).count(), d.name);
 }
 
-vk::raii::Pipeline create_pipeline_within(const std::shared_ptr<Device>& d, std::chrono::nanoseconds timeout,
-                                          const std::string& what, CreatePipeline create) {
-  // The thread holds the device and its own task: both outlive a late finish.
-  auto task = std::make_shared<std::packaged_task<vk::Pipeline()>>(
-      [d, create = std::move(create)] { return create(d->device).release(); });
-  std::future<vk::Pipeline> created = task->get_future();
+std::size_t stages_key(const std::vector<PipelineStage>& stages) {
+  std::string identity;
+  for (const PipelineStage& stage : stages) {
+    identity += *stage.entry_point;
+    identity += '\0';
+    identity.append(reinterpret_cast<const char*>(stage.spirv->data()), stage.spirv->size() * sizeof(std::uint32_t));
+  }
+  return std::hash<std::string>{}(identity);
+}
+
+SharedPipelineCache new_pipeline_cache(const Device& d) {
+  return std::make_shared<vk::raii::PipelineCache>(vk_call("vkCreatePipelineCache", [&] {
+    return vk::raii::PipelineCache(d.device, vk::PipelineCacheCreateInfo());
+  }));
+}
+
+CreatedPipeline create_pipeline_within(const std::shared_ptr<Device>& d, std::chrono::nanoseconds timeout,
+                                       const std::string& what, std::size_t key, CreatePipeline create,
+                                       SharedPipelineCache cache) {
+  if (!cache) cache = new_pipeline_cache(*d);
+  // The thread holds the device, the cache and its own task: all outlive a late finish.
+  struct Created {
+    vk::Pipeline pipeline;
+    double seconds;
+  };
+  auto task = std::make_shared<std::packaged_task<Created()>>([d, cache, create = std::move(create)] {
+    TimedPipeline timed = create(d->device, *cache);
+    return Created{timed.pipeline.release(), timed.seconds};
+  });
+  std::future<Created> created = task->get_future();
   std::thread worker([task] { (*task)(); });
   if (created.wait_for(timeout) == std::future_status::ready) {
     worker.join();
-    return vk::raii::Pipeline(d->device, created.get());
+    const Created done = created.get();
+    CreatedPipeline out{vk::raii::Pipeline(d->device, done.pipeline), {}};
+    out.creation.seconds = done.seconds;
+    out.creation.first_in_process = first_creation_in_process(key);
+    return out;
   }
   worker.detach();
+  abandon(cache);  // Still in use by the late creation.
   d->broken = fmt::format("{} {}", what, not_finished(*d, timeout));
   throw std::runtime_error(*d->broken);
 }
@@ -448,3 +566,27 @@ std::chrono::nanoseconds clamp_timeout(std::chrono::nanoseconds timeout) {
 }
 
 }  // namespace phongc::run_detail
+
+namespace phongc {
+
+const char* name(DriverShaderCache::Disk disk) {
+  switch (disk) {
+    case DriverShaderCache::Disk::Off: return "off";
+    case DriverShaderCache::Disk::On: return "on";
+    case DriverShaderCache::Disk::Unknown: return "unknown";
+  }
+  return "unknown";
+}
+
+void turn_driver_shader_caches_off() { ::setenv(kMesaShaderCacheDisable, "true", 1); }
+
+DriverShaderCachesOff::DriverShaderCachesOff() {
+  if (const char* value = std::getenv(kMesaShaderCacheDisable)) saved_ = value;
+  turn_driver_shader_caches_off();
+}
+
+DriverShaderCachesOff::~DriverShaderCachesOff() {
+  saved_ ? ::setenv(kMesaShaderCacheDisable, saved_->c_str(), 1) : ::unsetenv(kMesaShaderCacheDisable);
+}
+
+}  // namespace phongc

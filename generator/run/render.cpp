@@ -58,6 +58,7 @@ struct Frame {
   vk::raii::DescriptorSet material_set{nullptr};
   vk::raii::DescriptorSet transform_set{nullptr};
   vk::raii::Pipeline pipeline{nullptr};
+  PipelineCreation pipeline_creation;
 };
 
 // The descriptors of set 0 a job binds, and of set 1: what spirv_check
@@ -110,15 +111,19 @@ struct Renderer::Impl {
   void create_pipeline(Frame& f, const RenderJob& job, const std::string& vertex_entry,
                        const std::string& fragment_entry) const;
   void record_texture_upload(const Frame& f, const RenderTexture& texture) const;
-  void record_draw(const Frame& f, const RenderJob& job, bool timed) const;
+  // Draws the mesh's first `indices` indices (all of them by default).
+  void record_draw(const Frame& f, const RenderJob& job, bool timed, std::optional<std::uint32_t> indices = {}) const;
   void record_read_back(const Frame& f, const RenderJob& job) const;
   RenderedImage read_back(const Frame& f, const RenderJob& job) const;
-  // Checks `job` and its modules and creates everything its draws use.
+  // Checks `job` and its modules, creates everything its draws use and
+  // makes the pipeline's first use: the texture's upload and one triangle
+  // (PipelineCreation::first_use_seconds).
   Result<std::unique_ptr<Frame>> prepare(const RenderJob& job);
-  // Records with `record`, submits and waits. A submission that does not
-  // finish keeps `frame` alive (in_flight), marks the device broken, throws.
+  // Records with `record`, submits and waits; returns the host's time from
+  // submit to the end of the wait. A submission that does not finish keeps
+  // `frame` alive (in_flight), marks the device broken, throws.
   template <class Record>
-  void submit(std::unique_ptr<Frame>& frame, Record record);
+  double submit(std::unique_ptr<Frame>& frame, Record record);
   Result<RenderedImage> render(const RenderJob& job);
   Result<DeviceTiming> time_draws(const RenderJob& job, int warmup, int repetitions);
 };
@@ -296,7 +301,8 @@ struct GraphicsPipelineInputs {
 // The modules are made and destroyed with the pipeline (which does not need
 // them once created). (Long: one create-info per pipeline stage, each a few
 // lines.)
-vk::raii::Pipeline create_graphics_pipeline(const vk::raii::Device& device, const GraphicsPipelineInputs& in) {
+run_detail::TimedPipeline create_graphics_pipeline(const vk::raii::Device& device, const vk::raii::PipelineCache& cache,
+                                                   const GraphicsPipelineInputs& in) {
   const vk::raii::ShaderModule vertex = vk_call("vkCreateShaderModule", [&] {
     return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, in.vertex_spirv));
   });
@@ -334,7 +340,8 @@ vk::raii::Pipeline create_graphics_pipeline(const vk::raii::Device& device, cons
   vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewports, &raster, &multisample,
                                       &depth, &blend, nullptr, in.layout);
   info.pNext = &rendering;
-  return vk_call("vkCreateGraphicsPipelines", [&] { return vk::raii::Pipeline(device, nullptr, info); });
+  return run_detail::time_creation("vkCreateGraphicsPipelines",
+                                   [&] { return vk::raii::Pipeline(device, cache, info); });
 }
 
 }  // namespace
@@ -343,9 +350,15 @@ void Renderer::Impl::create_pipeline(Frame& f, const RenderJob& job, const std::
                                      const std::string& fragment_entry) const {
   GraphicsPipelineInputs inputs{job.vertex_spirv, job.fragment_spirv, vertex_entry, fragment_entry, job.uv,
                                 job.width,        job.height,         job.captures, depth_format,   *f.pipeline_layout};
-  f.pipeline = run_detail::create_pipeline_within(
-      d, timeout, "creating the graphics pipeline",
-      [inputs = std::move(inputs)](const vk::raii::Device& device) { return create_graphics_pipeline(device, inputs); });
+  const std::size_t key =
+      run_detail::stages_key({{&job.vertex_spirv, &vertex_entry}, {&job.fragment_spirv, &fragment_entry}});
+  auto created = run_detail::create_pipeline_within(
+      d, timeout, "creating the graphics pipeline", key,
+      [inputs = std::move(inputs)](const vk::raii::Device& device, const vk::raii::PipelineCache& cache) {
+        return create_graphics_pipeline(device, cache, inputs);
+      });
+  f.pipeline = std::move(created.pipeline);
+  f.pipeline_creation = created.creation;
 }
 
 namespace {
@@ -374,7 +387,8 @@ void Renderer::Impl::record_texture_upload(const Frame& f, const RenderTexture& 
                                          L::eShaderReadOnlyOptimal));
 }
 
-void Renderer::Impl::record_draw(const Frame& f, const RenderJob& job, bool timed) const {
+void Renderer::Impl::record_draw(const Frame& f, const RenderJob& job, bool timed,
+                                 std::optional<std::uint32_t> indices) const {
   const vk::raii::CommandBuffer& commands = d->command_buffer;
   using A = vk::AccessFlagBits;
   using L = vk::ImageLayout;
@@ -409,7 +423,7 @@ void Renderer::Impl::record_draw(const Frame& f, const RenderJob& job, bool time
   const std::vector<vk::DeviceSize> offsets(buffers.size(), 0);
   commands.bindVertexBuffers(0, buffers, offsets);
   commands.bindIndexBuffer(*f.indices.buffer, 0, vk::IndexType::eUint32);
-  commands.drawIndexed(static_cast<std::uint32_t>(job.mesh->indices.size()), 1, 0, 0, 0);
+  commands.drawIndexed(indices.value_or(static_cast<std::uint32_t>(job.mesh->indices.size())), 1, 0, 0, 0);
   commands.endRendering();
   if (timed) timestamps->record_end(commands);
 }
@@ -437,6 +451,7 @@ RenderedImage Renderer::Impl::read_back(const Frame& f, const RenderJob& job) co
   RenderedImage image;
   image.width = job.width;
   image.height = job.height;
+  image.pipeline_creation = f.pipeline_creation;
   const std::size_t pixels = std::size_t{job.width} * job.height;
   for (const HostBuffer& buffer : f.readbacks) {
     std::vector<std::array<float, 4>> texels(pixels);
@@ -467,11 +482,18 @@ Result<std::unique_ptr<Frame>> Renderer::Impl::prepare(const RenderJob& job) {
     if (broken) in_flight.push_back(std::move(frame));
     throw;
   }
+  // The upload is set-up, not part of a frame; the triangle is the
+  // pipeline's first use, where a driver may compile.
+  const double first_use = submit(frame, [&](const Frame& f) {
+    if (job.texture) record_texture_upload(f, *job.texture);
+    record_draw(f, job, /*timed=*/false, /*indices=*/3);
+  });
+  frame->pipeline_creation.first_use_seconds = first_use;
   return frame;
 }
 
 template <class Record>
-void Renderer::Impl::submit(std::unique_ptr<Frame>& frame, Record record) {
+double Renderer::Impl::submit(std::unique_ptr<Frame>& frame, Record record) {
   d->begin_commands();
   record(*frame);
   const auto waited = d->submit_and_wait(timeout);
@@ -481,13 +503,13 @@ void Renderer::Impl::submit(std::unique_ptr<Frame>& frame, Record record) {
     broken = fmt::format("a draw {} ({})", run_detail::not_finished(*d, timeout), vk::to_string(waited.result));
     throw std::runtime_error(*broken);
   }
+  return waited.host.count();
 }
 
 Result<RenderedImage> Renderer::Impl::render(const RenderJob& job) {
   auto frame = prepare(job);
   if (!frame) return frame.errors();
   submit(*frame, [&](const Frame& f) {
-    if (job.texture) record_texture_upload(f, *job.texture);
     record_draw(f, job, /*timed=*/false);
     record_read_back(f, job);
   });
@@ -500,11 +522,10 @@ Result<DeviceTiming> Renderer::Impl::time_draws(const RenderJob& job, int warmup
   if (warmup < 0) return make<diag::Misuse>(fmt::format("time_draws needs warmup >= 0, got {}", warmup));
   auto frame = prepare(job);
   if (!frame) return frame.errors();
-  // The upload is set-up, not part of a frame.
-  if (job.texture) submit(*frame, [&](const Frame& f) { record_texture_upload(f, *job.texture); });
   const bool gpu_timed = timestamps->available();
   DeviceTiming timing;
   timing.clock = gpu_timed ? "gpu timestamps" : "host wall clock";
+  timing.pipeline_creation = (*frame)->pipeline_creation;
   for (int i = 0; i < warmup + repetitions; ++i) {
     const bool timed = i >= warmup;
     const auto start = std::chrono::steady_clock::now();
@@ -550,6 +571,7 @@ void Renderer::set_timeout(std::chrono::nanoseconds timeout) { impl_->timeout = 
 std::chrono::nanoseconds Renderer::timeout() const { return impl_->timeout; }
 
 const std::string& Renderer::device_name() const { return impl_->d->name; }
+const DriverShaderCache& Renderer::driver_shader_cache() const { return impl_->d->shader_cache; }
 bool Renderer::validating() const { return impl_->validation != nullptr; }
 std::uint32_t Renderer::sub_texel_precision_bits() const { return impl_->d->limits.subTexelPrecisionBits; }
 

@@ -51,6 +51,7 @@ constexpr vk::DeviceSize kMinValuesBytes = 256;
 // dispatches need.
 struct PreparedProbe {
   vk::raii::Pipeline pipeline{nullptr};
+  PipelineCreation creation;
   std::uint32_t count = 0;
 };
 
@@ -59,15 +60,15 @@ struct PreparedProbe {
 // value: it runs on create_pipeline_within's thread.
 run_detail::CreatePipeline compute_pipeline(std::vector<std::uint32_t> spirv, std::string entry_point,
                                             vk::PipelineLayout layout) {
-  return [spirv = std::move(spirv), entry_point = std::move(entry_point), layout](const vk::raii::Device& device) {
+  return [spirv = std::move(spirv), entry_point = std::move(entry_point), layout](const vk::raii::Device& device,
+                                                                                  const vk::raii::PipelineCache& cache) {
     const vk::raii::ShaderModule module = vk_call("vkCreateShaderModule", [&] {
       return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, spirv));
     });
-    return vk_call("vkCreateComputePipelines", [&] {
-      const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *module,
-                                                    entry_point.c_str());
-      return vk::raii::Pipeline(device, nullptr, vk::ComputePipelineCreateInfo({}, stage, layout));
-    });
+    const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *module, entry_point.c_str());
+    const vk::ComputePipelineCreateInfo info({}, stage, layout);
+    return run_detail::time_creation("vkCreateComputePipelines",
+                                     [&] { return vk::raii::Pipeline(device, cache, info); });
   };
 }
 
@@ -127,6 +128,18 @@ struct ProbeRunner::Impl {
   PreparedProbe prepare(const std::vector<std::uint32_t>& spirv, const run_detail::ProbeShader& shader,
                         const std::vector<Sample>& samples, const std::vector<std::byte>& values, ColorFormat format,
                         bool preset_colors);
+  // Creates the probe's compute pipeline with `cache` (a new, empty one when null).
+  run_detail::CreatedPipeline create_pipeline(const std::vector<std::uint32_t>& spirv,
+                                              const run_detail::ProbeShader& shader,
+                                              run_detail::SharedPipelineCache cache = nullptr);
+  // Records, submits and waits for one dispatch of `count` samples with
+  // `pipeline` (at least one workgroup, so even an empty dispatch runs it),
+  // between timestamps with `gpu_timed`. Returns the host's time from submit
+  // to the end of the wait. Past the timeout the pipeline is kept alive, the
+  // device marked broken with a message naming `what`, which is thrown.
+  double submit_dispatch(vk::raii::Pipeline& pipeline, std::uint32_t count, bool gpu_timed, const char* what);
+  // The empty dispatch right after a creation (PipelineCreation::first_use_seconds).
+  double first_use(vk::raii::Pipeline& pipeline);
   // Records, submits and waits for one dispatch of all of `probe`'s samples.
   // With `timed`, returns how long it took: from timestamps where the queue
   // has them, otherwise host time around submit and wait.
@@ -290,21 +303,33 @@ PreparedProbe ProbeRunner::Impl::prepare(const std::vector<std::uint32_t>& spirv
   // The pipeline is per shader; everything it binds to is cached.
   PreparedProbe probe;
   probe.count = count;
-  probe.pipeline = run_detail::create_pipeline_within(d, timeout, "creating the probe's compute pipeline",
-                                                      compute_pipeline(spirv, shader.entry_point, *pipeline_layout));
+  auto created = create_pipeline(spirv, shader);
+  probe.pipeline = std::move(created.pipeline);
+  probe.creation = created.creation;
   return probe;
 }
 
-std::optional<double> ProbeRunner::Impl::dispatch(PreparedProbe& probe, bool timed) {
-  const bool gpu_timed = timed && timestamps->available();
+run_detail::CreatedPipeline ProbeRunner::Impl::create_pipeline(const std::vector<std::uint32_t>& spirv,
+                                                               const run_detail::ProbeShader& shader,
+                                                               run_detail::SharedPipelineCache cache) {
+  const std::size_t key = run_detail::stages_key({{&spirv, &shader.entry_point}});
+  auto created = run_detail::create_pipeline_within(d, timeout, "creating the probe's compute pipeline", key,
+                                                    compute_pipeline(spirv, shader.entry_point, *pipeline_layout),
+                                                    std::move(cache));
+  created.creation.first_use_seconds = first_use(created.pipeline);
+  return created;
+}
+
+double ProbeRunner::Impl::submit_dispatch(vk::raii::Pipeline& pipeline, std::uint32_t count, bool gpu_timed,
+                                          const char* what) {
   d->begin_commands();
   vk::raii::CommandBuffer& commands = d->command_buffer;
   if (gpu_timed) timestamps->record_start(commands);
-  commands.bindPipeline(vk::PipelineBindPoint::eCompute, *probe.pipeline);
+  commands.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
   commands.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline_layout, 0, *descriptor_set, nullptr);
-  const PushConstants push{probe.count};
+  const PushConstants push{count};
   commands.pushConstants<PushConstants>(*pipeline_layout, vk::ShaderStageFlagBits::eCompute, 0, push);
-  commands.dispatch((probe.count + kWorkgroupSize - 1) / kWorkgroupSize, 1, 1);
+  commands.dispatch(std::max<std::uint32_t>(1, (count + kWorkgroupSize - 1) / kWorkgroupSize), 1, 1);
   if (gpu_timed) timestamps->record_end(commands);
   // Shader writes must be visible to the host read that may follow. (Host
   // writes before the submission are made visible to the device by it.)
@@ -315,12 +340,23 @@ std::optional<double> ProbeRunner::Impl::dispatch(PreparedProbe& probe, bool tim
   const auto waited = d->submit_and_wait(timeout);
   if (waited.result != vk::Result::eSuccess) {
     // Still running: keep what it uses alive and stop using this device.
-    in_flight_pipelines.push_back(std::move(probe.pipeline));
-    broken = fmt::format("a probe dispatch {} ({})", run_detail::not_finished(*d, timeout), vk::to_string(waited.result));
+    in_flight_pipelines.push_back(std::move(pipeline));
+    broken = fmt::format("{} {} ({})", what, run_detail::not_finished(*d, timeout), vk::to_string(waited.result));
     throw std::runtime_error(*broken);
   }
+  return waited.host.count();
+}
+
+double ProbeRunner::Impl::first_use(vk::raii::Pipeline& pipeline) {
+  return submit_dispatch(pipeline, 0, /*gpu_timed=*/false,
+                         "the probe's first dispatch (empty: where a driver may compile at first use)");
+}
+
+std::optional<double> ProbeRunner::Impl::dispatch(PreparedProbe& probe, bool timed) {
+  const bool gpu_timed = timed && timestamps->available();
+  const double host = submit_dispatch(probe.pipeline, probe.count, gpu_timed, "a probe dispatch");
   if (!timed) return std::nullopt;
-  if (!gpu_timed) return waited.host.count();
+  if (!gpu_timed) return host;
   return timestamps->seconds();
 }
 
@@ -413,19 +449,52 @@ std::vector<std::string> ProbeRunner::take_validation_warnings() {
   return impl_->validation ? impl_->validation->take_warnings() : std::vector<std::string>{};
 }
 
+const DriverShaderCache& ProbeRunner::driver_shader_cache() const { return impl_->d->shader_cache; }
+
 Result<std::vector<std::array<double, 3>>> ProbeRunner::run(const std::vector<std::uint32_t>& spirv,
                                                             const std::vector<Sample>& samples,
                                                             const std::vector<std::byte>& values, ColorFormat format) {
-  using Colors = std::vector<std::array<double, 3>>;
+  auto probe_run = run_probe(spirv, samples, values, format);
+  if (!probe_run) return probe_run.errors();
+  return std::move(probe_run->colors);
+}
+
+Result<ProbeRun> ProbeRunner::run_probe(const std::vector<std::uint32_t>& spirv, const std::vector<Sample>& samples,
+                                        const std::vector<std::byte>& values, ColorFormat format) {
   if (auto failed = run_detail::replace_if_broken(impl_)) return *failed;
   Impl& impl = *impl_;
-  return run_detail::guarded<Colors>(impl, "running the probe", [&]() -> Result<Colors> {
+  return run_detail::guarded<ProbeRun>(impl, "running the probe", [&]() -> Result<ProbeRun> {
     auto shader = impl.check(spirv, samples, values, format);
     if (!shader) return shader.errors();
-    if (samples.empty()) return Colors{};
+    if (samples.empty()) return ProbeRun{};
     PreparedProbe probe = impl.prepare(spirv, *shader, samples, values, format, /*preset_colors=*/true);
     impl.dispatch(probe, /*timed=*/false);
-    return impl.read_colors(probe.count, format);
+    return ProbeRun{impl.read_colors(probe.count, format), probe.creation};
+  });
+}
+
+Result<std::vector<PipelineCreation>> ProbeRunner::time_pipeline_creations(const std::vector<std::uint32_t>& spirv,
+                                                                           int repeats, RepeatCache repeat_cache,
+                                                                           ColorFormat format) {
+  if (auto failed = run_detail::replace_if_broken(impl_)) return *failed;
+  Impl& impl = *impl_;
+  using Creations = std::vector<PipelineCreation>;
+  return run_detail::guarded<Creations>(impl, "timing pipeline creation", [&]() -> Result<Creations> {
+    if (repeats < 0) {
+      return make<diag::Misuse>(fmt::format("time_pipeline_creations needs repeats >= 0, got {}", repeats));
+    }
+    auto shader = impl.check(spirv, {}, {}, format);
+    if (!shader) return shader.errors();
+    impl.ensure_capacity(1, format);  // The first-use dispatch binds both buffers.
+    const run_detail::SharedPipelineCache first_cache = run_detail::new_pipeline_cache(*impl.d);
+    Creations creations;
+    for (int i = 0; i <= repeats; ++i) {
+      const bool reuse = i > 0 && repeat_cache == RepeatCache::Filled;
+      PipelineCreation creation = impl.create_pipeline(spirv, *shader, i == 0 || reuse ? first_cache : nullptr).creation;
+      creation.from_filled_cache = reuse;
+      creations.push_back(creation);
+    }
+    return creations;
   });
 }
 
@@ -448,6 +517,7 @@ Result<ProbeRunner::DispatchTiming> ProbeRunner::time_dispatches(const std::vect
     for (int i = 0; i < warmup; ++i) impl.dispatch(probe, /*timed=*/false);
     DispatchTiming timing;
     timing.clock = impl.timestamps->available() ? "gpu timestamps" : "host wall clock";
+    timing.pipeline_creation = probe.creation;
     timing.seconds.reserve(static_cast<std::size_t>(repetitions));
     for (int i = 0; i < repetitions; ++i) timing.seconds.push_back(*impl.dispatch(probe, /*timed=*/true));
     return timing;

@@ -40,7 +40,19 @@ Figures probe_figures(std::size_t out_of_bound) {
 
 Figures render_figures(std::size_t outside) { return Figures{2000, 1e-7, 3e-7, outside == 0 ? 0.5 : 2.0, outside, {}}; }
 
-CheckResult ran(std::string_view name, Figures figures) { return CheckResult{std::string(name), 0.25, figures, {}, false}; }
+// A check that ran: its pipeline took 0.0625 s to create and 0.125 s at its
+// first use, cold unless its stages were created before (render-floor's,
+// which render-sphere's shaders are).
+CheckResult ran(std::string_view name, Figures figures) {
+  const bool first = name != kFloorCheck;
+  return CheckResult{std::string(name), 0.25, figures, {}, false, PipelineFigures{0.0625, 0.125, first, first}};
+}
+
+// Not run to its end, no pipeline: the build, a skipped check, a failed one.
+CheckResult without_pipeline(std::string_view name, double seconds, std::vector<Diagnostic> diagnostics,
+                             bool skipped) {
+  return CheckResult{std::string(name), seconds, {}, std::move(diagnostics), skipped, std::nullopt};
+}
 
 // Four scenes: one passes, one's probe and sphere are outside their bounds,
 // one fails to load (its other checks skipped), one's probe meets a device
@@ -52,18 +64,20 @@ CheckRun sample_run() {
   run.options = {{"precision", nullptr}, {"uber", false}, {"target_env", "vulkan1.1"}};
   run.started = "2024-01-02T03:04:05+01:00";
   run.seconds = 4.5;
+  run.driver_shader_cache = {"off", "MESA_SHADER_CACHE_DISABLE=<true>"};
   run.scenes.push_back({"good.json",
-                        {CheckResult{"build", 0.25, {}, {}, false}, ran(kProbeCheck, probe_figures(0)), ran(kSphereCheck, render_figures(0)),
-                         ran(kFloorCheck, render_figures(0))}});
+                        {without_pipeline(kBuildCheck, 0.25, {}, false), ran(kProbeCheck, probe_figures(0)),
+                         ran(kSphereCheck, render_figures(0)), ran(kFloorCheck, render_figures(0))}});
   run.scenes.push_back({"outside.json",
-                        {CheckResult{"build", 0.125, {}, {}, false}, ran(kProbeCheck, probe_figures(3)),
+                        {without_pipeline(kBuildCheck, 0.125, {}, false), ran(kProbeCheck, probe_figures(3)),
                          ran(kSphereCheck, render_figures(5)), ran(kFloorCheck, render_figures(0))}});
   Diagnostic refused = make<diag::MissingKey>("material").in("bad<\x01>.json").at({1, 1}).about("");
   run.scenes.push_back({"bad<\x01>.json",
-                        {CheckResult{"build", 0.001, {}, {refused}, false}, CheckResult{"probe", 0, {}, {}, true},
-                         CheckResult{"render-sphere", 0, {}, {}, true}, CheckResult{"render-floor", 0, {}, {}, true}}});
+                        {without_pipeline(kBuildCheck, 0.001, {refused}, false), without_pipeline(kProbeCheck, 0, {}, true),
+                         without_pipeline(kSphereCheck, 0, {}, true), without_pipeline(kFloorCheck, 0, {}, true)}});
   Diagnostic lost = make<diag::NoDevice>("device lost");
-  run.scenes.push_back({"lost.json", {CheckResult{"build", 0.1, {}, {}, false}, CheckResult{"probe", 0.2, {}, {lost}, false}}});
+  run.scenes.push_back(
+      {"lost.json", {without_pipeline(kBuildCheck, 0.1, {}, false), without_pipeline(kProbeCheck, 0.2, {lost}, false)}});
   return run;
 }
 
@@ -152,6 +166,27 @@ TEST(JunitReport, CountsEveryCaseAndStatesEachFailure) {
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("<error message=\"phongc: error: device lost [P3002]\" type=\"P3002\">"), std::string::npos) << xml;
+}
+
+TEST(JunitReport, StatesEachPipelineCreationInItsScenesProperties) {
+  const std::string xml = junit_report(sample_run());
+  EXPECT_NE(xml.find("<property name=\"driver_shader_cache\" value=\"off\"/>"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<property name=\"driver_shader_cache_reason\" value=\"MESA_SHADER_CACHE_DISABLE=&lt;true&gt;\"/>"),
+            std::string::npos)
+      << xml;
+  // junit-10.xsd has no <properties> in a <testcase>: the scene's suite holds them, before its cases.
+  EXPECT_NE(xml.find("skipped=\"0\" time=\"1.000\">\n      <properties>\n"
+                     "        <property name=\"probe.pipeline_seconds\" value=\"0.1875\"/>\n"
+                     "        <property name=\"probe.pipeline_create_seconds\" value=\"0.0625\"/>\n"
+                     "        <property name=\"probe.pipeline_first_use_seconds\" value=\"0.125\"/>\n"
+                     "        <property name=\"probe.pipeline_cold\" value=\"true\"/>\n"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<property name=\"render-floor.pipeline_cold\" value=\"false\"/>"), std::string::npos) << xml;
+  // A scene whose checks created no pipeline has no properties.
+  const std::size_t bad = xml.find("<testsuite name=\"bad");
+  ASSERT_NE(bad, std::string::npos);
+  EXPECT_EQ(xml.find("<properties>", bad), std::string::npos) << xml;
 }
 
 TEST(JunitReport, ValidAgainstJenkinsXunitSchema) {
@@ -246,6 +281,23 @@ TEST(JsonReport, GivesEveryCheckItsFiguresAndDiagnostics) {
   EXPECT_EQ(json["scenes"][3]["checks"][1]["diagnostics"][0]["kind"], "device");
 }
 
+TEST(JsonReport, GivesEachPipelineCreationAndTheDriversCache) {
+  const auto json = nlohmann::json::parse(json_report(sample_run()));
+  EXPECT_EQ(json["driver_shader_cache"]["disk"], "off");
+  EXPECT_EQ(json["driver_shader_cache"]["reason"], "MESA_SHADER_CACHE_DISABLE=<true>");
+  const auto& good = json["scenes"][0]["checks"];
+  EXPECT_TRUE(good[0]["pipeline_creation"].is_null()) << "the build creates no pipeline";
+  const auto& probe = good[1]["pipeline_creation"];
+  EXPECT_EQ(probe["seconds"].get<double>(), 0.1875);
+  EXPECT_EQ(probe["create_seconds"].get<double>(), 0.0625);
+  EXPECT_EQ(probe["first_use_seconds"].get<double>(), 0.125);
+  EXPECT_TRUE(probe["first_in_process"].get<bool>());
+  EXPECT_TRUE(probe["cold"].get<bool>());
+  EXPECT_FALSE(good[3]["pipeline_creation"]["cold"].get<bool>());
+  EXPECT_TRUE(json["scenes"][2]["checks"][1]["pipeline_creation"].is_null()) << "skipped";
+  EXPECT_TRUE(json["scenes"][3]["checks"][1]["pipeline_creation"].is_null()) << "failed before its run";
+}
+
 TEST(JsonReport, ValidAgainstItsSchema) {
   CheckRun run = sample_run();
   run.scenes[1].checks[1].figures->worst_bound_ratio = std::numeric_limits<double>::infinity();  // null.
@@ -257,6 +309,18 @@ TEST(JsonReport, ValidAgainstItsSchema) {
   changed = nlohmann::ordered_json::parse(report);
   changed["scenes"][0]["checks"][1]["figures"].erase("worst_sample");
   EXPECT_FALSE(schema_accepts("json", changed.dump()));
+  changed = nlohmann::ordered_json::parse(report);
+  changed["scenes"][0]["checks"][1]["pipeline_creation"].erase("cold");
+  EXPECT_FALSE(schema_accepts("json", changed.dump()));
+  changed = nlohmann::ordered_json::parse(report);
+  changed["driver_shader_cache"]["disk"] = "maybe";
+  EXPECT_FALSE(schema_accepts("json", changed.dump()));
+  // A report written before the pipeline figures were added is still version 1.
+  changed = nlohmann::ordered_json::parse(report);
+  changed.erase("driver_shader_cache");
+  for (auto& scene : changed["scenes"])
+    for (auto& check : scene["checks"]) check.erase("pipeline_creation");
+  EXPECT_TRUE(schema_accepts("json", changed.dump()));
 }
 
 }  // namespace

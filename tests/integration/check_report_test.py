@@ -156,6 +156,30 @@ class CheckReports(unittest.TestCase):
         self.assertEqual([c["status"] for c in document["scenes"][3]["checks"]],
                          ["failed", "skipped", "skipped", "skipped"])
 
+        # Each check that ran its shaders states the driver's compile of
+        # their pipeline. The render-floor check draws render-sphere's
+        # shaders, and the copy of studio gives studio's: not new to the
+        # process, so never cold.
+        cache = document["driver_shader_cache"]
+        self.assertIn(cache["disk"], ("on", "off", "unknown"))
+        self.assertTrue(cache["reason"])
+        creations = [c["pipeline_creation"] for c in studio["checks"]]
+        self.assertIsNone(creations[0])
+        for creation in creations[1:]:
+            self.assertGreater(creation["create_seconds"], 0)
+            self.assertGreaterEqual(creation["first_use_seconds"], 0)
+            self.assertAlmostEqual(creation["seconds"], creation["create_seconds"] + creation["first_use_seconds"])
+        self.assertEqual([c["first_in_process"] for c in creations[1:]], [True, True, False])
+        self.assertEqual([c["cold"] for c in creations[1:]], [cache["disk"] == "off"] * 2 + [False])
+        copy = [c["pipeline_creation"]["first_in_process"] for c in document["scenes"][1]["checks"][1:]]
+        self.assertEqual(copy, [False, False, False])
+        self.assertIsNone(document["scenes"][2]["checks"][1]["pipeline_creation"])
+        self.assertEqual(properties["driver_shader_cache"], cache["disk"])
+        scene_properties = {p.get("name"): p.get("value") for p in scene_suites[0].find("properties")}
+        self.assertEqual(float(scene_properties["probe.pipeline_seconds"]), creations[1]["seconds"])
+        self.assertEqual(scene_properties["render-floor.pipeline_cold"], "false")
+        self.assertIsNone(scene_suites[2].find("properties"), "the scene that did not load created no pipeline")
+
     def test_a_report_path_is_refused_before_anything_runs(self):
         for args, code in [((b"--junit", self.dir), "P1304"),
                            ((b"--report-json", self.path(b"no/such/dir.json")), "P2001"),

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -72,10 +73,64 @@ TEST_F(Cli, RenderWritesThePictureTheRawPixelsAndTheHeatmap) {
 
   const Decoded heatmap = decode_png(read_file(dir_ / "studio-diff.png"));
   ASSERT_TRUE(heatmap.ok);
-  EXPECT_EQ(heatmap.width, 64u);
-  EXPECT_GT(heatmap.height, 48u) << "the legend strip is below the picture";
-  EXPECT_EQ(heatmap.rgba[3], 0);
-  EXPECT_EQ(heatmap.rgba[(heatmap.height - 1) * 64 * 4 + 3], 255) << "the legend is opaque";
+  EXPECT_GT(heatmap.width, 64u) << "the legend beside the picture";
+  EXPECT_GT(heatmap.height, 48u) << "the title above it";
+  for (std::size_t i = 3; i < heatmap.rgba.size(); i += 4) ASSERT_EQ(heatmap.rgba[i], 255) << "opaque";
+  // The picture's covered pixels are coloured, in the bottom left corner.
+  const std::size_t top = heatmap.height - 48;
+  const std::uint8_t* centre = &heatmap.rgba[((top + 24) * heatmap.width + 32) * 4];
+  EXPECT_NE(std::max({centre[0], centre[1], centre[2]}) - std::min({centre[0], centre[1], centre[2]}), 0)
+      << "not the grey of an uncovered pixel";
+}
+
+TEST_F(Cli, RenderHeatmapsOnEachScaleAreTheSameBytesRunToRun) {
+  const std::string base = "render " + example("studio") + " -o " + (dir_ / "s.png").string() + " --width 40 --height 40";
+  std::set<std::string> different;
+  for (const char* scale : {"bound-log", "bound-linear", "lsb8"}) {
+    std::string bytes[2];
+    for (std::string& b : bytes) {
+      const Outcome o = phongc(base + " --diff " + (dir_ / "d.png").string() + " --diff-scale " + scale);
+      ASSERT_EQ(o.status, 0) << o.err;
+      b = read_file(dir_ / "d.png");
+    }
+    EXPECT_EQ(bytes[0], bytes[1]) << scale;
+    EXPECT_TRUE(decode_png(bytes[0]).ok) << scale;
+    different.insert(bytes[0]);
+  }
+  EXPECT_EQ(different.size(), 3u) << "each scale its own picture";
+  const Outcome wrong = phongc(base + " --diff " + (dir_ / "d.png").string() + " --diff-scale linear");
+  EXPECT_EQ(wrong.status, 2);
+  EXPECT_NE(wrong.err.find("bound-log"), std::string::npos) << wrong.err;
+}
+
+TEST_F(Cli, RenderFovAutoFramesTheMeshAndSaysSo) {
+  const std::string base = "render " + example("studio") + " -o " + (dir_ / "s.png").string() + " --width 32 --height 32";
+  const Outcome framed = phongc(base + " --fov auto");
+  ASSERT_EQ(framed.status, 0) << framed.err;
+  EXPECT_NE(framed.err.find("phongc: note: --fov auto: "), std::string::npos) << framed.err;
+  EXPECT_NE(framed.err.find("degrees frame the mesh from the scene's camera"), std::string::npos) << framed.err;
+  const Outcome plain = phongc(base + " --fov 30");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_EQ(plain.err.find("note:"), std::string::npos) << plain.err;
+  for (const char* bad : {"0", "180", "wide", "45deg", "nan"}) {
+    const Outcome refused = phongc(base + " --fov " + bad);
+    EXPECT_EQ(refused.status, 2) << bad;
+    EXPECT_NE(refused.err.find("--fov " + std::string(bad) + ": expected degrees"), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find("[P1301]"), std::string::npos) << refused.err;
+  }
+}
+
+TEST_F(Cli, RenderSaysWhenAMeshHadNoNormals) {
+  const std::string data = (fs::path(PHONGC_SOURCE_DIR) / "tests" / "mesh" / "data").string();
+  const std::string base = "render " + example("studio") + " -o " + (dir_ / "m.png").string() + " --width 32 --height 32";
+  const Outcome flat = phongc(base + " --mesh " + data + "/tetrahedron.obj");
+  ASSERT_EQ(flat.status, 0) << flat.err;
+  EXPECT_NE(flat.err.find("tetrahedron.obj: note: the mesh has no normals: face normals used (flat shading)"),
+            std::string::npos)
+      << flat.err;
+  const Outcome given = phongc(base + " --mesh " + data + "/cube.obj");
+  ASSERT_EQ(given.status, 0) << given.err;
+  EXPECT_EQ(given.err.find("note:"), std::string::npos) << given.err;
 }
 
 TEST_F(Cli, RenderOfATexturedSceneOnAMeshFileGivesUvs) {

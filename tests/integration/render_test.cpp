@@ -275,5 +275,57 @@ TEST(Render, TheViewLooksAtTheMeshFromTheScenesCamera) {
   EXPECT_EQ(above.up, (std::array<double, 3>{0, 0, 1}));
 }
 
+// The covered pixels' bounding box: left, top, right, bottom (inclusive).
+std::array<std::uint32_t, 4> covered_box(const RenderVerification& r) {
+  std::array<std::uint32_t, 4> box{r.width, r.height, 0, 0};
+  for (const PixelCheck& p : r.pixels) {
+    box[0] = std::min(box[0], p.x), box[1] = std::min(box[1], p.y);
+    box[2] = std::max(box[2], p.x), box[3] = std::max(box[3], p.y);
+  }
+  return box;
+}
+
+TEST(Render, FovAutoFramesTheMeshFromTheCameraItself) {
+  const Scene scene = load_example("studio");  // Camera (0, 0, 5).
+  auto plan = analyse(scene, AnalysisOptions{});
+  ASSERT_TRUE(plan.ok());
+  auto tetrahedron = load_mesh_file(fs::path(PHONGC_SOURCE_DIR) / "tests" / "mesh" / "data" / "tetrahedron.obj");
+  ASSERT_TRUE(tetrahedron.ok());
+  // The tetrahedron, fitted to the unit sphere, is small from 5 away; the
+  // floor too large for 45 degrees from the camera, which is pulled back
+  // without framing.
+  struct Case {
+    const char* label;
+    Mesh mesh;
+    bool fit;
+  };
+  for (const Case& c : {Case{"tetrahedron", *tetrahedron, true}, Case{"floor", floor_quad(), false}}) {
+    RenderSettings settings = small();
+    settings.fit_to_unit_sphere = c.fit;
+    const auto plain = expect_inside(scene, *plan, c.mesh, settings, c.label);
+    settings.frame_mesh = true;
+    const auto framed = expect_inside(scene, *plan, c.mesh, settings, std::string(c.label) + " framed");
+    EXPECT_TRUE(framed.view.framed) << c.label;
+    EXPECT_EQ(framed.view.eye, (std::array<double, 3>{0, 0, 5})) << c.label << ": the camera, never moved";
+    if (c.fit) {
+      EXPECT_GT(framed.pixels.size(), 2 * plain.pixels.size()) << c.label;
+    } else {
+      EXPECT_GT(plain.view.eye[2], 5.0) << "pulled back";
+    }
+    // The mesh spans the limiting side but for the margin, centred.
+    const auto [left, top, right, bottom] = covered_box(framed);
+    EXPECT_GE(std::max(right - left, bottom - top) + 1, 56u) << c.label;
+    EXPECT_LE(std::abs(int(left) - (63 - int(right))), 3) << c.label;
+    EXPECT_LE(std::abs(int(top) - (63 - int(bottom))), 3) << c.label;
+  }
+  // A camera too close to frame the mesh from: drawn as without framing.
+  RenderSettings settings = small();
+  settings.frame_mesh = true;
+  const View close = view_for({0, 0, 1.05}, uv_sphere(), settings);
+  EXPECT_FALSE(close.framed);
+  EXPECT_EQ(close.vertical_fov_degrees, 45);
+  EXPECT_DOUBLE_EQ(close.eye[2], close.fit_distance);
+}
+
 }  // namespace
 }  // namespace phongc

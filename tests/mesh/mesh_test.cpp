@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include "support/temp_dir.h"
@@ -84,20 +85,83 @@ TEST(Mesh, ObjWithNormalsAndUvs) {
   EXPECT_DOUBLE_EQ(b.radius, std::sqrt(3.0));
 }
 
-TEST(Mesh, ObjWithoutNormalsGetsThemComputed) {
+TEST(Mesh, ObjWithoutNormalsGetsFaceNormals) {
   auto m = load_mesh_file(kData / "tetrahedron.obj");
   ASSERT_TRUE(m.ok()) << format(m.errors());
   EXPECT_EQ(m->triangles(), 4u);
   EXPECT_TRUE(m->uvs.empty());
+  EXPECT_EQ(m->normal_source, NormalSource::FaceNormals);
+  EXPECT_EQ(computed_normals_note(m->normal_source), "face normals used (flat shading)");
+  // Flat: each face's three corners are its own, with its geometric normal.
+  EXPECT_EQ(m->positions.size(), 12u);
+  for (std::size_t t = 0; t < m->triangles(); ++t) {
+    const auto n = face_normal(*m, t);
+    const double length = std::hypot(n[0], n[1], n[2]);
+    for (int k = 0; k < 3; ++k) {
+      const auto& given = m->normals[m->indices[3 * t + k]];
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(given[c], n[c] / length, 1e-6) << "triangle " << t;
+    }
+  }
+}
+
+TEST(Mesh, ObjFaceNormalsAreSharedWhereFacesAreCoplanar) {
+  const testing_support::TempDir temp;
+  // A square, triangulated: both halves face +z, so its four corners stay four vertices.
+  auto m = load_mesh_file(write_file(temp.path(), "square.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"));
+  ASSERT_TRUE(m.ok()) << format(m.errors());
+  EXPECT_EQ(m->triangles(), 2u);
+  EXPECT_EQ(m->positions.size(), 4u);
+  for (const auto& n : m->normals) EXPECT_EQ(n, (std::array<float, 3>{0, 0, 1}));
+}
+
+TEST(Mesh, ObjSmoothingGroupsShareNormalsAtEachPosition) {
+  const testing_support::TempDir temp;
+  std::ifstream in(kData / "tetrahedron.obj");
+  const std::string tetrahedron((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto m = load_mesh_file(write_file(temp.path(), "smooth.obj", "s 1\n" + tetrahedron));
+  ASSERT_TRUE(m.ok()) << format(m.errors());
+  EXPECT_EQ(m->normal_source, NormalSource::SmoothingGroups);
+  EXPECT_EQ(m->positions.size(), 4u);
   // A regular tetrahedron centred at the origin: each vertex normal points
   // along its position.
   for (std::size_t i = 0; i < m->positions.size(); ++i) {
     const auto& p = m->positions[i];
     const auto& n = m->normals[i];
-    EXPECT_NEAR(n[0], p[0] / std::sqrt(3.0f), 1e-6) << i;
-    EXPECT_NEAR(n[1], p[1] / std::sqrt(3.0f), 1e-6) << i;
-    EXPECT_NEAR(n[2], p[2] / std::sqrt(3.0f), 1e-6) << i;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(n[c], p[c] / std::sqrt(3.0f), 1e-6) << i;
   }
+  // 's off' ends the group: the faces after it are flat again.
+  auto mixed = load_mesh_file(write_file(temp.path(), "mixed.obj",
+                                         "v 1 1 1\nv 1 -1 -1\nv -1 1 -1\nv -1 -1 1\n"
+                                         "s 1\nf 1 2 3\nf 1 3 4\ns off\nf 1 4 2\nf 2 4 3\n"));
+  ASSERT_TRUE(mixed.ok()) << format(mixed.errors());
+  EXPECT_EQ(mixed->normal_source, NormalSource::SmoothingGroups);
+  EXPECT_EQ(mixed->positions.size(), 4u + 6u) << "the group's four corners, then three for each flat face";
+}
+
+TEST(Mesh, AnObjFaceWithoutAreaGetsTheZeroNormal) {
+  const testing_support::TempDir temp;
+  // A triangle, then one whose corners lie on a line, and one that repeats a corner.
+  auto m = load_mesh_file(write_file(temp.path(), "degenerate.obj",
+                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 1 3\n"));
+  ASSERT_TRUE(m.ok()) << format(m.errors());
+  EXPECT_EQ(m->normals[m->indices[0]], (std::array<float, 3>{0, 0, 1}));
+  for (std::size_t corner = 3; corner < 9; ++corner)
+    EXPECT_EQ(m->normals[m->indices[corner]], (std::array<float, 3>{0, 0, 0})) << corner;
+  // In a smoothing group it adds nothing to its neighbours' normals.
+  auto smooth = load_mesh_file(write_file(temp.path(), "degenerate_smooth.obj",
+                                          "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\ns 1\nf 1 2 3\nf 1 2 4\n"));
+  ASSERT_TRUE(smooth.ok()) << format(smooth.errors());
+  for (std::size_t corner = 0; corner < 3; ++corner)
+    EXPECT_EQ(smooth->normals[smooth->indices[corner]], (std::array<float, 3>{0, 0, 1})) << corner;
+  EXPECT_EQ(smooth->normals[smooth->indices[5]], (std::array<float, 3>{0, 0, 0})) << "vertex 4: only the line";
+}
+
+TEST(Mesh, NormalsAFileGivesAreMarkedGiven) {
+  auto cube = load_mesh_file(kData / "cube.obj");
+  ASSERT_TRUE(cube.ok());
+  EXPECT_EQ(cube->normal_source, NormalSource::Given);
+  EXPECT_EQ(computed_normals_note(NormalSource::Given), "");
+  EXPECT_EQ(uv_sphere().normal_source, NormalSource::Given);
 }
 
 TEST(Mesh, GltfWithNodeTransforms) {

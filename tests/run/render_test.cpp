@@ -132,6 +132,32 @@ TEST(Render, TimesDrawsOfOnePreparedFrame) {
   EXPECT_TRUE(test::renderer().render(job_for(mesh)).ok());
 }
 
+// The graphics pipeline's creation, as run/timing.h states it: the first of
+// its stages in the process once, then again; the first-use triangle drawn
+// before the frame leaves nothing in it.
+TEST(Render, StatesItsGraphicsPipelinesCreation) {
+  const Mesh mesh = quad(-1, -1, 1, 1, 0.5f, {0, 0, 3});
+  auto first = test::renderer().render(job_for(mesh));
+  ASSERT_TRUE(first.ok()) << errors_of(first);
+  const PipelineCreation& creation = first->pipeline_creation;
+  EXPECT_GT(creation.seconds, 0);
+  EXPECT_GE(creation.first_use_seconds, 0);
+  EXPECT_TRUE(creation.first_in_process);
+  EXPECT_FALSE(creation.from_filled_cache);
+  auto timing = test::renderer().time_draws(job_for(mesh), 0, 1);
+  ASSERT_TRUE(timing.ok()) << format(timing.errors());
+  EXPECT_FALSE(timing->pipeline_creation.first_in_process) << "the same stages, created again";
+  EXPECT_GT(timing->pipeline_creation.seconds, 0);
+  const Mesh other = quad(-1, -1, 0, 0, 0.5f, {0, 0, 3});
+  auto again = test::renderer().render(job_for(other));
+  ASSERT_TRUE(again.ok()) << errors_of(again);
+  EXPECT_FALSE(again->pipeline_creation.first_in_process) << "another mesh, the same stages";
+  // The image is the frame alone: the first-use triangle was drawn into attachments the frame clears.
+  std::size_t covered = 0;
+  for (const auto& texel : again->attachments[0]) covered += texel[3] == 1.0f ? 1 : 0;
+  EXPECT_EQ(covered, 16u * 8u / 4u) << "only the quarter quad's pixels";
+}
+
 TEST(Render, UncoveredPixelsStayClearedAndTheNearerSurfaceWins) {
   // The far quad covers the left half, the near one the top half, drawn after.
   Mesh mesh = quad(-1, -1, 0, 1, 0.75f, {1, 0, 0});

@@ -128,10 +128,11 @@ TEST(RunTimeout, APipelineCreationPastItsTimeoutIsLeftBehind) {
   const std::shared_ptr<run_detail::Device> device(std::move(*opened));
   const auto start = Clock::now();
   try {
-    run_detail::create_pipeline_within(device, kMinDeviceTimeout, "creating a slow pipeline", [](const auto&) {
-      std::this_thread::sleep_for(std::chrono::seconds(2));
-      return vk::raii::Pipeline(nullptr);
-    });
+    run_detail::create_pipeline_within(device, kMinDeviceTimeout, "creating a slow pipeline", /*key=*/0,
+                                       [](const auto&, const auto&) {
+                                         std::this_thread::sleep_for(std::chrono::seconds(2));
+                                         return run_detail::TimedPipeline{};
+                                       });
     ADD_FAILURE() << "the slow creation was waited for";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("creating a slow pipeline did not finish within 0.1 s"), std::string::npos)

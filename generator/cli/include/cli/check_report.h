@@ -49,12 +49,43 @@ struct Figures {
 // JUnit failure.
 std::string describe(const Figures& figures);
 
+// How long the driver took to create a check's pipeline (run/timing.h
+// PipelineCreation), and whether that was a cold compile (its cold()).
+struct PipelineFigures {
+  double create_seconds = 0;     // vkCreate*Pipelines.
+  double first_use_seconds = 0;  // The first submission with it, where a driver may compile.
+  bool first_in_process = true;
+  bool cold = false;
+
+  double total_seconds() const { return create_seconds + first_use_seconds; }
+};
+// From the run stage's PipelineCreation and DriverShaderCache (run/timing.h;
+// a template so this header needs only the fields, not the run stage).
+template <class Creation, class Cache>
+PipelineFigures pipeline_figures(const Creation& creation, const Cache& cache) {
+  return {creation.seconds, creation.first_use_seconds, creation.first_in_process, cold(creation, cache)};
+}
+
+// Whether the driver's disk cache may have answered a pipeline creation
+// (run/timing.h DriverShaderCache).
+struct DriverCacheFigures {
+  std::string disk;    // "on", "off" or "unknown".
+  std::string reason;  // "MESA_SHADER_CACHE_DISABLE=true".
+};
+template <class Cache>
+DriverCacheFigures driver_cache_figures(const Cache& cache) {
+  return {name(cache.disk), cache.reason};
+}
+
 struct CheckResult {
   std::string name;  // One of the k...Check above.
   double seconds = 0;
   std::optional<Figures> figures;       // Absent when it did not run to its end.
   std::vector<Diagnostic> diagnostics;  // Why it did not.
   bool skipped = false;                 // Not run: the build it needs failed.
+  // The pipeline the probe or the render created (none for the build, or
+  // where the check failed before its run).
+  std::optional<PipelineFigures> pipeline_creation;
 
   bool passed() const { return !skipped && diagnostics.empty() && (!figures || figures->passed()); }
   // The device could not run it (a Device diagnostic): a JUnit <error>, not
@@ -79,11 +110,34 @@ struct CheckRun {
   std::string started;           // local_iso8601() of the start.
   double seconds = 0;            // From the first scene to the last.
   std::vector<SceneResult> scenes;
+  DriverCacheFigures driver_shader_cache;  // Whether a pipeline creation may have been looked up.
 };
 
 // The JSON report's "format_version": raised when a field is removed or
 // renamed or changes its meaning (schemas/check-report.schema.json follows).
 inline constexpr int kReportFormatVersion = 1;
+
+// A pipeline creation as the JSON report and `phongc run` give it:
+// {"seconds" (the driver's compile in all), "create_seconds",
+// "first_use_seconds", "first_in_process", "cold"}.
+template <class Json>
+Json pipeline_creation_json(const PipelineFigures& p) {
+  Json out;
+  out["seconds"] = p.total_seconds();
+  out["create_seconds"] = p.create_seconds;
+  out["first_use_seconds"] = p.first_use_seconds;
+  out["first_in_process"] = p.first_in_process;
+  out["cold"] = p.cold;
+  return out;
+}
+// {"disk": "on", "off" or "unknown", "reason": why}.
+template <class Json>
+Json driver_shader_cache_json(const DriverCacheFigures& cache) {
+  Json out;
+  out["disk"] = cache.disk;
+  out["reason"] = cache.reason;
+  return out;
+}
 
 std::string junit_report(const CheckRun& run);
 std::string json_report(const CheckRun& run);

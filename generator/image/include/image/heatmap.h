@@ -1,52 +1,65 @@
 #pragma once
-// Pictures `phongc render` writes: linear colours encoded as sRGB, and each
-// pixel's error as a fraction of its bound on a colour scale with a legend.
+// The heatmap `phongc render --diff` writes: each covered pixel's error on a
+// colour scale (diff_scale.h), at the render's size, with the colour bar
+// beside it at its height and a title above, so that the picture is read
+// whole when it is shared. One opaque image, the same bytes run to run.
 #include <array>
 #include <cstdint>
 #include <optional>
-#include <string_view>
+#include <string>
 #include <vector>
+
+#include "common/diagnostic.h"
+#include "image/diff_scale.h"
+#include "image/rgba8.h"
 
 namespace phongc::image {
 
-// An 8-bit RGBA image, rows from the top, 4 bytes a pixel; transparent black
-// when made.
-struct Rgba8 {
-  std::uint32_t width = 0;
-  std::uint32_t height = 0;
-  std::vector<std::uint8_t> pixels;
+// The colour scale: viridis (matplotlib's, through nine anchors at 0, 1/8,
+// ..., 1, linearly between), dark purple at 0 to yellow at 1; `t` is
+// clamped to [0, 1].
+std::array<std::uint8_t, 3> viridis(double t);
+// Pixels outside their bound, whatever the scale: apart from every colour
+// of viridis.
+inline constexpr std::array<std::uint8_t, 3> kBeyondBound{255, 0, 255};
+// The frame around the picture (title, legend) and the picture's uncovered
+// pixels: two dark neutral greys, which no viridis colour is.
+inline constexpr std::array<std::uint8_t, 3> kPanel{24, 24, 24};
+inline constexpr std::array<std::uint8_t, 3> kUncovered{48, 48, 48};
 
-  Rgba8(std::uint32_t w, std::uint32_t h) : width(w), height(h), pixels(std::size_t{w} * h * 4, 0) {}
-  // Outside the image is ignored.
-  void set(int x, int y, std::array<std::uint8_t, 3> rgb, std::uint8_t alpha = 255);
+struct HeatmapPixel {
+  double value = 0;            // What the scale plots: error / bound, or display codes.
+  bool outside_bound = false;  // Shown kBeyondBound, whatever the value.
 };
 
-// The sRGB encoding of a linear value clamped to [0, 1] (IEC 61966-2-1:
-// 12.92 x up to 0.0031308, else 1.055 x^(1/2.4) - 0.055), as the nearest
-// 8-bit code. NaN gives 0.
-std::uint8_t srgb8(double linear);
+struct HeatmapRequest {
+  std::uint32_t width = 0, height = 0;              // The render's.
+  std::vector<std::optional<HeatmapPixel>> pixels;  // width * height, rows from the top; none: uncovered.
+  DiffScale scale = kDefaultDiffScale;
+  // What was rendered (scene, tier, mesh, size), as phrases the title may
+  // wrap between; what is plotted and the worst pixel follow on a line of
+  // their own.
+  std::vector<std::string> title;
+};
 
-// The colour scale of the heatmap: viridis (matplotlib's, through nine
-// anchors at 0, 1/8, ..., 1, linearly between), dark purple at 0 to yellow
-// at 1; `t` is clamped to [0, 1].
-std::array<std::uint8_t, 3> viridis(double t);
-// Pixels outside their bound (a ratio above 1, or not finite).
-inline constexpr std::array<std::uint8_t, 3> kBeyondBound{255, 0, 255};
-
-// Text in stb_easy_font's bitmap font (Debian's libstb-dev), `scale` pixels
-// per font pixel; (x, y) is the top left of the first glyph. Printable ASCII;
-// any other byte shows as '?'.
-void draw_text(Rgba8& image, int x, int y, std::string_view text, std::array<std::uint8_t, 3> rgb, int scale = 1);
-
-// The heatmap: `ratios` has width * height entries, row by row from the top;
-// a pixel with one is viridis(ratio) when ratio <= 1 and kBeyondBound
-// otherwise, one without is transparent. Below the picture a legend strip
-// (opaque, dark): the colour bar from 0 to 1 and a kBeyondBound block, with
-// "0", "1" and ">1" under them (labels from 32 pixels of width on; the font
-// doubled from 192).
-Rgba8 bound_heatmap(std::uint32_t width, std::uint32_t height, const std::vector<std::optional<double>>& ratios);
-
-// The legend strip's height for an image `width` pixels wide.
-std::uint32_t legend_height(std::uint32_t width);
+// The heatmap, (width + legend) x (title + height):
+// - the picture: each covered pixel viridis(bar_position(value)), or
+//   kBeyondBound; uncovered ones kUncovered. The worst pixel (the largest
+//   value, the first in row order among equals) is ringed in white and
+//   black, the pixel itself left visible.
+// - beside it, at its height: the colour bar, its ticks and labels, a
+//   kBeyondBound swatch labelled ">bound" under it, and an arrow where the
+//   worst pixel's colour lies.
+// - above, the title: the request's phrases, then what is plotted, the
+//   worst value and where, and how many pixels are beyond their bound if
+//   any.
+// Text is stb_easy_font scaled with the picture (one font pixel per 128
+// pixels of its smaller side, 1 to 8), the title smaller where it would not
+// fit in two lines (four at the smallest); a picture too small for them
+// loses the labels, then the title ("..." where a line is cut), never the
+// colours. Fails (Misuse)
+// for a side of 0 or over kMaxRenderSide, or a pixel count unlike
+// width * height.
+Result<Rgba8> error_heatmap(const HeatmapRequest& request);
 
 }  // namespace phongc::image

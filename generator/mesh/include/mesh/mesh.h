@@ -9,11 +9,31 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/diagnostic.h"
 
 namespace phongc {
+
+// Where a mesh's normals come from.
+enum class NormalSource {
+  Given,  // The file's, or the procedural mesh's own.
+  // An OBJ without normals: each face's corners get its geometric normal
+  // (flat shading, as an OBJ without smoothing groups means); a face without
+  // area gets the zero normal, which the shader lights with ambient only
+  // (README "Where the model says nothing").
+  FaceNormals,
+  // The same, but the faces in a smoothing group (an 's 1' line, say) share
+  // at each position the area-weighted sum of the group's face normals there.
+  SmoothingGroups,
+  // A glTF primitive without NORMAL: at each vertex the area-weighted sum of
+  // its triangles' normals.
+  VertexNormals,
+};
+// The note `render` prints for normals phongc made ("face normals used
+// (flat shading)"); empty for Given.
+std::string_view computed_normals_note(NormalSource source);
 
 struct Mesh {
   std::string name;                             // "sphere", "floor", or the file's path.
@@ -21,6 +41,7 @@ struct Mesh {
   std::vector<std::array<float, 3>> normals;    // One per position; any length (the shader normalises).
   std::vector<std::array<float, 2>> uvs;        // One per position, or none.
   std::vector<std::uint32_t> indices;           // Triangles, three indices each.
+  NormalSource normal_source = NormalSource::Given;
 
   std::size_t triangles() const { return indices.size() / 3; }
 };
@@ -40,8 +61,8 @@ Mesh floor_quad();
 // triangulated; materials ignored) or .gltf / .glb (tinygltf: every triangle
 // primitive of the default scene's nodes, with their transforms; POSITION,
 // NORMAL, TEXCOORD_0; images are not decoded). Normals a file lacks are
-// computed: at each vertex the sum of its triangles' cross products (area
-// weighted). UVs are kept only when every vertex has them. Every limit is
+// computed, as NormalSource says and records. UVs are kept only when every
+// vertex has them. Every limit is
 // limits.h's (README "Limits"). Refusals are input diagnostics naming the
 // file: CannotReadInput, InputTooLarge (kMaxMeshFileBytes), MeshParseFailed
 // (the loader's message), GltfReferenceRefused (a buffer or image outside
@@ -65,6 +86,12 @@ struct BoundingSphere {
 BoundingSphere bounding_sphere(const Mesh& mesh);
 
 namespace mesh_detail {
+// (b - a) x (c - a) in double: the face's normal, twice its area long.
+std::array<double, 3> face_cross(const std::array<float, 3>& a, const std::array<float, 3>& b,
+                                 const std::array<float, 3>& c);
+// `sum` at unit length, in float, so that the shader's inputs are ordinary
+// whatever the mesh's scale; the zero vector for a zero (or too small) sum.
+std::array<float, 3> unit_normal(const std::array<double, 3>& sum);
 // Area-weighted vertex normals from the triangles (used by the loaders).
 std::vector<std::array<float, 3>> computed_normals(const std::vector<std::array<float, 3>>& positions,
                                                    const std::vector<std::uint32_t>& indices);

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,9 @@ struct GraphicsShaders {
 Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options,
                                                FragmentVariant variant = FragmentVariant::Plain);
 
+// How the probe of `plan` writes its colours: dvec4 in fp64, else vec4.
+probe_abi::ColorFormat probe_color_format(const Plan& plan);
+
 // What running the probe on some samples gave, next to the reference, and
 // what was run: a caller that goes on to time the probe (a benchmark) runs
 // the very shader and values that were judged, without building them again.
@@ -60,6 +64,8 @@ struct Verification {
   std::vector<std::byte> values;   // The packed run-time block (empty when the plan has none).
   probe_abi::ColorFormat color_format = probe_abi::ColorFormat::Float32;  // How the probe writes colours.
   std::vector<std::array<double, 3>> colors;  // As run() returns them: fp32 widened exactly.
+  // The probe's pipeline, as the run created it (none without samples).
+  std::optional<PipelineCreation> pipeline_creation;
   std::vector<std::array<double, 3>> reference;
   std::vector<std::array<double, 3>> errors;  // |colour - reference| per sample and channel.
   Tolerance tolerance;

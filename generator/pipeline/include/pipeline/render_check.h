@@ -30,6 +30,11 @@ struct RenderSettings {
   // whose units are their own); otherwise the model matrix is the identity.
   bool fit_to_unit_sphere = false;
   double vertical_fov_degrees = 45;
+  // Instead of `vertical_fov_degrees` and the pulled-back eye: the eye at the
+  // scene's camera exactly, turned and narrowed to frame the mesh
+  // (mesh/framing.h, kFrameMargin to spare); where that fails (the camera too
+  // close), as without it.
+  bool frame_mesh = false;
   // The texture a textured shader samples; none: checkerboard_texture().
   // Its binding is set to the plan's, its filter to `filter`.
   std::optional<RenderTexture> texture;
@@ -52,8 +57,14 @@ struct View {
   double vertical_fov_degrees = 0;
   double model_scale = 1;                 // World = model_scale * (object + model_offset).
   std::array<double, 3> model_offset{};
+  bool framed = false;                    // RenderSettings::frame_mesh succeeded.
+  std::array<double, 3> target{};         // Where the eye looks: `centre` unless framed.
 };
+// With RenderSettings::frame_mesh: `framed`, the eye the camera, `target`
+// where it looks and the framing's field of view, near and far.
 View view_for(const Vec3& camera, const Mesh& mesh, const RenderSettings& settings);
+// The margin frame_mesh leaves: 5% of the mesh's half-extent on each side.
+inline constexpr double kFrameMargin = 0.05;
 
 // The texture bound where the shader samples one: 8 x 8 texels, each a
 // distinct colour exactly representable in fp16 and fp32: texel (i, j) is
@@ -101,6 +112,7 @@ struct PixelCheck {
   std::array<double, 3> reference{};
   std::array<double, 3> bound{};
   double ratio = 0;                        // The largest error / bound of its channels.
+  bool inside_bound() const { return ratio <= 1; }  // NaN is outside.
 };
 
 struct RenderVerification {
@@ -113,6 +125,7 @@ struct RenderVerification {
   std::size_t outside_bound = 0;      // Pixels with a channel outside its bound.
   std::size_t ambiguous_texels = 0;   // Nearest: pixels whose uv lies on a texel edge (judged by the better neighbour).
   TextureFilter filter = TextureFilter::Nearest;
+  PipelineCreation pipeline_creation;  // The draw's graphics pipeline.
   double max_abs_error = 0;
   double max_rel_error = 0;           // Over channels whose reference is not 0.
   double worst_bound_ratio = 0;

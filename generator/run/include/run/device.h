@@ -19,7 +19,9 @@
 #include "common/diagnostic.h"
 #include "common/limits.h"
 #include "run/spirv_check.h"
+#include "run/timing.h"
 #include "run/validation.h"
+#include "run/vulkan_call.h"
 
 namespace phongc::run_detail {
 
@@ -51,6 +53,7 @@ struct Device {
   std::uint32_t queue_family = 0;
   std::uint32_t timestamp_bits = 0;  // The family's timestampValidBits; 0: no timestamps.
   double timestamp_period_ns = 0;
+  DriverShaderCache shader_cache;  // From the driver's identity and this process's environment.
 
   vk::raii::Device device{nullptr};
   vk::raii::Queue queue{nullptr};
@@ -111,16 +114,53 @@ void retire(std::unique_ptr<Impl>& impl) {
 // "did not finish within 1.5 s on \"llvmpipe ...\""
 std::string not_finished(const Device& d, std::chrono::nanoseconds timeout);
 
+// A pipeline and how long its one vkCreate*Pipelines call took (time_creation).
+struct TimedPipeline {
+  vk::raii::Pipeline pipeline{nullptr};
+  double seconds = 0;
+};
+// Calls `create` (one vkCreate*Pipelines call, named `entry_point` if it
+// fails) between two readings of the steady clock.
+template <class Create>
+TimedPipeline time_creation(const char* entry_point, Create&& create) {
+  const auto start = std::chrono::steady_clock::now();
+  vk::raii::Pipeline pipeline = vk_call(entry_point, std::forward<Create>(create));
+  return {std::move(pipeline), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+}
+
+// Identifies a pipeline's stages for PipelineCreation::first_in_process:
+// each stage's entry point and SPIR-V, in order.
+struct PipelineStage {
+  const std::vector<std::uint32_t>* spirv;
+  const std::string* entry_point;
+};
+std::size_t stages_key(const std::vector<PipelineStage>& stages);
+
+// What a pipeline creation is given: a pipeline cache shared with the
+// creation's thread (which may outlive the caller), for repeats that reuse
+// what an earlier creation stored in it. Null: a new, empty one.
+using SharedPipelineCache = std::shared_ptr<vk::raii::PipelineCache>;
+SharedPipelineCache new_pipeline_cache(const Device& d);
+
+struct CreatedPipeline {
+  vk::raii::Pipeline pipeline{nullptr};
+  PipelineCreation creation;
+};
+
 // Creates a pipeline with `create` on a thread of its own and waits at most
 // `timeout` for it: vkCreate*Pipelines cannot be interrupted, and a driver may
-// compile a large shader for longer than any dispatch takes. In time: the
-// pipeline (or what `create` threw). Late: `d` is marked broken with a message
-// naming `what`, the thread is left to finish on its own (what it creates is
-// never destroyed: the device is abandoned) and that message is thrown.
-// `create` must own everything it reads: the caller may be gone when it runs.
-using CreatePipeline = std::function<vk::raii::Pipeline(const vk::raii::Device&)>;
-vk::raii::Pipeline create_pipeline_within(const std::shared_ptr<Device>& d, std::chrono::nanoseconds timeout,
-                                          const std::string& what, CreatePipeline create);
+// compile a large shader for longer than any dispatch takes. `create` gets
+// `cache` (a new, empty one when null) and times its vkCreate*Pipelines call
+// (time_creation). In time: the pipeline and that time, with whether a
+// pipeline of `key` (stages_key) was created in this process before (or what
+// `create` threw). Late: `d` is marked broken with a message naming `what`,
+// the thread is left to finish on its own (what it creates is never
+// destroyed: the device is abandoned) and that message is thrown. `create`
+// must own everything it reads: the caller may be gone when it runs.
+using CreatePipeline = std::function<TimedPipeline(const vk::raii::Device&, const vk::raii::PipelineCache&)>;
+CreatedPipeline create_pipeline_within(const std::shared_ptr<Device>& d, std::chrono::nanoseconds timeout,
+                                       const std::string& what, std::size_t key, CreatePipeline create,
+                                       SharedPipelineCache cache = nullptr);
 
 // Opens a device: the first physical device whose name contains `filter`
 // (any, when empty). With `validation` (by default: when PHONGC_VALIDATION is

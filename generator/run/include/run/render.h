@@ -72,6 +72,9 @@ struct RenderedImage {
   // each, row-major, row 0 at the top (Vulkan's framebuffer y points down),
   // cleared to 0 where no fragment was written.
   std::vector<std::vector<std::array<float, 4>>> attachments;
+  // The draw's graphics pipeline (both stages), created from a new, empty
+  // VkPipelineCache.
+  PipelineCreation pipeline_creation;
 };
 
 class Renderer {
@@ -88,6 +91,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   const std::string& device_name() const;
+  // As ProbeRunner::driver_shader_cache (run.h).
+  const DriverShaderCache& driver_shader_cache() const;
   // As ProbeRunner::set_timeout (run.h), for one pipeline creation or one
   // submission (a draw with its uploads and read-backs): past it the call
   // fails, the device is abandoned, and the next call runs on a new one.
@@ -112,7 +117,8 @@ class Renderer {
   // nothing is read back. Timed with timestamps around the draw (its
   // barriers and the render pass's clears included) where the queue has
   // them, else the host's clock around submit and wait: the frame's time on
-  // the device, without pipeline creation. Needs warmup >= 0, repetitions >= 1.
+  // the device, without pipeline creation (which the result gives apart).
+  // Needs warmup >= 0, repetitions >= 1.
   Result<DeviceTiming> time_draws(const RenderJob& job, int warmup, int repetitions);
 
   // A probe runner on this renderer's Vulkan instance and device (`check`

@@ -41,6 +41,13 @@ bool device_work_abandoned();
 // that work. Otherwise returns. For the end of main(), all outputs written.
 void quick_exit_if_abandoned(int status);
 
+// What one run of a probe gave: its colours, and how long the driver took to
+// create its pipeline (none for no samples: nothing is created).
+struct ProbeRun {
+  std::vector<std::array<double, 3>> colors;
+  std::optional<PipelineCreation> pipeline_creation;
+};
+
 class ProbeRunner {
  public:
   // Creates a Vulkan instance and a logical device with one compute queue,
@@ -63,6 +70,9 @@ class ProbeRunner {
 
   // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   const std::string& device_name() const;
+  // Whether the driver's shader cache on disk may answer a pipeline
+  // creation, as the environment said when the device opened.
+  const DriverShaderCache& driver_shader_cache() const;
 
   // The longest one pipeline creation or one dispatch may take
   // (kDefaultDeviceTimeout unless set; clamped to kMinDeviceTimeout ..
@@ -96,6 +106,24 @@ class ProbeRunner {
                                                  const std::vector<Sample>& samples,
                                                  const std::vector<std::byte>& values = {},
                                                  probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
+  // The same, with the time the pipeline's creation took (each run creates
+  // the probe's pipeline anew, from a new, empty VkPipelineCache).
+  Result<ProbeRun> run_probe(const std::vector<std::uint32_t>& spirv, const std::vector<Sample>& samples,
+                             const std::vector<std::byte>& values = {},
+                             probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
+
+  // For benchmarks: creates the probe's compute pipeline 1 + `repeats` times
+  // (checked as for run(); nothing is dispatched) and times each creation.
+  // The first is given a new, empty VkPipelineCache; each repeat either the
+  // cache the first filled (Filled: what an application that keeps its
+  // pipeline cache sees) or a new, empty one (Empty: what the driver keeps
+  // across creations by itself). Cold, as PipelineCreation's cold() says,
+  // only when the stages are new to the process and driver_shader_cache() is
+  // off (turn_driver_shader_caches_off).
+  enum class RepeatCache { Filled, Empty };
+  Result<std::vector<PipelineCreation>> time_pipeline_creations(
+      const std::vector<std::uint32_t>& spirv, int repeats, RepeatCache repeat_cache,
+      probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
 
   using DispatchTiming = DeviceTiming;
   // For benchmarks: builds the pipeline and uploads `samples` and `values`
@@ -105,7 +133,8 @@ class ProbeRunner {
   // queue has them, otherwise with the host's steady clock around submit and
   // wait. The colours are not read back, but `format` sizes their buffer
   // (and is checked as for run()). Needs at least one sample, warmup >= 0 and
-  // repetitions >= 1.
+  // repetitions >= 1. The pipeline is created once, before the warm-up, from
+  // a new, empty VkPipelineCache (its time in the result).
   Result<DispatchTiming> time_dispatches(const std::vector<std::uint32_t>& spirv, const std::vector<Sample>& samples,
                                          const std::vector<std::byte>& values, int warmup, int repetitions,
                                          probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32);
