@@ -44,6 +44,20 @@ const std::string kNoShaderCache = "MESA_SHADER_CACHE_DISABLE=true";
 // The build, the timeout and a device opening, with a wide margin for a
 // loaded machine; a wait for the abandoned work would take minutes.
 constexpr double kPromptly = 30;
+// Under AddressSanitizer phongc's own build of the scene takes several times
+// longer while lavapipe, not instrumented, does not: the time would no longer
+// tell a prompt exit from a wait, so only the Release suite checks it.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kTimesTheExit = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kTimesTheExit = false;
+#else
+constexpr bool kTimesTheExit = true;
+#endif
+#else
+constexpr bool kTimesTheExit = true;
+#endif
 
 class CliTimeout : public Cli {
  protected:
@@ -65,7 +79,9 @@ TEST_F(CliTimeout, RunPastItsTimeoutFailsWithP3005AndExitsAtOnce) {
   EXPECT_NE(o.err.find(" [P3005]"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("did not finish within 1 s"), std::string::npos) << o.err;
   EXPECT_EQ(o.out, "");
-  EXPECT_LT(seconds, kPromptly);
+  if (kTimesTheExit) {
+    EXPECT_LT(seconds, kPromptly);
+  }
   std::printf("phongc run exited after %.2f s\n", seconds);
 }
 
@@ -81,7 +97,9 @@ TEST_F(CliTimeout, CheckGoesOnWithTheNextSceneOnANewDevice) {
   EXPECT_NE(o.out.find("PASS " + example("studio") + ": "), std::string::npos) << o.out << o.err;
   EXPECT_NE(o.out.find("1 passed, 1 failed"), std::string::npos) << o.out;
   EXPECT_EQ(o.err.find("P3006"), std::string::npos) << "a later scene failed for the earlier one: " << o.err;
-  EXPECT_LT(seconds, kPromptly);
+  if (kTimesTheExit) {
+    EXPECT_LT(seconds, kPromptly);
+  }
   std::printf("phongc check exited after %.2f s\n", seconds);
 }
 
@@ -93,7 +111,9 @@ TEST_F(CliTimeout, RenderPastItsTimeoutFailsWithP3005AndWritesNothing) {
   EXPECT_NE(o.err.find(" [P3005]"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("did not finish within 1 s"), std::string::npos) << o.err;
   EXPECT_EQ(files_in_dir(), 1u) << "only the scene";
-  EXPECT_LT(seconds, kPromptly);
+  if (kTimesTheExit) {
+    EXPECT_LT(seconds, kPromptly);
+  }
   std::printf("phongc render exited after %.2f s\n", seconds);
 }
 
