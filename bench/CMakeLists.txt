@@ -41,6 +41,11 @@ if(BUILD_TESTING)
   add_test(NAME bench_handwritten_smoke COMMAND bench_handwritten --samples 4096 --rounds 1)
 endif()
 
+# The error bound's walk alone, per scene (generator/bound).
+add_executable(bench_bound bench_bound.cpp)
+target_compile_definitions(bench_bound PRIVATE PHONGC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_bound PRIVATE phongc_bench_report phongc_pipeline phongc_bound phongc_load CLI11::CLI11 fmt::fmt)
+
 # The driver's compile (pipeline creation, cold and warm) against the light count, per tier and power form.
 add_executable(bench_compile bench_compile.cpp)
 target_compile_definitions(bench_compile PRIVATE PHONGC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

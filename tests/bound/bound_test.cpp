@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "compare/spread.h"
@@ -137,6 +138,30 @@ TEST(Bound, TheCancellingFormOfHIsBoundedAsLoose) {
   p.exprs[h].op = graph::Op::Sub;
   p.exprs[h].args = {static_cast<graph::ExprId>(p.exprs.size() - 2), static_cast<graph::ExprId>(p.exprs.size() - 1)};
   EXPECT_GT(walked.bound(), 10 * stable);
+}
+
+// GLSL has no recursion and lowering makes none; a graph edited into one
+// (phongc_normalize calling itself for u) is promised nothing, no finite
+// bound where it is called: the walk, which inlines calls, stops instead of
+// recursing forever.
+TEST(Bound, ARecursiveGraphPromisesNothing) {
+  Lowered walked = lowered(lit_scene());
+  graph::Program& p = walked.program;
+  const graph::ExprId u = test::let_value(p, "phongc_normalize", "u");
+  const graph::ExprId quotient = p.at(u).args[0];
+  ASSERT_EQ(p.at(quotient).op, graph::Op::Div);
+  const auto& functions = p.functions;
+  const auto normalize = std::find_if(functions.begin(), functions.end(),
+                                      [](const graph::Function& f) { return f.name == "phongc_normalize"; });
+  p.exprs[quotient].op = graph::Op::Call;
+  p.exprs[quotient].index = static_cast<int>(normalize - functions.begin());
+  p.exprs[quotient].args = {p.at(quotient).args[0]};
+  const auto bounds = error_bounds(walked.program, walked.held, walked.samples);
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    const auto& n = walked.samples[i].normal;
+    if (n[0] == 0 && n[1] == 0 && n[2] == 0) continue;  // Ambient only: returned before any normalisation.
+    for (double x : bounds[i]) EXPECT_FALSE(std::isfinite(x)) << "sample " << i;
+  }
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
 // the fp16 figures where they differ) and of the library functions, the way
 // the Vulkan CTS builds an acceptance interval for each input: each value an
 // interval of what the shader may hold, beside the model's exact value.
+// Each call compiles the walk for its program and scene once, into numbered
+// slots with the scene's values computed, then runs it per sample
+// (walk.h beside the sources).
 #include <array>
 #include <vector>
 

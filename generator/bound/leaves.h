@@ -1,0 +1,20 @@
+#pragma once
+// The values a walk starts from that no sample changes: the algorithm's
+// literals and the scene's values, each as the shader holds it (baked and
+// rounded into its width, or read from the fp32 block) beside the value it
+// stands for. compile_walk computes each once per program and scene.
+#include <cstddef>
+
+#include "interval.h"
+#include "graph/graph.h"
+#include "scene/scene.h"
+
+namespace phongc::bound {
+
+Value literal_value(const graph::Expr& literal);
+
+// `loop_index`: the light a value of the loop's light (LightRef::loop) is
+// of. Throws std::out_of_range for a light the scene does not have.
+Value scene_value(const graph::Expr& scene_value, const Scene& scene, std::size_t loop_index);
+
+}  // namespace phongc::bound
