@@ -119,8 +119,7 @@ def main():
             sys.exit(f"the modes wrote different files: {compared.diff_files + compared.left_only + compared.right_only}")
 
     load = os.getloadavg()[0]
-    version = run(["phongc", "--version"] if shutil.which("phongc") and not args.prefix else
-                  [os.path.join(args.prefix, "bin", "phongc"), "--version"]).stdout.strip().splitlines()[0]
+    version = run([os.path.join(args.prefix, "bin", "phongc"), "--version"]).stdout.strip().splitlines()[0]
     lines = [
         f"{len(scenes)} scenes from {f'--generate {args.generate}' if args.generate else args.scenes}; STAGES frag vert HEADERS EMBED; `ninja -j{args.jobs} shaders`; "
         f"median of {args.repetitions} interleaved repetitions; PHONGC_CACHE_DIR unset (BATCH uses the build "
