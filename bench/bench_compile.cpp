@@ -25,7 +25,8 @@
 // samples (the throughput of these shaders is bench_accuracy's and
 // bench_variants').
 //
-// bench_compile [--lights 1,4,16,64,256] [--tiers fp16,fp32,fp64] [--forms pow,chain,stable] [--alone]
+// bench_compile [--lights 1,4,16,64,256] [--tiers fp16,fp32,fp64] [--forms pow,chain,stable]
+//               [--layouts automatic,unrolled,loop] [--alone]
 //               [--repeats R] [--no-disk-warm] [--no-graphics] [--csv FILE] [--markdown FILE] [--device NAME]
 // The plot comes from the CSV: bench/plot_compile.py (matplotlib); the
 // report ends with the command.
@@ -69,6 +70,20 @@ struct Form {
   PowerForm power;
 };
 
+// How the lights' code is laid out (AnalysisOptions::baked_form).
+struct Layout {
+  std::string name;
+  AnalysisOptions::ListForm form;
+};
+
+std::optional<Layout> layout_named(const std::string& name) {
+  using ListForm = AnalysisOptions::ListForm;
+  if (name == "automatic") return Layout{name, ListForm::Automatic};
+  if (name == "unrolled") return Layout{name, ListForm::Unrolled};
+  if (name == "loop") return Layout{name, ListForm::Loop};
+  return std::nullopt;
+}
+
 std::optional<Form> form_named(const std::string& name) {
   if (name == "pow") return Form{name, PowerForm::Builtin};
   if (name == "chain") return Form{name, PowerForm::Chain};
@@ -80,6 +95,7 @@ struct Options {
   std::vector<std::size_t> lights = {1, 4, 16, 64, 256};
   std::vector<std::string> tiers = {"fp16", "fp32", "fp64"};
   std::vector<std::string> forms = {"pow", "chain", "stable"};
+  std::vector<std::string> layouts = {"automatic"};
   bool alone = false;
   int repeats = 1;
   bool no_disk_warm = false;
@@ -88,8 +104,9 @@ struct Options {
 };
 
 struct Row {
-  std::string tier, form;
+  std::string tier, form, layout;
   std::string power;  // The plan's form, as the analysis made it.
+  std::size_t loops = 0;  // The plan's loops over baked lights.
   std::size_t directional = 0, point = 0;
   std::optional<std::string> failure;
   std::size_t instructions = 0;
@@ -187,23 +204,26 @@ void warm_up(const std::vector<Precision>& tiers, const std::vector<Form>& forms
   }
 }
 
-Row measure(Precision tier, const Form& form, std::size_t directional, std::size_t point, Devices& devices,
-            const Options& options) {
+Row measure(Precision tier, const Form& form, const Layout& layout, std::size_t directional, std::size_t point,
+            Devices& devices, const Options& options) {
   Row row;
   row.tier = std::string(name(tier));
   row.form = form.name;
+  row.layout = layout.name;
   row.directional = directional;
   row.point = point;
   const Scene scene = lit(fmt::format("lit_{}_{}", directional, point), directional, point, kShininess);
   AnalysisOptions analysis;
   analysis.precision = tier;
   analysis.power = form.power;
+  analysis.baked_form = layout.form;
   auto plan = analyse(scene, analysis);
   if (!plan) {
     row.failure = "analyse: " + first_line(plan.errors());
     return row;
   }
   row.power = power_name(plan->specular_power);
+  row.loops = plan->directional_loops.size() + plan->point_loops.size();
   auto [probe, build_s] = time_of([&] { return build_shader(*plan, ShaderStage::Compute, BuildOptions{}); });
   if (!probe) {
     row.failure = "build: " + first_line(probe.errors());
@@ -261,8 +281,9 @@ void read_from_disk(std::vector<Row>& rows, ProbeRunner& disk_runner) {
       continue;
     }
     r.disk_warm = again->front();
-    fmt::print(stderr, "{} {} {}D + {}P from the disk cache: create {:.1f} + first use {:.1f} ms\n", r.tier, r.form,
-               r.directional, r.point, r.disk_warm->seconds * 1e3, r.disk_warm->first_use_seconds * 1e3);
+    fmt::print(stderr, "{} {} {} {}D + {}P from the disk cache: create {:.1f} + first use {:.1f} ms\n", r.tier,
+               r.form, r.layout, r.directional, r.point, r.disk_warm->seconds * 1e3,
+               r.disk_warm->first_use_seconds * 1e3);
   }
 }
 
@@ -273,6 +294,8 @@ Table table_of(const std::vector<Row>& rows, const DriverShaderCache& cache) {
       {"tier", "tier"},
       {"form", "form"},
       {"", "power"},
+      {"lights' code", "layout"},
+      {"", "baked_loops"},
       {"lights", ""},
       {"", "directional"},
       {"", "point"},
@@ -294,7 +317,10 @@ Table table_of(const std::vector<Row>& rows, const DriverShaderCache& cache) {
   const std::size_t column_count = columns.size();
   Table table(std::move(columns));
   for (const Row& r : rows) {
+    const std::string code = r.loops == 0 ? "unrolled" : fmt::format("{} loop{}", r.loops, r.loops == 1 ? "" : "s");
     std::vector<Cell> cells = {r.tier, r.form, Cell("", r.power),
+                               Cell(r.layout == "automatic" ? code : fmt::format("{} ({})", code, r.layout), r.layout),
+                               Cell("", std::to_string(r.loops)),
                                Cell(fmt::format("{}D + {}P", r.directional, r.point), ""),
                                std::to_string(r.directional), std::to_string(r.point)};
     if (r.failure) {
@@ -343,26 +369,31 @@ std::vector<std::pair<std::size_t, std::size_t>> light_counts(const Options& opt
   return counts;
 }
 
+// Each name as `parse` reads it; nullopt, having said which, for one it does not know.
+template <typename Parse>
+auto parsed(const std::vector<std::string>& names, Parse parse, const char* what, const char* allowed)
+    -> std::optional<std::vector<typename decltype(parse(std::string()))::value_type>> {
+  std::vector<typename decltype(parse(std::string()))::value_type> out;
+  for (const auto& n : names) {
+    auto value = parse(n);
+    if (!value) {
+      fmt::print(stderr, "bench_compile: unknown {} '{}' ({})\n", what, n, allowed);
+      return std::nullopt;
+    }
+    out.push_back(*value);
+  }
+  return out;
+}
+
 int run(const Options& options) {
   const RunRecord record;
-  std::vector<Precision> tiers;
-  for (const auto& t : options.tiers) {
-    auto tier = parse_precision(t);
-    if (!tier) {
-      fmt::print(stderr, "bench_compile: unknown tier '{}' (fp16, fp32, fp64)\n", t);
-      return 2;
-    }
-    tiers.push_back(*tier);
-  }
-  std::vector<Form> forms;
-  for (const auto& f : options.forms) {
-    auto form = form_named(f);
-    if (!form) {
-      fmt::print(stderr, "bench_compile: unknown power form '{}' (pow, chain, stable)\n", f);
-      return 2;
-    }
-    forms.push_back(*form);
-  }
+  const auto parsed_tiers = parsed(options.tiers, parse_precision, "tier", "fp16, fp32, fp64");
+  const auto parsed_forms = parsed(options.forms, form_named, "power form", "pow, chain, stable");
+  const auto parsed_layouts = parsed(options.layouts, layout_named, "layout", "automatic, unrolled, loop");
+  if (!parsed_tiers || !parsed_forms || !parsed_layouts) return 2;
+  const auto& tiers = *parsed_tiers;
+  const auto& forms = *parsed_forms;
+  const auto& layouts = *parsed_layouts;
 
   // Before the first device opens: Mesa reads it then.
   turn_driver_shader_caches_off();
@@ -396,24 +427,26 @@ int run(const Options& options) {
 
   std::vector<Row> rows;
   const auto counts = light_counts(options);
-  const std::size_t total = tiers.size() * forms.size() * counts.size();
+  const std::size_t total = tiers.size() * forms.size() * layouts.size() * counts.size();
   for (Precision tier : tiers) {
     for (const Form& form : forms) {
       for (const auto& [directional, point] : counts) {
-        const auto [row, seconds] =
-            time_of([&] { return measure(tier, form, directional, point, devices, options); });
-        rows.push_back(row);
-        const Row& r = rows.back();
-        const std::string what = fmt::format("[{}/{}] {} {} {}D + {}P", rows.size(), total, r.tier, r.form,
-                                             r.directional, r.point);
-        if (r.failure) {
-          fmt::print(stderr, "{}: FAILED: {}\n", what, *r.failure);
-          continue;
+        for (const Layout& layout : layouts) {
+          const auto [row, seconds] =
+              time_of([&] { return measure(tier, form, layout, directional, point, devices, options); });
+          rows.push_back(row);
+          const Row& r = rows.back();
+          const std::string what = fmt::format("[{}/{}] {} {} {} {}D + {}P", rows.size(), total, r.tier, r.form,
+                                               r.layout, r.directional, r.point);
+          if (r.failure) {
+            fmt::print(stderr, "{}: FAILED: {}\n", what, *r.failure);
+            continue;
+          }
+          fmt::print(stderr, "{}: {} instructions, build {} ms, create {} + first use {} = {} ms{} ({:.1f} s)\n", what,
+                     r.instructions, ms_text(r.build_s), ms_text(r.cold->seconds), ms_text(r.cold->first_use_seconds),
+                     ms_text(r.cold->total_seconds()),
+                     r.graphics ? fmt::format(", graphics {} ms", ms_text(r.graphics->total_seconds())) : "", seconds);
         }
-        fmt::print(stderr, "{}: {} instructions, build {} ms, create {} + first use {} = {} ms{} ({:.1f} s)\n", what,
-                   r.instructions, ms_text(r.build_s), ms_text(r.cold->seconds), ms_text(r.cold->first_use_seconds),
-                   ms_text(r.cold->total_seconds()),
-                   r.graphics ? fmt::format(", graphics {} ms", ms_text(r.graphics->total_seconds())) : "", seconds);
       }
     }
   }
@@ -421,7 +454,9 @@ int run(const Options& options) {
 
   std::string md;
   md += fmt::format("Device: {}; N directional + N point lights (bench_support.h lit(), shininess {}), the power "
-                    "form forced\n",
+                    "form forced; lights' code = how the plan lays the lights out (unrolled, or loops over constant arrays of "
+                    "baked lights with the same terms), the layout asked for in parentheses unless the analysis "
+                    "chose\n",
                     devices.runner->device_name(), kShininess);
   md += record.host() + "\n";
   md += fmt::format(
@@ -459,6 +494,11 @@ void add_options(CLI::App& app, Options& options) {
       ->capture_default_str();
   app.add_option("--tiers", options.tiers, "Precision tiers")->delimiter(',')->capture_default_str();
   app.add_option("--forms", options.forms, "Specular power forms: pow (builtin), chain, stable")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--layouts", options.layouts,
+                 "The lights' code: automatic (the analysis's), unrolled, loop (every group of two or more baked "
+                 "lights with the same terms)")
       ->delimiter(',')
       ->capture_default_str();
   app.add_flag("--alone", options.alone, "Also N directional lights alone and N point lights alone");

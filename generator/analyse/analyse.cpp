@@ -65,6 +65,8 @@ class Analysis {
     } else {
       for (std::size_t i = 0; i < scene_.point_lights.size(); ++i) add_point(i);
     }
+    group_baked(plan_.directional, plan_.directional_loops, "directional");
+    group_baked(plan_.point, plan_.point_loops, "point");
     choose_attenuation();
     prove_plain_lengths();
     if (!material_at_run_time_) check_vector_fits("/camera", scene_.camera);
@@ -293,6 +295,36 @@ class Analysis {
                              kLargestUnrolledList)
                : fmt::format("{} light(s) with values read from the block; the form was asked for", count));
     return lights;
+  }
+
+  // Baked lights are unrolled: each light's values are literals in code of
+  // its own. Asked for (--lights loop), the lights of one kind with the same
+  // terms loop over constant arrays instead: a module a fraction of the
+  // size, built faster, whose code the driver compiles once, if it does not
+  // unroll the loop itself (README "Loops or unrolling": lavapipe unrolls it
+  // up to 32 lights and compiles it far slower beyond).
+  template <class Light>
+  void group_baked(const std::vector<Light>& lights, std::vector<BakedLoop>& loops, const char* noun) {
+    const std::pair<bool, bool> shapes[] = {{true, true}, {true, false}, {false, true}};
+    bool could_loop = false;
+    for (auto [diffuse, specular] : shapes) {
+      BakedLoop loop;
+      for (std::size_t k = 0; k < lights.size(); ++k)
+        if (lights[k].diffuse.has_value() == diffuse && lights[k].specular.has_value() == specular)
+          loop.lights.push_back(k);
+      if (loop.lights.size() < 2) continue;
+      could_loop = true;
+      if (options_.baked_form != AnalysisOptions::ListForm::Loop) continue;
+      decide(fmt::format("{} {} lights with {}", loop.lights.size(), noun,
+                         diffuse && specular ? "diffuse and specular terms"
+                         : diffuse           ? "a diffuse term only"
+                                             : "a specular term only"),
+             "loop over constant arrays", "asked for: one copy of their code, their values in arrays");
+      loops.push_back(std::move(loop));
+    }
+    if (could_loop && loops.empty())
+      decide(fmt::format("{} lights", noun), "unrolled",
+             "each light's values are literals in code of its own (--lights loop: one loop over constant arrays)");
   }
 
   // Beyond r = sqrt(max) r^2 overflows and the light contributes 0; that is

@@ -69,9 +69,10 @@ std::string canonical_form(const CompileOptions& o) {
   // text to the result, yet is kept apart too, so that an entry is exactly
   // the result of the options that asked for it.
   return fmt::format(
-      "stage={};env={};opt={};precision={};power={};normalize={};sum={};mixed={};uber={}:{}:{};g={};S={}",
+      "stage={};env={};opt={};precision={};power={};normalize={};sum={};mixed={};lights={};uber={}:{}:{};g={};S={}",
       int(o.stage), int(o.target_env), int(o.optimisation), int(o.precision), int(o.power), int(o.normalize),
-      int(o.sum), int(o.mixed), int(o.uber), o.uber_directional, o.uber_point, int(o.debug_info), int(o.assembly));
+      int(o.sum), int(o.mixed), int(o.lights), int(o.uber), o.uber_directional, o.uber_point, int(o.debug_info),
+      int(o.assembly));
 }
 
 }  // namespace phongc::api

@@ -132,7 +132,8 @@ namespace {
 bool auto_chooses(const Scene& scene, const CompileOptions& options) {
   const CompileOptions defaults;
   return scene.accuracy_goal && options.precision == defaults.precision && options.power == defaults.power &&
-         options.normalize == defaults.normalize && options.sum == defaults.sum && options.mixed == defaults.mixed;
+         options.normalize == defaults.normalize && options.sum == defaults.sum && options.mixed == defaults.mixed &&
+         options.lights == defaults.lights;
 }
 
 Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
@@ -153,6 +154,10 @@ Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
   analysis.sum = options.sum == CompileOptions::Sum::Compensated ? SumForm::Compensated : SumForm::Plain;
   analysis.mixed =
       options.mixed == CompileOptions::Mixed::None ? AnalysisOptions::Mixed::None : AnalysisOptions::Mixed::Automatic;
+  using Form = AnalysisOptions::ListForm;
+  analysis.list_form = analysis.baked_form = options.lights == CompileOptions::Lights::Unrolled ? Form::Unrolled
+                                             : options.lights == CompileOptions::Lights::Loop   ? Form::Loop
+                                                                                                : Form::Automatic;
   return analyse(scene, analysis);
 }
 

@@ -6,8 +6,9 @@
 //   return-ifs and returns jumping to its end. A Direction or Length
 //   function's body is compiled on centred copies of its arguments, then
 //   widened by the sensitivity (operations.h).
-// - A loop is unrolled over the scene's lights, and a flag test decided by
-//   the scene's flags, so every value of a light is a constant of its own.
+// - A loop is unrolled over its lights (the block's, or a baked loop's),
+//   and a flag test decided by the scene's flags, so every value of a
+//   light is a constant of its own.
 // - Literals and scene values are constant slots, and so is every operation
 //   (and call) whose operands all are: computed here, once, by the same
 //   code the samples run.
@@ -141,7 +142,7 @@ class Compiler {
         return s == kNoSlot ? none_ : s;
       }
       case Op::Literal: return constant(literal_value(e));
-      case Op::SceneValue: return constant(scene_value(e, scene_, loop_index_));
+      case Op::SceneValue: return constant(scene_value(e, scene_, loop_));
       case Op::Call: {
         std::vector<Slot> args;
         for (graph::ExprId a : e.args) args.push_back(expression(a, env));
@@ -312,8 +313,11 @@ class Compiler {
         case Statement::Kind::Loop: {
           const std::size_t lights = s.loop_over == graph::LightRef::Kind::Point ? scene_.point_lights.size()
                                                                                  : scene_.directional_lights.size();
-          const std::size_t n = s.loop_bound_in_block ? lights : std::min(s.loop_count, lights);
-          for (loop_index_ = 0; loop_index_ < n; ++loop_index_) {
+          const std::size_t n = !s.loop_lights.empty()  ? s.loop_lights.size()
+                                : s.loop_bound_in_block ? lights
+                                                        : std::min(s.loop_count, lights);
+          for (std::size_t k = 0; k < n; ++k) {
+            loop_ = {s.loop_lights.empty() ? k : s.loop_lights[k], k};
             const std::size_t depth = env.size();
             if (statements(s.body, env, call)) return true;
             env.resize(depth);
@@ -342,7 +346,7 @@ class Compiler {
   std::vector<std::vector<std::string>> summed_;  // Per function: summed_names.
   Slot none_ = kNoSlot;  // What a name bound to nothing reads: anything.
   std::uint32_t next_call_ = 0, next_list_ = 0;
-  std::size_t loop_index_ = 0;  // The light an unrolled loop's body is compiled for.
+  LoopLight loop_;  // The light an unrolled loop's body is compiled for.
   static constexpr int kDeepestCall = 64;
   int depth_ = 0;  // Calls being inlined.
 };

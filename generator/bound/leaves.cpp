@@ -38,11 +38,13 @@ Value literal_value(const graph::Expr& e) {
   return value_of(e.shape, e.width, held_literal(e.number, e.number, e.width));
 }
 
-Value scene_value(const graph::Expr& e, const Scene& scene, std::size_t loop_index) {
+Value scene_value(const graph::Expr& e, const Scene& scene, LoopLight loop) {
   using graph::Quantity;
   const graph::SceneValueRef& ref = e.scene;
   const Material& m = scene.material;
-  const std::size_t light = ref.light.loop ? loop_index : ref.light.index;
+  const std::size_t light = ref.light.loop ? loop.light : ref.light.index;
+  // The literal printed: a baked loop's element of this light.
+  const std::array<double, 3>& printed = ref.elements.empty() ? ref.value : ref.elements.at(loop.element);
   const bool point = ref.light.kind == graph::LightRef::Kind::Point;
   auto field_of = [](const Coefficient& ambient, const Coefficient& diffuse, const Coefficient& specular,
                      graph::Field f) -> const Rgb& {
@@ -69,7 +71,7 @@ Value scene_value(const graph::Expr& e, const Scene& scene, std::size_t loop_ind
       const Vec3& d = scene.directional_lights.at(light).direction;
       const Real length = std::hypot(Real(d[0]), Real(d[1]), Real(d[2]));
       Value out = value_of(e.shape, e.width);
-      for (int i = 0; i < 3; ++i) out.c[i] = held_literal(-d[i] / length, ref.value[i], e.width);
+      for (int i = 0; i < 3; ++i) out.c[i] = held_literal(-d[i] / length, printed[i], e.width);
       return out;
     }
     case Quantity::Folded: {

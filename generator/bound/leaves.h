@@ -13,8 +13,15 @@ namespace phongc::bound {
 
 Value literal_value(const graph::Expr& literal);
 
-// `loop_index`: the light a value of the loop's light (LightRef::loop) is
-// of. Throws std::out_of_range for a light the scene does not have.
-Value scene_value(const graph::Expr& scene_value, const Scene& scene, std::size_t loop_index);
+// Where a loop's body is compiled: the scene index of the light a value of
+// the loop's light (LightRef::loop) is of, and its element in a baked loop's
+// constant arrays.
+struct LoopLight {
+  std::size_t light = 0;
+  std::size_t element = 0;
+};
+
+// Throws std::out_of_range for a light the scene does not have.
+Value scene_value(const graph::Expr& scene_value, const Scene& scene, LoopLight loop);
 
 }  // namespace phongc::bound

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <set>
 
+#include "analyse/plan.h"
 #include "api/options.h"
 #include "common/limits.h"
 #include "load/load.h"
@@ -152,6 +153,13 @@ void BuildFlags::add_to(CLI::App& command) {
                      "the highlight) or none (in half throughout)")
       ->check(CLI::IsMember({"automatic", "none"}))
       ->capture_default_str();
+  command.add_option("--lights", lights,
+                     fmt::format("The lights' code: automatic (baked lights unrolled; run-time lists longer than {} "
+                                 "loop), unrolled, or loop (run-time lists, and baked lights of one kind with the same "
+                                 "terms over constant arrays: a smaller module, which lavapipe compiles slower)",
+                                 kLargestUnrolledList))
+      ->check(CLI::IsMember({"automatic", "unrolled", "loop"}))
+      ->capture_default_str();
   command.add_flag("--uber", uber,
                    "The general uber-shader instead of the scene's own: every value from the block, loops and "
                    "branches at run time");
@@ -191,6 +199,7 @@ CompileOptions BuildFlags::compile_options() const {
   o.normalize = normalize == "plain" ? O::Normalize::Plain : O::Normalize::Scaled;
   o.sum = sum == "compensated" ? O::Sum::Compensated : O::Sum::Plain;
   o.mixed = mixed == "none" ? O::Mixed::None : O::Mixed::Automatic;
+  o.lights = lights == "unrolled" ? O::Lights::Unrolled : lights == "loop" ? O::Lights::Loop : O::Lights::Automatic;
   o.uber = uber;
   o.warnings_as_errors = warnings_as_errors;
   o.debug_info = debug_info;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "emit/glsl_literal.h"
 
 namespace phongc {
@@ -29,11 +31,16 @@ std::string light_member(const graph::LightRef& l) {
   return l.loop ? fmt::format("values.{}[i]", list) : fmt::format("values.{}[{}]", list, l.index);
 }
 
+// A baked scalar or vector, as a literal of the expression's width.
+std::string baked_literal(const std::array<double, 3>& value, const Expr& e) {
+  return e.shape == Shape::Vec3 ? glsl_vector(value, literal_type(e.width)) : glsl_literal(value[0], literal_type(e.width));
+}
+
 std::string scene_value(const Expr& e) {
   const graph::SceneValueRef& v = e.scene;
+  if (v.baked && !v.array.empty()) return v.array + "[i]";
   if (v.baked)
-    return e.shape == Shape::Vec3 ? glsl_vector(v.value, literal_type(e.width))
-                                  : glsl_literal(v.value[0], literal_type(e.width));
+    return baked_literal(v.value, e);
   switch (v.quantity) {
     case Quantity::Camera: return "values.camera.xyz";
     case Quantity::LightPosition: return light_member(v.light) + ".position.xyz";
@@ -140,6 +147,27 @@ class Printer {
     for (const Statement& s : body) statement(s, depth, out);
   }
 
+  // The constant arrays of a function's baked loops, each once, as its
+  // body first reads them, at global scope: read in place, where a local
+  // array would be a copy each invocation makes (on lavapipe, stores the
+  // compiler's scheduling and coroutine frame grow with).
+  //   const vec3 point0_position[12] = vec3[](
+  //       vec3(...),
+  //       ...);
+  void constant_arrays(const std::vector<Statement>& body, std::string& out) const {
+    std::vector<ExprId> arrays;
+    collect_arrays(body, arrays);
+    for (ExprId id : arrays) {
+      const Expr& e = p_.at(id);
+      const std::string type = type_name(e.width, e.shape);
+      out += fmt::format("const {} {}[{}] = {}[](\n", type, e.scene.array, e.scene.elements.size(), type);
+      for (std::size_t k = 0; k < e.scene.elements.size(); ++k)
+        out += fmt::format("    {}{}\n", baked_literal(e.scene.elements[k], e),
+                           k + 1 < e.scene.elements.size() ? "," : ");");
+    }
+    if (!arrays.empty()) out += "\n";
+  }
+
  private:
   std::string arguments(const Expr& e) const {
     std::vector<std::string> args;
@@ -200,11 +228,26 @@ class Printer {
         out += pad + "}\n";
         return;
       case Statement::Kind::Loop:
-        out += fmt::format("{}// {}\n{}for (uint i = 0u; i < {}; ++i) {{\n", pad, s.text, pad, s.loop_bound);
+        out += pad + "// " + s.text + "\n";
+        out += fmt::format("{}for (uint i = 0u; i < {}; ++i) {{\n", pad, s.loop_bound);
         statements(s.body, depth + 1, out);
         out += pad + "}\n";
         return;
     }
+  }
+
+  void collect_arrays(const std::vector<Statement>& body, std::vector<ExprId>& out) const {
+    for (const Statement& s : body) {
+      for (ExprId root : graph::roots(s)) collect_arrays(root, out);
+      collect_arrays(s.body, out);
+    }
+  }
+  void collect_arrays(ExprId id, std::vector<ExprId>& out) const {
+    const Expr& e = p_.at(id);
+    if (e.op == Op::SceneValue && !e.scene.array.empty() &&
+        std::none_of(out.begin(), out.end(), [&](ExprId seen) { return p_.at(seen).scene.array == e.scene.array; }))
+      out.push_back(id);
+    for (ExprId a : e.args) collect_arrays(a, out);
   }
 
   const graph::Program& p_;
@@ -212,6 +255,7 @@ class Printer {
 
 std::string print_function(const graph::Program& program, const graph::Function& f) {
   std::string out;
+  Printer(program).constant_arrays(f.body, out);
   std::size_t start = 0;
   while (!f.comment.empty() && start <= f.comment.size()) {
     std::size_t end = f.comment.find('\n', start);

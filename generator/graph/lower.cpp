@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <type_traits>
 
 namespace phongc::graph {
 namespace {
@@ -359,17 +360,33 @@ class Lowering {
     body.push_back(give_back(b_.product({factors.rbegin(), factors.rend()})));
   }
 
-  // The term's baked constant times its run-time factors, left to right.
-  std::vector<ExprId> term_factors(const Term& t, Field field, const LightRef& light) {
+  // A baked loop's constant of each light, in the loop's order: a light's
+  // term constant, or its direction or position.
+  struct Elements {
+    std::string array;
+    std::vector<std::array<double, 3>> values;
+  };
+
+  std::array<double, 3> held_constant(const Rgb& c) const {
+    return plan_.scalar ? std::array<double, 3>{c[0], c[0], c[0]} : c;
+  }
+
+  // The term's baked constant times its run-time factors, left to right;
+  // `each`: a baked loop's constants, one a light.
+  std::vector<ExprId> term_factors(const Term& t, Field field, const LightRef& light, const Elements* each = nullptr) {
     std::vector<ExprId> factors;
     const bool unit = t.constant == Rgb{1, 1, 1};
-    if (!unit || (!t.times_material && !t.times_light)) {
+    if (each || !unit || (!t.times_material && !t.times_light)) {
       SceneValueRef ref;
       ref.quantity = Quantity::Folded;
       ref.field = field;
       ref.light = light;
       ref.baked = true;
-      ref.value = plan_.scalar ? std::array<double, 3>{t.constant[0], t.constant[0], t.constant[0]} : t.constant;
+      ref.value = held_constant(t.constant);
+      if (each) {
+        ref.array = each->array;
+        ref.elements = each->values;
+      }
       ref.folds_material = !t.times_material;
       ref.folds_light = !t.times_light;
       ref.folds_color = plan_.color_source == ColorSource::Folded;
@@ -413,6 +430,9 @@ class Lowering {
   struct LightTerms {
     const std::optional<Term>& diffuse;
     const std::optional<Term>& specular;
+    // A baked loop's: each term's constants, one a light.
+    const Elements* diffuse_each = nullptr;
+    const Elements* specular_each = nullptr;
   };
 
   // The diffuse and specular terms of one light into `target` (I, or a point light's lit).
@@ -420,14 +440,14 @@ class Lowering {
              const std::string& label, const std::string& target, bool compensated) {
     if (t.diffuse) {
       std::vector<ExprId> factors{b_.max(SN, b_.literal(0, geometry_))};
-      for (ExprId f : term_factors(*t.diffuse, Field::Diffuse, light)) factors.push_back(f);
+      for (ExprId f : term_factors(*t.diffuse, Field::Diffuse, light, t.diffuse_each)) factors.push_back(f);
       body.push_back(accumulate(target, b_.product(factors), {label, "diffuse"}, compensated));
     }
     if (t.specular) {
       std::vector<ExprId> factors;
       if (plan_.specular_power != SpecularPower::One)
         factors.push_back(b_.call(specular_, {S, n_, SN, v_}));
-      for (ExprId f : term_factors(*t.specular, Field::Specular, light)) factors.push_back(f);
+      for (ExprId f : term_factors(*t.specular, Field::Specular, light, t.specular_each)) factors.push_back(f);
       body.push_back(guarded(accumulate(target, b_.product(factors), {label, "specular"}, compensated)));
     }
   }
@@ -515,6 +535,57 @@ class Lowering {
     ref.value = value;
     return ref;
   }
+  static SceneValueRef baked(Quantity quantity, LightRef::Kind kind, const Elements& each) {
+    SceneValueRef ref = baked(quantity, LightRef{kind, 0, true}, each.values.front());
+    ref.array = each.array;
+    ref.elements = each.values;
+    return ref;
+  }
+
+  // Baked lights of one kind and the same terms as one loop: their values
+  // in constant arrays named `noun`N_..., read at i. `make(position, terms,
+  // light, label)` gives one light's statements.
+  template <class Light, typename Make>
+  Statement baked_loop(const std::vector<Light>& lights, const BakedLoop& group, std::size_t number,
+                       LightRef::Kind kind, const std::string& noun, Quantity where, Make make) {
+    const std::string prefix = fmt::format("{}{}_", noun, number);
+    Elements at{prefix + (where == Quantity::ToLight ? "to_light" : "position"), {}}, diffuse{prefix + "diffuse", {}},
+        specular{prefix + "specular", {}};
+    Statement s = statement(Statement::Kind::Loop);
+    for (std::size_t k : group.lights) {
+      const Light& l = lights[k];
+      if constexpr (std::is_same_v<Light, BakedDirectional>) at.values.push_back(l.to_light);
+      else at.values.push_back(l.position);
+      if (l.diffuse) diffuse.values.push_back(held_constant(l.diffuse->constant));
+      if (l.specular) specular.values.push_back(held_constant(l.specular->constant));
+      s.loop_lights.push_back(l.scene_index);
+    }
+    const Light& first = lights[group.lights.front()];
+    const std::string label = fmt::format("{} loop {}", noun, number);
+    s.text = fmt::format("{} {} lights, values from constant arrays", group.lights.size(), noun);
+    s.loop_count = group.lights.size();
+    s.loop_bound = fmt::format("{}u", s.loop_count);
+    s.loop_over = kind;
+    s.body = make(baked(where, kind, at),
+                  LightTerms{first.diffuse, first.specular, first.diffuse ? &diffuse : nullptr,
+                             first.specular ? &specular : nullptr},
+                  LightRef{kind, 0, true}, label);
+    return s;
+  }
+
+  // A kind's baked lights in scene order, each unrolled, or the loop of its
+  // group where its first member stands.
+  template <class Light, typename Unrolled, typename Looped>
+  void baked_lights(std::vector<Statement>& body, const std::vector<Light>& lights, const std::vector<BakedLoop>& loops,
+                    Unrolled unrolled, Looped looped) {
+    for (std::size_t k = 0; k < lights.size(); ++k) {
+      const auto group = std::find_if(loops.begin(), loops.end(), [&](const BakedLoop& l) {
+        return std::find(l.lights.begin(), l.lights.end(), k) != l.lights.end();
+      });
+      if (group == loops.end()) body.push_back(unrolled(lights[k]));
+      else if (group->lights.front() == k) body.push_back(looped(*group, static_cast<std::size_t>(group - loops.begin())));
+    }
+  }
 
   // A run-time list's lights: one loop, or one block each. `make(light, label)`
   // gives one light's statements.
@@ -534,23 +605,40 @@ class Lowering {
 
   void lights(std::vector<Statement>& body) {
     using Kind = LightRef::Kind;
-    for (const auto& l : plan_.directional) {
-      const SceneValueRef ref = baked(Quantity::ToLight, {Kind::Directional, l.scene_index, false}, l.to_light);
-      const std::string label = fmt::format("directional light {}", l.scene_index);
-      body.push_back(block(label, directional(b_.scene(ref, geometry_, Shape::Vec3), true, {l.diffuse, l.specular},
-                                              ref.light, label)));
-    }
+    baked_lights(
+        body, plan_.directional, plan_.directional_loops,
+        [&](const BakedDirectional& l) {
+          const SceneValueRef ref = baked(Quantity::ToLight, {Kind::Directional, l.scene_index, false}, l.to_light);
+          const std::string label = fmt::format("directional light {}", l.scene_index);
+          return block(label, directional(b_.scene(ref, geometry_, Shape::Vec3), true, {l.diffuse, l.specular},
+                                          ref.light, label));
+        },
+        [&](const BakedLoop& group, std::size_t number) {
+          return baked_loop(plan_.directional, group, number, Kind::Directional, "directional", Quantity::ToLight,
+                            [&](const SceneValueRef& S, const LightTerms& t, const LightRef& light,
+                                const std::string& label) {
+                              return directional(b_.scene(S, geometry_, Shape::Vec3), false, t, light, label);
+                            });
+        });
     if (const auto& r = plan_.runtime_directional)
       runtime_lights(body, *r, Kind::Directional, "directional", [&](const LightRef& light, const std::string& label) {
         const ExprId S = b_.unary(Op::Negate, b_.call(normalize_, {light_value(Quantity::LightDirection, light)}));
         return directional(S, false, {r->diffuse, r->specular}, light, label);
       });
-    for (const auto& l : plan_.point) {
-      const SceneValueRef ref = baked(Quantity::LightPosition, {Kind::Point, l.scene_index, false}, l.position);
-      const std::string label = fmt::format("point light {}", l.scene_index);
-      body.push_back(
-          block(label, point(b_.scene(ref, position_, Shape::Vec3), {l.diffuse, l.specular}, ref.light, label)));
-    }
+    baked_lights(
+        body, plan_.point, plan_.point_loops,
+        [&](const BakedPoint& l) {
+          const SceneValueRef ref = baked(Quantity::LightPosition, {Kind::Point, l.scene_index, false}, l.position);
+          const std::string label = fmt::format("point light {}", l.scene_index);
+          return block(label, point(b_.scene(ref, position_, Shape::Vec3), {l.diffuse, l.specular}, ref.light, label));
+        },
+        [&](const BakedLoop& group, std::size_t number) {
+          return baked_loop(plan_.point, group, number, Kind::Point, "point", Quantity::LightPosition,
+                            [&](const SceneValueRef& position, const LightTerms& t, const LightRef& light,
+                                const std::string& label) {
+                              return point(b_.scene(position, position_, Shape::Vec3), t, light, label);
+                            });
+        });
     if (const auto& r = plan_.runtime_point)
       runtime_lights(body, *r, Kind::Point, "point", [&](const LightRef& light, const std::string& label) {
         return point(light_value(Quantity::LightPosition, light), {r->diffuse, r->specular}, light, label);

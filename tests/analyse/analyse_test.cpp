@@ -138,5 +138,29 @@ TEST(Analyse, Fp16ComputesItsSpecularFactorInFp32) {
   EXPECT_FALSE(mixed(1e4, Precision::Fp64, M::Automatic));
 }
 
+TEST(Analyse, BakedLightsLoopOverConstantArraysOnlyWhenAsked) {
+  // Point light 1 has no specular term: its kind splits into a group of
+  // four with both terms and a group of one, which no loop is worth.
+  const Scene s = test::many_lights(3, 5, {1});
+  const Plan unrolled = plan_of(s);
+  EXPECT_TRUE(unrolled.directional_loops.empty());
+  EXPECT_TRUE(unrolled.point_loops.empty());
+  EXPECT_TRUE(decided(unrolled, "directional lights", "unrolled"));
+  EXPECT_TRUE(decided(unrolled, "point lights", "unrolled"));
+
+  auto looped = analyse(s, AnalysisOptions{.baked_form = AnalysisOptions::ListForm::Loop});
+  ASSERT_TRUE(looped.ok());
+  ASSERT_EQ(looped->directional_loops.size(), 1u);
+  EXPECT_EQ(looped->directional_loops[0].lights, (std::vector<std::size_t>{0, 1, 2}));
+  ASSERT_EQ(looped->point_loops.size(), 1u);
+  EXPECT_EQ(looped->point_loops[0].lights, (std::vector<std::size_t>{0, 2, 3, 4}));
+  EXPECT_TRUE(decided(*looped, "4 point lights with diffuse and specular terms", "loop over constant arrays"));
+  EXPECT_FALSE(decided(*looped, "point lights", "unrolled"));
+
+  // One light of a kind: nothing to loop over, nothing to say.
+  const Plan single = plan_of(test::one_directional_light());
+  EXPECT_FALSE(decided(single, "directional lights", "unrolled"));
+}
+
 }  // namespace
 }  // namespace phongc

@@ -31,6 +31,7 @@ TEST(CompileOptions, EachMemberCounts) {
       [](CompileOptions& o) { o.normalize = CompileOptions::Normalize::Plain; },
       [](CompileOptions& o) { o.sum = CompileOptions::Sum::Compensated; },
       [](CompileOptions& o) { o.mixed = CompileOptions::Mixed::None; },
+      [](CompileOptions& o) { o.lights = CompileOptions::Lights::Loop; },
       [](CompileOptions& o) { o.uber = true; },
       [](CompileOptions& o) { o.warnings_as_errors = true; },
       [](CompileOptions& o) { o.debug_info = true; },

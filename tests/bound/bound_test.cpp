@@ -164,5 +164,33 @@ TEST(Bound, ARecursiveGraphPromisesNothing) {
   }
 }
 
+// A loop over baked lights computes each light's terms with the operations
+// and literals its unrolled block has, in the same order where each kind is
+// one group: every bound the same, bit for bit, in every tier, RGB or grey.
+TEST(Bound, ALoopOverBakedLightsKeepsEveryBound) {
+  Scene grey = test::many_lights(4, 3);
+  grey.material.specular = test::scalar(0.25);
+  for (auto& l : grey.directional_lights) l.diffuse = l.specular = {0.2, 0.2, 0.2};
+  for (auto& l : grey.point_lights) l.diffuse = l.specular = {0.3, 0.3, 0.3};
+  for (const Scene& scene : {test::many_lights(4, 3), grey}) {
+    const bool is_grey = scene.material.specular.value == grey.material.specular.value;
+    for (Precision tier : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
+      const AnalysisOptions unrolled{.precision = tier};
+      AnalysisOptions looped = unrolled;
+      looped.baked_form = AnalysisOptions::ListForm::Loop;
+      auto plan = analyse(scene, looped);
+      ASSERT_TRUE(plan.ok());
+      ASSERT_EQ(plan->directional_loops.size() + plan->point_loops.size(), 2u);
+      EXPECT_EQ(plan->scalar, is_grey);
+      const auto samples = sample_spread(scene);
+      const Scene held = as_held_by(scene, tier);
+      auto unrolled_plan = analyse(scene, unrolled);
+      ASSERT_TRUE(unrolled_plan.ok());
+      EXPECT_EQ(error_bounds(*plan, held, samples), error_bounds(*unrolled_plan, held, samples))
+          << name(tier) << (is_grey ? " grey" : " RGB");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace phongc

@@ -214,6 +214,26 @@ TEST_F(Cli, MixedNoneKeepsFp16sSpecularFactorInHalf) {
   EXPECT_EQ(phongc("build " + example("studio") + " --mixed sometimes -o " + (dir_ / "x.spv").string()).status, 2);
 }
 
+// --lights loop: lantern_row's point lights loop over constant arrays; the
+// decision, the GLSL and the refusal of a form that does not exist.
+TEST_F(Cli, LightsLoopPutsBakedLightsInConstantArrays) {
+  auto unrolled = phongc("explain " + example("lantern_row"));
+  auto looped = phongc("explain --lights loop " + example("lantern_row"));
+  ASSERT_EQ(unrolled.status, 0) << unrolled.err;
+  ASSERT_EQ(looped.status, 0) << looped.err;
+  EXPECT_NE(unrolled.out.find("point lights unrolled"), std::string::npos) << unrolled.out;
+  EXPECT_NE(looped.out.find("loop over constant arrays"), std::string::npos) << looped.out;
+  EXPECT_NE(looped.out.find("point loop 0:"), std::string::npos) << looped.out;
+  const fs::path glsl = dir_ / "looped.frag";
+  ASSERT_EQ(phongc("build " + example("lantern_row") + " --lights loop -o " + (dir_ / "looped.spv").string() +
+                   " --glsl " + glsl.string())
+                .status,
+            0);
+  EXPECT_NE(read_file(glsl).find("const vec3 point0_position["), std::string::npos);
+  EXPECT_EQ(phongc("build " + example("lantern_row") + " --lights sometimes -o " + (dir_ / "x.spv").string()).status,
+            2);
+}
+
 TEST_F(Cli, ExplainListsDecisions) {
   auto o = phongc("explain " + example("sun_diffuse"));
   ASSERT_EQ(o.status, 0) << o.err;

@@ -153,5 +153,31 @@ TEST(Specialisation, RulesThatMeetStayExact) {
   expect_matches_reference(r);
 }
 
+// --lights loop: each kind's lights with the same terms loop over constant
+// arrays (point light 1, without specular, stays a block of its own); the
+// module holds their code once, and the probe still matches the model on
+// lavapipe, as the unrolled one does.
+TEST(Specialisation, BakedLightsLoopOverConstantArraysWhenAsked) {
+  const Scene s = test::many_lights(6, 5, {1});
+  auto looped = analyse(s, AnalysisOptions{.baked_form = AnalysisOptions::ListForm::Loop});
+  ASSERT_TRUE(looped.ok());
+  auto shader = build_shader(*looped, ShaderStage::Fragment, BuildOptions{});
+  ASSERT_TRUE(shader.ok()) << format(shader.errors());
+  EXPECT_TRUE(has(shader->glsl, "const vec3 directional0_to_light[6] = vec3[]("));
+  EXPECT_TRUE(has(shader->glsl, "const vec3 point0_position[4] = vec3[]("));
+  EXPECT_TRUE(has(shader->glsl, "for (uint i = 0u; i < 6u; ++i) {"));
+  EXPECT_TRUE(has(shader->glsl, "// point light 1\n"));
+  EXPECT_FALSE(has(shader->glsl, "// directional light 0\n"));
+  const Built unrolled = build(s);
+  EXPECT_FALSE(has(unrolled.glsl, "for ("));
+  EXPECT_LT(shader->spirv.size(), unrolled.spirv.size());
+  for (const Plan* plan : {static_cast<const Plan*>(&*looped), &unrolled.plan}) {
+    auto v = verify(s, *plan, sample_spread(s), test::runner(), BuildOptions{});
+    ASSERT_TRUE(v.ok()) << format(v.errors());
+    EXPECT_TRUE(v->comparison.passed()) << v->comparison.failures << " failures, worst " << v->comparison.worst_ratio;
+    EXPECT_EQ(v->comparison.non_finite, 0u);
+  }
+}
+
 }  // namespace
 }  // namespace phongc

@@ -70,6 +70,14 @@ struct BakedPoint {
   std::optional<Term> specular;
 };
 
+// Baked lights of one kind with the same terms (diffuse, specular or both),
+// where a loop was asked for: one loop over constant arrays of their values,
+// so that the module holds their code once rather than once a light (README
+// "Loops or unrolling").
+struct BakedLoop {
+  std::vector<std::size_t> lights;  // Indices into Plan::directional or Plan::point, ascending.
+};
+
 // Lights whose values are in the block: all share one form.
 struct RuntimeLights {
   std::size_t count = 0;       // Lights in the block's array (the maximum, for the uber-shader).
@@ -145,6 +153,8 @@ struct Plan {
   bool specular_in_binary32 = false;
   std::vector<BakedDirectional> directional;
   std::vector<BakedPoint> point;
+  std::vector<BakedLoop> directional_loops;  // The baked lights not in one are unrolled.
+  std::vector<BakedLoop> point_loops;
   std::optional<RuntimeLights> runtime_directional;
   std::optional<RuntimeLights> runtime_point;
   UniformBlock block;                  // Empty when nothing is read at run time.
@@ -178,6 +188,9 @@ struct AnalysisOptions {
   enum class Mixed { Automatic, None } mixed = Mixed::Automatic;
   // Run-time light lists: unrolled up to kLargestUnrolledList lights, a loop beyond.
   enum class ListForm { Automatic, Unrolled, Loop } list_form = ListForm::Automatic;
+  // Baked lights: unrolled (Automatic, Unrolled), or each group of two or
+  // more of one kind with the same terms a loop over constant arrays (Loop).
+  ListForm baked_form = ListForm::Automatic;
 };
 
 // The automatic specular power turns stable once the chain's or pow's loss

@@ -70,7 +70,7 @@ struct PHONGC_API CompileOptions {
   enum class Precision { Scene, Fp16, Fp32, Fp64 };
   Precision precision = Precision::Scene;
 
-  // The variants (--power, --normalize, --sum, --mixed). Any but the
+  // The variants (--power, --normalize, --sum, --mixed, --lights). Any but the
   // defaults also overrides a scene's "precision": "auto" choice, as
   // --precision does.
   enum class Power { Automatic, Builtin, Chain, Stable };
@@ -83,6 +83,12 @@ struct PHONGC_API CompileOptions {
   // cancels near the highlight (Automatic), or in half throughout (None).
   enum class Mixed { Automatic, None };
   Mixed mixed = Mixed::Automatic;
+  // How the lights' code is laid out: Automatic unrolls baked lights and
+  // short run-time lists (`phongc explain` says which and why); Unrolled
+  // every light; Loop every run-time list, and the baked lights of one kind
+  // with the same terms over constant arrays.
+  enum class Lights { Automatic, Unrolled, Loop };
+  Lights lights = Lights::Automatic;
 
   // --uber, --uber-directional N, --uber-point N: the general uber-shader.
   bool uber = false;

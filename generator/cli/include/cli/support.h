@@ -72,6 +72,7 @@ struct BuildFlags {
   std::string power = "automatic";
   std::string normalize = "scaled";
   std::string mixed = "automatic";
+  std::string lights = "automatic";
   std::string sum = "plain";
   void add_to(CLI::App& command);
   // Validated by the CLI11 checks in add_to.

@@ -93,6 +93,11 @@ struct SceneValueRef {
   bool folds_material = false;
   bool folds_light = false;
   bool folds_color = false;
+  // A baked value of a loop's light (light.loop): the loop declares the
+  // constant array `array`, one element a light in the loop's order, and
+  // the value is printed as array[i].
+  std::string array;
+  std::vector<std::array<double, 3>> elements;
 };
 
 using ExprId = std::uint32_t;
@@ -121,7 +126,7 @@ struct Statement {
     ReturnIf,    // if (condition) { return value; }
     Return,      // return value;
     Block,       // // comment, then { body }
-    Loop,        // // comment, then for (uint i = 0u; i < loop_bound; ++i) { body }
+    Loop,        // // comment, [const arrays,] then for (uint i = 0u; i < loop_bound; ++i) { body }
     IfFlag,      // if ((values.flags & flag u) != 0u) body: one statement on the line, or a block.
     Comment,     // // text
   } kind = Kind::Let;
@@ -140,7 +145,10 @@ struct Statement {
   std::string loop_bound;    // Loop: the bound's GLSL ("4u", "values.point_count").
   bool loop_bound_in_block = false;  // Loop: to the scene's light count (uber-shader).
   LightRef::Kind loop_over = LightRef::Kind::None;
-  std::size_t loop_count = 0;  // Loop: the lights in the block's array.
+  std::size_t loop_count = 0;  // Loop: the lights in the block's array, or the baked lights it covers.
+  // Loop over baked lights: the scene index of each iteration's light (empty:
+  // the block's lights 0, 1, ...). Its constant arrays are printed before it.
+  std::vector<std::size_t> loop_lights;
   std::uint32_t flag = 0;    // IfFlag.
   std::vector<Statement> body;
   Owner owner;
