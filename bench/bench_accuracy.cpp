@@ -87,8 +87,6 @@ const std::vector<Variant>& variants() {
   return all;
 }
 
-constexpr std::array kTiers = {Precision::Fp16, Precision::Fp32, Precision::Fp64};
-
 struct Row {
   std::string scene, tier, variant;
   std::string power;                   // The specular power form of the plan.
@@ -308,14 +306,14 @@ int run(const Options& options) {
   std::vector<Row> rows;
   std::size_t spread_samples = 0;
   std::size_t row_count = 0;
-  for (Precision tier : kTiers)
+  for (Precision tier : kPrecisions)
     for (const Variant& v : variants()) row_count += scenes.size() * (v.applies_to(tier) ? 1 : 0);
   Progress progress(row_count * static_cast<std::size_t>(options.passes + 1));
   std::size_t done = 0;
   for (const Scene& scene : scenes) {
     const std::vector<Sample> spread = sample_spread(scene);
     spread_samples = std::max(spread_samples, spread.size());
-    for (Precision tier : kTiers) {
+    for (Precision tier : kPrecisions) {
       for (const Variant& v : variants()) {
         if (!v.applies_to(tier)) continue;
         const std::string what = fmt::format("verify {} {} {}", scene.name, name(tier), v.name);

@@ -51,26 +51,24 @@ double thread_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-const char* tier(Precision p) { return p == Precision::Fp16 ? "fp16" : p == Precision::Fp64 ? "fp64" : "fp32"; }
-
 // The plans of one scene: the build's, or every tier's.
 std::vector<std::pair<std::string, Plan>> plans_of(const Scene& scene, bool all_tiers) {
   std::vector<std::pair<std::string, Plan>> out;
   if (!all_tiers) {
     if (scene.accuracy_goal) {
       if (auto plan = choose_plan(scene, *scene.accuracy_goal))
-        out.emplace_back(fmt::format("auto: {}", tier(plan->precision)), std::move(*plan));
+        out.emplace_back(fmt::format("auto: {}", name(plan->precision)), std::move(*plan));
       return out;
     }
     AnalysisOptions options;
     options.precision = scene.precision.value_or(Precision::Fp32);
-    if (auto plan = analyse(scene, options)) out.emplace_back(tier(options.precision), std::move(*plan));
+    if (auto plan = analyse(scene, options)) out.emplace_back(std::string(name(options.precision)), std::move(*plan));
     return out;
   }
-  for (Precision p : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
+  for (Precision p : kPrecisions) {
     AnalysisOptions options;
     options.precision = p;
-    if (auto plan = analyse(scene, options)) out.emplace_back(tier(p), std::move(*plan));
+    if (auto plan = analyse(scene, options)) out.emplace_back(std::string(name(p)), std::move(*plan));
   }
   return out;
 }

@@ -361,9 +361,7 @@ int run(const Options& options) {
   fmt::print("Thread CPU time; {} warm-up, median of {} repetitions; {} hardware threads, load average {} at start\n",
              options.warmup, options.repetitions, std::thread::hardware_concurrency(), load_average());
   for (const auto& precision_name : options.precisions) {
-    const Precision precision = precision_name == "fp64"   ? Precision::Fp64
-                                : precision_name == "fp16" ? Precision::Fp16
-                                                           : Precision::Fp32;
+    const Precision precision = parse_precision(precision_name).value_or(Precision::Fp32);  // --precisions checks each.
     fmt::print(stderr, "{}\n", precision_name);
     std::vector<Size> sizes;
     for (std::size_t n : options.lights) {
@@ -394,7 +392,7 @@ void add_options(CLI::App& app, Options& options) {
   light_counts("--lights", options.lights, "N for the scenes of N directional + N point lights");
   app.add_option("--precision", options.precisions, "Tiers to measure")
       ->delimiter(',')
-      ->check(CLI::IsMember({"fp16", "fp32", "fp64"}))
+      ->check(CLI::IsMember(precision_names()))
       ->capture_default_str();
   app.add_option("--stage", options.stage, "Which shader")->check(CLI::IsMember({"frag", "vert", "comp"}))
       ->capture_default_str();

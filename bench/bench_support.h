@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analyse/plan.h"
+#include "compare/spread.h"
 #include "common/diagnostic.h"
 #include "scene/scene.h"
 #include "spirv/module.h"
@@ -21,14 +22,11 @@ namespace phongc::bench {
 // shader normalises them itself, texel colours varying for textured scenes.
 inline std::vector<Sample> timing_samples(std::size_t count) {
   std::vector<Sample> samples(count);
-  const double golden_angle = std::numbers::pi * (3 - std::sqrt(5.0));
   for (std::size_t i = 0; i < count; ++i) {
-    const double y = 1 - 2 * (static_cast<double>(i) + 0.5) / static_cast<double>(count);
-    const double ring = std::sqrt(std::max(0.0, 1 - y * y));
-    const double phi = golden_angle * static_cast<double>(i);
+    const Vec3 u = fibonacci_point(i, count);
+    const double phi = std::atan2(u[2], u[0]);
     const double radius = 1 + 0.1 * (static_cast<double>((i * 37) % 11) / 10.0 - 0.5);
     const double length = std::exp2(-1 + 2 * static_cast<double>((i * 7) % 16) / 15.0);
-    const double u[3] = {ring * std::cos(phi), y, ring * std::sin(phi)};
     for (int c = 0; c < 3; ++c) {
       samples[i].position[c] = static_cast<float>(radius * u[c]);
       samples[i].normal[c] = static_cast<float>(length * u[c]);

@@ -55,7 +55,7 @@ int fuzz(std::uint64_t first_seed, int count, std::size_t sample_count, int max_
   (*runner)->set_timeout(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(timeout_seconds)));
   std::vector<Precision> tiers;
-  for (auto p : {Precision::Fp16, Precision::Fp32, Precision::Fp64})
+  for (Precision p : kPrecisions)
     if (precision_name == "all" || precision_name == name(p)) tiers.push_back(p);
   int failures = 0, runs = 0, refused = 0;
   for (int k = 0; k < count; ++k) {

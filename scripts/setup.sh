@@ -9,7 +9,7 @@ packages=(
   cmake ninja-build make g++ pkg-config dpkg-dev
   glslang-dev glslang-tools spirv-tools libvulkan-dev mesa-vulkan-drivers vulkan-tools
   nlohmann-json3-dev libcli11-dev libfmt-dev libkainjow-mustache-dev libxxhash-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libpng-dev libstb-dev
+  libgtest-dev libgmock-dev libboost-dev libpng-dev libstb-dev
   python3 python3-jsonschema python3-matplotlib libxml2-utils
   vulkan-validationlayers
   clang libclang-rt-14-dev

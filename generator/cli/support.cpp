@@ -136,7 +136,7 @@ void BuildFlags::add_to(CLI::App& command) {
                      "Arithmetic: fp32, fp16 (directions and dots in half, the specular factor in fp32 unless --mixed none; "
                      "sums in fp32) or "
                      "fp64; default: the scene's \"precision\", else fp32")
-      ->check(CLI::IsMember({"fp16", "fp32", "fp64"}));
+      ->check(CLI::IsMember(precision_names()));
   command.add_option("--power", power,
                      "Specular power: automatic (0: 1, 1: linear, integer: chain, else pow), builtin (pow), chain, "
                      "stable (exp/log1p of |R - V|^2 / 2)")
@@ -188,10 +188,11 @@ CompileOptions BuildFlags::compile_options() const {
   o.optimisation = optimisation == "none"   ? O::Optimisation::None
                    : optimisation == "size" ? O::Optimisation::Size
                                             : O::Optimisation::Performance;
-  o.precision = precision == "fp16"   ? O::Precision::Fp16
-                : precision == "fp32" ? O::Precision::Fp32
-                : precision == "fp64" ? O::Precision::Fp64
-                                      : O::Precision::Scene;
+  const auto tier = parse_precision(precision);
+  o.precision = !tier                       ? O::Precision::Scene
+                : *tier == Precision::Fp16 ? O::Precision::Fp16
+                : *tier == Precision::Fp64 ? O::Precision::Fp64
+                                           : O::Precision::Fp32;
   o.power = power == "builtin" ? O::Power::Builtin
             : power == "chain" ? O::Power::Chain
             : power == "stable" ? O::Power::Stable

@@ -12,9 +12,15 @@ std::string_view name(Precision precision) {
 }
 
 std::optional<Precision> parse_precision(std::string_view text) {
-  for (auto p : {Precision::Fp16, Precision::Fp32, Precision::Fp64})
+  for (Precision p : kPrecisions)
     if (name(p) == text) return p;
   return std::nullopt;
+}
+
+std::vector<std::string> precision_names() {
+  std::vector<std::string> out;
+  for (Precision p : kPrecisions) out.emplace_back(name(p));
+  return out;
 }
 
 }  // namespace phongc

@@ -21,18 +21,23 @@ std::array<float, 3> texel(double t) {
 
 }  // namespace
 
+Vec3 fibonacci_point(std::size_t i, std::size_t count) {
+  const double golden_angle = std::numbers::pi * (3 - std::sqrt(5.0));
+  const double k = static_cast<double>(i);
+  const double y = 1 - 2 * (k + 0.5) / static_cast<double>(count);
+  const double ring = std::sqrt(1 - y * y);
+  const double phi = golden_angle * k;
+  return {ring * std::cos(phi), y, ring * std::sin(phi)};
+}
+
 std::vector<Sample> sample_spread(const Scene& scene) {
   constexpr int kSphere = 2048;
   constexpr int kFloorSide = 32;
   std::vector<Sample> samples;
   samples.reserve(kSphere + kFloorSide * kFloorSide + scene.point_lights.size() + 2);
 
-  const double golden_angle = std::numbers::pi * (3 - std::sqrt(5.0));
   for (int i = 0; i < kSphere; ++i) {
-    const double y = 1 - 2 * (i + 0.5) / kSphere;
-    const double radius = std::sqrt(1 - y * y);
-    const double phi = golden_angle * i;
-    const Vec3 p{radius * std::cos(phi), y, radius * std::sin(phi)};
+    const Vec3 p = fibonacci_point(static_cast<std::size_t>(i), kSphere);
     // Normals of length 0.25 to 4: the shader must normalise them itself.
     const double length = std::exp2(-2 + 4 * ((i * 7) % 16) / 15.0);
     samples.push_back({to_float(p), to_float({p[0] * length, p[1] * length, p[2] * length}),

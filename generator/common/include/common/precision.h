@@ -1,7 +1,9 @@
 #pragma once
 // The arithmetic a shader computes in (`--precision`, the scene's "precision").
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace phongc {
 
@@ -11,7 +13,10 @@ enum class Precision {
   Fp64,  // Everything in double, constants baked from the scene's doubles.
 };
 
+inline constexpr Precision kPrecisions[] = {Precision::Fp16, Precision::Fp32, Precision::Fp64};
+
 std::string_view name(Precision precision);  // "fp16", "fp32", "fp64"
-std::optional<Precision> parse_precision(std::string_view text);
+std::optional<Precision> parse_precision(std::string_view text);  // name()'s inverse
+std::vector<std::string> precision_names();  // Each name(), in kPrecisions' order.
 
 }  // namespace phongc

@@ -13,6 +13,11 @@ namespace phongc {
 // at the camera, and one with a zero normal. Texel colours vary in [0, 1].
 std::vector<Sample> sample_spread(const Scene& scene);
 
+// The i-th of `count` points spread evenly over the unit sphere, from +y to
+// -y (a Fibonacci sphere: each a golden angle round from the last), in
+// double: the spread's sphere and the benchmarks' timing samples.
+Vec3 fibonacci_point(std::size_t i, std::size_t count);
+
 // The scene with every value rounded to float and back, i.e. the values a
 // fp32 shader holds, so a reference computed from it does not count input
 // rounding as shader error (a light "on" a sample stays exactly on it).
