@@ -454,9 +454,9 @@ int run(const Options& options) {
 
   std::string md;
   md += fmt::format("Device: {}; N directional + N point lights (bench_support.h lit(), shininess {}), the power "
-                    "form forced; lights' code = how the plan lays the lights out (unrolled, or loops over constant arrays of "
-                    "baked lights with the same terms), the layout asked for in parentheses unless the analysis "
-                    "chose\n",
+                    "form forced; lights' code = how the plan lays the lights out (unrolled, or loops over "
+                    "constant arrays of baked lights with the same terms), the layout asked for in parentheses "
+                    "unless the analysis chose\n",
                     devices.runner->device_name(), kShininess);
   md += record.host() + "\n";
   md += fmt::format(

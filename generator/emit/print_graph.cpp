@@ -33,7 +33,8 @@ std::string light_member(const graph::LightRef& l) {
 
 // A baked scalar or vector, as a literal of the expression's width.
 std::string baked_literal(const std::array<double, 3>& value, const Expr& e) {
-  return e.shape == Shape::Vec3 ? glsl_vector(value, literal_type(e.width)) : glsl_literal(value[0], literal_type(e.width));
+  const LiteralType type = literal_type(e.width);
+  return e.shape == Shape::Vec3 ? glsl_vector(value, type) : glsl_literal(value[0], type);
 }
 
 std::string scene_value(const Expr& e) {

@@ -583,7 +583,8 @@ class Lowering {
         return std::find(l.lights.begin(), l.lights.end(), k) != l.lights.end();
       });
       if (group == loops.end()) body.push_back(unrolled(lights[k]));
-      else if (group->lights.front() == k) body.push_back(looped(*group, static_cast<std::size_t>(group - loops.begin())));
+      else if (group->lights.front() == k)
+        body.push_back(looped(*group, static_cast<std::size_t>(group - loops.begin())));
     }
   }
 

@@ -29,10 +29,11 @@ TEST(RandomScenes, EveryTierStaysFiniteAndInsideItsBound) {
     // Every tier as the analysis lays it out, and fp32 with every list a
     // loop (--lights loop: baked lights in constant arrays, their groups interleaved).
     using Form = AnalysisOptions::ListForm;
-    const AnalysisOptions variants[] = {{.precision = Precision::Fp16},
-                                        {.precision = Precision::Fp32},
-                                        {.precision = Precision::Fp64},
-                                        {.precision = Precision::Fp32, .list_form = Form::Loop, .baked_form = Form::Loop}};
+    const AnalysisOptions variants[] = {
+        {.precision = Precision::Fp16},
+        {.precision = Precision::Fp32},
+        {.precision = Precision::Fp64},
+        {.precision = Precision::Fp32, .list_form = Form::Loop, .baked_form = Form::Loop}};
     for (const AnalysisOptions& options : variants) {
       const std::string what = fmt::format("seed {} {}{}", seed, name(options.precision),
                                            options.baked_form == Form::Loop ? " loop" : "");

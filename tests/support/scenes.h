@@ -37,13 +37,14 @@ inline Scene many_lights(std::size_t directional, std::size_t point, std::vector
   s.directional_lights.clear();
   for (std::size_t k = 0; k < directional; ++k) {
     const double t = static_cast<double>(k);
-    s.directional_lights.push_back({{0.3 * t - 1, -1, -0.5 - 0.1 * t}, {0, 0, 0}, {0.1 + 0.01 * t, 0.2, 0.1}, {0.2, 0.1, 0.3}});
+    s.directional_lights.push_back(
+        {{0.3 * t - 1, -1, -0.5 - 0.1 * t}, {0, 0, 0}, {0.1 + 0.01 * t, 0.2, 0.1}, {0.2, 0.1, 0.3}});
   }
   for (std::size_t k = 0; k < point; ++k) {
     const double t = static_cast<double>(k);
     const bool specular = std::find(no_specular.begin(), no_specular.end(), k) == no_specular.end();
-    s.point_lights.push_back(
-        {{0.5 * t - 2, 2, 1 + 0.25 * t}, {0, 0, 0}, {0.3, 0.2 + 0.02 * t, 0.1}, specular ? Rgb{0.2, 0.2, 0.1} : Rgb{0, 0, 0}});
+    const Rgb specular_intensity = specular ? Rgb{0.2, 0.2, 0.1} : Rgb{0, 0, 0};
+    s.point_lights.push_back({{0.5 * t - 2, 2, 1 + 0.25 * t}, {0, 0, 0}, {0.3, 0.2 + 0.02 * t, 0.1}, specular_intensity});
   }
   return s;
 }
