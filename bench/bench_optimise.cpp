@@ -361,7 +361,7 @@ int run(const Options& options) {
   fmt::print("Thread CPU time; {} warm-up, median of {} repetitions; {} hardware threads, load average {} at start\n",
              options.warmup, options.repetitions, std::thread::hardware_concurrency(), load_average());
   for (const auto& precision_name : options.precisions) {
-    const Precision precision = parse_precision(precision_name).value_or(Precision::Fp32);  // --precisions checks each.
+    const Precision precision = parse_precision(precision_name).value_or(Precision::Fp32);  // --precision checks each.
     fmt::print(stderr, "{}\n", precision_name);
     std::vector<Size> sizes;
     for (std::size_t n : options.lights) {

@@ -132,8 +132,7 @@ namespace {
 bool auto_chooses(const Scene& scene, const CompileOptions& options) {
   const CompileOptions defaults;
   return scene.accuracy_goal && options.precision == defaults.precision && options.power == defaults.power &&
-         options.normalize == defaults.normalize && options.sum == defaults.sum && options.mixed == defaults.mixed &&
-         options.lights == defaults.lights;
+         options.normalize == defaults.normalize && options.sum == defaults.sum && options.mixed == defaults.mixed;
 }
 
 Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
@@ -145,7 +144,11 @@ Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
     if (auto refusal = uber_refuses(scene, limits)) return *refusal;
     return uber_plan(limits, precision);
   }
-  if (auto_chooses(scene, options)) return choose_plan(scene, *scene.accuracy_goal);
+  using Form = AnalysisOptions::ListForm;
+  const Form lights = options.lights == CompileOptions::Lights::Unrolled ? Form::Unrolled
+                      : options.lights == CompileOptions::Lights::Loop   ? Form::Loop
+                                                                         : Form::Automatic;
+  if (auto_chooses(scene, options)) return choose_plan(scene, *scene.accuracy_goal, lights);
   AnalysisOptions analysis;
   analysis.precision = precision;
   analysis.power = power_of(options.power);
@@ -154,10 +157,7 @@ Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
   analysis.sum = options.sum == CompileOptions::Sum::Compensated ? SumForm::Compensated : SumForm::Plain;
   analysis.mixed =
       options.mixed == CompileOptions::Mixed::None ? AnalysisOptions::Mixed::None : AnalysisOptions::Mixed::Automatic;
-  using Form = AnalysisOptions::ListForm;
-  analysis.list_form = analysis.baked_form = options.lights == CompileOptions::Lights::Unrolled ? Form::Unrolled
-                                             : options.lights == CompileOptions::Lights::Loop   ? Form::Loop
-                                                                                                : Form::Automatic;
+  analysis.list_form = analysis.baked_form = lights;
   return analyse(scene, analysis);
 }
 

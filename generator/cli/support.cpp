@@ -156,7 +156,8 @@ void BuildFlags::add_to(CLI::App& command) {
   command.add_option("--lights", lights,
                      fmt::format("The lights' code: automatic (baked lights unrolled; run-time lists longer than {} "
                                  "loop), unrolled, or loop (run-time lists, and baked lights of one kind with the same "
-                                 "terms over constant arrays: a smaller module, which lavapipe compiles slower)",
+                                 "terms over constant arrays: a smaller module, which lavapipe compiles slower beyond "
+                                 "32 lights)",
                                  kLargestUnrolledList))
       ->check(CLI::IsMember({"automatic", "unrolled", "loop"}))
       ->capture_default_str();

@@ -376,7 +376,7 @@ class Lowering {
   std::vector<ExprId> term_factors(const Term& t, Field field, const LightRef& light, const Elements* each = nullptr) {
     std::vector<ExprId> factors;
     const bool unit = t.constant == Rgb{1, 1, 1};
-    if (each || !unit || (!t.times_material && !t.times_light)) {
+    if (!unit || (!t.times_material && !t.times_light)) {  // A baked light's term (`each`) always is.
       SceneValueRef ref;
       ref.quantity = Quantity::Folded;
       ref.field = field;

@@ -28,13 +28,15 @@ const std::vector<Candidate>& candidates() {
 
 }  // namespace
 
-Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal) {
+Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal, AnalysisOptions::ListForm lights) {
   const bool lsb8 = goal.measure == Scene::AccuracyGoal::Measure::Lsb8;
   const std::string wanted = fmt::format("{} {:.3g}", lsb8 ? "8-bit display error" : "relative error", goal.value);
   const auto samples = sample_spread(scene);
   std::vector<std::string> rejected;
   for (const auto& candidate : candidates()) {
-    auto plan = analyse(scene, candidate.options);
+    AnalysisOptions options = candidate.options;
+    options.list_form = options.baked_form = lights;
+    auto plan = analyse(scene, options);
     if (!plan) {
       rejected.push_back(fmt::format("{} refuses the scene", candidate.label));
       continue;

@@ -182,6 +182,11 @@ TEST(Bound, ALoopOverBakedLightsKeepsEveryBound) {
       ASSERT_TRUE(plan.ok());
       ASSERT_EQ(plan->directional_loops.size() + plan->point_loops.size(), 2u);
       EXPECT_EQ(plan->scalar, is_grey);
+      const graph::Program program = graph::lower(*plan);
+      const auto& body = program.functions[static_cast<std::size_t>(program.illumination)].body;
+      EXPECT_EQ(std::count_if(body.begin(), body.end(),
+                              [](const graph::Statement& s) { return s.kind == graph::Statement::Kind::Loop; }),
+                2);  // What the walk compares is the loops' walk, not the blocks'.
       const auto samples = sample_spread(scene);
       const Scene held = as_held_by(scene, tier);
       auto unrolled_plan = analyse(scene, unrolled);

@@ -34,6 +34,22 @@ TEST(ChoosePrecision, PicksTheCheapestTierWhoseBoundMeetsTheGoal) {
   EXPECT_NE(plan->decisions.front().reason.find("fp32 bounds it by"), std::string::npos);
 }
 
+// --lights lays out whichever plan the choice makes: the same tier, its
+// lights in a loop.
+TEST(ChoosePrecision, TheLightsLayoutLeavesTheChoiceAlone) {
+  Scene strict = with_goal(R"({"relative": 1e-9})");
+  strict.directional_lights.push_back(strict.directional_lights[0]);
+  strict.directional_lights[1].direction = {1, -1, -1};
+  auto unrolled = choose_plan(strict, *strict.accuracy_goal);
+  auto looped = choose_plan(strict, *strict.accuracy_goal, AnalysisOptions::ListForm::Loop);
+  ASSERT_TRUE(unrolled.ok() && looped.ok());
+  EXPECT_EQ(looped->precision, unrolled->precision);
+  EXPECT_TRUE(unrolled->directional_loops.empty());
+  ASSERT_EQ(looped->directional_loops.size(), 1u);
+  EXPECT_EQ(looped->directional_loops[0].lights.size(), 2u);
+  EXPECT_EQ(looped->decisions.front().subject, "precision auto");
+}
+
 TEST(ChoosePrecision, TheChosenShaderMeetsTheGoalOnTheDevice) {
   const Scene strict = with_goal(R"({"relative": 1e-9})");
   auto plan = choose_plan(strict, *strict.accuracy_goal);

@@ -17,7 +17,8 @@ namespace phongc {
 namespace {
 
 TEST(RandomScenes, EveryTierStaysFiniteAndInsideItsBound) {
-  std::uint64_t first = 20261214;
+  constexpr std::uint64_t kFixedSeed = 20261214;
+  std::uint64_t first = kFixedSeed;
   if (const char* env = std::getenv("PHONGC_SEED")) first = std::strtoull(env, nullptr, 10);
   std::printf("random scenes from seed %llu (PHONGC_SEED to change)\n", static_cast<unsigned long long>(first));
   constexpr int kScenes = 8;
@@ -46,7 +47,8 @@ TEST(RandomScenes, EveryTierStaysFiniteAndInsideItsBound) {
       EXPECT_EQ(v->outside_bound, 0u) << what << ": worst " << v->worst_bound_ratio << " of its bound";
     }
   }
-  EXPECT_GT(looped, 0) << "no random scene had two baked lights of one kind with the same terms";
+  // The fixed seed's scenes give 4; another seed's may give none.
+  if (first == kFixedSeed) EXPECT_GT(looped, 0) << "no scene had two baked lights of one kind with the same terms";
   std::printf("%d plans looped over baked lights\n", looped);
 }
 

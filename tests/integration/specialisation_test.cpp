@@ -177,6 +177,27 @@ TEST(Specialisation, BakedLightsLoopOverConstantArraysWhenAsked) {
     EXPECT_TRUE(v->comparison.passed()) << v->comparison.failures << " failures, worst " << v->comparison.worst_ratio;
     EXPECT_EQ(v->comparison.non_finite, 0u);
   }
+  // The arrays in each tier's widths (f16vec3 directions, dvec3 everything
+  // in fp64), and as floats where every term is grey.
+  Scene grey = s;
+  grey.material.specular = scalar(0.25);
+  for (auto& l : grey.directional_lights) l.diffuse = l.specular = {0.2, 0.2, 0.2};
+  for (auto& l : grey.point_lights) {
+    l.diffuse = {0.3, 0.3, 0.3};
+    if (l.specular != Rgb{0, 0, 0}) l.specular = {0.1, 0.1, 0.1};
+  }
+  for (const Scene* scene : {&s, static_cast<const Scene*>(&grey)}) {
+    for (Precision tier : kPrecisions) {
+      auto plan = analyse(*scene, AnalysisOptions{.precision = tier, .baked_form = AnalysisOptions::ListForm::Loop});
+      ASSERT_TRUE(plan.ok());
+      ASSERT_FALSE(plan->directional_loops.empty());
+      EXPECT_EQ(plan->scalar, scene == &grey);
+      auto v = verify(*scene, *plan, sample_spread(*scene), test::runner(), BuildOptions{});
+      ASSERT_TRUE(v.ok()) << name(tier) << ": " << format(v.errors());
+      EXPECT_TRUE(v->comparison.passed()) << name(tier) << ": worst " << v->comparison.worst_ratio;
+      EXPECT_EQ(v->outside_bound, 0u) << name(tier);
+    }
+  }
 }
 
 }  // namespace

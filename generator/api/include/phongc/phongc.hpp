@@ -70,9 +70,9 @@ struct PHONGC_API CompileOptions {
   enum class Precision { Scene, Fp16, Fp32, Fp64 };
   Precision precision = Precision::Scene;
 
-  // The variants (--power, --normalize, --sum, --mixed, --lights). Any but the
+  // The variants (--power, --normalize, --sum, --mixed). Any but the
   // defaults also overrides a scene's "precision": "auto" choice, as
-  // --precision does.
+  // --precision does; --lights lays out the code of whichever it chooses.
   enum class Power { Automatic, Builtin, Chain, Stable };
   Power power = Power::Automatic;
   enum class Normalize { Scaled, Plain };

@@ -86,16 +86,16 @@ struct SceneValueRef {
   Quantity quantity = Quantity::Camera;
   Field field = Field::Ambient;
   LightRef light;
-  bool baked = false;              // Printed as a literal, else read from the block.
+  bool baked = false;              // Printed as a literal (or array[i], below), else read from the block.
   std::array<double, 3> value{};   // The baked literal (a scalar is value[0]).
   // Folded: which factors the literal holds (the others are read from the
   // block and multiplied in by the shader).
   bool folds_material = false;
   bool folds_light = false;
   bool folds_color = false;
-  // A baked value of a loop's light (light.loop): the loop declares the
-  // constant array `array`, one element a light in the loop's order, and
-  // the value is printed as array[i].
+  // A baked value of a loop's light (light.loop): the constant array
+  // `array`, one element a light in the loop's order, which the emitter
+  // declares above the function holding the loop; the value is array[i].
   std::string array;
   std::vector<std::array<double, 3>> elements;
 };
@@ -126,7 +126,7 @@ struct Statement {
     ReturnIf,    // if (condition) { return value; }
     Return,      // return value;
     Block,       // // comment, then { body }
-    Loop,        // // comment, [const arrays,] then for (uint i = 0u; i < loop_bound; ++i) { body }
+    Loop,        // // comment, then for (uint i = 0u; i < loop_bound; ++i) { body }
     IfFlag,      // if ((values.flags & flag u) != 0u) body: one statement on the line, or a block.
     Comment,     // // text
   } kind = Kind::Let;
@@ -147,7 +147,7 @@ struct Statement {
   LightRef::Kind loop_over = LightRef::Kind::None;
   std::size_t loop_count = 0;  // Loop: the lights in the block's array, or the baked lights it covers.
   // Loop over baked lights: the scene index of each iteration's light (empty:
-  // the block's lights 0, 1, ...). Its constant arrays are printed before it.
+  // the block's lights 0, 1, ...). Its constant arrays are printed above its function.
   std::vector<std::size_t> loop_lights;
   std::uint32_t flag = 0;    // IfFlag.
   std::vector<Statement> body;

@@ -13,7 +13,10 @@ namespace phongc {
 // measured it (README "What accuracy costs"): fp32, then fp32 with the stable
 // power, then fp64, then fp16 (software half on lavapipe, ~7x fp32). The
 // plan's decisions say which was chosen and why the cheaper ones were not.
-Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal);
+// `lights` lays every candidate's lights out (--lights): the code's layout,
+// not its accuracy, which it leaves to the choice.
+Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal,
+                         AnalysisOptions::ListForm lights = AnalysisOptions::ListForm::Automatic);
 
 // Above this relative error bound a shader promises no correct digit.
 inline constexpr double kLargestMeaningfulRelativeBound = 1;
