@@ -303,6 +303,21 @@ class Analysis {
   // size, built faster, whose code the driver compiles once, if it does not
   // unroll the loop itself (README "Loops or unrolling": lavapipe unrolls it
   // up to 32 lights and compiles it far slower beyond).
+  // The lights' scene indices, runs of consecutive ones as ranges: "0, 2-4".
+  template <class Light>
+  static std::string scene_indices(const std::vector<Light>& lights, const std::vector<std::size_t>& members) {
+    std::vector<std::string> parts;
+    for (std::size_t k = 0; k < members.size();) {
+      std::size_t end = k;
+      while (end + 1 < members.size() && lights[members[end + 1]].scene_index == lights[members[end]].scene_index + 1)
+        ++end;
+      const std::size_t first = lights[members[k]].scene_index, last = lights[members[end]].scene_index;
+      parts.push_back(first == last ? fmt::format("{}", first) : fmt::format("{}-{}", first, last));
+      k = end + 1;
+    }
+    return fmt::format("{}", fmt::join(parts, ", "));
+  }
+
   template <class Light>
   void group_baked(const std::vector<Light>& lights, std::vector<BakedLoop>& loops, const char* noun) {
     const std::pair<bool, bool> shapes[] = {{true, true}, {true, false}, {false, true}};
@@ -315,11 +330,12 @@ class Analysis {
       if (loop.lights.size() < 2) continue;
       could_loop = true;
       if (options_.baked_form != AnalysisOptions::ListForm::Loop) continue;
-      decide(fmt::format("{} {} lights with {}", loop.lights.size(), noun,
-                         diffuse && specular ? "diffuse and specular terms"
-                         : diffuse           ? "a diffuse term only"
-                                             : "a specular term only"),
-             "loop over constant arrays", "asked for: one copy of their code, their values in arrays");
+      decide(fmt::format("{} lights {} ({})", noun, scene_indices(lights, loop.lights),
+                         diffuse && specular ? "diffuse and specular"
+                         : diffuse           ? "diffuse only"
+                                             : "specular only"),
+             "loop over constant arrays",
+             fmt::format("asked for: one copy of their code, the {} lights' values in arrays", loop.lights.size()));
       loops.push_back(std::move(loop));
     }
     if (could_loop && loops.empty())

@@ -154,7 +154,8 @@ TEST(Analyse, BakedLightsLoopOverConstantArraysOnlyWhenAsked) {
   EXPECT_EQ(looped->directional_loops[0].lights, (std::vector<std::size_t>{0, 1, 2}));
   ASSERT_EQ(looped->point_loops.size(), 1u);
   EXPECT_EQ(looped->point_loops[0].lights, (std::vector<std::size_t>{0, 2, 3, 4}));
-  EXPECT_TRUE(decided(*looped, "4 point lights with diffuse and specular terms", "loop over constant arrays"));
+  EXPECT_TRUE(decided(*looped, "point lights 0, 2-4 (diffuse and specular)", "loop over constant arrays"));
+  EXPECT_TRUE(decided(*looped, "directional lights 0-2 (diffuse and specular)", "loop over constant arrays"));
   EXPECT_FALSE(decided(*looped, "point lights", "unrolled"));
 
   // One light of a kind: nothing to loop over, nothing to say.
