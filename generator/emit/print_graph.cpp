@@ -149,9 +149,9 @@ class Printer {
   }
 
   // The constant arrays of a function's baked loops, each once, as its
-  // body first reads them, at global scope: read in place, where a local
-  // array would be a copy each invocation makes (on lavapipe, stores the
-  // compiler's scheduling and coroutine frame grow with).
+  // body first reads them, at global scope above the function, apart from
+  // its statements. (glslang still copies each into a Function variable to
+  // index it: on lavapipe no placement of the arrays measured faster.)
   //   const vec3 point0_position[12] = vec3[](
   //       vec3(...),
   //       ...);
@@ -229,8 +229,7 @@ class Printer {
         out += pad + "}\n";
         return;
       case Statement::Kind::Loop:
-        out += pad + "// " + s.text + "\n";
-        out += fmt::format("{}for (uint i = 0u; i < {}; ++i) {{\n", pad, s.loop_bound);
+        out += fmt::format("{}// {}\n{}for (uint i = 0u; i < {}; ++i) {{\n", pad, s.text, pad, s.loop_bound);
         statements(s.body, depth + 1, out);
         out += pad + "}\n";
         return;
