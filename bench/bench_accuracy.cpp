@@ -301,6 +301,11 @@ int run(const Options& options) {
     return 1;
   }
   const std::vector<Sample> timed = timing_samples(options.samples);
+  for (Precision tier : kPrecisions) {
+    AnalysisOptions analysis;
+    analysis.precision = tier;
+    (void)warm_up_probe(analysis, {runners->compile.get()});
+  }
 
   // Every row verified first; then the passes, each timing every row.
   std::vector<Row> rows;
@@ -364,7 +369,9 @@ int run(const Options& options) {
       runners->timed->device_name(), clocks.text(), options.samples, kWarmup, options.repetitions, options.passes);
   md += record.host() + "\n";
   md += driver_cache_line(*runners) +
-        "; build ms = phongc's build of the probe (emit, compile, optimise, validate), wall clock; the CSV's "
+        "; build ms = phongc's build of the probe (emit, compile, optimise, validate), wall clock; before any row, "
+        "one untimed build and pipeline in each tier of a scene no row has, so that no row pays what a process "
+        "does once (glslang's built-in tables, the driver's start); the CSV's "
         "repeat_compile_ms is the median of the same creation again in each pass, on the timed device\n";
   md += fmt::format(
       "Errors: the built-in spread (up to {} samples per scene) against the 113-bit oracle at the values each tier "

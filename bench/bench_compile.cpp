@@ -182,24 +182,15 @@ Result<RenderedImage> draw_small(const Scene& scene, const Plan& plan, const Gra
 // and form with warm_up_scene(), so that every row's module is new to the
 // process.
 void warm_up(const std::vector<Precision>& tiers, const std::vector<Form>& forms, Devices& devices) {
-  const Scene scene = warm_up_scene();
   for (Precision tier : tiers) {
     for (const Form& form : forms) {
       AnalysisOptions analysis;
       analysis.precision = tier;
       analysis.power = form.power;
-      auto plan = analyse(scene, analysis);
-      if (!plan) continue;
-      auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{});
-      if (!probe) continue;
-      for (ProbeRunner* runner : {devices.runner.get(), devices.disk_runner.get()}) {
-        if (runner)
-          (void)runner->time_pipeline_creations(probe->spirv, 0, ProbeRunner::RepeatCache::Empty,
-                                                probe_color_format(*plan));
-      }
-      if (!devices.renderer) continue;
+      auto plan = warm_up_probe(analysis, {devices.runner.get(), devices.disk_runner.get()});
+      if (!plan || !devices.renderer) continue;
       if (auto shaders = build_graphics_shaders(*plan, BuildOptions{}))
-        (void)draw_small(scene, *plan, *shaders, *devices.renderer);
+        (void)draw_small(warm_up_scene(), *plan, *shaders, *devices.renderer);
     }
   }
 }

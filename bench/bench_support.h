@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "analyse/plan.h"
 #include "compare/spread.h"
 #include "common/diagnostic.h"
+#include "pipeline/pipeline.h"
+#include "run/run.h"
 #include "scene/scene.h"
 #include "spirv/module.h"
 
@@ -86,6 +89,24 @@ inline Scene lit(std::string name, std::size_t directional, std::size_t point, d
 // warm-up work, whose modules must be none of the measured rows', so that
 // each row's pipeline creation is the first of its module in the process.
 inline Scene warm_up_scene() { return lit("warm_up", 2, 0, 7); }
+
+// What a process does once, at its first build and its first pipeline, is no
+// row's cost: glslang builds its built-in symbol tables, and the driver
+// (lavapipe: LLVM) initialises. This builds warm_up_scene()'s probe as
+// `analysis` asks and creates its pipeline on each runner; the plan, for a
+// caller with more to warm, or none where it did not build.
+inline std::optional<Plan> warm_up_probe(const AnalysisOptions& analysis, const std::vector<ProbeRunner*>& runners) {
+  auto plan = analyse(warm_up_scene(), analysis);
+  if (!plan) return std::nullopt;
+  auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{});
+  if (!probe) return std::nullopt;
+  for (ProbeRunner* runner : runners) {
+    if (runner)
+      (void)runner->time_pipeline_creations(probe->spirv, 0, ProbeRunner::RepeatCache::Empty,
+                                            probe_color_format(*plan));
+  }
+  return std::move(*plan);
+}
 
 // The ladder of bench_variants and bench_frames, sparse to dense.
 

@@ -238,9 +238,10 @@ int run(const Options& options) {
   const std::vector<Sample> samples = timing_samples(options.samples);
   const UberLimits limits{};
   const Plan uber = uber_plan(limits);
-  // Half a second of untimed dispatches before anything is measured, of a
-  // probe no row has.
-  if (auto plan = analyse(warm_up_scene())) {
+  // Before anything is measured: the process's first build and pipeline
+  // (warm_up_probe), then half a second of untimed dispatches, of a probe no
+  // row has.
+  if (auto plan = warm_up_probe(AnalysisOptions{}, {runners->compile.get()})) {
     if (auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{}))
       warm_up(std::chrono::milliseconds(500),
               [&] { return bool(runners->timed->time_dispatches(probe->spirv, samples, {}, 0, 1)); });
@@ -301,7 +302,9 @@ int run(const Options& options) {
              "the stated tolerance and the propagated bound (worst of bound: the largest error / bound)\n",
              std::min(options.samples, kCheckedTimedSamples));
   fmt::print("{}\n", record.host());
-  fmt::print("{}; build ms = phongc's build of the probe (emit, compile, optimise, validate), wall clock\n\n",
+  fmt::print("{}; build ms = phongc's build of the probe (emit, compile, optimise, validate), wall clock, after an "
+             "untimed build and pipeline of a scene no row has (what a process does once: glslang's tables, the "
+             "driver's start)\n\n",
              driver_cache_line(*runners));
   const Table table = table_of(rows, runners->compile->driver_shader_cache());
   fmt::print("{}", table.markdown());

@@ -11,6 +11,10 @@ The Pareto front (lower time and lower error both better) is drawn as a
 step line with its points ringed and named, and printed, with the front of
 each scene, as the lines bench_accuracy's report once ended with.
 
+With --summary FILE it also writes the table README's report shows: per
+tier x variant the medians over the scenes of phongc's build, the driver's
+cold compile and the run, beside the worst errors and the front.
+
 The PNG is 1100 x 700 pixels at a fixed DPI and carries no text chunks (no
 matplotlib version, no date), so the same CSV gives the same bytes with the
 same matplotlib and FreeType; another version of either may move a pixel.
@@ -39,8 +43,9 @@ def read_rows(path):
     with open(path, newline="") as f:
         rows = [r for r in csv.DictReader(f) if not r["status"].startswith("failed")]
     for r in rows:
-        for key in ("max_rel", "ms_per_1M", "best_pass_median_ms"):
-            r[key] = float(r[key])
+        for key in ("max_rel", "ms_per_1M", "best_pass_median_ms", "max_lsb8", "build_ms", "compile_ms",
+                    "repeat_compile_ms"):
+            r[key] = float(r[key]) if r.get(key) not in (None, "") else math.nan
     return rows
 
 
@@ -101,6 +106,32 @@ def timed_samples(rows):
     the rows disagree."""
     counts = {round(r["best_pass_median_ms"] / r["ms_per_1M"] * 1e6) for r in rows if r["ms_per_1M"] > 0}
     return counts.pop() if len(counts) == 1 else None
+
+
+def summary_table(rows, scenes, pts, front):
+    """README's table: a line per tier x variant, by tier and then run time.
+    Times are medians over the scenes; a driver compile counts only where it
+    was cold (the first creation of its module in the process: of two
+    variants that emit the same module only the first is), saying over how
+    many scenes where not all; warm is the same creation again with the
+    driver's caches filled."""
+    on_front = {(p.tier, p.variant) for p in front}
+    lines = ["| tier | variant | build ms | driver compile ms, cold | warm | ms per 1M samples | max relative error "
+             "| max 8-bit error (codes) | Pareto |",
+             "| --- | --- | --: | --: | --: | --: | --: | --: | :-: |"]
+    for p in sorted(pts, key=lambda p: (TIERS.index(p.tier), p.x)):
+        of = [r for r in rows if r["tier"] == p.tier and r["variant"] == p.variant and r["scene"] in scenes]
+        cold = [r["compile_ms"] for r in of if r.get("compile_cold") == "true" and math.isfinite(r["compile_ms"])]
+        compile_text = f"{statistics.median(cold):.1f}" if cold else "not cold"
+        if cold and len(cold) < len(of):
+            compile_text += f" ({len(cold)} of {len(of)})"
+        build = statistics.median(r["build_ms"] for r in of)
+        warm = statistics.median(r["repeat_compile_ms"] for r in of)
+        lsb8 = max(r["max_lsb8"] for r in of)
+        mark = "✓" if (p.tier, p.variant) in on_front else ""
+        lines.append(f"| {p.tier} | {p.label[len(p.tier) + 1:]} | {build:.1f} | {compile_text} | {warm:.1f} | {p.x:.1f} "
+                     f"| {p.y:.3g} | {lsb8:.3g} | {mark} |")
+    return "\n".join(lines) + "\n"
 
 
 def draw(rows, scenes, pts, front, path):
@@ -182,6 +213,7 @@ def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("csv", help="bench_accuracy --csv output")
     parser.add_argument("png", help="the plot to write")
+    parser.add_argument("--summary", metavar="FILE", help="also write README's summary table (markdown) to FILE")
     args = parser.parse_args(argv)
     rows = read_rows(args.csv)
     scenes = scenes_of(rows)
@@ -191,6 +223,9 @@ def main(argv):
     pts = points(rows, scenes)
     front = pareto_front(pts)
     draw(rows, scenes, pts, front, args.png)
+    if args.summary:
+        with open(args.summary, "w", encoding="utf-8") as f:
+            f.write(summary_table(rows, scenes, pts, front))
     print(f"Pareto front ({title_of(scenes)}; lower time and lower max rel error are better): {front_text(front)}")
     if len(scenes) > 1:
         for s in scenes:

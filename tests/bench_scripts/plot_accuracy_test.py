@@ -152,6 +152,26 @@ class Script(unittest.TestCase):
                                      "Pareto front of c: fp32 auto (20.0 ms, 2.00e-06)"])
         self.assertEqual(chunks(png)[1], (1100, 700))
 
+    def test_the_summary_puts_build_compile_and_run_side_by_side(self):
+        header = "scene,tier,variant,max_rel,max_lsb8,ms_per_1M,best_pass_median_ms,build_ms,compile_ms,compile_cold,repeat_compile_ms,status\n"
+        csv_text = header + "".join([
+            "a,fp32,auto,1e-6,0.5,10,10.48576,8,20,true,3,ok\n",
+            "b,fp32,auto,4e-6,0.25,30,31.45728,12,60,false,5,ok\n",   # Not cold: left out of the compile median.
+            "a,fp64,stable,1e-15,0.01,40,41.94304,9,50,true,2,ok\n",
+            "b,fp64,stable,2e-15,0.02,44,46.137344,11,70,true,4,ok\n",
+        ])
+        with tempfile.TemporaryDirectory(prefix="phongc_plot_accuracy_") as tmp:
+            path, summary = os.path.join(tmp, "rows.csv"), os.path.join(tmp, "summary.md")
+            with open(path, "w") as f:
+                f.write(csv_text)
+            done = subprocess.run([sys.executable, SCRIPT, path, os.path.join(tmp, "p.png"), "--summary", summary],
+                                  capture_output=True, text=True)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            with open(summary, encoding="utf-8") as f:
+                lines = f.read().splitlines()
+        self.assertEqual(lines[2:], ["| fp32 | auto | 10.0 | 20.0 (1 of 2) | 4.0 | 20.0 | 4e-06 | 0.5 | ✓ |",
+                                     "| fp64 | stable | 10.0 | 60.0 | 3.0 | 42.0 | 2e-15 | 0.02 | ✓ |"])
+
     def test_a_csv_without_measured_rows_is_an_error(self):
         with tempfile.TemporaryDirectory(prefix="phongc_plot_accuracy_") as tmp:
             path = os.path.join(tmp, "empty.csv")
