@@ -40,6 +40,7 @@
 #include "compare/spread.h"
 #include "compile/compile.h"
 #include "emit/emit.h"
+#include "graph/lower.h"
 #include "optimise/optimise.h"
 #include "pipeline/pipeline.h"
 #include "run/run.h"
@@ -160,7 +161,7 @@ std::map<std::string, double> medians(const std::vector<std::map<std::string, do
 Result<std::vector<std::uint32_t>> unoptimised(const Scene& scene, Precision precision, ShaderStage stage) {
   auto plan = analyse(scene, AnalysisOptions{.precision = precision});
   if (!plan) return plan.errors();
-  auto glsl = emit_glsl(*plan, stage);
+  auto glsl = emit_glsl(*plan, graph::lower(*plan), stage);
   if (!glsl) return glsl.errors();
   return compile_glsl(*glsl, stage);
 }

@@ -60,10 +60,11 @@ CompileResult Compiler::build(const SceneSource& source, const CompileOptions& o
   const auto key = impl_->cache && impl_->cache->usable() ? api::cache_key(*scene, options) : std::nullopt;
   if (key)
     if (auto hit = impl_->cache->lookup(*key, options, source.name)) return with_assembly(std::move(*hit), options);
-  auto plan = api::plan_for(*scene, options);
-  if (!plan) return failure(plan.errors());
+  auto planned = api::planned_build(*scene, options);
+  if (!planned) return failure(planned.errors());
+  const Plan* plan = &planned->plan;
   const ShaderStage stage = api::shader_stage(options.stage);
-  auto shader = build_shader(*plan, stage, api::build_options(options));
+  auto shader = build_shader(*plan, planned->program, stage, api::build_options(options));
   if (!shader) return failure(shader.errors());
   auto reflection = emit_reflection(*plan, stage, shader->spirv);
   if (!reflection) return failure(reflection.errors());

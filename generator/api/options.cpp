@@ -163,20 +163,29 @@ Result<Plan> analysed_plan(const Scene& scene, const CompileOptions& options) {
 
 }  // namespace
 
-Result<Plan> plan_for(const Scene& scene, const CompileOptions& options) {
+Result<PlannedBuild> planned_build(const Scene& scene, const CompileOptions& options) {
   auto plan = analysed_plan(scene, options);
+  if (!plan) return plan.errors();
+  PlannedBuild out{std::move(*plan), nullptr};
+  out.program = lowered(out.plan);
   // Judged where it can say something: not the uber-shader (its bound is no
   // one scene's), not the vertex shader (it computes no lighting), and not a
   // plan "auto" chose for a relative goal of at most 1, whose bound meets it.
   const bool met_by_choice = auto_chooses(scene, options) &&
                              scene.accuracy_goal->measure == Scene::AccuracyGoal::Measure::Relative &&
                              scene.accuracy_goal->value <= kLargestMeaningfulRelativeBound;
-  if (!plan || options.uber || options.stage == Stage::Vertex || met_by_choice) return plan;
-  if (auto warning = bound_warning(scene, *plan)) {
+  if (options.uber || options.stage == Stage::Vertex || met_by_choice) return out;
+  if (auto warning = bound_warning(scene, out.plan, *out.program)) {
     if (options.warnings_as_errors) return std::move(*warning).as_error();
-    plan->warnings.push_back(std::move(*warning));
+    out.plan.warnings.push_back(std::move(*warning));
   }
-  return plan;
+  return out;
+}
+
+Result<Plan> plan_for(const Scene& scene, const CompileOptions& options) {
+  auto planned = planned_build(scene, options);
+  if (!planned) return planned.errors();
+  return std::move(planned->plan);
 }
 
 DiagnosticMessage message_of(const Diagnostic& d) {

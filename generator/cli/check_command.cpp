@@ -11,6 +11,7 @@
 #include <ctime>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "cli/check_report.h"
 #include "cli/commands.h"
@@ -77,26 +78,31 @@ class Progress {
   std::size_t shown_ = 0;  // Bytes of the line on screen.
 };
 
-// What the build check hands to the others.
+// What the build check hands to the others: the plan with its graph,
+// lowered once for every shader and bound of the scene, and the renders'
+// capture shaders, built at the first render for both.
 struct Built {
   Scene scene;
   Plan plan;
+  SharedProgram program;
+  std::optional<Result<GraphicsShaders>> capture;
 };
 
 Result<Built> build(const std::string& path, const BuildFlags& flags, const BuildOptions& options) {
   auto scene = load_scene_file(path);
   if (!scene) return scene.errors();
-  auto plan = plan_for(*scene, flags);
-  if (!plan) return plan.errors();
+  auto planned = planned_for(*scene, flags);
+  if (!planned) return planned.errors();
   // The vertex and fragment shaders are not run (the probe runs the same
   // function), but they must compile, link with each other and validate.
-  if (auto graphics = build_graphics_shaders(*plan, options); !graphics) return graphics.errors();
-  return Built{std::move(*scene), std::move(*plan)};
+  if (auto graphics = build_graphics_shaders(planned->plan, planned->program, options); !graphics)
+    return graphics.errors();
+  return Built{std::move(*scene), std::move(planned->plan), std::move(planned->program), std::nullopt};
 }
 
 // A sample passes within the stated tolerance and within its propagated bound.
 void check_probe(const Built& built, ProbeRunner& runner, const BuildOptions& options, CheckResult& check) {
-  auto v = verify(built.scene, built.plan, sample_spread(built.scene), runner, options);
+  auto v = verify(built.scene, built.plan, built.program, sample_spread(built.scene), runner, options);
   if (!v) {
     check.diagnostics = v.errors();
     return;
@@ -109,11 +115,17 @@ void check_probe(const Built& built, ProbeRunner& runner, const BuildOptions& op
 }
 
 // A rendered pixel passes within its bound. The floor is a grazing view from most cameras.
-void check_render(const Built& built, const Mesh& mesh, Renderer& renderer, const BuildOptions& options,
+void check_render(Built& built, const Mesh& mesh, Renderer& renderer, const BuildOptions& options,
                   CheckResult& check) {
+  if (!built.capture)
+    built.capture = build_graphics_shaders(built.plan, built.program, options, FragmentVariant::Capture);
+  if (!*built.capture) {
+    check.diagnostics = built.capture->errors();
+    return;
+  }
   RenderSettings settings;
   settings.width = settings.height = kRenderSize;
-  auto r = render_and_verify(built.scene, built.plan, mesh, settings, renderer, options);
+  auto r = render_and_verify(built.scene, built.plan, mesh, settings, renderer, **built.capture);
   if (!r) {
     check.diagnostics = r.errors();
     return;

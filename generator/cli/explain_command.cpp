@@ -8,7 +8,7 @@
 #include "cli/commands.h"
 #include "cli/support.h"
 #include "compare/spread.h"
-#include "graph/lower.h"
+#include "graph/graph.h"
 #include "load/load.h"
 
 namespace phongc::cli {
@@ -42,8 +42,9 @@ int explain(const ExplainArguments& args) {
   if (!scene) return fail(scene.errors());
   auto plan = plan_for(*scene, args.flags);
   if (!plan) return fail(plan.errors());
-  const BoundSummary bound = summarise_bound(*scene, *plan, sample_spread(*scene));
-  const auto operations = graph::count_operations(graph::lower(*plan));
+  const SharedProgram program = lowered(*plan);
+  const BoundSummary bound = summarise_bound(*scene, *plan, *program, sample_spread(*scene));
+  const auto operations = graph::count_operations(*program);
   if (args.json) {
     nlohmann::json decisions = nlohmann::json::array();
     for (const auto& d : plan->decisions)

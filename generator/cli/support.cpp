@@ -37,11 +37,17 @@ int fail(const std::vector<Diagnostic>& diagnostics) {
   return exit_status(diagnostics);
 }
 
-Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags) {
+Result<api::PlannedBuild> planned_for(const Scene& scene, const BuildFlags& flags) {
   // Every command that plans says the plan's warnings, once, before its own output.
-  auto plan = api::plan_for(scene, flags.compile_options());
-  if (plan) report(plan->warnings);
-  return plan;
+  auto planned = api::planned_build(scene, flags.compile_options());
+  if (planned) report(planned->plan.warnings);
+  return planned;
+}
+
+Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags) {
+  auto planned = planned_for(scene, flags);
+  if (!planned) return planned.errors();
+  return std::move(planned->plan);
 }
 
 namespace {

@@ -11,7 +11,6 @@
 #include "emit/interface.h"
 #include "emit/glsl_literal.h"
 #include "emit/templates.h"
-#include "graph/lower.h"
 #include "emit/print_graph.h"
 
 namespace phongc {
@@ -24,11 +23,8 @@ using kainjow::mustache::mustache;
 // functions) around the lighting functions printed from the operation graph.
 class Emitter {
  public:
-  Emitter(const Plan& plan, ShaderStage stage, FragmentVariant variant)
-      : plan_(plan),
-        stage_(stage),
-        variant_(variant),
-        program_(graph::lower(plan)) {}
+  Emitter(const Plan& plan, const graph::Program& program, ShaderStage stage, FragmentVariant variant)
+      : plan_(plan), stage_(stage), variant_(variant), program_(program) {}
 
   data root() const {
     data root;
@@ -184,7 +180,7 @@ class Emitter {
   const Plan& plan_;
   const ShaderStage stage_;
   const FragmentVariant variant_;
-  const graph::Program program_;  // What the lighting computes: the functions printed from it.
+  const graph::Program& program_;  // What the lighting computes: the functions printed from it.
 };
 
 // Mustache leaves a blank line where a section tag stood on its own line
@@ -229,7 +225,8 @@ std::string tidy_blank_lines(const std::string& text) {
 
 }  // namespace
 
-Result<std::string> emit_glsl(const Plan& plan, ShaderStage stage, FragmentVariant variant) {
+Result<std::string> emit_glsl(const Plan& plan, const graph::Program& program, ShaderStage stage,
+                              FragmentVariant variant) {
   if (variant == FragmentVariant::Capture && stage != ShaderStage::Fragment)
     return make<diag::Misuse>(fmt::format("the capture variant is a fragment shader's, not a {} shader's",
                                           stage_name(stage)));
@@ -240,7 +237,7 @@ Result<std::string> emit_glsl(const Plan& plan, ShaderStage stage, FragmentVaria
   // The values are GLSL made here, never scene text: nothing to escape.
   tmpl.set_custom_escape([](const std::string& text) { return text; });
   if (!tmpl.is_valid()) return make<diag::TemplateFailed>("invalid template", tmpl.error_message());
-  std::string glsl = tmpl.render(Emitter(plan, stage, variant).root());
+  std::string glsl = tmpl.render(Emitter(plan, program, stage, variant).root());
   if (!tmpl.is_valid()) return make<diag::TemplateFailed>("template rendering failed", tmpl.error_message());
   return tidy_blank_lines(glsl);
 }

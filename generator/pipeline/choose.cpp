@@ -41,7 +41,7 @@ Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal, An
       rejected.push_back(fmt::format("{} refuses the scene", candidate.label));
       continue;
     }
-    const BoundSummary bound = summarise_bound(scene, *plan, samples);
+    const BoundSummary bound = summarise_bound(scene, *plan, *lowered(*plan), samples);
     const double reached = lsb8 ? bound.max_lsb8 : bound.max_relative;
     if (reached > goal.value) {
       rejected.push_back(fmt::format("{} bounds it by {:.3g}", candidate.label, reached));
@@ -56,15 +56,15 @@ Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal, An
   return scene.located(make<diag::NoTierMeetsTolerance>(wanted, fmt::join(rejected, "; ")), "/tolerance");
 }
 
-std::optional<Diagnostic> bound_warning(const Scene& scene, const Plan& plan) {
+std::optional<Diagnostic> bound_warning(const Scene& scene, const Plan& plan, const graph::Program& program) {
   const auto samples = sample_spread(scene);
-  const double reached = summarise_bound(scene, plan, samples).max_relative;
+  const double reached = summarise_bound(scene, plan, program, samples).max_relative;
   if (reached <= kLargestMeaningfulRelativeBound) return std::nullopt;
   std::string instead = "no tier bounds it below 1";
   for (const auto& candidate : candidates()) {
     auto other = analyse(scene, candidate.options);
     if (!other) continue;
-    const double bound = summarise_bound(scene, *other, samples).max_relative;
+    const double bound = summarise_bound(scene, *other, *lowered(*other), samples).max_relative;
     if (bound <= kLargestMeaningfulRelativeBound) {
       instead = fmt::format("{} bounds it by {:.3g}", candidate.label, bound);
       break;

@@ -9,27 +9,44 @@
 #include "compare/tolerance.h"
 #include "compile/compile.h"
 #include "emit/emit.h"
+#include "graph/lower.h"
 #include "reference/oracle.h"
 #include "reference/reference.h"
 #include "values/values.h"
 
 namespace phongc {
 
+SharedProgram lowered(const Plan& plan) { return std::make_shared<const graph::Program>(graph::lower(plan)); }
+
+SharedProgram program_of(const BuiltShader& shader, const Plan& plan) {
+  return shader.program ? shader.program : lowered(plan);
+}
+
 Result<BuiltShader> build_shader(const Plan& plan, ShaderStage stage, const BuildOptions& options) {
-  auto glsl = emit_glsl(plan, stage);
+  return build_shader(plan, lowered(plan), stage, options);
+}
+
+Result<BuiltShader> build_shader(const Plan& plan, SharedProgram program, ShaderStage stage,
+                                 const BuildOptions& options) {
+  auto glsl = emit_glsl(plan, *program, stage);
   if (!glsl) return glsl.errors();
   auto compiled = compile_glsl(*glsl, stage, options.target_env, options.debug_info);
   if (!compiled) return compiled.errors();
   auto optimised = optimise_and_validate(*compiled, options.optimisation, options.target_env);
   if (!optimised) return optimised.errors();
-  return BuiltShader{stage, std::move(*glsl), std::move(*optimised)};
+  return BuiltShader{stage, std::move(*glsl), std::move(*optimised), std::move(program)};
 }
 
 Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options,
                                                FragmentVariant variant) {
-  auto vertex = emit_glsl(plan, ShaderStage::Vertex);
+  return build_graphics_shaders(plan, lowered(plan), options, variant);
+}
+
+Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, SharedProgram program, const BuildOptions& options,
+                                               FragmentVariant variant) {
+  auto vertex = emit_glsl(plan, *program, ShaderStage::Vertex);
   if (!vertex) return vertex.errors();
-  auto fragment = emit_glsl(plan, ShaderStage::Fragment, variant);
+  auto fragment = emit_glsl(plan, *program, ShaderStage::Fragment, variant);
   if (!fragment) return fragment.errors();
   auto compiled = compile_linked({{ShaderStage::Vertex, *vertex}, {ShaderStage::Fragment, *fragment}},
                                  options.target_env, options.debug_info);
@@ -38,8 +55,8 @@ Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOpti
   if (!optimised_vertex) return optimised_vertex.errors();
   auto optimised_fragment = optimise_and_validate((*compiled)[1], options.optimisation, options.target_env);
   if (!optimised_fragment) return optimised_fragment.errors();
-  return GraphicsShaders{{ShaderStage::Vertex, std::move(*vertex), std::move(*optimised_vertex)},
-                         {ShaderStage::Fragment, std::move(*fragment), std::move(*optimised_fragment)}};
+  return GraphicsShaders{{ShaderStage::Vertex, std::move(*vertex), std::move(*optimised_vertex), program},
+                         {ShaderStage::Fragment, std::move(*fragment), std::move(*optimised_fragment), program}};
 }
 
 // The block's values are fp32 in every tier, and its `ambient` is a, summed
@@ -88,10 +105,11 @@ bool defined_by_rule(const Scene& held, const Sample& s) {
 
 }  // namespace
 
-BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples) {
+BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const graph::Program& program,
+                             const std::vector<Sample>& samples) {
   const Scene held = held_by(scene, plan);
   const auto values = reference::shade_all<double>(held, samples);
-  const auto bounds = error_bounds(plan, held, samples);
+  const auto bounds = error_bounds(program, held, samples);
   double largest = 0;
   for (const auto& v : values) largest = std::max({largest, std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
   const double relative_floor = kRelativeFloor * largest;
@@ -115,7 +133,12 @@ probe_abi::ColorFormat probe_color_format(const Plan& plan) {
 
 Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
                             ProbeRunner& runner, const BuildOptions& options) {
-  auto probe = build_shader(plan, ShaderStage::Compute, options);
+  return verify(scene, plan, lowered(plan), samples, runner, options);
+}
+
+Result<Verification> verify(const Scene& scene, const Plan& plan, SharedProgram program,
+                            const std::vector<Sample>& samples, ProbeRunner& runner, const BuildOptions& options) {
+  auto probe = build_shader(plan, std::move(program), ShaderStage::Compute, options);
   if (!probe) return probe.errors();
   return verify_probe(scene, plan, std::move(*probe), samples, runner);
 }
@@ -137,7 +160,7 @@ Result<Verification> verify_probe(const Scene& scene, const Plan& plan, BuiltSha
   v.pipeline_creation = run->pipeline_creation;
   const Scene held = held_by(scene, plan);
   v.reference = reference::oracle_colors(held, samples);
-  v.bounds = error_bounds(plan, held, samples);
+  v.bounds = error_bounds(*program_of(v.probe, plan), held, samples);
   v.errors.resize(samples.size());
   v.bound_ratios.resize(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {

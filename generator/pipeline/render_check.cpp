@@ -411,7 +411,8 @@ Result<RenderVerification> render_and_verify(const Scene& scene, const Plan& pla
                                 samples);
   const Scene held = held_by(scene, plan);
   const auto reference = reference::oracle_colors(held, samples);
-  const auto bounds = error_bounds(plan, held, samples);
+  // The graph the fragment shader was printed from.
+  const auto bounds = error_bounds(*program_of(shaders.fragment, plan), held, samples);
   judge(covered, samples, reference, bounds, plan.precision == Precision::Fp64, out);
   return out;
 }

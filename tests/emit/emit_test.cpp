@@ -18,7 +18,7 @@ namespace {
 std::string emit_ok(const Scene& scene, ShaderStage stage, const AnalysisOptions& options = {}) {
   auto plan = analyse(scene, options);
   EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format(plan.errors()));
-  auto glsl = emit_glsl(*plan, stage);
+  auto glsl = emit_glsl(*plan, graph::lower(*plan), stage);
   EXPECT_TRUE(glsl.ok());
   return glsl.ok() ? *glsl : std::string();
 }
@@ -183,8 +183,9 @@ TEST(Emit, TheCaptureVariantDiffersOnlyByItsCaptureLines) {
     plans.emplace_back(std::string("uber ") + std::string(name(tier)), uber_plan(UberLimits{}, tier));
   }
   for (const auto& [label, plan] : plans) {
-    auto plain = emit_glsl(plan, ShaderStage::Fragment);
-    auto capture = emit_glsl(plan, ShaderStage::Fragment, FragmentVariant::Capture);
+    const graph::Program program = graph::lower(plan);
+    auto plain = emit_glsl(plan, program, ShaderStage::Fragment);
+    auto capture = emit_glsl(plan, program, ShaderStage::Fragment, FragmentVariant::Capture);
     ASSERT_TRUE(plain.ok() && capture.ok()) << label;
     std::string kept;
     int captures = 0;
@@ -202,7 +203,8 @@ TEST(Emit, TheCaptureVariantDiffersOnlyByItsCaptureLines) {
     expect_valid_spirv(*capture, ShaderStage::Fragment);
   }
   // Only a fragment shader has the variant.
-  EXPECT_FALSE(emit_glsl(plans.front().second, ShaderStage::Vertex, FragmentVariant::Capture).ok());
+  const Plan& first = plans.front().second;
+  EXPECT_FALSE(emit_glsl(first, graph::lower(first), ShaderStage::Vertex, FragmentVariant::Capture).ok());
 }
 
 TEST(Emit, SamePlanGivesSameBytes) {
@@ -215,7 +217,7 @@ TEST(Emit, TheLightingIsPrintedFromTheOperationGraph) {
   auto plan = analyse(rich_scene());
   ASSERT_TRUE(plan.ok());
   graph::Program p = graph::lower(*plan);
-  auto glsl = emit_glsl(*plan, ShaderStage::Fragment);
+  auto glsl = emit_glsl(*plan, p, ShaderStage::Fragment);
   ASSERT_TRUE(glsl.ok());
   EXPECT_NE(glsl->find(print_functions(p, p.utilities, p.functions.size()).substr(1)), std::string::npos);
   EXPECT_NE(glsl->find("vec3 u = vec3(v / m);"), std::string::npos);

@@ -99,7 +99,7 @@ TEST_P(Example, EveryPrecisionTierMatchesTheOracle) {
     for (std::size_t i = 0; i < samples.size(); ++i)
       for (int k = 0; k < 3; ++k)
         measured = std::max(measured, std::abs(result->colors[i][k] - result->reference[i][k]));
-    const double scene_bound = summarise_bound(*scene, *plan, samples).max_absolute;
+    const double scene_bound = summarise_bound(*scene, *plan, *lowered(*plan), samples).max_absolute;
     if (measured > 0) {
       const double ratio = scene_bound / measured;
       RecordProperty(std::string(name(precision)) + "_bound_over_measured", std::to_string(ratio));

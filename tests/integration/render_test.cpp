@@ -11,6 +11,7 @@
 
 #include "compile/compile.h"
 #include "emit/emit.h"
+#include "graph/lower.h"
 #include "load/load.h"
 #include "optimise/optimise.h"
 #include "pipeline/render_check.h"
@@ -211,8 +212,9 @@ TEST(Render, MeshFilesFittedOntoTheUnitSphere) {
 // The capture variant of `scene`'s fragment shader with `edit` applied to
 // its GLSL, compiled with the vertex shader as the renderer's pair.
 GraphicsShaders edited_shaders(const Plan& plan, const std::string& from, const std::string& to) {
-  auto vertex = emit_glsl(plan, ShaderStage::Vertex);
-  auto fragment = emit_glsl(plan, ShaderStage::Fragment, FragmentVariant::Capture);
+  const graph::Program program = graph::lower(plan);
+  auto vertex = emit_glsl(plan, program, ShaderStage::Vertex);
+  auto fragment = emit_glsl(plan, program, ShaderStage::Fragment, FragmentVariant::Capture);
   EXPECT_TRUE(vertex.ok() && fragment.ok());
   std::string glsl = *fragment;
   const auto at = glsl.find(from);

@@ -9,6 +9,7 @@
 
 #include "compile/compile.h"
 #include "emit/emit.h"
+#include "graph/lower.h"
 #include "pipeline/pipeline.h"
 #include "support/example_plans.h"
 #include "support/spirv_interface.h"
@@ -75,7 +76,8 @@ Pair studio_pair(const std::string& from, const std::string& to) {
   EXPECT_TRUE(scene.ok());
   auto plan = analyse(*scene);
   EXPECT_TRUE(plan.ok());
-  Pair p{*emit_glsl(*plan, ShaderStage::Vertex), *emit_glsl(*plan, ShaderStage::Fragment)};
+  const graph::Program program = graph::lower(*plan);
+  Pair p{*emit_glsl(*plan, program, ShaderStage::Vertex), *emit_glsl(*plan, program, ShaderStage::Fragment)};
   const auto at = p.vertex.find(from);
   EXPECT_NE(at, std::string::npos) << from << " not in\n" << p.vertex;
   if (at != std::string::npos) p.vertex.replace(at, from.size(), to);

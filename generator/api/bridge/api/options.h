@@ -19,6 +19,13 @@ BuildOptions build_options(const CompileOptions& options);
 // "auto" and no overriding option, the one its tolerance chooses), or with
 // `uber` the uber-shader's, if the scene and the limits fit it.
 Result<Plan> plan_for(const Scene& scene, const CompileOptions& options);
+// The same plan with its graph, lowered once: the bound warning walked it,
+// and the build prints it (build_shader's second form).
+struct PlannedBuild {
+  Plan plan;
+  SharedProgram program;
+};
+Result<PlannedBuild> planned_build(const Scene& scene, const CompileOptions& options);
 
 DiagnosticMessage message_of(const Diagnostic& diagnostic);
 // The reverse, so the CLI prints what the library returns as it prints its own.

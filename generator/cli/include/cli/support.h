@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analyse/plan.h"
+#include "api/options.h"
 #include "common/diagnostic.h"
 #include "pipeline/pipeline.h"
 #include "run/render.h"
@@ -35,6 +36,9 @@ struct BuildFlags;
 // The plan to build for `scene`: its own (the analysis), or with --uber the
 // uber-shader's, if the scene fits it.
 Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags);
+// The same plan with its graph lowered once, for a command that builds and
+// checks several shaders of it (api::planned_build).
+Result<api::PlannedBuild> planned_for(const Scene& scene, const BuildFlags& flags);
 
 // --device, --validation and --timeout, shared by the commands that run shaders.
 struct DeviceFlags {

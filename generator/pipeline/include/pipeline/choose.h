@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "analyse/plan.h"
+#include "graph/graph.h"
 #include "common/diagnostic.h"
 #include "scene/scene.h"
 
@@ -26,6 +27,7 @@ inline constexpr double kLargestMeaningfulRelativeBound = 1;
 // naming the cheapest of the candidates above whose bound is not, or saying
 // that none is; nothing otherwise. For a plan analysed from `scene` (the
 // uber-shader's bound is no one scene's).
-std::optional<Diagnostic> bound_warning(const Scene& scene, const Plan& plan);
+// `program` is the plan's graph (lowered(plan)).
+std::optional<Diagnostic> bound_warning(const Scene& scene, const Plan& plan, const graph::Program& program);
 
 }  // namespace phongc

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "common/target_env.h"
 #include "compare/compare.h"
 #include "emit/interface.h"
+#include "graph/graph.h"
 #include "optimise/optimise.h"
 #include "run/run.h"
 #include "scene/scene.h"
@@ -29,20 +31,36 @@ struct BuildOptions {
   bool debug_info = false;
 };
 
+// The plan's operation graph, lowered once (graph::lower) and shared by
+// everything that reads it: the emitter prints it, the bound walks it.
+using SharedProgram = std::shared_ptr<const graph::Program>;
+SharedProgram lowered(const Plan& plan);
+
 struct BuiltShader {
   ShaderStage stage = ShaderStage::Fragment;
   std::string glsl;
   std::vector<std::uint32_t> spirv;  // Validated.
+  // The graph `glsl`'s lighting functions were printed from, which a check
+  // of this shader walks for its bound: the very object, not a second
+  // lowering of the plan.
+  SharedProgram program;
 };
 
-// emit -> compile -> optimise and validate.
+// The graph `shader` was printed from, or for a shader built without one
+// (a benchmark's own pass list) the plan's, lowered anew.
+SharedProgram program_of(const BuiltShader& shader, const Plan& plan);
+
+// emit -> compile -> optimise and validate, printing `program`, the plan's
+// graph (lowered(plan)); the first form lowers it itself.
 Result<BuiltShader> build_shader(const Plan& plan, ShaderStage stage, const BuildOptions& options);
+Result<BuiltShader> build_shader(const Plan& plan, SharedProgram program, ShaderStage stage,
+                                 const BuildOptions& options);
 
 // The vertex and fragment shaders a renderer binds together: compiled and
 // linked as one glslang program, so a mismatch between the vertex shader's
 // outputs and the fragment shader's inputs fails (GlslDoesNotLink, a phongc
 // bug), then each optimised and validated. Each module is the one
-// build_shader gives for its stage.
+// build_shader gives for its stage, and both carry the one graph lowered.
 struct GraphicsShaders {
   BuiltShader vertex;
   BuiltShader fragment;
@@ -51,6 +69,8 @@ struct GraphicsShaders {
 // (emit/emit.h), which `phongc render` draws with; the vertex shader is the
 // same either way.
 Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options,
+                                               FragmentVariant variant = FragmentVariant::Plain);
+Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, SharedProgram program, const BuildOptions& options,
                                                FragmentVariant variant = FragmentVariant::Plain);
 
 // How the probe of `plan` writes its colours: dvec4 in fp64, else vec4.
@@ -104,7 +124,8 @@ struct BoundSummary {
   double max_relative = 0;
   double max_lsb8 = 0;
 };
-BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples);
+BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const graph::Program& program,
+                             const std::vector<Sample>& samples);
 
 // The scene as a shader of `plan` holds it, for the oracle and the bound:
 // as_held_by the plan's precision, with run-time values as the fp32 block
@@ -122,6 +143,9 @@ double bound_ratio(double error, double bound);
 // the effective scene (values/values.h) that also fills the block.
 Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,
                             ProbeRunner& runner, const BuildOptions& options);
+// The same with the plan's graph lowered already (lowered(plan)).
+Result<Verification> verify(const Scene& scene, const Plan& plan, SharedProgram program,
+                            const std::vector<Sample>& samples, ProbeRunner& runner, const BuildOptions& options);
 
 // The same judgement of a probe built elsewhere from `plan` (a benchmark's
 // own pass list, say): run, compared with the oracle and the bound.
