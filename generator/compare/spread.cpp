@@ -1,7 +1,5 @@
 #include "compare/spread.h"
 
-#include "scene/each_value.h"
-
 #include <cmath>
 #include <numbers>
 
@@ -53,10 +51,6 @@ std::vector<Sample> sample_spread(const Scene& scene) {
   samples.push_back({to_float(scene.camera), {0, 0, 1}, {1, 1, 1}});
   samples.push_back({{0.25f, 0.5f, 0.75f}, {0, 0, 0}, {1, 1, 1}});
   return samples;
-}
-
-Scene rounded_to_float(const Scene& scene) {
-  return with_each_value(scene, [](double x) { return static_cast<double>(static_cast<float>(x)); });
 }
 
 }  // namespace phongc

@@ -4,8 +4,6 @@
 #include <cmath>
 
 #include "common/float_format.h"
-#include "compare/spread.h"
-#include "reference/half.h"
 #include "scene/ambient.h"
 
 namespace phongc {
@@ -39,13 +37,6 @@ Tolerance tolerance_for(const Scene& scene, Precision precision) {
   t.relative = 128 * constants_format_of(precision).epsilon;
   for (int c = 0; c < 3; ++c) t.absolute[c] = absolute * bound[c];
   return t;
-}
-
-Scene as_held_by(const Scene& scene, Precision precision) {
-  if (precision == Precision::Fp64) return scene;
-  Scene held = rounded_to_float(scene);
-  if (precision == Precision::Fp16) held.material.shininess = round_to_half(held.material.shininess);
-  return held;
 }
 
 }  // namespace phongc

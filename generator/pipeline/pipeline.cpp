@@ -59,26 +59,6 @@ Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, SharedProgram p
                          {ShaderStage::Fragment, std::move(*fragment), std::move(*optimised_fragment), program}};
 }
 
-// The block's values are fp32 in every tier, and its `ambient` is a, summed
-// before it is rounded: so the reference sees a folded into the scene's
-// ambient and rounded once.
-Scene held_by(const Scene& scene, const Plan& plan) {
-  if (plan.block.empty()) return as_held_by(scene, plan.precision);
-  Scene folded = scene;
-  if (plan.ambient && plan.ambient->times_light) {
-    folded.ambient = total_ambient(scene);
-    for (auto& l : folded.directional_lights) l.ambient = {0, 0, 0};
-    for (auto& l : folded.point_lights) l.ambient = {0, 0, 0};
-  }
-  const Scene rounded = rounded_to_float(folded);
-  if (scene.runtime.scene || plan.color_source == ColorSource::Flagged) return rounded;
-  Scene held = as_held_by(folded, plan.precision);
-  held.ambient = rounded.ambient;
-  if (plan.runtime_directional) held.directional_lights = rounded.directional_lights;
-  if (plan.runtime_point) held.point_lights = rounded.point_lights;
-  return held;
-}
-
 double bound_ratio(double error, double bound) {
   if (std::isnan(error) || std::isnan(bound)) return std::numeric_limits<double>::infinity();
   if (error == 0) return 0;

@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "common/float_format.h"
-#include "scene/each_value.h"
 
 namespace phongc {
 namespace {
@@ -43,7 +42,5 @@ double round_to_half(double x) {
   // whole <= 2^11: a carry into the next binade gives its power of two, still exact.
   return std::copysign(std::ldexp(whole, spacing_exponent), x);
 }
-
-Scene rounded_to_half(const Scene& scene) { return with_each_value(scene, round_to_half); }
 
 }  // namespace phongc

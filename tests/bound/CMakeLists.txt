@@ -1,4 +1,4 @@
-phongc_test(test_bound SOURCES bound_test.cpp LIBS phongc_bound phongc_compare)
+phongc_test(test_bound SOURCES bound_test.cpp LIBS phongc_bound phongc_compare phongc_values)
 target_include_directories(test_bound PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # Every bound pinned byte for byte (pinned_bounds.txt), and the program that writes the file.

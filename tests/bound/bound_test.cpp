@@ -10,6 +10,7 @@
 #include "graph/lower.h"
 #include "support/graph_lookup.h"
 #include "support/scenes.h"
+#include "values/held.h"
 
 namespace phongc {
 namespace {
@@ -31,7 +32,7 @@ double largest(const std::vector<std::array<double, 3>>& bounds) {
 double largest_bound(const Scene& scene, AnalysisOptions options, const std::vector<Sample>& samples) {
   auto plan = analyse(scene, options);
   EXPECT_TRUE(plan.ok());
-  return largest(error_bounds(*plan, as_held_by(scene, options.precision), samples));
+  return largest(error_bounds(*plan, held_by(scene, options.precision), samples));
 }
 
 // A scene's plan lowered, with the values it holds and the spread: what the
@@ -45,14 +46,14 @@ struct Lowered {
 Lowered lowered(const Scene& scene, AnalysisOptions options = {}) {
   auto plan = analyse(scene, options);
   EXPECT_TRUE(plan.ok());
-  return {graph::lower(*plan), as_held_by(scene, options.precision), sample_spread(scene)};
+  return {graph::lower(*plan), held_by(scene, options.precision), sample_spread(scene)};
 }
 
 TEST(Bound, FiniteAndNonNegativeOverTheSpread) {
   const Scene s = lit_scene();
   auto plan = analyse(s);
   ASSERT_TRUE(plan.ok());
-  for (const auto& b : error_bounds(*plan, as_held_by(s, Precision::Fp32), sample_spread(s)))
+  for (const auto& b : error_bounds(*plan, held_by(s, Precision::Fp32), sample_spread(s)))
     for (double x : b) {
       EXPECT_TRUE(std::isfinite(x));
       EXPECT_GE(x, 0);
@@ -188,7 +189,7 @@ TEST(Bound, ALoopOverBakedLightsKeepsEveryBound) {
                               [](const graph::Statement& s) { return s.kind == graph::Statement::Kind::Loop; }),
                 2);  // What the walk compares is the loops' walk, not the blocks'.
       const auto samples = sample_spread(scene);
-      const Scene held = as_held_by(scene, tier);
+      const Scene held = held_by(scene, tier);
       auto unrolled_plan = analyse(scene, unrolled);
       ASSERT_TRUE(unrolled_plan.ok());
       EXPECT_EQ(error_bounds(*plan, held, samples), error_bounds(*unrolled_plan, held, samples))

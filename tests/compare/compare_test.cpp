@@ -9,6 +9,7 @@
 #include "compare/tolerance.h"
 #include "reference/reference.h"
 #include "support/scenes.h"
+#include "values/held.h"
 
 namespace phongc {
 namespace {
@@ -79,7 +80,7 @@ TEST(Spread, CoversSurfacesAndEveryDegeneratePoint) {
 TEST(Spread, ReferenceIsFiniteEverywhere) {
   Scene s = test::one_directional_light();
   s.point_lights.push_back({{0, 1, 0}, {}, {1, 1, 1}, {1, 1, 1}});
-  for (const auto& c : reference::shade_all<double>(rounded_to_float(s), sample_spread(s)))
+  for (const auto& c : reference::shade_all<double>(rounded_into(s, kBinary32), sample_spread(s)))
     for (double v : c) EXPECT_TRUE(std::isfinite(v));
 }
 

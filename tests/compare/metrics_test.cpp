@@ -13,6 +13,7 @@
 #include "reference/oracle.h"
 #include "reference/reference.h"
 #include "support/scenes.h"
+#include "values/held.h"
 
 namespace phongc {
 namespace {
@@ -157,7 +158,7 @@ TEST(MeasureErrors, ReferencesAgainstTheOracleOnTheSpread) {
   s.directional_lights[0].direction = {-0.3, 0.2, -1};
   s.point_lights.push_back({{1, 2, 3}, {0.01, 0.01, 0.01}, {3, 3, 3}, {1, 1, 1}});
   s.material.shininess = 32;
-  const Scene rounded = rounded_to_float(s);
+  const Scene rounded = rounded_into(s, kBinary32);
   const auto samples = sample_spread(s);
   const auto oracle = reference::oracle_colors(rounded, samples);
   const ErrorMetrics d = measure_errors(reference::shade_all<double>(rounded, samples), oracle, kBinary64);

@@ -13,6 +13,7 @@
 #include "pipeline/pipeline.h"
 #include "reference/reference.h"
 #include "support/runner.h"
+#include "values/held.h"
 #include "values/values.h"
 
 // Checked in, and kept current by the golden_generated test.
@@ -57,7 +58,7 @@ void expect_every_value_set_matches(const Scene& structure, const std::vector<st
     ASSERT_TRUE(bytes.ok()) << format(bytes.errors());
     auto colors = test::runner().run(spirv, samples, *bytes);
     ASSERT_TRUE(colors.ok()) << format(colors.errors());
-    const auto expected = reference::shade_all<double>(rounded_to_float(*effective), samples);
+    const auto expected = reference::shade_all<double>(rounded_into(*effective, kBinary32), samples);
     const auto c = compare(*colors, expected, fp32_tolerance(*effective));
     EXPECT_TRUE(c.passed()) << "value set " << k << ": " << c.failures << " failures, worst " << c.worst_ratio;
     EXPECT_EQ(c.non_finite, 0u);
@@ -107,7 +108,7 @@ TEST(RuntimeValues, UberShaderTakesAnySceneUpToItsLimits) {
     const auto samples = sample_spread(scene);
     auto colors = test::runner().run(probe->spirv, samples, *bytes);
     ASSERT_TRUE(colors.ok());
-    const auto c = compare(*colors, reference::shade_all<double>(rounded_to_float(scene), samples),
+    const auto c = compare(*colors, reference::shade_all<double>(rounded_into(scene, kBinary32), samples),
                            fp32_tolerance(scene));
     EXPECT_TRUE(c.passed()) << name << ": " << c.failures << " failures";
   }

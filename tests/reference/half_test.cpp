@@ -1,4 +1,4 @@
-// IEEE binary16 rounding, and the scene rounded with it.
+// IEEE binary16 rounding (values/held.h rounds the scene with it: tests/values).
 #include "reference/half.h"
 
 #include <gtest/gtest.h>
@@ -96,41 +96,6 @@ TEST(RoundToHalf, AgreesWithFloat16) {
   EXPECT_EQ(checked, 200000);
 }
 #endif
-
-TEST(RoundedToHalf, RoundsEveryValueOfTheScene) {
-  Scene s = test::one_directional_light();
-  s.ambient = {0.1, 1.0 / 3, 0.5};
-  s.camera = {0.1, 2, 100000};
-  s.material.ambient = test::rgb(0.1, 0.2, 0.3);
-  s.material.shininess = 100.3;
-  s.material.color = Rgb{0.1, 1, 0.3};
-  s.directional_lights[0].direction = {0.1, 0, -1};
-  s.directional_lights[0].ambient = {1e-8, 0, 0};
-  s.point_lights.push_back({{0.1, 70000, -0.3}, {0.1, 0.1, 0.1}, {2049, 1, 1}, {0.3, 0.3, 0.3}});
-  const Scene h = rounded_to_half(s);
-  EXPECT_EQ(h.name, s.name);
-  const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(h.ambient, (Rgb{0.0999755859375, 0.333251953125, 0.5}));
-  EXPECT_EQ(h.camera, (Vec3{0.0999755859375, 2, inf}));
-  EXPECT_EQ(h.material.ambient.value, (Rgb{0.0999755859375, round_to_half(0.2), round_to_half(0.3)}));
-  EXPECT_TRUE(h.material.ambient.rgb);
-  EXPECT_EQ(h.material.diffuse.value, (Rgb{0.5, 0.5, 0.5}));
-  EXPECT_EQ(h.material.shininess, 100.3125);  // Spacing 2^-4 in [64, 128): 1604.8 -> 1605.
-  EXPECT_EQ(std::get<Rgb>(h.material.color), (Rgb{0.0999755859375, 1, round_to_half(0.3)}));
-  EXPECT_EQ(h.directional_lights[0].direction, (Vec3{0.0999755859375, 0, -1}));
-  EXPECT_EQ(h.directional_lights[0].ambient, (Rgb{0, 0, 0}));
-  EXPECT_EQ(h.point_lights[0].position, (Vec3{0.0999755859375, inf, round_to_half(-0.3)}));
-  EXPECT_EQ(h.point_lights[0].diffuse, (Rgb{2048, 1, 1}));
-  EXPECT_EQ(h.point_lights[0].specular, (Rgb{round_to_half(0.3), round_to_half(0.3), round_to_half(0.3)}));
-  // Nothing crashes on the infinities; the reference is whatever they give.
-  (void)reference::shade<double>(h, {0, 0, 0}, {0, 0, 1}, {1, 1, 1});
-  // Values already in binary16 are kept.
-  const Scene exact = test::one_directional_light();
-  const Scene again = rounded_to_half(rounded_to_half(s));
-  EXPECT_EQ(again.camera, h.camera);
-  EXPECT_EQ(rounded_to_half(exact).material.diffuse.value, exact.material.diffuse.value);
-  EXPECT_EQ(rounded_to_half(exact).directional_lights[0].specular, exact.directional_lights[0].specular);
-}
 
 }  // namespace
 }  // namespace phongc

@@ -20,8 +20,8 @@
 namespace phongc {
 
 // |shader - exact| for each sample and channel is at most this, where
-// `scene` holds the values the shader computes with (compare/tolerance.h
-// as_held_by, or the effective scene of run-time values) and the exact
+// `scene` holds the values the shader computes with (values/held.h held_by)
+// and the exact
 // answer is the model evaluated at those values. A bound of +inf says the
 // form cannot promise anything there (a plain normalisation whose dot(v, v)
 // overflows, say).

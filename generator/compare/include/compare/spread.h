@@ -18,9 +18,5 @@ std::vector<Sample> sample_spread(const Scene& scene);
 // double: the spread's sphere and the benchmarks' timing samples.
 Vec3 fibonacci_point(std::size_t i, std::size_t count);
 
-// The scene with every value rounded to float and back, i.e. the values a
-// fp32 shader holds, so a reference computed from it does not count input
-// rounding as shader error (a light "on" a sample stays exactly on it).
-Scene rounded_to_float(const Scene& scene);
 
 }  // namespace phongc

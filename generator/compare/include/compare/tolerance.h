@@ -11,9 +11,4 @@ Tolerance tolerance_for(const Scene& scene, Precision precision);
 
 inline Tolerance fp32_tolerance(const Scene& scene) { return tolerance_for(scene, Precision::Fp32); }
 
-// The scene as a shader of `precision` holds it, for the reference to be
-// evaluated at: fp16 and fp32 keep constants in fp32 (fp16 rounds the
-// shininess to half too), fp64 keeps the scene's doubles.
-Scene as_held_by(const Scene& scene, Precision precision);
-
 }  // namespace phongc

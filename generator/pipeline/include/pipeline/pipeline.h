@@ -20,6 +20,7 @@
 #include "optimise/optimise.h"
 #include "run/run.h"
 #include "scene/scene.h"
+#include "values/held.h"
 
 namespace phongc {
 
@@ -127,10 +128,6 @@ struct BoundSummary {
 BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const graph::Program& program,
                              const std::vector<Sample>& samples);
 
-// The scene as a shader of `plan` holds it, for the oracle and the bound:
-// as_held_by the plan's precision, with run-time values as the fp32 block
-// holds them (its `ambient` the sum a, rounded once).
-Scene held_by(const Scene& scene, const Plan& plan);
 
 // One channel's error as a fraction of its bound: 0 when both are 0, +inf
 // for an error (or a NaN) where the bound allows none.
@@ -138,7 +135,7 @@ double bound_ratio(double error, double bound);
 
 // Builds the probe for `plan`, runs it over `samples` and compares it with
 // the 113-bit oracle of `scene` evaluated at the values a shader of the
-// plan's precision holds (compare/tolerance.h as_held_by), with that
+// plan holds (values/held.h held_by), with that
 // precision's tolerance. `scene` is the plan's source, or for run-time values
 // the effective scene (values/values.h) that also fills the block.
 Result<Verification> verify(const Scene& scene, const Plan& plan, const std::vector<Sample>& samples,

@@ -18,7 +18,7 @@ namespace phongc::reference {
 using OracleReal = boost::multiprecision::cpp_bin_float_quad;
 
 // FragColor at 113 bits for the scene as given (call it with the scene rounded
-// to the tier's format, e.g. rounded_to_float or rounded_to_half, and the
+// as the tier holds it, values/held.h held_by, and the
 // samples as the shader received them, so input rounding is not counted as
 // shader error), each channel then rounded to the nearest double (ties to
 // even). Every double and float input converts to OracleReal exactly.
