@@ -126,11 +126,11 @@ std::string Clocks::text() const {
 }
 
 Verdict verdict_of(const Verification& v) {
-  return {v.passed(), v.colors.size(), v.outside_bound, v.comparison.failures, v.worst_bound_ratio};
+  return {v.passed(), v.bound, v.comparison.failures};
 }
 
 Verdict verdict_of(const RenderVerification& r) {
-  return {r.passed(), r.pixels.size(), r.outside_bound, 0, r.worst_bound_ratio};
+  return {r.passed(), r.bound, 0};
 }
 
 std::vector<Column> verdict_columns() {
@@ -139,7 +139,7 @@ std::vector<Column> verdict_columns() {
 
 namespace {
 std::string failures_of(const Verdict& verdict) {
-  std::string text = fmt::format("{}/{} outside the bound", verdict.outside_bound, verdict.checked);
+  std::string text = fmt::format("{}/{} outside the bound", verdict.bound.outside_bound, verdict.bound.checked);
   if (verdict.over_tolerance > 0) text += fmt::format(", {} over the tolerance", verdict.over_tolerance);
   return text;
 }
@@ -147,7 +147,8 @@ std::string failures_of(const Verdict& verdict) {
 
 std::vector<Cell> verdict_cells(const Verdict& verdict) {
   return {verdict.passed ? Cell("pass") : Cell("FAIL: " + failures_of(verdict)),
-          Cell(fmt::format("{:.3g}", verdict.worst_bound_ratio), fmt::format("{:.6g}", verdict.worst_bound_ratio))};
+          Cell(fmt::format("{:.3g}", verdict.bound.worst_bound_ratio),
+               fmt::format("{:.6g}", verdict.bound.worst_bound_ratio))};
 }
 
 void add_verdict_cells(std::vector<Cell>& cells, const std::optional<Verdict>& verdict) {
@@ -160,8 +161,8 @@ void add_verdict_cells(std::vector<Cell>& cells, const std::optional<Verdict>& v
 
 std::string describe(const Verdict& verdict) {
   return fmt::format("{} ({} checked), worst at {:.3g} of the bound",
-                     verdict.passed ? "pass" : "FAIL: " + failures_of(verdict), verdict.checked,
-                     verdict.worst_bound_ratio);
+                     verdict.passed ? "pass" : "FAIL: " + failures_of(verdict), verdict.bound.checked,
+                     verdict.bound.worst_bound_ratio);
 }
 
 Result<ProbeRunners> open_probe_runners(const std::string& device_filter) {

@@ -127,10 +127,8 @@ class Clocks {
 
 struct Verdict {
   bool passed = false;
-  std::size_t checked = 0;         // Samples or pixels.
-  std::size_t outside_bound = 0;   // Of them, with a channel outside its propagated bound.
+  BoundVerdict bound;              // The verification's, as the stage judged it.
   std::size_t over_tolerance = 0;  // The probe's samples beyond the stated tolerance (a render has none).
-  double worst_bound_ratio = 0;
 };
 Verdict verdict_of(const Verification& v);
 Verdict verdict_of(const RenderVerification& r);

@@ -95,8 +95,8 @@ int fuzz(std::uint64_t first_seed, int count, std::size_t sample_count, int max_
       std::string why;
       if (!v) why = first_line(v.errors());
       else if (v->comparison.non_finite) why = fmt::format("{} samples not finite", v->comparison.non_finite);
-      else if (v->outside_bound) why = fmt::format("{} samples outside their bound (worst {:.3g} of it)", v->outside_bound,
-                                                   v->worst_bound_ratio);
+      else if (v->bound.outside_bound) why = fmt::format("{} samples outside their bound (worst {:.3g} of it)", v->bound.outside_bound,
+                                                   v->bound.worst_bound_ratio);
       if (!why.empty()) {
         ++failures;
         fmt::print("FAIL seed {} {}: {}\n", seed, name(tier), why);

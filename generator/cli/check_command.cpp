@@ -108,8 +108,7 @@ void check_probe(const Built& built, ProbeRunner& runner, const BuildOptions& op
     return;
   }
   const Comparison& c = v->comparison;
-  check.figures = Figures{c.samples, c.max_abs_error, c.max_rel_error, v->worst_bound_ratio, v->outside_bound,
-                          Figures::AgainstTolerance{c.worst_ratio, c.failures, c.non_finite, c.worst_sample}};
+  check.figures = Figures{v->bound, Figures::AgainstTolerance{c.worst_ratio, c.failures, c.non_finite, c.worst_sample}};
   if (v->pipeline_creation)
     check.pipeline_creation = pipeline_figures(*v->pipeline_creation, runner.driver_shader_cache());
 }
@@ -130,8 +129,7 @@ void check_render(Built& built, const Mesh& mesh, Renderer& renderer, const Buil
     check.diagnostics = r.errors();
     return;
   }
-  check.figures =
-      Figures{r->pixels.size(), r->max_abs_error, r->max_rel_error, r->worst_bound_ratio, r->outside_bound, {}};
+  check.figures = Figures{r->bound, {}};
   check.pipeline_creation = pipeline_figures(r->pipeline_creation, renderer.driver_shader_cache());
 }
 
@@ -188,10 +186,10 @@ std::string scene_line(const SceneResult& scene) {
   const Figures* sphere = figures_of(scene, kSphereCheck);
   const Figures* floor = figures_of(scene, kFloorCheck);
   if (sphere == nullptr || floor == nullptr) return line;
-  const std::size_t outside = sphere->out_of_bound + floor->out_of_bound;
+  const std::size_t outside = sphere->bound.outside_bound + floor->bound.outside_bound;
   return line + fmt::format("; rendered {0}x{0}: sphere {1} pixels, floor {2} pixels, worst at {3:.3g} of bound{4}",
-                            kRenderSize, sphere->count, floor->count,
-                            std::max(sphere->worst_bound_ratio, floor->worst_bound_ratio),
+                            kRenderSize, sphere->bound.checked, floor->bound.checked,
+                            std::max(sphere->bound.worst_bound_ratio, floor->bound.worst_bound_ratio),
                             outside == 0 ? "" : fmt::format(" ({} pixels outside)", outside));
 }
 

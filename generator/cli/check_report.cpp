@@ -162,13 +162,13 @@ std::string junit_scene_suite(const SceneResult& scene, const std::string& class
 
 nlohmann::ordered_json figures_json(const Figures& f) {
   nlohmann::ordered_json out;
-  out[f.tolerance ? "samples" : "pixels"] = f.count;
-  out["max_abs_error"] = f.max_abs_error;
-  out["max_rel_error"] = f.max_rel_error;
+  out[f.tolerance ? "samples" : "pixels"] = f.bound.checked;
+  out["max_abs_error"] = f.bound.max_abs_error;
+  out["max_rel_error"] = f.bound.max_rel_error;
   if (f.tolerance) out["worst_tolerance_ratio"] = f.tolerance->worst_ratio;
-  out["worst_bound_ratio"] = f.worst_bound_ratio;
+  out["worst_bound_ratio"] = f.bound.worst_bound_ratio;
   if (f.tolerance) out["out_of_tolerance"] = f.tolerance->outside;
-  out["out_of_bound"] = f.out_of_bound;
+  out["out_of_bound"] = f.bound.outside_bound;
   if (f.tolerance) {
     out["not_finite"] = f.tolerance->non_finite;
     out["worst_sample"] = f.tolerance->worst_sample;
@@ -194,14 +194,15 @@ nlohmann::ordered_json check_json(const CheckResult& check) {
 }  // namespace
 
 std::string describe(const Figures& f) {
-  std::string text = fmt::format("{} {}, max abs error {:.3g}, max rel error {:.3g}, worst at ", f.count,
-                                 f.tolerance ? "samples" : "pixels", f.max_abs_error, f.max_rel_error);
+  const BoundVerdict& b = f.bound;
+  std::string text = fmt::format("{} {}, max abs error {:.3g}, max rel error {:.3g}, worst at ", b.checked,
+                                 f.tolerance ? "samples" : "pixels", b.max_abs_error, b.max_rel_error);
   if (f.tolerance) text += fmt::format("{:.3g} of tolerance, ", f.tolerance->worst_ratio);
-  text += fmt::format("{:.3g} of bound", f.worst_bound_ratio);
+  text += fmt::format("{:.3g} of bound", b.worst_bound_ratio);
   if (f.passed()) return text;
-  if (!f.tolerance) return text + fmt::format(" ({} pixels outside)", f.out_of_bound);
+  if (!f.tolerance) return text + fmt::format(" ({} pixels outside)", b.outside_bound);
   return text + fmt::format(" ({} out of tolerance, {} out of bound, {} not finite, worst sample {})",
-                            f.tolerance->outside, f.out_of_bound, f.tolerance->non_finite, f.tolerance->worst_sample);
+                            f.tolerance->outside, b.outside_bound, f.tolerance->non_finite, f.tolerance->worst_sample);
 }
 
 bool CheckResult::errored() const {

@@ -211,8 +211,8 @@ int render(const RenderArguments& args) {
   fmt::print("{} {}: {}x{} {} on \"{}\": {} pixels covered, max abs error {:.3g}, max rel error {:.3g}, worst at "
              "{:.3g} of bound{}\n",
              r.passed() ? "PASS" : "FAIL", printable(args.scene), r.width, r.height, printable(args.mesh), r.device, r.pixels.size(),
-             r.max_abs_error, r.max_rel_error, r.worst_bound_ratio,
-             r.passed() ? "" : fmt::format(" ({} pixels outside their bound)", r.outside_bound));
+             r.bound.max_abs_error, r.bound.max_rel_error, r.bound.worst_bound_ratio,
+             r.passed() ? "" : fmt::format(" ({} pixels outside their bound)", r.bound.outside_bound));
   return r.passed() ? kSuccess : kCheckFailed;
 }
 

@@ -59,13 +59,6 @@ Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, SharedProgram p
                          {ShaderStage::Fragment, std::move(*fragment), std::move(*optimised_fragment), program}};
 }
 
-double bound_ratio(double error, double bound) {
-  if (std::isnan(error) || std::isnan(bound)) return std::numeric_limits<double>::infinity();
-  if (error == 0) return 0;
-  if (bound == 0) return std::numeric_limits<double>::infinity();
-  return error / bound;
-}
-
 namespace {
 
 // README's rules fix the output exactly at these samples (a zero normal:
@@ -144,17 +137,8 @@ Result<Verification> verify_probe(const Scene& scene, const Plan& plan, BuiltSha
   v.errors.resize(samples.size());
   v.bound_ratios.resize(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    bool outside = false;
-    for (int c = 0; c < 3; ++c) {
-      const double error = std::abs(v.colors[i][c] - v.reference[i][c]);
-      const double bound = v.bounds[i][c];
-      v.errors[i][c] = error;
-      v.bound_ratios[i] = std::max(v.bound_ratios[i], bound_ratio(error, bound));
-      v.largest_bound = std::max(v.largest_bound, bound);
-      if (!(error <= bound)) outside = true;
-      if (bound > 0) v.worst_bound_ratio = std::max(v.worst_bound_ratio, error / bound);
-    }
-    if (outside) ++v.outside_bound;
+    for (int c = 0; c < 3; ++c) v.errors[i][c] = std::abs(v.colors[i][c] - v.reference[i][c]);
+    v.bound_ratios[i] = judge(v.colors[i], v.reference[i], v.bounds[i], v.bound);
   }
   v.tolerance = tolerance_for(scene, plan.precision);
   v.comparison = compare(v.colors, v.reference, v.tolerance);

@@ -283,13 +283,7 @@ std::vector<Covered> covered_pixels(const RenderedImage& image, const RenderText
 // Adds a judged pixel to the verdict.
 void summarise(const PixelCheck& p, bool ambiguous, RenderVerification& out) {
   if (ambiguous) ++out.ambiguous_texels;
-  if (!(p.ratio <= 1)) ++out.outside_bound;
-  out.worst_bound_ratio = std::max(out.worst_bound_ratio, p.ratio);
-  for (int k = 0; k < 3; ++k) {
-    const double error = std::abs(p.color[k] - p.reference[k]);
-    out.max_abs_error = std::max(out.max_abs_error, error);
-    if (p.reference[k] != 0) out.max_rel_error = std::max(out.max_rel_error, error / std::abs(p.reference[k]));
-  }
+  (void)judge(p.color, p.reference, p.bound, out.bound);
   out.pixels.push_back(p);
 }
 

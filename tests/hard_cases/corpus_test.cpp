@@ -167,7 +167,7 @@ TEST_P(HardCase, FiniteInsideItsBoundAndAsDocumented) {
     auto v = verify(c.scene, *plan, c.samples, test::runner(), BuildOptions{});
     ASSERT_TRUE(v.ok()) << c.name << " " << name(tier) << ": " << format(v.errors());
     EXPECT_EQ(v->comparison.non_finite, 0u) << c.name << " " << name(tier);
-    EXPECT_EQ(v->outside_bound, 0u) << c.name << " " << name(tier) << ": " << v->worst_bound_ratio << " of bound";
+    EXPECT_EQ(v->bound.outside_bound, 0u) << c.name << " " << name(tier) << ": " << v->bound.worst_bound_ratio << " of bound";
     SCOPED_TRACE(std::string(c.name) + " " + std::string(name(tier)));
     if (c.expect) c.expect(*v, tier);
   }
@@ -197,7 +197,7 @@ TEST(HardCases, ManySmallLightsOnALargeAmbient) {
       ASSERT_TRUE(plan.ok());
       auto v = verify(*scene, *plan, {at_origin()}, test::runner(), BuildOptions{});
       ASSERT_TRUE(v.ok()) << format(v.errors());
-      EXPECT_EQ(v->outside_bound, 0u);
+      EXPECT_EQ(v->bound.outside_bound, 0u);
       EXPECT_TRUE(v->comparison.passed());
       EXPECT_GT(v->colors[0][0], 1.05);  // 1000 * 1e-4 * ~0.7 = ~0.07 on top of 1: not absorbed.
       results[k++] = v->colors[0][0];

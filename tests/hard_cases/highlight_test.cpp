@@ -34,7 +34,7 @@ double relative_error(const Scene& scene, AnalysisOptions options, std::size_t* 
   EXPECT_TRUE(plan.ok()) << format(plan.errors());
   auto v = verify(scene, *plan, kOrigin, test::runner(), BuildOptions{});
   EXPECT_TRUE(v.ok()) << format(v.errors());
-  if (outside_bound) *outside_bound = v->outside_bound;
+  if (outside_bound) *outside_bound = v->bound.outside_bound;
   EXPECT_NEAR(v->reference[0][0], std::exp(-0.5), 0.01);  // The case is what it claims to be.
   return std::abs(v->colors[0][0] - v->reference[0][0]) / v->reference[0][0];
 }
@@ -94,7 +94,7 @@ TEST(Highlight, MixedFp16StaysInsideItsBound) {
       auto v = verify(scene, *plan, samples, test::runner(), BuildOptions{});
       EXPECT_TRUE(v.ok()) << format(v.errors());
       if (passed) *passed = v->passed();
-      EXPECT_EQ(v->outside_bound, 0u) << alpha;
+      EXPECT_EQ(v->bound.outside_bound, 0u) << alpha;
       return v->bounds[0][0];
     };
     bool passed = false;

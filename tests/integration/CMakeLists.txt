@@ -51,7 +51,7 @@ add_test(NAME readme_diagnostics
 # xunit's schemas/junit-10.xsd by xmllint (libxml2-utils), the JSON against
 # schemas/check-report.schema.json by python3-jsonschema.
 phongc_test(test_check_report SOURCES check_report_test.cpp ${PROJECT_SOURCE_DIR}/generator/cli/check_report.cpp
-  LIBS phongc_common nlohmann_json::nlohmann_json)
+  LIBS phongc_common phongc_compare nlohmann_json::nlohmann_json)
 target_include_directories(test_check_report PRIVATE ${PROJECT_SOURCE_DIR}/generator/cli/include)
 add_test(NAME check_reports
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_report_test.py $<TARGET_FILE:phongc> ${PROJECT_SOURCE_DIR})

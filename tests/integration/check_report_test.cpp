@@ -34,11 +34,13 @@ std::string replacements(std::size_t n) {
 }
 
 Figures probe_figures(std::size_t out_of_bound) {
-  return Figures{640, 1.5e-7, 2.5e-7, out_of_bound == 0 ? 0.25 : 3.0, out_of_bound,
-                 Figures::AgainstTolerance{0.0125, 0, 0, 17}};
+  BoundVerdict bound{640, out_of_bound, out_of_bound == 0 ? 0.25 : 3.0, 1e-6, 1.5e-7, 2.5e-7};
+  return Figures{bound, Figures::AgainstTolerance{0.0125, 0, 0, 17}};
 }
 
-Figures render_figures(std::size_t outside) { return Figures{2000, 1e-7, 3e-7, outside == 0 ? 0.5 : 2.0, outside, {}}; }
+Figures render_figures(std::size_t outside) {
+  return Figures{BoundVerdict{2000, outside, outside == 0 ? 0.5 : 2.0, 1e-6, 1e-7, 3e-7}, {}};
+}
 
 // A check that ran: its pipeline took 0.0625 s to create and 0.125 s at its
 // first use, cold unless its stages were created before (render-floor's,
@@ -240,7 +242,7 @@ TEST(LocalIso8601, LocalTimeWithItsOffsetInTheExtendedForm) {
 
 TEST(JsonReport, GivesEveryCheckItsFiguresAndDiagnostics) {
   CheckRun run = sample_run();
-  run.scenes[1].checks[1].figures->worst_bound_ratio = std::numeric_limits<double>::infinity();
+  run.scenes[1].checks[1].figures->bound.worst_bound_ratio = std::numeric_limits<double>::infinity();
   run.scenes[0].path = "g\xFFood.json";
   const auto json = nlohmann::json::parse(json_report(run));
   // First, for a reader that checks it before it reads on.
@@ -300,7 +302,7 @@ TEST(JsonReport, GivesEachPipelineCreationAndTheDriversCache) {
 
 TEST(JsonReport, ValidAgainstItsSchema) {
   CheckRun run = sample_run();
-  run.scenes[1].checks[1].figures->worst_bound_ratio = std::numeric_limits<double>::infinity();  // null.
+  run.scenes[1].checks[1].figures->bound.worst_bound_ratio = std::numeric_limits<double>::infinity();  // null.
   const std::string report = json_report(run);
   EXPECT_TRUE(schema_accepts("json", report)) << report;
   auto changed = nlohmann::ordered_json::parse(report);

@@ -56,7 +56,7 @@ TEST(ChoosePrecision, TheChosenShaderMeetsTheGoalOnTheDevice) {
   ASSERT_TRUE(plan.ok());
   auto v = verify(strict, *plan, sample_spread(strict), test::runner(), BuildOptions{});
   ASSERT_TRUE(v.ok());
-  EXPECT_EQ(v->outside_bound, 0u);
+  EXPECT_EQ(v->bound.outside_bound, 0u);
 }
 
 // A sharp highlight (shininess 1e4, specular only) at 1e-3 relative: fp32
@@ -74,7 +74,7 @@ TEST(ChoosePrecision, ASharpHighlightAtOneThousandthStaysInFp32) {
   EXPECT_EQ(plan->specular_power, SpecularPower::Stable);
   auto v = verify(*scene, *plan, sample_spread(*scene), test::runner(), BuildOptions{});
   ASSERT_TRUE(v.ok()) << format(v.errors());
-  EXPECT_EQ(v->outside_bound, 0u);
+  EXPECT_EQ(v->bound.outside_bound, 0u);
 }
 
 TEST(ChoosePrecision, AnUnreachableGoalIsALocatedError) {

@@ -55,7 +55,7 @@ TEST_P(Example, ProbeMatchesReferenceOnTheSpread) {
     EXPECT_EQ(result->errors[i][0], std::abs(result->colors[i][0] - result->reference[i][0])) << i;
     EXPECT_LE(result->bound_ratios[i], 1) << i;
   }
-  EXPECT_EQ(result->passed(), c.passed() && result->outside_bound == 0);
+  EXPECT_EQ(result->passed(), c.passed() && result->bound.outside_bound == 0);
 }
 
 TEST_P(Example, EveryOptimisationLevelAndTargetAgrees) {
@@ -88,7 +88,7 @@ TEST_P(Example, EveryPrecisionTierMatchesTheOracle) {
     const Comparison& c = result->comparison;
     EXPECT_TRUE(c.passed()) << name(precision) << ": " << c.failures << " failures, worst " << c.worst_ratio;
     EXPECT_EQ(c.non_finite, 0u) << name(precision);
-    EXPECT_EQ(result->outside_bound, 0u) << name(precision) << ": worst " << result->worst_bound_ratio << " of bound";
+    EXPECT_EQ(result->bound.outside_bound, 0u) << name(precision) << ": worst " << result->bound.worst_bound_ratio << " of bound";
     // The scene-wide bound (summarise_bound) against the worst measured
     // error: 4.5 to 85 on lavapipe (README "The oracle, the metrics and the
     // bound"). The bound takes the specification's precision of each
@@ -141,7 +141,7 @@ TEST_P(Example, EveryVariantInEveryTierMatchesTheOracle) {
       EXPECT_TRUE(result->comparison.passed())
           << name(precision) << " variant " << static_cast<int>(options.power) << static_cast<int>(options.normalize)
           << static_cast<int>(options.sum) << ": worst " << result->comparison.worst_ratio;
-      EXPECT_EQ(result->outside_bound, 0u) << name(precision) << ": worst " << result->worst_bound_ratio;
+      EXPECT_EQ(result->bound.outside_bound, 0u) << name(precision) << ": worst " << result->bound.worst_bound_ratio;
     }
   }
 }

@@ -44,7 +44,7 @@ TEST(RandomScenes, EveryTierStaysFiniteAndInsideItsBound) {
       auto v = verify(scene, *plan, samples, test::runner(), BuildOptions{});
       ASSERT_TRUE(v.ok()) << what << ": " << format(v.errors());
       EXPECT_EQ(v->comparison.non_finite, 0u) << what;
-      EXPECT_EQ(v->outside_bound, 0u) << what << ": worst " << v->worst_bound_ratio << " of its bound";
+      EXPECT_EQ(v->bound.outside_bound, 0u) << what << ": worst " << v->bound.worst_bound_ratio << " of its bound";
     }
   }
   // The fixed seed's scenes give 4; another seed's may give none.

@@ -50,10 +50,10 @@ RenderVerification expect_inside(const Scene& scene, const Plan& plan, const Mes
   auto r = render_and_verify(scene, plan, mesh, settings, renderer(), BuildOptions{});
   EXPECT_TRUE(r.ok()) << label << ": " << (r.ok() ? "" : format(r.errors()));
   if (!r.ok()) return {};
-  EXPECT_TRUE(r->passed()) << label << ": " << r->outside_bound << " of " << r->pixels.size()
-                           << " pixels outside their bound, worst at " << r->worst_bound_ratio;
+  EXPECT_TRUE(r->passed()) << label << ": " << r->bound.outside_bound << " of " << r->pixels.size()
+                           << " pixels outside their bound, worst at " << r->bound.worst_bound_ratio;
   EXPECT_GE(r->pixels.size(), min_pixels) << label;
-  EXPECT_LE(r->worst_bound_ratio, 1.0) << label;
+  EXPECT_LE(r->bound.worst_bound_ratio, 1.0) << label;
   return *r;
 }
 
@@ -238,8 +238,8 @@ TEST(Render, AWrongTermIsCaught) {
     auto r = render_and_verify(scene, *plan, uv_sphere(), small(), renderer(), shaders);
     ASSERT_TRUE(r.ok()) << format(r.errors());
     EXPECT_FALSE(r->passed()) << example;
-    EXPECT_GT(r->outside_bound, r->pixels.size() / 2) << example;
-    EXPECT_GT(r->worst_bound_ratio, 10) << example;
+    EXPECT_GT(r->bound.outside_bound, r->pixels.size() / 2) << example;
+    EXPECT_GT(r->bound.worst_bound_ratio, 10) << example;
   }
 }
 
@@ -258,7 +258,7 @@ TEST(Render, APerturbedConstantIsCaught) {
   auto r = render_and_verify(scene, *plan, uv_sphere(), small(), renderer(), *shaders);
   ASSERT_TRUE(r.ok()) << format(r.errors());
   EXPECT_FALSE(r->passed());
-  EXPECT_GT(r->outside_bound, 10u);
+  EXPECT_GT(r->bound.outside_bound, 10u);
   // The right plan passes the same render.
   expect_inside(scene, *plan, uv_sphere(), small(), "studio");
 }

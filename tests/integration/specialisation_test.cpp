@@ -195,7 +195,7 @@ TEST(Specialisation, BakedLightsLoopOverConstantArraysWhenAsked) {
       auto v = verify(*scene, *plan, sample_spread(*scene), test::runner(), BuildOptions{});
       ASSERT_TRUE(v.ok()) << name(tier) << ": " << format(v.errors());
       EXPECT_TRUE(v->comparison.passed()) << name(tier) << ": worst " << v->comparison.worst_ratio;
-      EXPECT_EQ(v->outside_bound, 0u) << name(tier);
+      EXPECT_EQ(v->bound.outside_bound, 0u) << name(tier);
     }
   }
 }

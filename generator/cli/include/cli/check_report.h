@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/diagnostic.h"
+#include "compare/verdict.h"
 
 namespace phongc::cli {
 
@@ -24,13 +25,10 @@ inline constexpr std::string_view kSphereCheck = "render-sphere";
 inline constexpr std::string_view kFloorCheck = "render-floor";
 
 // What a check that ran to its end measured, over samples (the probe) or
-// covered pixels (a render).
+// covered pixels (a render): its verification's bound verdict as the stage
+// judged it, and for the probe the stated tolerance.
 struct Figures {
-  std::size_t count = 0;
-  double max_abs_error = 0;
-  double max_rel_error = 0;      // Over channels whose reference is not 0.
-  double worst_bound_ratio = 0;  // The largest error / bound.
-  std::size_t out_of_bound = 0;
+  BoundVerdict bound;
   // The probe's stated tolerance (README "Tolerances"); a render is judged
   // by its bound alone, a non-finite pixel being outside it.
   struct AgainstTolerance {
@@ -41,7 +39,7 @@ struct Figures {
   };
   std::optional<AgainstTolerance> tolerance;
 
-  bool passed() const { return out_of_bound == 0 && (!tolerance || tolerance->outside == 0); }
+  bool passed() const { return bound.passed() && (!tolerance || tolerance->outside == 0); }
 };
 
 // `640 samples, max abs error 1.2e-07, ..., 0.31 of bound`, with the counts

@@ -18,6 +18,7 @@
 #include "emit/interface.h"
 #include "graph/graph.h"
 #include "optimise/optimise.h"
+#include "compare/verdict.h"
 #include "run/run.h"
 #include "scene/scene.h"
 #include "values/held.h"
@@ -96,16 +97,11 @@ struct Verification {
   // Per sample, its channels' largest error / bound (bound_ratio: +inf where
   // a channel errs with a bound of 0, or is NaN).
   std::vector<double> bound_ratios;
-  std::size_t outside_bound = 0;  // Samples with a channel whose error exceeds its bound.
-  // The largest error / bound over all samples and channels whose bound is
-  // above 0 (a channel that errs with a bound of 0 is counted in
-  // outside_bound, and would make this +inf, saying nothing of the others).
-  double worst_bound_ratio = 0;
-  double largest_bound = 0;       // The scene's bound over the samples: the largest per-sample bound.
+  BoundVerdict bound;  // Every sample judged against its bound (compare/verdict.h).
 
   // The verdict of `phongc check`'s probe check: every sample within the
   // stated tolerance and within its propagated bound.
-  bool passed() const { return comparison.passed() && outside_bound == 0; }
+  bool passed() const { return comparison.passed() && bound.passed(); }
 };
 
 // The propagated error bound of `plan` over the samples that matter,
@@ -129,9 +125,6 @@ BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const graph::
                              const std::vector<Sample>& samples);
 
 
-// One channel's error as a fraction of its bound: 0 when both are 0, +inf
-// for an error (or a NaN) where the bound allows none.
-double bound_ratio(double error, double bound);
 
 // Builds the probe for `plan`, runs it over `samples` and compares it with
 // the 113-bit oracle of `scene` evaluated at the values a shader of the

@@ -122,15 +122,12 @@ struct RenderVerification {
   View view;
   bool textured = false;              // A texture was bound and sampled.
   std::vector<PixelCheck> pixels;     // Covered pixels only, row by row from the top.
-  std::size_t outside_bound = 0;      // Pixels with a channel outside its bound.
+  BoundVerdict bound;                 // Every covered pixel judged against its bound (compare/verdict.h).
   std::size_t ambiguous_texels = 0;   // Nearest: pixels whose uv lies on a texel edge (judged by the better neighbour).
   TextureFilter filter = TextureFilter::Nearest;
   PipelineCreation pipeline_creation;  // The draw's graphics pipeline.
-  double max_abs_error = 0;
-  double max_rel_error = 0;           // Over channels whose reference is not 0.
-  double worst_bound_ratio = 0;
 
-  bool passed() const { return outside_bound == 0; }
+  bool passed() const { return bound.passed(); }
 };
 
 // The draw of `mesh` with `shaders` (their fragment shader of `variant`) for
