@@ -10,7 +10,7 @@ add_executable(bench_variants bench_variants.cpp)
 target_link_libraries(bench_variants PRIVATE phongc_bench_report phongc_pipeline phongc_spirv phongc_values phongc_load CLI11::CLI11 fmt::fmt)
 
 add_executable(bench_optimise bench_optimise.cpp)
-target_link_libraries(bench_optimise PRIVATE phongc_bench_report phongc_pipeline phongc_spirv CLI11::CLI11 fmt::fmt)
+target_link_libraries(bench_optimise PRIVATE phongc_bench_report phongc_pipeline phongc_compile phongc_spirv CLI11::CLI11 fmt::fmt)
 
 add_executable(bench_accuracy bench_accuracy.cpp)
 target_compile_definitions(bench_accuracy PRIVATE PHONGC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -35,7 +35,7 @@ add_dependencies(bench_builds phongc)  # It runs the executable: keep it current
 # phongc's probe against a hand-written GLSL shader of the same scene, fp32 and fp64.
 add_executable(bench_handwritten bench_handwritten.cpp)
 target_compile_definitions(bench_handwritten PRIVATE PHONGC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(bench_handwritten PRIVATE phongc_bench_report phongc_pipeline phongc_load CLI11::CLI11 fmt::fmt)
+target_link_libraries(bench_handwritten PRIVATE phongc_bench_report phongc_pipeline phongc_compile phongc_load CLI11::CLI11 fmt::fmt)
 if(BUILD_TESTING)
   # A smoke run (one round, few samples) so the benchmark keeps building and both shaders keep their checks.
   add_test(NAME bench_handwritten_smoke COMMAND bench_handwritten --samples 4096 --rounds 1)

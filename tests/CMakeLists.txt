@@ -14,6 +14,11 @@ function(phongc_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHONGC_VALIDATION=1")
 endfunction()
 
+# Every stage's CMake edges against its #include lines (README "Layout").
+add_test(NAME stage_edges COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_stage_edges.py ${PROJECT_SOURCE_DIR})
+add_test(NAME stage_edges_script
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_stage_edges_test.py ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(common)
 add_subdirectory(api)
 add_subdirectory(load)

@@ -1,1 +1,1 @@
-phongc_stage(analyse SOURCES analyse.cpp uniform_layout.cpp DEPENDS phongc_common phongc_scene fmt::fmt)
+phongc_stage(analyse SOURCES analyse.cpp uniform_layout.cpp PUBLIC phongc_common phongc_scene PRIVATE fmt::fmt)

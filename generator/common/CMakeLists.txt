@@ -1,1 +1,3 @@
-phongc_stage(common SOURCES diagnostic.cpp printable.cpp cpp_identifier.cpp atomic_output.cpp target_env.cpp precision.cpp DEPENDS fmt::fmt nlohmann_json::nlohmann_json)
+phongc_stage(common SOURCES diagnostic.cpp printable.cpp cpp_identifier.cpp atomic_output.cpp target_env.cpp
+                     precision.cpp
+  PUBLIC fmt::fmt PRIVATE nlohmann_json::nlohmann_json)

@@ -1,1 +1,2 @@
-phongc_stage(compare SOURCES compare.cpp metrics.cpp spread.cpp tolerance.cpp verdict.cpp DEPENDS phongc_scene phongc_reference)
+phongc_stage(compare SOURCES compare.cpp metrics.cpp spread.cpp tolerance.cpp verdict.cpp
+  PUBLIC phongc_common phongc_scene)

@@ -1,2 +1,2 @@
 phongc_stage(compile SOURCES compile.cpp
-  DEPENDS phongc_common glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+  PUBLIC phongc_common PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)

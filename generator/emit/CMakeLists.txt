@@ -13,6 +13,7 @@ add_custom_command(
   COMMENT "Embedding GLSL templates"
   VERBATIM)
 
-phongc_stage(emit SOURCES emit.cpp print_graph.cpp glsl_literal.cpp values_header.cpp interface.cpp reflection.cpp ${embedded}
-  DEPENDS phongc_common phongc_analyse phongc_graph phongc_spirv fmt::fmt nlohmann_json::nlohmann_json)
+phongc_stage(emit
+  SOURCES emit.cpp print_graph.cpp glsl_literal.cpp values_header.cpp interface.cpp reflection.cpp ${embedded}
+  PUBLIC phongc_analyse phongc_common phongc_graph PRIVATE phongc_spirv fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(phongc_emit PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})

@@ -1,1 +1,1 @@
-phongc_stage(graph SOURCES graph.cpp lower.cpp DEPENDS phongc_common phongc_analyse fmt::fmt)
+phongc_stage(graph SOURCES graph.cpp lower.cpp PUBLIC phongc_analyse phongc_common PRIVATE fmt::fmt)

@@ -3,4 +3,4 @@
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 phongc_stage(mesh SOURCES mesh.cpp procedural.cpp obj.cpp gltf.cpp gltf_folder.cpp framing.cpp
-  DEPENDS phongc_common phongc_load fmt::fmt tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
+  PUBLIC phongc_common PRIVATE phongc_load TinyGLTF::TinyGLTF fmt::fmt tinyobjloader::tinyobjloader)

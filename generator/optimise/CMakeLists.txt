@@ -1,1 +1,2 @@
-phongc_stage(optimise SOURCES optimise.cpp DEPENDS phongc_common phongc_spirv SPIRV-Tools-opt SPIRV-Tools-static)
+phongc_stage(optimise SOURCES optimise.cpp
+  PUBLIC phongc_common PRIVATE phongc_spirv SPIRV-Tools-opt SPIRV-Tools-static)

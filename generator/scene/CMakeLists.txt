@@ -1,2 +1,2 @@
 # Header-only: the scene as the loader returns it.
-phongc_stage(scene DEPENDS phongc_common)
+phongc_stage(scene PUBLIC phongc_common)

@@ -1,1 +1,2 @@
-phongc_stage(values SOURCES values.cpp held.cpp DEPENDS phongc_analyse phongc_scene phongc_reference fmt::fmt)
+phongc_stage(values SOURCES values.cpp held.cpp
+  PUBLIC phongc_analyse phongc_common phongc_scene PRIVATE phongc_reference fmt::fmt)

@@ -3,7 +3,7 @@ find_package(PNG REQUIRED)
 # Integration: real shaders on the Vulkan device (lavapipe in CI), through the
 # library and through the phongc executable.
 phongc_test(test_integration SOURCES examples_test.cpp cli_test.cpp cli_outputs_test.cpp specialisation_test.cpp runtime_values_test.cpp choose_test.cpp random_scenes_test.cpp render_cli_test.cpp
-  LIBS phongc_load phongc_pipeline nlohmann_json::nlohmann_json PNG::PNG)
+  LIBS phongc_load phongc_pipeline phongc_reference nlohmann_json::nlohmann_json PNG::PNG)
 target_include_directories(test_integration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_integration phongc)
 
@@ -26,7 +26,7 @@ target_include_directories(test_cli_help PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # The reflection JSON against spirv-cross's reading of each module; skipped
 # (GTEST_SKIP) only where spirv-cross is not installed.
 phongc_test(test_reflection SOURCES reflection_test.cpp
-  LIBS phongc_load phongc_pipeline nlohmann_json::nlohmann_json)
+  LIBS phongc_load phongc_pipeline phongc_compile nlohmann_json::nlohmann_json)
 target_include_directories(test_reflection PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # generated/ is what the generator produces today, byte for byte.
