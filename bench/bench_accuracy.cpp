@@ -28,9 +28,9 @@
 // The plot and the Pareto front come from the CSV: bench/plot_accuracy.py
 // (matplotlib) draws the one and prints the other; the report ends with the
 // command.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <array>
@@ -45,9 +45,9 @@
 #include <variant>
 #include <vector>
 
+#include "analyse/plan.h"
 #include "bench_report.h"
 #include "bench_support.h"
-#include "analyse/plan.h"
 #include "compare/metrics.h"
 #include "compare/spread.h"
 #include "load/load.h"
@@ -69,7 +69,7 @@ constexpr int kWarmup = 2;
 
 struct Variant {
   const char* name;
-  AnalysisOptions options;  // Precision filled in per tier.
+  AnalysisOptions options;                       // Precision filled in per tier.
   std::optional<Precision> only = std::nullopt;  // A variant of one tier's: the rest would repeat auto.
   bool applies_to(Precision tier) const { return !only || *only == tier; }
 };
@@ -98,11 +98,11 @@ struct Row {
   std::vector<std::uint32_t> spirv;
   std::vector<std::byte> values;
   probe_abi::ColorFormat color_format = probe_abi::ColorFormat::Float32;
-  double build_s = 0;                            // phongc's build of the probe.
-  std::optional<PipelineCreation> creation;      // When verify() ran it.
-  std::vector<double> repeat_compile_s;          // The driver's compile in each pass (create + first use).
-  Timed passes;                // One median per pass; the lowest is reported.
-  double min_s = 0, max_s = 0;  // The extremes of every timed dispatch.
+  double build_s = 0;                        // phongc's build of the probe.
+  std::optional<PipelineCreation> creation;  // When verify() ran it.
+  std::vector<double> repeat_compile_s;      // The driver's compile in each pass (create + first use).
+  Timed passes;                              // One median per pass; the lowest is reported.
+  double min_s = 0, max_s = 0;               // The extremes of every timed dispatch.
 };
 
 struct Options {
@@ -199,9 +199,7 @@ Measurement time_pass(Row& row, const std::vector<Sample>& timed, ProbeRunner& r
 }
 
 double best_s(const Row& r) { return r.passes.spread().min; }
-double ms_per_million(double seconds, std::size_t samples) {
-  return seconds * 1e9 / static_cast<double>(samples);
-}
+double ms_per_million(double seconds, std::size_t samples) { return seconds * 1e9 / static_cast<double>(samples); }
 
 Table table_of(const std::vector<Row>& rows, std::size_t timed_samples, const DriverShaderCache& cache) {
   std::vector<Column> columns = {
@@ -326,9 +324,9 @@ int run(const Options& options) {
         rows.push_back(prepare(scene, tier, v, spread, *runners->compile));
         const Row& r = rows.back();
         if (r.failure) progress.message(fmt::format("  {}: FAILED: {}", what, *r.failure));
-        progress.row(++done, what,
-                     r.failure ? "failed"
-                               : fmt::format("max rel {:.2e}, check {}", r.errors.max_rel, describe(r.verdict)));
+        progress.row(
+            ++done, what,
+            r.failure ? "failed" : fmt::format("max rel {:.2e}, check {}", r.errors.max_rel, describe(r.verdict)));
       }
     }
   }
@@ -412,7 +410,6 @@ void add_options(CLI::App& app, Options& options) {
 }  // namespace phongc::bench
 
 int main(int argc, char** argv) {
-  return phongc::bench::bench_main(
-      argc, argv, "Accuracy against time of every precision tier and algorithm variant",
-      phongc::bench::add_options, phongc::bench::run);
+  return phongc::bench::bench_main(argc, argv, "Accuracy against time of every precision tier and algorithm variant",
+                                   phongc::bench::add_options, phongc::bench::run);
 }

@@ -9,8 +9,8 @@
 //
 // bench_bound [SCENE.json...] [--repetitions R] [--all-tiers] [--csv FILE]
 // (without scenes: every examples/*.json)
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <ctime>
@@ -106,9 +106,10 @@ int run(const Options& options) {
     return thread_seconds() - start;
   });
 
-  fmt::print("The error bound's walk (error_bounds over the built-in spread, graph lowering included), "
-             "thread CPU time, median of {} interleaved repetitions\n",
-             options.repetitions);
+  fmt::print(
+      "The error bound's walk (error_bounds over the built-in spread, graph lowering included), "
+      "thread CPU time, median of {} interleaved repetitions\n",
+      options.repetitions);
   fmt::print("{}\n\n", record.host());
   Table table({{"scene", "scene"},
                {"plan", "plan"},

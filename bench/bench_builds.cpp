@@ -22,13 +22,13 @@
 // 2 (other tools, other bytes by design) must write the bytes of mode 1.
 //
 // bench_builds [--repetitions R] [--seed S] [--max-lights N] [--csv FILE]
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
-#include <phongc/phongc.hpp>
-#include <spawn.h>
 #include <fcntl.h>
+#include <fmt/format.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
+#include <phongc/phongc.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -85,7 +85,8 @@ std::string light_list(const auto& lights, const char* where_key, bool at_runtim
 std::string scene_json(const Scene& s) {
   std::vector<std::string> material;
   const auto coefficient = [&](const char* key, const Coefficient& c) {
-    if (c.given) material.push_back(fmt::format(R"("{}": {})", key, c.rgb ? triple(c.value) : fmt::format("{}", c.value[0])));
+    if (c.given)
+      material.push_back(fmt::format(R"("{}": {})", key, c.rgb ? triple(c.value) : fmt::format("{}", c.value[0])));
   };
   coefficient("ambient", s.material.ambient);
   coefficient("diffuse", s.material.diffuse);
@@ -93,8 +94,7 @@ std::string scene_json(const Scene& s) {
   material.push_back(fmt::format(R"("shininess": {})", s.material.shininess));
   if (const auto* texture = std::get_if<TextureColor>(&s.material.color))
     material.push_back(fmt::format(R"("color": {{"texture": {}}})", texture->binding));
-  else
-    material.push_back(fmt::format(R"("color": {})", triple(std::get<Rgb>(s.material.color))));
+  else material.push_back(fmt::format(R"("color": {})", triple(std::get<Rgb>(s.material.color))));
   return fmt::format(
       R"({{"name": "{}", "ambient": {}, "camera": {}, "material": {{{}}}, "directional_lights": {}, "point_lights": {}{}}})"
       "\n",
@@ -241,21 +241,20 @@ int run(const Options& options) {
                      return std::nullopt;
                    },
                    [](const fs::path& out, const std::string& stem) { return out / (stem + ".spv"); }});
-  modes.push_back({"glslangValidator + spirv-opt -O + spirv-val per scene", std::to_string(3 * scenes.json.size()),
-                   false,
-                   [&](const fs::path& out) -> std::optional<std::string> {
-                     for (const std::string& stem : scenes.stems) {
-                       const std::string x = (out / (stem + ".spv")).string(), y = (out / (stem + ".opt.spv")).string();
-                       for (const auto& argv : {std::vector<std::string>{glslang.string(), "-V", "--target-env",
-                                                                         "vulkan1.1", (scene_dir / (stem + ".frag")).string(),
-                                                                         "-o", x},
-                                                {opt.string(), "-O", x, "-o", y},
-                                                {val.string(), "--target-env", "vulkan1.1", y}})
-                         if (auto failure = run_process(argv)) return failure;
-                     }
-                     return std::nullopt;
-                   },
-                   [](const fs::path& out, const std::string& stem) { return out / (stem + ".opt.spv"); }});
+  modes.push_back(
+      {"glslangValidator + spirv-opt -O + spirv-val per scene", std::to_string(3 * scenes.json.size()), false,
+       [&](const fs::path& out) -> std::optional<std::string> {
+         for (const std::string& stem : scenes.stems) {
+           const std::string x = (out / (stem + ".spv")).string(), y = (out / (stem + ".opt.spv")).string();
+           for (const auto& argv : {std::vector<std::string>{glslang.string(), "-V", "--target-env", "vulkan1.1",
+                                                             (scene_dir / (stem + ".frag")).string(), "-o", x},
+                                    {opt.string(), "-O", x, "-o", y},
+                                    {val.string(), "--target-env", "vulkan1.1", y}})
+             if (auto failure = run_process(argv)) return failure;
+         }
+         return std::nullopt;
+       },
+       [](const fs::path& out, const std::string& stem) { return out / (stem + ".opt.spv"); }});
   modes.push_back({"batch process, -j 1", "1", true, batch(1, false), batch_spirv});
   modes.push_back({"batch process, -j 2", "1", true, batch(2, false), batch_spirv});
   modes.push_back({"library in process, build_many on 1 thread", "0", true, library(1), batch_spirv});
@@ -310,11 +309,12 @@ int run(const Options& options) {
   };
   std::string tools = version();
   std::replace(tools.begin(), tools.end(), '\n', ';');
-  fmt::print("{} scenes: the {} ladder scenes and {} random ones (tests/support/random_scenes.h, seeds from {}, "
-             "at most {} lights of each kind; {} seeds skipped as refused); fragment stage, -O, Vulkan 1.1; "
-             "median of {} interleaved repetitions\n",
-             scenes.json.size(), scenes.json.size() - scenes.random, scenes.random, options.seed, options.max_lights,
-             scenes.skipped_seeds, options.repetitions);
+  fmt::print(
+      "{} scenes: the {} ladder scenes and {} random ones (tests/support/random_scenes.h, seeds from {}, "
+      "at most {} lights of each kind; {} seeds skipped as refused); fragment stage, -O, Vulkan 1.1; "
+      "median of {} interleaved repetitions\n",
+      scenes.json.size(), scenes.json.size() - scenes.random, scenes.random, options.seed, options.max_lights,
+      scenes.skipped_seeds, options.repetitions);
   fmt::print("{}; {}\n\n", record.host(), tools);
   Table table({{"mode", "mode"},
                {"processes", "processes", Align::Right},

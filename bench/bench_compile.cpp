@@ -30,8 +30,8 @@
 //               [--repeats R] [--no-disk-warm] [--no-graphics] [--csv FILE] [--markdown FILE] [--device NAME]
 // The plot comes from the CSV: bench/plot_compile.py (matplotlib); the
 // report ends with the command.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -105,14 +105,14 @@ struct Options {
 
 struct Row {
   std::string tier, form, layout;
-  std::string power;  // The plan's form, as the analysis made it.
+  std::string power;      // The plan's form, as the analysis made it.
   std::size_t loops = 0;  // The plan's loops over baked lights.
   std::size_t directional = 0, point = 0;
   std::optional<std::string> failure;
   std::size_t instructions = 0;
   double build_s = 0;
   std::optional<PipelineCreation> cold;
-  std::vector<PipelineCreation> repeats;    // From the VkPipelineCache the cold creation filled.
+  std::vector<PipelineCreation> repeats;      // From the VkPipelineCache the cold creation filled.
   std::optional<PipelineCreation> disk_warm;  // The second creation on the device with the disk cache on.
   std::vector<std::uint32_t> spirv;           // The probe, kept for that second creation.
   probe_abi::ColorFormat format = probe_abi::ColorFormat::Float32;
@@ -236,7 +236,8 @@ Row measure(Precision tier, const Form& form, const Layout& layout, std::size_t 
 
   if (devices.disk_runner) {
     // Stores the compile in the cache directory; read back by read_from_disk.
-    auto stored = devices.disk_runner->time_pipeline_creations(probe->spirv, 0, ProbeRunner::RepeatCache::Empty, format);
+    auto stored =
+        devices.disk_runner->time_pipeline_creations(probe->spirv, 0, ProbeRunner::RepeatCache::Empty, format);
     if (!stored) {
       row.failure = "pipeline with the disk cache on: " + first_line(stored.errors());
       return row;
@@ -272,9 +273,8 @@ void read_from_disk(std::vector<Row>& rows, ProbeRunner& disk_runner) {
       continue;
     }
     r.disk_warm = again->front();
-    fmt::print(stderr, "{} {} {} {}D + {}P from the disk cache: create {:.1f} + first use {:.1f} ms\n", r.tier,
-               r.form, r.layout, r.directional, r.point, r.disk_warm->seconds * 1e3,
-               r.disk_warm->first_use_seconds * 1e3);
+    fmt::print(stderr, "{} {} {} {}D + {}P from the disk cache: create {:.1f} + first use {:.1f} ms\n", r.tier, r.form,
+               r.layout, r.directional, r.point, r.disk_warm->seconds * 1e3, r.disk_warm->first_use_seconds * 1e3);
   }
 }
 
@@ -309,11 +309,14 @@ Table table_of(const std::vector<Row>& rows, const DriverShaderCache& cache) {
   Table table(std::move(columns));
   for (const Row& r : rows) {
     const std::string code = r.loops == 0 ? "unrolled" : fmt::format("{} loop{}", r.loops, r.loops == 1 ? "" : "s");
-    std::vector<Cell> cells = {r.tier, r.form, Cell("", r.power),
+    std::vector<Cell> cells = {r.tier,
+                               r.form,
+                               Cell("", r.power),
                                Cell(r.layout == "automatic" ? code : fmt::format("{} ({})", code, r.layout), r.layout),
                                Cell("", std::to_string(r.loops)),
                                Cell(fmt::format("{}D + {}P", r.directional, r.point), ""),
-                               std::to_string(r.directional), std::to_string(r.point)};
+                               std::to_string(r.directional),
+                               std::to_string(r.point)};
     if (r.failure) {
       add_failure_cells(cells, *r.failure, column_count - cells.size() - 1);
       cells.push_back(status_cell(r.failure));
@@ -444,11 +447,12 @@ int run(const Options& options) {
   if (devices.disk_runner) read_from_disk(rows, *devices.disk_runner);
 
   std::string md;
-  md += fmt::format("Device: {}; N directional + N point lights (bench_support.h lit(), shininess {}), the power "
-                    "form forced; lights' code = how the plan lays the lights out (unrolled, or loops over "
-                    "constant arrays of baked lights with the same terms), the layout asked for in parentheses "
-                    "unless the analysis chose\n",
-                    devices.runner->device_name(), kShininess);
+  md += fmt::format(
+      "Device: {}; N directional + N point lights (bench_support.h lit(), shininess {}), the power "
+      "form forced; lights' code = how the plan lays the lights out (unrolled, or loops over "
+      "constant arrays of baked lights with the same terms), the layout asked for in parentheses "
+      "unless the analysis chose\n",
+      devices.runner->device_name(), kShininess);
   md += record.host() + "\n";
   md += fmt::format(
       "Driver's shader cache on disk: {} ({}), turned off by the benchmark before the device opened. Times on the "

@@ -15,8 +15,8 @@
 // speed touches them alike; the median of the rounds is reported.
 //
 // bench_frames [--size N] [--rounds R] [--device NAME] [--csv FILE]
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <optional>
@@ -44,7 +44,7 @@ struct Options {
 struct Variant {
   std::string name;
   Plan plan;
-  Scene values_scene;  // What fills the plan's block (the scene, or its run-time form).
+  Scene values_scene;              // What fills the plan's block (the scene, or its run-time form).
   std::optional<Verdict> verdict;  // Of the 64 x 64 check, when it ran.
   RenderJob job;
   Timed frames;  // Its failure: why it was not (or no longer) timed.
@@ -69,10 +69,8 @@ std::vector<Variant> variants_of(const Scene& scene, const Mesh& sphere, const O
   Scene runtime = scene;
   runtime.runtime.scene = true;
   add("runtime", analyse(runtime), runtime);
-  if (auto refusal = uber_refuses(scene, UberLimits{}))
-    add("uber", *refusal, scene);
-  else
-    add("uber", uber_plan(UberLimits{}), scene);
+  if (auto refusal = uber_refuses(scene, UberLimits{})) add("uber", *refusal, scene);
+  else add("uber", uber_plan(UberLimits{}), scene);
 
   RenderSettings frame;
   frame.width = frame.height = options.size;
@@ -171,8 +169,8 @@ int run(const Options& options) {
     });
     const Variant& uber = variants.back();
     for (Variant& v : variants) {
-      Line line{scene.name,
-                fmt::format("{}D + {}P", scene.directional_lights.size(), scene.point_lights.size()), v, {}};
+      Line line{
+          scene.name, fmt::format("{}D + {}P", scene.directional_lights.size(), scene.point_lights.size()), v, {}};
       if (v.frames.failure) {
         any_failed = true;
         fmt::print(stderr, "  {}: FAILED: {}\n", v.name, *v.frames.failure);

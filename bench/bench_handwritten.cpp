@@ -16,8 +16,8 @@
 //                   [--csv FILE] [--handwritten FILE] [--tier fp32|fp64]...
 // Exit status 1 when a shader fails its check (or a step fails), 0 otherwise;
 // the speed is printed, not judged (the machine may be loaded).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -27,9 +27,9 @@
 #include <string>
 #include <vector>
 
+#include "analyse/plan.h"
 #include "bench_report.h"
 #include "bench_support.h"
-#include "analyse/plan.h"
 #include "compare/compare.h"
 #include "compare/spread.h"
 #include "compile/compile.h"
@@ -136,11 +136,12 @@ bool measure(const Scene& scene, Precision precision, ProbeRunner& runner, const
   const Comparison on_ordinary =
       compare(slice(*colors, 0, ordinary), slice(reference, 0, ordinary), verification->tolerance);
   if (!on_ordinary.passed())
-    return fail(fmt::format("the hand-written shader disagrees with the oracle on {} of {} ordinary samples "
-                            "(worst {:.3g}x the tolerance): it does not light the same scene",
-                            on_ordinary.failures, ordinary, on_ordinary.worst_ratio));
-  const Comparison on_hard = compare(slice(*colors, ordinary, check.size()),
-                                     slice(reference, ordinary, check.size()), verification->tolerance);
+    return fail(
+        fmt::format("the hand-written shader disagrees with the oracle on {} of {} ordinary samples "
+                    "(worst {:.3g}x the tolerance): it does not light the same scene",
+                    on_ordinary.failures, ordinary, on_ordinary.worst_ratio));
+  const Comparison on_hard = compare(slice(*colors, ordinary, check.size()), slice(reference, ordinary, check.size()),
+                                     verification->tolerance);
   result.handwritten_hard_failures = on_hard.failures;
   result.hard_samples = spread.size();
 
@@ -148,15 +149,13 @@ bool measure(const Scene& scene, Precision precision, ProbeRunner& runner, const
   result.phongc_instructions = instruction_count(*modules[0]);
   result.handwritten_instructions = instruction_count(*modules[1]);
   // Each round times each shader once, after one untimed dispatch of it.
-  time_interleaved({&result.phongc, &result.handwritten}, options.rounds,
-                   [&](std::size_t entry, int) -> Measurement {
-                     auto timing = runner.time_dispatches(*modules[entry], timed, verification->values,
-                                                          /*warmup=*/1, /*repetitions=*/1,
-                                                          verification->color_format);
-                     if (!timing) return first_line(timing.errors());
-                     clocks.add(timing->clock);
-                     return timing->seconds.front();
-                   });
+  time_interleaved({&result.phongc, &result.handwritten}, options.rounds, [&](std::size_t entry, int) -> Measurement {
+    auto timing = runner.time_dispatches(*modules[entry], timed, verification->values,
+                                         /*warmup=*/1, /*repetitions=*/1, verification->color_format);
+    if (!timing) return first_line(timing.errors());
+    clocks.add(timing->clock);
+    return timing->seconds.front();
+  });
   for (const Timed* t : {&result.phongc, &result.handwritten})
     if (t->failure) return fail("timing: " + *t->failure);
   fmt::print(stderr, "  {}: phongc {:.3f} ms, hand-written {:.3f} ms (medians of {} rounds)\n", tier,
@@ -206,10 +205,11 @@ int run(const Options& options) {
     for (auto& c : verdict_cells(r.phongc_verdict)) row.push_back(c);
     table.add(row);
   }
-  fmt::print("Device: {}; clock: {}; scene {} (1 directional + 4 point lights, shininess 32); N = {} samples; "
-             "median of {} interleaved rounds, each dispatch after an untimed one; hand-written fp32 power: {}\n",
-             (*runner)->device_name(), clocks.text(), scene->name, options.samples, options.rounds,
-             options.power == "pow" ? "pow(x, 32.0)" : "five squarings");
+  fmt::print(
+      "Device: {}; clock: {}; scene {} (1 directional + 4 point lights, shininess 32); N = {} samples; "
+      "median of {} interleaved rounds, each dispatch after an untimed one; hand-written fp32 power: {}\n",
+      (*runner)->device_name(), clocks.text(), scene->name, options.samples, options.rounds,
+      options.power == "pow" ? "pow(x, 32.0)" : "five squarings");
   fmt::print("{}\n\n{}{}\n", record.host(), table.markdown(), record.total());
   if (!options.csv.empty() && !write_file(options.csv, table.csv(), "bench_handwritten")) return 1;
   return 0;
@@ -225,7 +225,8 @@ int main(int argc, char** argv) {
                              "Samples per dispatch");
   phongc::bench::add_bounded(app, "--rounds", options.rounds, 1, 1000, "Interleaved rounds; the median is reported");
   phongc::bench::add_device_option(app, options.device);
-  app.add_option("--power", options.power, "The hand-written fp32 shader's x^32: pow, or five squarings as phongc's chain")
+  app.add_option("--power", options.power,
+                 "The hand-written fp32 shader's x^32: pow, or five squarings as phongc's chain")
       ->check(CLI::IsMember({"pow", "squaring"}))
       ->capture_default_str();
   app.add_option("--handwritten", options.handwritten, "The hand-written GLSL (fp32; the fp64 variant by its defines)")

@@ -17,11 +17,11 @@
 // bench_optimise [--lights 8,16,32,64,128] [--precision fp32] [--stage frag] [--level O] [--shininess 32]
 //                [--warmup 1] [--repetitions 5] [--passes] [--top 8]
 //                [--run] [--run-lights 8,32,64] [--samples N] [--device NAME]
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <time.h>
+#include <CLI/CLI.hpp>
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,9 +34,9 @@
 #include <thread>
 #include <vector>
 
+#include "analyse/plan.h"
 #include "bench_report.h"
 #include "bench_support.h"
-#include "analyse/plan.h"
 #include "compare/spread.h"
 #include "compile/compile.h"
 #include "emit/emit.h"
@@ -166,8 +166,8 @@ Result<std::vector<std::uint32_t>> unoptimised(const Scene& scene, Precision pre
   return compile_glsl(*glsl, stage);
 }
 
-bool measure(const Options& options, std::size_t n, Precision precision, ShaderStage stage,
-             OptimisationLevel level, Size& size) {
+bool measure(const Options& options, std::size_t n, Precision precision, ShaderStage stage, OptimisationLevel level,
+             Size& size) {
   size.n = n;
   auto spirv = unoptimised(lit(lights_label(n), n, n, options.shininess), precision, stage);
   if (!spirv) {
@@ -228,9 +228,10 @@ std::string ms(const Spread& s) {
 double per_light_ms(double seconds, std::size_t n) { return seconds * 1e3 / static_cast<double>(2 * n); }
 
 void print_totals(const std::vector<Size>& sizes) {
-  fmt::print("| lights | instructions in | out: SPIRV-Tools / phongc | same module | SPIRV-Tools ms (min–max) | "
-             "ms/light | slope | phongc ms (min–max) | ms/light | slope | validating the input once, ms: SPIRV-Tools' "
-             "defaults / phongc |\n");
+  fmt::print(
+      "| lights | instructions in | out: SPIRV-Tools / phongc | same module | SPIRV-Tools ms (min–max) | "
+      "ms/light | slope | phongc ms (min–max) | ms/light | slope | validating the input once, ms: SPIRV-Tools' "
+      "defaults / phongc |\n");
   fmt::print("|---|--:|--:|---|--:|--:|--:|--:|--:|--:|--:|\n");
   for (std::size_t i = 0; i < sizes.size(); ++i) {
     const Size& s = sizes[i];
@@ -239,10 +240,9 @@ void print_totals(const std::vector<Size>& sizes) {
       return fmt::format("{:.2f}", slope((sizes[i - 1].*member).median, (s.*member).median, sizes[i - 1].n, s.n));
     };
     fmt::print("| {} | {} | {} / {} | {} | {} | {:.2f} | {} | {} | {:.2f} | {} | {:.1f} / {:.1f} |\n",
-               lights_label(s.n),
-               s.instructions_in, s.instructions_stock, s.instructions_phongc, s.same_module ? "yes" : "NO",
-               ms(s.stock), per_light_ms(s.stock.median, s.n), slope_of(&Size::stock), ms(s.phongc),
-               per_light_ms(s.phongc.median, s.n), slope_of(&Size::phongc), s.stock_validate.median * 1e3,
+               lights_label(s.n), s.instructions_in, s.instructions_stock, s.instructions_phongc,
+               s.same_module ? "yes" : "NO", ms(s.stock), per_light_ms(s.stock.median, s.n), slope_of(&Size::stock),
+               ms(s.phongc), per_light_ms(s.phongc.median, s.n), slope_of(&Size::phongc), s.stock_validate.median * 1e3,
                s.phongc_validate.median * 1e3);
   }
 }
@@ -262,9 +262,10 @@ void print_passes(const std::vector<Size>& sizes, PassList list, std::size_t top
   }
   std::sort(ranked.rbegin(), ranked.rend());
   if (ranked.size() > top) ranked.resize(top);
-  fmt::print("\n{}'s passes, the {} costliest at {} (a pass that runs several times summed; all passes together: "
-             "{:.1f} ms there), ms:\n\n",
-             list_name(list), ranked.size(), lights_label(last.n), sum * 1e3);
+  fmt::print(
+      "\n{}'s passes, the {} costliest at {} (a pass that runs several times summed; all passes together: "
+      "{:.1f} ms there), ms:\n\n",
+      list_name(list), ranked.size(), lights_label(last.n), sum * 1e3);
   std::string header = "| pass | runs |";
   std::string rule = "|---|--:|";
   for (const Size& s : sizes) {
@@ -302,12 +303,14 @@ int run_probes(const Options& options, OptimisationLevel level) {
     return 1;
   }
   const std::vector<Sample> samples = timing_samples(options.samples);
-  fmt::print("\nThe compute probe on {}, {} samples; per list the median over {} rounds (min–max) of each round's "
-             "median of 3 dispatches, the lists alternating:\n\n",
-             (*runner)->device_name(), options.samples, options.repetitions);
-  fmt::print("| lights | same module | instructions: SPIRV-Tools / phongc | SPIRV-Tools ms | phongc ms | "
-             "SPIRV-Tools samples/s | phongc samples/s | check: SPIRV-Tools / phongc |\n"
-             "|---|---|--:|--:|--:|--:|--:|---|\n");
+  fmt::print(
+      "\nThe compute probe on {}, {} samples; per list the median over {} rounds (min–max) of each round's "
+      "median of 3 dispatches, the lists alternating:\n\n",
+      (*runner)->device_name(), options.samples, options.repetitions);
+  fmt::print(
+      "| lights | same module | instructions: SPIRV-Tools / phongc | SPIRV-Tools ms | phongc ms | "
+      "SPIRV-Tools samples/s | phongc samples/s | check: SPIRV-Tools / phongc |\n"
+      "|---|---|--:|--:|--:|--:|--:|---|\n");
   for (std::size_t n : options.run_lights) {
     const Scene scene = lit(lights_label(n), n, n, options.shininess);
     auto spirv = unoptimised(scene, Precision::Fp32, ShaderStage::Compute);
@@ -324,8 +327,8 @@ int run_probes(const Options& options, OptimisationLevel level) {
     const auto plan = analyse(scene, AnalysisOptions{.precision = Precision::Fp32});
     std::vector<std::string> verdicts;
     for (const auto* module : {&*stock, &*phongc}) {
-      auto v = verify_probe(scene, *plan, BuiltShader{ShaderStage::Compute, {}, *module}, sample_spread(scene),
-                            **runner);
+      auto v =
+          verify_probe(scene, *plan, BuiltShader{ShaderStage::Compute, {}, *module}, sample_spread(scene), **runner);
       if (!v) {
         fmt::print(stderr, "bench_optimise: check: {}\n", first_line(v.errors()));
         return 1;
@@ -370,9 +373,10 @@ int run(const Options& options) {
       if (!measure(options, n, precision, stage, level, size)) return 1;
       sizes.push_back(std::move(size));
     }
-    fmt::print("\n{}, optimise and validate (ms per light: per each of the 2N lights; slope: log-log, against the "
-               "size before):\n\n",
-               precision_name);
+    fmt::print(
+        "\n{}, optimise and validate (ms per light: per each of the 2N lights; slope: log-log, against the "
+        "size before):\n\n",
+        precision_name);
     print_totals(sizes);
     if (options.passes) {
       print_passes(sizes, PassList::SpirvTools, options.top);
@@ -395,9 +399,11 @@ void add_options(CLI::App& app, Options& options) {
       ->delimiter(',')
       ->check(CLI::IsMember(precision_names()))
       ->capture_default_str();
-  app.add_option("--stage", options.stage, "Which shader")->check(CLI::IsMember({"frag", "vert", "comp"}))
+  app.add_option("--stage", options.stage, "Which shader")
+      ->check(CLI::IsMember({"frag", "vert", "comp"}))
       ->capture_default_str();
-  app.add_option("--level", options.level, "O (performance) or Os (size)")->check(CLI::IsMember({"O", "Os"}))
+  app.add_option("--level", options.level, "O (performance) or Os (size)")
+      ->check(CLI::IsMember({"O", "Os"}))
       ->capture_default_str();
   app.add_option("--shininess", options.shininess, "The material's shininess (an integer: the multiplication chain)")
       ->capture_default_str();
@@ -416,7 +422,7 @@ void add_options(CLI::App& app, Options& options) {
 }  // namespace phongc::bench
 
 int main(int argc, char** argv) {
-  return phongc::bench::bench_main(
-      argc, argv, "Times SPIRV-Tools' optimisation of phongc's shaders against the light count",
-      phongc::bench::add_options, phongc::bench::run);
+  return phongc::bench::bench_main(argc, argv,
+                                   "Times SPIRV-Tools' optimisation of phongc's shaders against the light count",
+                                   phongc::bench::add_options, phongc::bench::run);
 }

@@ -78,9 +78,7 @@ Cell ratio_cell(std::optional<double> ratio) {
   return Cell(fmt::format("{:.2f}x", *ratio), fmt::format("{:.4f}", *ratio));
 }
 
-Cell status_cell(const std::optional<std::string>& failure) {
-  return Cell("", failure ? "failed: " + *failure : "ok");
-}
+Cell status_cell(const std::optional<std::string>& failure) { return Cell("", failure ? "failed: " + *failure : "ok"); }
 
 bool write_file(const std::string& path, const std::string& text, std::string_view program) {
   std::ofstream out(path);
@@ -125,13 +123,9 @@ std::string Clocks::text() const {
   return fmt::format("{}", fmt::join(clocks_, " / "));
 }
 
-Verdict verdict_of(const Verification& v) {
-  return {v.passed(), v.bound, v.comparison.failures};
-}
+Verdict verdict_of(const Verification& v) { return {v.passed(), v.bound, v.comparison.failures}; }
 
-Verdict verdict_of(const RenderVerification& r) {
-  return {r.passed(), r.bound, 0};
-}
+Verdict verdict_of(const RenderVerification& r) { return {r.passed(), r.bound, 0}; }
 
 std::vector<Column> verdict_columns() {
   return {{"check: oracle and bound", "verdict"}, {"worst of bound", "worst_bound_ratio", Align::Right}};
@@ -193,10 +187,8 @@ Cell ms_cell(double seconds, int shown) {
 }
 
 std::vector<Column> compile_columns() {
-  return {{"driver compile ms", "compile_ms", Align::Right},
-          {"", "create_ms"},
-          {"", "first_use_ms"},
-          {"", "compile_cold"}};
+  return {
+      {"driver compile ms", "compile_ms", Align::Right}, {"", "create_ms"}, {"", "first_use_ms"}, {"", "compile_cold"}};
 }
 
 void add_compile_cells(std::vector<Cell>& cells, const std::optional<PipelineCreation>& creation,

@@ -23,8 +23,8 @@
 //                [--scene FILE]...
 // With --scene, the scenes of those files replace the built-in ladder (their
 // own run-time settings are ignored: baked means fully baked).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <array>
@@ -44,9 +44,9 @@
 #define PHONGC_BENCH_HAS_MXCSR 1
 #endif
 
+#include "analyse/plan.h"
 #include "bench_report.h"
 #include "bench_support.h"
-#include "analyse/plan.h"
 #include "compare/spread.h"
 #include "load/load.h"
 #include "pipeline/pipeline.h"
@@ -132,16 +132,17 @@ Row measure(const Scene& scene, const std::string& variant, const Plan& plan, co
   if (!row.verdict->passed) return fail("check: " + describe(*row.verdict));
 
   auto timing = runners.timed->time_dispatches(probe.spirv, bench_samples, verification->values, options.warmup,
-                                       options.repetitions, verification->color_format);
+                                               options.repetitions, verification->color_format);
   if (!timing) return fail("timing: " + first_line(timing.errors()));
   clocks.add(timing->clock);
   row.seconds = spread_of(timing->seconds);
   row.samples_per_s = static_cast<double>(bench_samples.size()) / row.seconds.median;
-  fmt::print(stderr,
-             "  {} {}: {} instructions, built in {:.1f} ms, driver compile {:.1f} ms, median {:.3f} ms (min {:.3f}, max "
-             "{:.3f}); check ({:.2f} s): {}\n",
-             scene.name, variant, row.instructions, build_s * 1e3, row.creation ? row.creation->total_seconds() * 1e3 : 0,
-             row.seconds.median * 1e3, row.seconds.min * 1e3, row.seconds.max * 1e3, check_s, describe(*row.verdict));
+  fmt::print(
+      stderr,
+      "  {} {}: {} instructions, built in {:.1f} ms, driver compile {:.1f} ms, median {:.3f} ms (min {:.3f}, max "
+      "{:.3f}); check ({:.2f} s): {}\n",
+      scene.name, variant, row.instructions, build_s * 1e3, row.creation ? row.creation->total_seconds() * 1e3 : 0,
+      row.seconds.median * 1e3, row.seconds.min * 1e3, row.seconds.max * 1e3, check_s, describe(*row.verdict));
   if (options.verbose) {
     std::string all;
     for (double t : timing->seconds) all += fmt::format(" {:.3f}", t * 1e3);
@@ -160,9 +161,9 @@ Table table_of(const std::vector<Row>& rows, const DriverShaderCache& cache) {
                                  {"build ms", "build_ms", Align::Right}};
   for (Column& c : compile_columns()) columns.push_back(std::move(c));
   for (Column c : std::vector<Column>{{"median ms", "median_ms", Align::Right},
-                                 {"min", "min_ms", Align::Right},
-                                 {"max", "max_ms", Align::Right},
-                                 {"samples/s", "samples_per_s", Align::Right},
+                                      {"min", "min_ms", Align::Right},
+                                      {"max", "max_ms", Align::Right},
+                                      {"samples/s", "samples_per_s", Align::Right},
                                       {"vs uber", "vs_uber", Align::Right}})
     columns.push_back(std::move(c));
   for (Column& c : verdict_columns()) columns.push_back(std::move(c));
@@ -227,8 +228,7 @@ int run(const Options& options) {
         return 2;
       }
       if (!scene->runtime.values_given) {
-        fmt::print(stderr, "bench_variants: {}: a light list gives only its count; the benchmark needs values\n",
-                   file);
+        fmt::print(stderr, "bench_variants: {}: a light list gives only its count; the benchmark needs values\n", file);
         return 2;
       }
       scene->runtime = RuntimeValues{};
@@ -271,9 +271,9 @@ int run(const Options& options) {
     runtime_scene.runtime.scene = true;
     using Form = AnalysisOptions::ListForm;
     const bool loops = std::max(scene.directional_lights.size(), scene.point_lights.size()) > kLargestUnrolledList;
-    for (auto [label, form] : {std::pair{"runtime", Form::Automatic},
-                               std::pair{loops ? "runtime-unrolled" : "runtime-loop",
-                                         loops ? Form::Unrolled : Form::Loop}}) {
+    for (auto [label, form] :
+         {std::pair{"runtime", Form::Automatic},
+          std::pair{loops ? "runtime-unrolled" : "runtime-loop", loops ? Form::Unrolled : Form::Loop}}) {
       if (auto plan = analyse(runtime_scene, AnalysisOptions{.list_form = form})) {
         scene_rows.push_back(measure(scene, label, *plan, runtime_scene, samples, *runners, options, clocks));
       } else {
@@ -298,14 +298,16 @@ int run(const Options& options) {
   fmt::print("Device: {}; clock: {}; N = {} samples; warm-up {} dispatches; median of {} timed dispatches{}\n",
              runners->timed->device_name(), clocks.text(), options.samples, options.warmup, options.repetitions,
              options.denormals_zero ? "; denormals flushed (FTZ/DAZ)" : "");
-  fmt::print("Check: verify() on the built-in spread and {} of the timed samples, against the 113-bit oracle within "
-             "the stated tolerance and the propagated bound (worst of bound: the largest error / bound)\n",
-             std::min(options.samples, kCheckedTimedSamples));
+  fmt::print(
+      "Check: verify() on the built-in spread and {} of the timed samples, against the 113-bit oracle within "
+      "the stated tolerance and the propagated bound (worst of bound: the largest error / bound)\n",
+      std::min(options.samples, kCheckedTimedSamples));
   fmt::print("{}\n", record.host());
-  fmt::print("{}; build ms = phongc's build of the probe (emit, compile, optimise, validate), wall clock, after an "
-             "untimed build and pipeline of a scene no row has (what a process does once: glslang's tables, the "
-             "driver's start)\n\n",
-             driver_cache_line(*runners));
+  fmt::print(
+      "{}; build ms = phongc's build of the probe (emit, compile, optimise, validate), wall clock, after an "
+      "untimed build and pipeline of a scene no row has (what a process does once: glslang's tables, the "
+      "driver's start)\n\n",
+      driver_cache_line(*runners));
   const Table table = table_of(rows, runners->compile->driver_shader_cache());
   fmt::print("{}", table.markdown());
   fmt::print("\nSpeed-up over the uber-shader (uber median / variant median):\n");
@@ -333,7 +335,8 @@ void add_options(CLI::App& app, Options& options) {
   add_csv_option(app, options.csv);
   add_device_option(app, options.device);
   app.add_option("--glsl-dir", options.glsl_dir, "Write each variant's generated GLSL probe into this folder");
-  app.add_option("--scene", options.scene_files, "Benchmark the scene of this JSON file instead of the built-in ladder "
+  app.add_option("--scene", options.scene_files,
+                 "Benchmark the scene of this JSON file instead of the built-in ladder "
                  "(repeatable)")
       ->check(CLI::ExistingFile);
   app.add_flag("--denormals-zero", options.denormals_zero,
@@ -346,7 +349,7 @@ void add_options(CLI::App& app, Options& options) {
 }  // namespace phongc::bench
 
 int main(int argc, char** argv) {
-  return phongc::bench::bench_main(
-      argc, argv, "Times baked, runtime-value and uber-shader probes over a ladder of scenes",
-      phongc::bench::add_options, phongc::bench::run);
+  return phongc::bench::bench_main(argc, argv,
+                                   "Times baked, runtime-value and uber-shader probes over a ladder of scenes",
+                                   phongc::bench::add_options, phongc::bench::run);
 }

@@ -11,8 +11,8 @@
 // a runner (bench/campaign.py) can name the run a crash interrupted. Exit
 // status: 0 all passed, 1 some failed, 3 the runner became unusable (a
 // "stopped" line names the seed to go on from).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -23,8 +23,8 @@
 #include <random>
 
 #include "bench_support.h"
-#include "support/random_scenes.h"
 #include "pipeline/pipeline.h"
+#include "support/random_scenes.h"
 
 namespace phongc::bench {
 
@@ -75,10 +75,9 @@ int fuzz(std::uint64_t first_seed, int count, std::size_t sample_count, int max_
       auto plan = analyse(scene, options);
       if (!plan) {  // A refusal is a located diagnostic, not a failure.
         ++refused;
-        progress_line(progress, {{"end", run_id},
-                                 {"verdict", "refused"},
-                                 {"why", first_line(plan.errors())},
-                                 {"seconds", seconds()}});
+        progress_line(
+            progress,
+            {{"end", run_id}, {"verdict", "refused"}, {"why", first_line(plan.errors())}, {"seconds", seconds()}});
         continue;
       }
       ++runs;
@@ -95,14 +94,16 @@ int fuzz(std::uint64_t first_seed, int count, std::size_t sample_count, int max_
       std::string why;
       if (!v) why = first_line(v.errors());
       else if (v->comparison.non_finite) why = fmt::format("{} samples not finite", v->comparison.non_finite);
-      else if (v->bound.outside_bound) why = fmt::format("{} samples outside their bound (worst {:.3g} of it)", v->bound.outside_bound,
-                                                   v->bound.worst_bound_ratio);
+      else if (v->bound.outside_bound)
+        why = fmt::format("{} samples outside their bound (worst {:.3g} of it)", v->bound.outside_bound,
+                          v->bound.worst_bound_ratio);
       if (!why.empty()) {
         ++failures;
         fmt::print("FAIL seed {} {}: {}\n", seed, name(tier), why);
       }
-      progress_line(progress,
-                    {{"end", run_id}, {"verdict", why.empty() ? "pass" : "fail"}, {"why", why}, {"seconds", seconds()}});
+      progress_line(
+          progress,
+          {{"end", run_id}, {"verdict", why.empty() ? "pass" : "fail"}, {"why", why}, {"seconds", seconds()}});
     }
   }
   fmt::print("{} scenes from seed {}: {} runs, {} refused by the analysis, {} failed\n", count, first_seed, runs,
@@ -122,7 +123,9 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "First seed")->capture_default_str();
   app.add_option("--count", count, "Scenes")->capture_default_str();
   app.add_option("--samples", samples, "Samples per scene")->capture_default_str();
-  app.add_option("--max-lights", max_lights, "Most lights of each kind")->check(CLI::Range(0, 256))->capture_default_str();
+  app.add_option("--max-lights", max_lights, "Most lights of each kind")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
   app.add_option("--precision", precision, "fp16, fp32, fp64 or all")
       ->check(CLI::IsMember({"fp16", "fp32", "fp64", "all"}))
       ->capture_default_str();

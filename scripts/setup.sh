@@ -12,7 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libboost-dev libpng-dev libstb-dev
   python3 python3-jsonschema python3-matplotlib libxml2-utils
   vulkan-validationlayers
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   spirv-headers spirv-cross
   libtinyobjloader-dev libtinygltf-dev
 )

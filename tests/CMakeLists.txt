@@ -16,6 +16,7 @@ endfunction()
 
 # Every stage's CMake edges against its #include lines (README "Layout").
 add_test(NAME stage_edges COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_stage_edges.py ${PROJECT_SOURCE_DIR})
+add_test(NAME clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME stage_edges_script
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_stage_edges_test.py ${PROJECT_SOURCE_DIR})
 

@@ -41,8 +41,7 @@ class Analysis {
     plan_.sum = options_.sum;
     if (plan_.normalize == NormalizeForm::Plain)
       decide("normalisation", "plain", "v * inversesqrt(dot(v, v)), as asked: extreme lengths over- or underflow");
-    if (plan_.sum == SumForm::Compensated)
-      decide("summation", "compensated", "Kahan summation with precise, as asked");
+    if (plan_.sum == SumForm::Compensated) decide("summation", "compensated", "Kahan summation with precise, as asked");
     plan_.camera = scene_.camera;
     plan_.shininess = scene_.material.shininess;
     decide("precision", std::string(name(plan_.precision)),
@@ -111,9 +110,7 @@ class Analysis {
   // C when it is folded into the constants, else 1.
   Rgb folded_color() const { return plan_.color_source == ColorSource::Folded ? plan_.color : Rgb{1, 1, 1}; }
 
-  double unit_roundoff() const {
-    return format_of(plan_.precision).u;
-  }
+  double unit_roundoff() const { return format_of(plan_.precision).u; }
 
   // x = R.V near 1 carries about one rounding u of absolute error, and x^alpha
   // multiplies its relative error by alpha: the chain or pow loses about
@@ -166,8 +163,8 @@ class Analysis {
              fmt::format("shininess {:.9g} is an integer: pow replaced by repeated squaring", alpha));
     } else {
       plan_.specular_power = SpecularPower::Pow;
-      decide("specular power", "pow", fmt::format("shininess {:.9g} is not an integer up to {:.9g}", alpha,
-                                                  kLargestChain));
+      decide("specular power", "pow",
+             fmt::format("shininess {:.9g} is not an integer up to {:.9g}", alpha, kLargestChain));
     }
   }
 
@@ -287,8 +284,8 @@ class Analysis {
       return std::nullopt;
     }
     using Form = AnalysisOptions::ListForm;
-    lights.loop = options_.list_form == Form::Automatic ? count > kLargestUnrolledList
-                                                        : options_.list_form == Form::Loop;
+    lights.loop =
+        options_.list_form == Form::Automatic ? count > kLargestUnrolledList : options_.list_form == Form::Loop;
     decide(label, lights.loop ? "loop" : "unrolled",
            options_.list_form == Form::Automatic
                ? fmt::format("{} light(s) with values read from the block; lists longer than {} loop", count,
@@ -353,14 +350,15 @@ class Analysis {
     for (const auto& l : plan_.point)
       for (const auto* t : {&l.diffuse, &l.specular})
         if (*t) largest_term = std::max(largest_term, largest((*t)->constant));
-    const bool hazard = plan_.runtime_point.has_value() ? plan_.precision != Precision::Fp64
-                                                        : largest_term * 0x1p30 > largest_finite;
+    const bool hazard =
+        plan_.runtime_point.has_value() ? plan_.precision != Precision::Fp64 : largest_term * 0x1p30 > largest_finite;
     if (!hazard) return;
     plan_.stable_attenuation = true;
     decide("attenuation", "(lit / r) / r",
            plan_.runtime_point ? "run-time intensities may be large: r^2 must not overflow"
                                : fmt::format("a point light's term reaches {:.3g}: beyond r ~ 1.8e19, r^2 overflows "
-                                             "while the light still contributes", largest_term));
+                                             "while the light still contributes",
+                                             largest_term));
   }
 
   // fp64 normalises vectors whose components are fp32 values (normals,
@@ -514,8 +512,8 @@ Plan uber_plan(const UberLimits& limits, Precision precision) {
   plan.stable_attenuation = precision != Precision::Fp64;
   // fp64 normalises only fp32 values from the block and the samples (prove_plain_lengths).
   plan.plain_lengths_in_range = precision == Precision::Fp64;
-  for (auto [lights, count] : {std::pair{&plan.runtime_directional, limits.directional},
-                               std::pair{&plan.runtime_point, limits.point}}) {
+  for (auto [lights, count] :
+       {std::pair{&plan.runtime_directional, limits.directional}, std::pair{&plan.runtime_point, limits.point}}) {
     *lights = RuntimeLights{count, true, true, from_block, from_block};
   }
   plan.block = block_for(plan);

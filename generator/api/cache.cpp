@@ -242,18 +242,20 @@ std::variant<int, CacheNote> open_own_directory(const fs::path& directory) {
   struct stat st;
   std::optional<std::string> untrusted;
   if (::fstat(fd, &st) != 0)
-    untrusted = fmt::format("the cache directory {} cannot be checked ({}), so it is not used", shown,
-                            system_error(errno));
+    untrusted =
+        fmt::format("the cache directory {} cannot be checked ({}), so it is not used", shown, system_error(errno));
   else if (st.st_uid != ::geteuid())
-    untrusted = fmt::format("the cache directory {} belongs to uid {}, not to you (uid {}), so it is not used: "
-                            "whoever can write it decides the bytes of the shaders read from it; use a directory "
-                            "of your own",
-                            shown, st.st_uid, ::geteuid());
+    untrusted = fmt::format(
+        "the cache directory {} belongs to uid {}, not to you (uid {}), so it is not used: "
+        "whoever can write it decides the bytes of the shaders read from it; use a directory "
+        "of your own",
+        shown, st.st_uid, ::geteuid());
   else if (st.st_mode & kWritableByOthers)
-    untrusted = fmt::format("the cache directory {} is writable by others (mode {:04o}), so it is not used: "
-                            "whoever can write it decides the bytes of the shaders read from it; run `chmod go-w "
-                            "{}`, or use a directory of your own",
-                            shown, st.st_mode & 07777, shown);
+    untrusted = fmt::format(
+        "the cache directory {} is writable by others (mode {:04o}), so it is not used: "
+        "whoever can write it decides the bytes of the shaders read from it; run `chmod go-w "
+        "{}`, or use a directory of your own",
+        shown, st.st_mode & 07777, shown);
   if (!untrusted) return fd;
   ::close(fd);
   return CacheNote{CacheNote::Kind::Untrusted, std::move(*untrusted)};
@@ -318,8 +320,8 @@ bool is_temporary(std::string_view name) {
   if (!rest.starts_with(kTemporaryInfix)) return false;
   rest.remove_prefix(kTemporaryInfix.size());
   // The writer's pid and a dot: phongc 1's names have none.
-  if (const std::size_t dot = rest.find('.'); dot != std::string_view::npos && dot > 0 &&
-                                               all_of(rest.substr(0, dot), kDigits))
+  if (const std::size_t dot = rest.find('.');
+      dot != std::string_view::npos && dot > 0 && all_of(rest.substr(0, dot), kDigits))
     rest.remove_prefix(dot + 1);
   return rest.size() == 6 && all_of(rest, kRandomCharacters);
 }
@@ -376,8 +378,8 @@ void ShaderCache::note(CacheNote::Kind kind, std::string text) const {
 
 void ShaderCache::miss(std::string_view scene, const CompileOptions& options, const std::string& why) const {
   ++misses_;
-  note(CacheNote::Kind::Miss, fmt::format("cache miss for {} ({}): {}", printable(scene),
-                                          stage_name(shader_stage(options.stage)), why));
+  note(CacheNote::Kind::Miss,
+       fmt::format("cache miss for {} ({}): {}", printable(scene), stage_name(shader_stage(options.stage)), why));
 }
 
 std::optional<CompileResult> ShaderCache::lookup(const std::string& key, const CompileOptions& options,
@@ -393,9 +395,8 @@ std::optional<CompileResult> ShaderCache::lookup(const std::string& key, const C
     return std::nullopt;
   }
   auto parsed = parse(std::get<std::string>(bytes), key);
-  std::optional<Refusal> refused = std::get_if<Refusal>(&parsed)
-                                       ? std::optional(std::get<Refusal>(parsed))
-                                       : refusal_of(std::get<CompileResult>(parsed), options);
+  std::optional<Refusal> refused = std::get_if<Refusal>(&parsed) ? std::optional(std::get<Refusal>(parsed))
+                                                                 : refusal_of(std::get<CompileResult>(parsed), options);
   if (refused) {
     ++refused_;
     remove_if_unchanged(directory_, name, opened);
@@ -403,8 +404,8 @@ std::optional<CompileResult> ShaderCache::lookup(const std::string& key, const C
     return std::nullopt;
   }
   ++hits_;
-  note(CacheNote::Kind::Hit, fmt::format("cache hit for {} ({})", printable(scene),
-                                         stage_name(shader_stage(options.stage))));
+  note(CacheNote::Kind::Hit,
+       fmt::format("cache hit for {} ({})", printable(scene), stage_name(shader_stage(options.stage))));
   return std::move(std::get<CompileResult>(parsed));
 }
 

@@ -68,8 +68,8 @@ CompileResult Compiler::build(const SceneSource& source, const CompileOptions& o
   if (!shader) return failure(shader.errors());
   auto reflection = emit_reflection(*plan, stage, shader->spirv);
   if (!reflection) return failure(reflection.errors());
-  CompileResult r{std::move(shader->spirv), std::move(shader->glsl), std::move(*reflection), emit_values_header(*plan),
-                  {}, {}, {}};
+  CompileResult r{
+      std::move(shader->spirv), std::move(shader->glsl), std::move(*reflection), emit_values_header(*plan), {}, {}, {}};
   for (const auto& w : plan->warnings) r.warnings.push_back(api::message_of(w));
   // An entry holds no warnings: only a build without any is kept, so a hit
   // is what a fresh build would say in full.

@@ -1,8 +1,8 @@
 #include <fmt/format.h>
 #include <glslang/Public/ShaderLang.h>
-#include <phongc/phongc.hpp>
 #include <spirv-tools/libspirv.h>
 #include <vulkan/vulkan_core.h>
+#include <phongc/phongc.hpp>
 
 namespace phongc {
 

@@ -141,14 +141,17 @@ class Compiler {
         const Slot s = lookup(env, e.name);
         return s == kNoSlot ? none_ : s;
       }
-      case Op::Literal: return constant(literal_value(e));
-      case Op::SceneValue: return constant(scene_value(e, scene_, loop_));
+      case Op::Literal:
+        return constant(literal_value(e));
+      case Op::SceneValue:
+        return constant(scene_value(e, scene_, loop_));
       case Op::Call: {
         std::vector<Slot> args;
         for (graph::ExprId a : e.args) args.push_back(expression(a, env));
         return call(e.index, args);
       }
-      default: break;
+      default:
+        break;
     }
     Instruction in;
     in.op = e.op;
@@ -327,7 +330,8 @@ class Compiler {
         case Statement::Kind::IfFlag:
           if ((uber_flags(scene_.material) & s.flag) != 0 && statements(s.body, env, call)) return true;
           break;
-        case Statement::Kind::Comment: break;
+        case Statement::Kind::Comment:
+          break;
       }
     }
     if (may_pend) {
@@ -344,7 +348,7 @@ class Compiler {
   CompiledWalk walk_;
   std::vector<SlotInfo> info_;
   std::vector<std::vector<std::string>> summed_;  // Per function: summed_names.
-  Slot none_ = kNoSlot;  // What a name bound to nothing reads: anything.
+  Slot none_ = kNoSlot;                           // What a name bound to nothing reads: anything.
   std::uint32_t next_call_ = 0, next_list_ = 0;
   LoopLight loop_;  // The light an unrolled loop's body is compiled for.
   static constexpr int kDeepestCall = 64;
@@ -353,8 +357,6 @@ class Compiler {
 
 }  // namespace
 
-CompiledWalk compile_walk(const graph::Program& program, const Scene& scene) {
-  return Compiler(program, scene).run();
-}
+CompiledWalk compile_walk(const graph::Program& program, const Scene& scene) { return Compiler(program, scene).run(); }
 
 }  // namespace phongc::bound

@@ -5,8 +5,8 @@
 // stands for. compile_walk computes each once per program and scene.
 #include <cstddef>
 
-#include "interval.h"
 #include "graph/graph.h"
+#include "interval.h"
 #include "scene/scene.h"
 
 namespace phongc::bound {

@@ -7,8 +7,8 @@
 
 #include <boost/container/small_vector.hpp>
 
-#include "interval.h"
 #include "graph/graph.h"
+#include "interval.h"
 
 namespace phongc::bound {
 

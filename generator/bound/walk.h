@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "interval.h"
 #include "graph/graph.h"
+#include "interval.h"
 #include "scene/scene.h"
 
 namespace phongc::bound {
@@ -29,7 +29,7 @@ enum class Code : std::uint8_t {
   // out = c, the body's value at the centres, widened by the error of a
   // (and of b, a squared length, unless kNoSlot).
   Direction,
-  Length,     // out = c, likewise for graph::Sensitivity::Length.
+  Length,      // out = c, likewise for graph::Sensitivity::Length.
   Accumulate,  // out += a, rounded; Kahan's sum when `flag`.
   // A return-if: SkipReturnIf jumps past it where its condition `a` cannot be
   // true; ReturnIf returns `b` where it surely is (a rule, not a shortcut),

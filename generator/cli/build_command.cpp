@@ -1,5 +1,5 @@
-// phongc build SCENE.json|- -o OUT.spv [-S] [-g] [--glsl F] [--header F] [--reflection F] [--embed F] [-MD] [-MF F] [-MT T]
-// phongc build SCENE.json... --out-dir DIR [--stage S]... [-j N] [--with-glsl|header|reflection|embed] [-MD]
+// phongc build SCENE.json|- -o OUT.spv [-S] [-g] [--glsl F] [--header F] [--reflection F] [--embed F] [-MD] [-MF F]
+// [-MT T] phongc build SCENE.json... --out-dir DIR [--stage S]... [-j N] [--with-glsl|header|reflection|embed] [-MD]
 #include <map>
 #include <memory>
 #include <string_view>
@@ -9,8 +9,8 @@
 #include "cli/commands.h"
 #include "common/atomic_output.h"
 #include "common/cpp_identifier.h"
-#include "common/printable.h"
 #include "common/limits.h"
+#include "common/printable.h"
 #include "load/read_file.h"
 
 namespace phongc::cli {
@@ -23,7 +23,8 @@ std::vector<Diagnostic> refusals(const BuildArguments& a) {
   const bool stdin_scene = a.scenes.size() == 1 && a.scenes[0] == "-";
   if (!a.name.empty() && !stdin_scene) errors.push_back(make<diag::NameWithoutStdin>());
   if (!a.embed_name.empty())
-    if (auto why = identifier_refusal(a.embed_name)) errors.push_back(make<diag::InvalidIdentifier>(printable(a.embed_name), *why));
+    if (auto why = identifier_refusal(a.embed_name))
+      errors.push_back(make<diag::InvalidIdentifier>(printable(a.embed_name), *why));
   if (!a.embed_namespace.empty()) {
     if (a.embed.empty() && !a.with_embed) errors.push_back(make<diag::NamespaceWithoutEmbed>());
     // a::b: each name refused as a name at global scope would be.
@@ -41,14 +42,16 @@ std::vector<Diagnostic> refusals(const BuildArguments& a) {
   }
   if (!a.out_dir.empty()) {
     const std::pair<bool, const char*> one_scene_only[] = {
-        {!a.output.empty(), "-o"}, {!a.glsl.empty(), "--glsl"}, {!a.header.empty(), "--header"},
-        {!a.reflection.empty(), "--reflection"}, {!a.embed.empty(), "--embed"},
-        {!a.depfile_path.empty(), "-MF"}, {!a.depfile_target.empty(), "-MT"}, {a.assembly, "-S"}};
+        {!a.output.empty(), "-o"},          {!a.glsl.empty(), "--glsl"},
+        {!a.header.empty(), "--header"},    {!a.reflection.empty(), "--reflection"},
+        {!a.embed.empty(), "--embed"},      {!a.depfile_path.empty(), "-MF"},
+        {!a.depfile_target.empty(), "-MT"}, {a.assembly, "-S"}};
     for (const auto& [given, flag] : one_scene_only)
       if (given)
         errors.push_back(make<diag::NotWithOutDir>(
-            flag, "the files are named DIR/<scene>.<stage>.spv and so on (--with-glsl, --with-header, "
-                  "--with-reflection, --with-embed, --MD)"));
+            flag,
+            "the files are named DIR/<scene>.<stage>.spv and so on (--with-glsl, --with-header, "
+            "--with-reflection, --with-embed, --MD)"));
     for (const auto& scene : a.scenes)
       if (scene == "-") errors.push_back(make<diag::NotWithOutDir>("- (standard input)", "scene files"));
     std::map<std::string, std::string> by_stem;
@@ -62,13 +65,16 @@ std::vector<Diagnostic> refusals(const BuildArguments& a) {
   }
   if (a.scenes.size() > 1) errors.push_back(make<diag::NeedsOutDir>("several scenes", "one scene with -o FILE"));
   if (a.stages.size() > 1) errors.push_back(make<diag::NeedsOutDir>("more than one --stage", "one with -o FILE"));
-  const std::pair<bool, const char*> many_scenes_only[] = {
-      {a.jobs != 0, "-j"}, {a.with_glsl, "--with-glsl"}, {a.with_header, "--with-header"},
-      {a.with_reflection, "--with-reflection"}, {a.with_embed, "--with-embed"}};
+  const std::pair<bool, const char*> many_scenes_only[] = {{a.jobs != 0, "-j"},
+                                                           {a.with_glsl, "--with-glsl"},
+                                                           {a.with_header, "--with-header"},
+                                                           {a.with_reflection, "--with-reflection"},
+                                                           {a.with_embed, "--with-embed"}};
   for (const auto& [given, flag] : many_scenes_only)
     if (given)
-      errors.push_back(make<diag::NeedsOutDir>(flag, "with -o FILE, --glsl FILE, --header FILE, --reflection FILE "
-                                                     "and --embed FILE name each output"));
+      errors.push_back(make<diag::NeedsOutDir>(flag,
+                                               "with -o FILE, --glsl FILE, --header FILE, --reflection FILE "
+                                               "and --embed FILE name each output"));
   if (a.output.empty()) errors.push_back(make<diag::NoOutput>());
   return errors;
 }
@@ -131,9 +137,10 @@ void add_build_command(CLI::App& app, int& status) {
   command->add_option("--name", args->name, "What diagnostics call the scene read from - (default <stdin>)")
       ->type_name("NAME");
   command->add_option("-o,--output", args->output, "SPIR-V output file (- is standard output)");
-  command->add_option("--stage", args->stages,
-                      "Which shader: frag (default), vert (the vertex shader that feeds it) or comp (the probe); "
-                      "with --out-dir, repeat it for several")
+  command
+      ->add_option("--stage", args->stages,
+                   "Which shader: frag (default), vert (the vertex shader that feeds it) or comp (the probe); "
+                   "with --out-dir, repeat it for several")
       ->check(CLI::IsMember({"frag", "vert", "comp"}))
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -150,15 +157,17 @@ void add_build_command(CLI::App& app, int& status) {
   command->add_option("--embed-name", args->embed_name, "The array's NAME (default: from the --embed file's name)")
       ->type_name("NAME")
       ->needs(embed);
-  command->add_option("--embed-namespace", args->embed_namespace,
-                      "Declare the --embed or --with-embed array in namespace NS (a name, or a::b)")
+  command
+      ->add_option("--embed-namespace", args->embed_namespace,
+                   "Declare the --embed or --with-embed array in namespace NS (a name, or a::b)")
       ->type_name("NS");
   command->add_flag("--MD", args->depfile, "Write a Make depfile: to OUTPUT.d (or -MF); with --out-dir, DIR/<scene>.d");
   command->add_option("--MF", args->depfile_path, "Depfile path (implies -MD)");
   command->add_option("--MT", args->depfile_target, "The depfile's target (default: the -o path)")->type_name("TARGET");
-  command->add_option("--out-dir", args->out_dir,
-                      "Build every scene x --stage into DIR: <scene>.<stage>.spv (and .glsl, .spv.h), "
-                      "<scene>.values.h, <scene>.<stage>.reflection.json, <scene>.d")
+  command
+      ->add_option("--out-dir", args->out_dir,
+                   "Build every scene x --stage into DIR: <scene>.<stage>.spv (and .glsl, .spv.h), "
+                   "<scene>.values.h, <scene>.<stage>.reflection.json, <scene>.d")
       ->type_name("DIR");
   command->add_option("-j,--jobs", args->jobs, "With --out-dir: threads (default: the hardware's)")
       ->check(CLI::Range(1u, 1024u));
@@ -167,8 +176,9 @@ void add_build_command(CLI::App& app, int& status) {
   command->add_flag("--with-reflection", args->with_reflection,
                     "With --out-dir: also DIR/<scene>.<stage>.reflection.json, one per stage");
   command->add_flag("--with-embed", args->with_embed, "With --out-dir: also DIR/<scene>.<stage>.spv.h (as --embed)");
-  command->add_option("--cache-dir", args->cache_dir,
-                      "Keep built shaders here and reuse them (also PHONGC_CACHE_DIR): README \"The C++ library\"")
+  command
+      ->add_option("--cache-dir", args->cache_dir,
+                   "Keep built shaders here and reuse them (also PHONGC_CACHE_DIR): README \"The C++ library\"")
       ->type_name("DIR");
   command->add_flag("--no-cache", args->no_cache, "Use no cache, whatever --cache-dir or PHONGC_CACHE_DIR say");
   command->add_flag("-v,--verbose", args->verbose,

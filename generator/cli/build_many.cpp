@@ -82,8 +82,7 @@ std::vector<Diagnostic> check_every_output(const BuildArguments& args, const std
   for (const auto& scene : args.scenes)
     if (auto outputs = outputs_of(args, scene, stages, nullptr))
       all.insert(all.end(), outputs->begin(), outputs->end());
-    else
-      errors.insert(errors.end(), outputs.errors().begin(), outputs.errors().end());
+    else errors.insert(errors.end(), outputs.errors().begin(), outputs.errors().end());
   if (!errors.empty()) return errors;
   return check_outputs(all, inputs);
 }

@@ -114,8 +114,7 @@ void check_probe(const Built& built, ProbeRunner& runner, const BuildOptions& op
 }
 
 // A rendered pixel passes within its bound. The floor is a grazing view from most cameras.
-void check_render(Built& built, const Mesh& mesh, Renderer& renderer, const BuildOptions& options,
-                  CheckResult& check) {
+void check_render(Built& built, const Mesh& mesh, Renderer& renderer, const BuildOptions& options, CheckResult& check) {
   if (!built.capture)
     built.capture = build_graphics_shaders(built.plan, built.program, options, FragmentVariant::Capture);
   if (!*built.capture) {
@@ -202,7 +201,9 @@ int status_of(const SceneResult& scene) {
 // The settings the reports state, as the command line names them.
 nlohmann::ordered_json options_json(const CheckArguments& args) {
   const BuildFlags& f = args.flags;
-  auto or_null = [](const std::string& s) { return s.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s); };
+  auto or_null = [](const std::string& s) {
+    return s.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s);
+  };
   return {{"device_filter", or_null(args.device.device)},
           {"target_env", f.target_env},
           {"optimisation", f.optimisation},
@@ -247,8 +248,14 @@ int check(const CheckArguments& args) {
   if (!runner) return fail(runner.errors());
   fmt::print("device: {}{}\n", (*runner)->device_name(),
              (*runner)->validating() ? " (under VK_LAYER_KHRONOS_validation)" : "");
-  CheckRun run{PHONGC_VERSION, (*runner)->device_name(), (*runner)->validating(), options_json(args),
-               local_iso8601(std::time(nullptr)), 0, {}, driver_cache_figures((*runner)->driver_shader_cache())};
+  CheckRun run{PHONGC_VERSION,
+               (*runner)->device_name(),
+               (*runner)->validating(),
+               options_json(args),
+               local_iso8601(std::time(nullptr)),
+               0,
+               {},
+               driver_cache_figures((*runner)->driver_shader_cache())};
   Progress progress(args.scenes.size());
   const auto start = Clock::now();
   int worst = kSuccess, passed = 0;

@@ -50,25 +50,39 @@ std::optional<std::string> obstacle(std::string_view path, Side side) {
     if (c == '\n' || c == '\r') return at(path, i, "ends the rule");
     if (c < 0x20 || c == 0x7f) return at(path, i, "ends the name for Ninja");
     switch (c) {
-      case '"': case '\'': case '`': case '&': case '<': case '>': case '^':
+      case '"':
+      case '\'':
+      case '`':
+      case '&':
+      case '<':
+      case '>':
+      case '^':
         return at(path, i, "ends the name for Ninja");
-      case ';': return at(path, i, "starts a recipe for Make and ends the name for Ninja");
-      case '|': return at(path, i, "starts order-only prerequisites for Make, and Ninja reads no escape of it");
-      case '=': return at(path, i, "makes the line a variable assignment for Make");
-      case '*': case '?': return at(path, i, "is a wildcard to Make, and Ninja reads no escape of it");
+      case ';':
+        return at(path, i, "starts a recipe for Make and ends the name for Ninja");
+      case '|':
+        return at(path, i, "starts order-only prerequisites for Make, and Ninja reads no escape of it");
+      case '=':
+        return at(path, i, "makes the line a variable assignment for Make");
+      case '*':
+      case '?':
+        return at(path, i, "is a wildcard to Make, and Ninja reads no escape of it");
       case '[':
         if (path.find(']', i) != std::string_view::npos)
           return at(path, i, "opens a wildcard bracket to Make, and Ninja reads no escape of it");
         break;
       case '%':
-        if (side == Side::Target) return at(path, i, "in a target makes a pattern rule for Make, and Ninja reads no "
-                                                     "escape of it");
+        if (side == Side::Target)
+          return at(path, i,
+                    "in a target makes a pattern rule for Make, and Ninja reads no "
+                    "escape of it");
         break;
       case '\\':
         if (const char next = path[i + 1]; next == '#' || next == ':' || next == '$')
           return at(path, i, fmt::format("before '{}' is read differently by Make and Ninja", next));
         break;
-      default: break;
+      default:
+        break;
     }
   }
   return std::nullopt;
@@ -97,10 +111,8 @@ Result<std::string> depfile_text(const std::vector<std::filesystem::path>& targe
   for (const Side side : {Side::Target, Side::Prerequisite})
     for (const auto& path : side == Side::Target ? targets : prerequisites) {
       const std::string text = path.string();
-      if (auto why = obstacle(text, side))
-        errors.push_back(make<diag::UnwritableDepfilePath>(printable(text), *why));
-      else
-        words[static_cast<int>(side)].push_back(escaped(text));
+      if (auto why = obstacle(text, side)) errors.push_back(make<diag::UnwritableDepfilePath>(printable(text), *why));
+      else words[static_cast<int>(side)].push_back(escaped(text));
     }
   if (!errors.empty()) return errors;
   // No prerequisite (a scene from stdin) still makes a valid rule: `target:`.

@@ -52,23 +52,24 @@ int explain(const ExplainArguments& args) {
     nlohmann::json counts = nlohmann::json::array();
     for (const auto& c : operations)
       counts.push_back({{"light", c.owner.light}, {"term", c.owner.term}, {"operations", c.operations}});
-    std::puts(nlohmann::json{{"scene", plan->scene_name},
-                             {"run_time_values", !plan->block.empty()},
-                             {"precision", std::string(name(plan->precision))},
-                             {"error_bound", {{"max_absolute", bound.max_absolute},
-                                              {"max_relative", bound.max_relative},
-                                              {"max_lsb8", bound.max_lsb8}}},
-                             {"decisions", decisions},
-                             {"operations", counts}}
+    std::puts(nlohmann::json{
+        {"scene", plan->scene_name},
+        {"run_time_values", !plan->block.empty()},
+        {"precision", std::string(name(plan->precision))},
+        {"error_bound",
+         {{"max_absolute", bound.max_absolute}, {"max_relative", bound.max_relative}, {"max_lsb8", bound.max_lsb8}}},
+        {"decisions", decisions},
+        {"operations", counts}}
                   .dump(2)
                   .c_str());
     return kSuccess;
   }
   fmt::print("{}:\n", plan->scene_name);
   for (const auto& d : plan->decisions) fmt::print("  {} {}: {}\n", d.subject, d.action, d.reason);
-  fmt::print("  error bound ({} over the built-in spread, propagated from Vulkan's operation precision): "
-             "absolute {:.3g}, relative {:.3g}, 8-bit display {:.3g} LSB\n",
-             name(plan->precision), bound.max_absolute, bound.max_relative, bound.max_lsb8);
+  fmt::print(
+      "  error bound ({} over the built-in spread, propagated from Vulkan's operation precision): "
+      "absolute {:.3g}, relative {:.3g}, 8-bit display {:.3g} LSB\n",
+      name(plan->precision), bound.max_absolute, bound.max_relative, bound.max_lsb8);
   fmt::print("  operations per light and term (a call counts its callee's, every branch): {}\n",
              operations_text(operations));
   return kSuccess;

@@ -1,6 +1,6 @@
 // phongc: Phong-lighting scenes in JSON -> specialised, validated Vulkan shaders.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <phongc/phongc.hpp>
 
 #include <string>
@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
   // Global options may stand before or after the subcommand.
   app.fallthrough();
   std::string diagnostics_format = "text";
-  app.add_option("--diagnostics-format", diagnostics_format,
-                 "How errors are printed on stderr: text (file:line:col: error: ... [P1104]) or json (one object a line)")
+  app.add_option(
+         "--diagnostics-format", diagnostics_format,
+         "How errors are printed on stderr: text (file:line:col: error: ... [P1104]) or json (one object a line)")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str()
       ->each([](const std::string& f) {

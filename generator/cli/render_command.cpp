@@ -65,7 +65,9 @@ Result<std::string> picture_png(const RenderVerification& r) {
 // What the heatmap's title says was drawn: the scene's name (else its file's),
 // the tier, the mesh's file name (not its folder), the size.
 std::vector<std::string> heatmap_title(const Scene& scene, const RenderArguments& args, const RenderVerification& r) {
-  const auto file_name = [](const std::string& path) { return printable(std::filesystem::path(path).filename().string()); };
+  const auto file_name = [](const std::string& path) {
+    return printable(std::filesystem::path(path).filename().string());
+  };
   return {scene.name.empty() ? file_name(args.scene) : printable(scene.name),
           fmt::format("{}{}", name(r.precision), args.flags.uber ? " uber-shader" : ""), file_name(args.mesh),
           fmt::format("{}x{}", r.width, r.height)};
@@ -91,7 +93,9 @@ Result<std::string> heatmap_png(const RenderVerification& r, std::vector<std::st
 // Floats are widened to double exactly and printed as the shortest text
 // that reads back as the same double, hence the same float.
 std::string raw_json(const RenderVerification& r) {
-  const auto triple = [](const auto& v) { return nlohmann::ordered_json::array({double(v[0]), double(v[1]), double(v[2])}); };
+  const auto triple = [](const auto& v) {
+    return nlohmann::ordered_json::array({double(v[0]), double(v[1]), double(v[2])});
+  };
   nlohmann::ordered_json out;
   out["width"] = r.width;
   out["height"] = r.height;
@@ -153,14 +157,16 @@ std::optional<Diagnostic> set_fov(const std::string& fov, RenderSettings& settin
 // nothing to refuse), but the picture depends on what phongc chose.
 void print_notes(const Mesh& mesh, const RenderArguments& args, const View& view) {
   if (const std::string_view how = computed_normals_note(mesh.normal_source); !how.empty())
-    std::fprintf(stderr, "%s: note: the mesh has no normals: %s\n", printable(mesh.name).c_str(), std::string(how).c_str());
+    std::fprintf(stderr, "%s: note: the mesh has no normals: %s\n", printable(mesh.name).c_str(),
+                 std::string(how).c_str());
   if (args.fov != "auto") return;
   const std::string text =
-      view.framed ? fmt::format("--fov auto: {:.3g} degrees frame the mesh from the scene's camera",
-                                view.vertical_fov_degrees)
-                  : fmt::format("--fov auto: the scene's camera is too close to the mesh to frame it from there; "
-                                "drawn as without it, {:g} degrees from a camera pulled back",
-                                view.vertical_fov_degrees);
+      view.framed
+          ? fmt::format("--fov auto: {:.3g} degrees frame the mesh from the scene's camera", view.vertical_fov_degrees)
+          : fmt::format(
+                "--fov auto: the scene's camera is too close to the mesh to frame it from there; "
+                "drawn as without it, {:g} degrees from a camera pulled back",
+                view.vertical_fov_degrees);
   std::fprintf(stderr, "phongc: note: %s\n", text.c_str());
 }
 
@@ -208,11 +214,12 @@ int render(const RenderArguments& args) {
 
   const RenderVerification& r = *result;
   print_notes(*mesh, args, r.view);
-  fmt::print("{} {}: {}x{} {} on \"{}\": {} pixels covered, max abs error {:.3g}, max rel error {:.3g}, worst at "
-             "{:.3g} of bound{}\n",
-             r.passed() ? "PASS" : "FAIL", printable(args.scene), r.width, r.height, printable(args.mesh), r.device, r.pixels.size(),
-             r.bound.max_abs_error, r.bound.max_rel_error, r.bound.worst_bound_ratio,
-             r.passed() ? "" : fmt::format(" ({} pixels outside their bound)", r.bound.outside_bound));
+  fmt::print(
+      "{} {}: {}x{} {} on \"{}\": {} pixels covered, max abs error {:.3g}, max rel error {:.3g}, worst at "
+      "{:.3g} of bound{}\n",
+      r.passed() ? "PASS" : "FAIL", printable(args.scene), r.width, r.height, printable(args.mesh), r.device,
+      r.pixels.size(), r.bound.max_abs_error, r.bound.max_rel_error, r.bound.worst_bound_ratio,
+      r.passed() ? "" : fmt::format(" ({} pixels outside their bound)", r.bound.outside_bound));
   return r.passed() ? kSuccess : kCheckFailed;
 }
 
@@ -230,9 +237,10 @@ void add_render_command(CLI::App& app, int& status) {
   command->add_option("--height", args->height, "Image height in pixels")
       ->check(CLI::Range(std::uint32_t{1}, kMaxRenderSide))
       ->capture_default_str();
-  command->add_option("--mesh", args->mesh,
-                      "sphere (a unit UV sphere at the origin), floor (a square under it, for a grazing view), or a "
-                      ".obj, .gltf or .glb file (scaled and moved onto the unit sphere)")
+  command
+      ->add_option("--mesh", args->mesh,
+                   "sphere (a unit UV sphere at the origin), floor (a square under it, for a grazing view), or a "
+                   ".obj, .gltf or .glb file (scaled and moved onto the unit sphere)")
       ->capture_default_str();
   command->add_option("--raw", args->raw, "Every covered pixel's inputs, colour and reference (JSON)");
   command->add_option("--diff", args->diff,
@@ -241,20 +249,22 @@ void add_render_command(CLI::App& app, int& status) {
   command->add_option("--diff-scale", args->diff_scale, "What --diff plots: " + image::diff_scales_described())
       ->check(CLI::IsMember(image::diff_scale_names()))
       ->capture_default_str();
-  command->add_option("--fov", args->fov,
-                      fmt::format("Vertical field of view in degrees, or auto: the view from the scene's camera "
-                                  "(whose position the lighting uses; never moved) turned and narrowed until the "
-                                  "mesh fills the picture, {:g}% of its size to spare on each side",
-                                  kFrameMargin * 100))
+  command
+      ->add_option("--fov", args->fov,
+                   fmt::format("Vertical field of view in degrees, or auto: the view from the scene's camera "
+                               "(whose position the lighting uses; never moved) turned and narrowed until the "
+                               "mesh fills the picture, {:g}% of its size to spare on each side",
+                               kFrameMargin * 100))
       ->type_name("DEGREES|auto")
       ->capture_default_str();
   command->add_option("--texture", args->texture,
                       "BINDING=IMAGE.png: the texture the shader samples at that binding (each 8-bit channel c as "
                       "c / 255, clamped to the edge); a checkerboard of 8 x 8 distinct texels by default");
-  command->add_option("--filter", args->filter,
-                      "How the texture is sampled: nearest (the shader receives one texel exactly) or linear "
-                      "(bilinear; each pixel judged against the range of colours the device's subTexelPrecisionBits "
-                      "allow)")
+  command
+      ->add_option("--filter", args->filter,
+                   "How the texture is sampled: nearest (the shader receives one texel exactly) or linear "
+                   "(bilinear; each pixel judged against the range of colours the device's subTexelPrecisionBits "
+                   "allow)")
       ->check(CLI::IsMember({"nearest", "linear"}))
       ->capture_default_str();
   add_values_option(*command, args->values);

@@ -67,7 +67,8 @@ std::string timeout_refusal(const std::string& text) {
 template <class Runner>
 Result<std::unique_ptr<Runner>> with_timeout(Result<std::unique_ptr<Runner>> opened, double seconds) {
   if (opened)
-    (*opened)->set_timeout(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(seconds)));
+    (*opened)->set_timeout(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(seconds)));
   return opened;
 }
 
@@ -89,7 +90,8 @@ void DeviceFlags::add_to(CLI::App& command) {
 
 Result<std::unique_ptr<ProbeRunner>> DeviceFlags::open() const {
   // Without the flag the environment decides (the runner reads PHONGC_VALIDATION).
-  return with_timeout(ProbeRunner::open(device, validation ? std::optional<bool>(true) : std::nullopt), timeout_seconds);
+  return with_timeout(ProbeRunner::open(device, validation ? std::optional<bool>(true) : std::nullopt),
+                      timeout_seconds);
 }
 
 Result<std::unique_ptr<Renderer>> DeviceFlags::open_renderer() const {
@@ -138,14 +140,17 @@ void BuildFlags::add_to(CLI::App& command) {
       ->default_str("performance")
       ->transform(CLI::Transformer({{"", "performance"}, {"s", "size"}, {"0", "none"}}, CLI::ignore_case))
       ->check(CLI::IsMember({"performance", "size", "none"}));
-  command.add_option("--precision", precision,
-                     "Arithmetic: fp32, fp16 (directions and dots in half, the specular factor in fp32 unless --mixed none; "
-                     "sums in fp32) or "
-                     "fp64; default: the scene's \"precision\", else fp32")
+  command
+      .add_option(
+          "--precision", precision,
+          "Arithmetic: fp32, fp16 (directions and dots in half, the specular factor in fp32 unless --mixed none; "
+          "sums in fp32) or "
+          "fp64; default: the scene's \"precision\", else fp32")
       ->check(CLI::IsMember(precision_names()));
-  command.add_option("--power", power,
-                     "Specular power: automatic (0: 1, 1: linear, integer: chain, else pow), builtin (pow), chain, "
-                     "stable (exp/log1p of |R - V|^2 / 2)")
+  command
+      .add_option("--power", power,
+                  "Specular power: automatic (0: 1, 1: linear, integer: chain, else pow), builtin (pow), chain, "
+                  "stable (exp/log1p of |R - V|^2 / 2)")
       ->check(CLI::IsMember({"automatic", "builtin", "chain", "stable"}))
       ->capture_default_str();
   command.add_option("--normalize", normalize, "Normalisation: scaled (by the largest component first) or plain")
@@ -154,17 +159,19 @@ void BuildFlags::add_to(CLI::App& command) {
   command.add_option("--sum", sum, "Summation over lights: plain or compensated (Kahan, precise)")
       ->check(CLI::IsMember({"plain", "compensated"}))
       ->capture_default_str();
-  command.add_option("--mixed", mixed,
-                     "fp16's specular factor (R, R.V, the power): automatic (in fp32 where its power cancels near "
-                     "the highlight) or none (in half throughout)")
+  command
+      .add_option("--mixed", mixed,
+                  "fp16's specular factor (R, R.V, the power): automatic (in fp32 where its power cancels near "
+                  "the highlight) or none (in half throughout)")
       ->check(CLI::IsMember({"automatic", "none"}))
       ->capture_default_str();
-  command.add_option("--lights", lights,
-                     fmt::format("The lights' code: automatic (baked lights unrolled; run-time lists longer than {} "
-                                 "loop), unrolled, or loop (run-time lists, and baked lights of one kind with the same "
-                                 "terms over constant arrays: a smaller module, which lavapipe compiles slower beyond "
-                                 "32 lights)",
-                                 kLargestUnrolledList))
+  command
+      .add_option("--lights", lights,
+                  fmt::format("The lights' code: automatic (baked lights unrolled; run-time lists longer than {} "
+                              "loop), unrolled, or loop (run-time lists, and baked lights of one kind with the same "
+                              "terms over constant arrays: a smaller module, which lavapipe compiles slower beyond "
+                              "32 lights)",
+                              kLargestUnrolledList))
       ->check(CLI::IsMember({"automatic", "unrolled", "loop"}))
       ->capture_default_str();
   command.add_flag("--uber", uber,
@@ -196,12 +203,12 @@ CompileOptions BuildFlags::compile_options() const {
                    : optimisation == "size" ? O::Optimisation::Size
                                             : O::Optimisation::Performance;
   const auto tier = parse_precision(precision);
-  o.precision = !tier                       ? O::Precision::Scene
+  o.precision = !tier                      ? O::Precision::Scene
                 : *tier == Precision::Fp16 ? O::Precision::Fp16
                 : *tier == Precision::Fp64 ? O::Precision::Fp64
                                            : O::Precision::Fp32;
-  o.power = power == "builtin" ? O::Power::Builtin
-            : power == "chain" ? O::Power::Chain
+  o.power = power == "builtin"  ? O::Power::Builtin
+            : power == "chain"  ? O::Power::Chain
             : power == "stable" ? O::Power::Stable
                                 : O::Power::Automatic;
   o.normalize = normalize == "plain" ? O::Normalize::Plain : O::Normalize::Scaled;

@@ -10,9 +10,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
-#include <mutex>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <optional>
 #include <system_error>
 #include <thread>
@@ -123,8 +123,8 @@ bool unchanged(const Destination& d) {
   const int fd = ::open(d.target.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return false;
   struct stat st {};
-  bool same = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
-              static_cast<std::size_t>(st.st_size) == d.file->contents.size();
+  bool same =
+      ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) == d.file->contents.size();
   char buffer[1 << 16];
   for (std::size_t at = 0; same && at < d.file->contents.size();) {
     const ssize_t n = ::read(fd, buffer, sizeof buffer);
@@ -268,9 +268,14 @@ void restore(const Staged& s) {
     case Staged::Done::Exchanged:
       ::renameat2(AT_FDCWD, s.temporary.c_str(), AT_FDCWD, target, RENAME_EXCHANGE);
       break;
-    case Staged::Done::Created: ::unlink(target); break;
-    case Staged::Done::Replaced: ::rename(s.backup.c_str(), target); break;
-    case Staged::Done::Nothing: break;
+    case Staged::Done::Created:
+      ::unlink(target);
+      break;
+    case Staged::Done::Replaced:
+      ::rename(s.backup.c_str(), target);
+      break;
+    case Staged::Done::Nothing:
+      break;
   }
 }
 
@@ -326,8 +331,8 @@ std::vector<Diagnostic> check_destinations(const std::vector<OutputFile>& files,
     for (std::size_t j = i + 1; j < destinations.size(); ++j)
       // /dev/null may take several outputs: each write goes nowhere, in order.
       if (same(destinations[i], destinations[j]) && !destinations[i].character_device)
-        errors.push_back(
-            make<diag::OutputTwice>(files[j].path.string(), role_of(files[i]), role_of(files[j])).in(files[j].path.string()));
+        errors.push_back(make<diag::OutputTwice>(files[j].path.string(), role_of(files[i]), role_of(files[j]))
+                             .in(files[j].path.string()));
   return errors;
 }
 

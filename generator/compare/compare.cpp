@@ -6,8 +6,8 @@
 
 namespace phongc {
 
-Comparison compare(const std::vector<std::array<double, 3>>& actual,
-                   const std::vector<std::array<double, 3>>& expected, const Tolerance& tolerance) {
+Comparison compare(const std::vector<std::array<double, 3>>& actual, const std::vector<std::array<double, 3>>& expected,
+                   const Tolerance& tolerance) {
   Comparison result;
   result.samples = std::min(actual.size(), expected.size());
   // A length mismatch is a failure of every missing sample.

@@ -16,7 +16,6 @@ std::array<float, 3> texel(double t) {
           static_cast<float>(0.5 + 0.5 * std::sin(6 * t + 4))};
 }
 
-
 }  // namespace
 
 Vec3 fibonacci_point(std::size_t i, std::size_t count) {

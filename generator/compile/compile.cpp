@@ -31,9 +31,12 @@ static_assert(glslang::EShTargetSpv_1_6 == ((1 << 16) | (6 << 8)), "glslang's SP
 
 EShLanguage language_of(ShaderStage stage) {
   switch (stage) {
-    case ShaderStage::Fragment: return EShLangFragment;
-    case ShaderStage::Vertex: return EShLangVertex;
-    case ShaderStage::Compute: return EShLangCompute;
+    case ShaderStage::Fragment:
+      return EShLangFragment;
+    case ShaderStage::Vertex:
+      return EShLangVertex;
+    case ShaderStage::Compute:
+      return EShLangCompute;
   }
   return EShLangFragment;
 }
@@ -85,8 +88,8 @@ Result<std::vector<std::uint32_t>> to_spirv(glslang::TProgram& program, ShaderSt
   // The source is named "generated.<stage>", never a path: the output stays
   // machine independent with debug information too.
   options.generateDebugInfo = debug_info;
-  options.disableOptimizer = true;    // The optimise stage runs SPIRV-Tools itself.
-  options.validate = false;           // So does validation.
+  options.disableOptimizer = true;  // The optimise stage runs SPIRV-Tools itself.
+  options.validate = false;         // So does validation.
   glslang::GlslangToSpv(*program.getIntermediate(language_of(stage)), spirv, &logger, &options);
   if (spirv.empty()) return make<diag::GlslDoesNotCompile>("glslang produced no SPIR-V: " + logger.getAllMessages());
   return spirv;
@@ -101,8 +104,8 @@ Result<std::vector<std::uint32_t>> compile_glsl(const std::string& glsl, ShaderS
   return std::move(modules->front());
 }
 
-Result<std::vector<std::vector<std::uint32_t>>> compile_linked(const std::vector<StageSource>& sources,
-                                                                TargetEnv env, bool debug_info) {
+Result<std::vector<std::vector<std::uint32_t>>> compile_linked(const std::vector<StageSource>& sources, TargetEnv env,
+                                                               bool debug_info) {
   std::vector<std::unique_ptr<Unit>> units;  // Outlive the program, which points into them.
   glslang::TProgram program;
   if (auto linked = parse_and_link(sources, env, debug_info, units, program); !linked) return linked.errors();

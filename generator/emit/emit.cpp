@@ -8,10 +8,10 @@
 
 #include "common/probe_abi.h"
 #include "common/shader_interface.h"
-#include "emit/interface.h"
 #include "emit/glsl_literal.h"
-#include "emit/templates.h"
+#include "emit/interface.h"
 #include "emit/print_graph.h"
+#include "emit/templates.h"
 
 namespace phongc {
 namespace {
@@ -49,8 +49,7 @@ class Emitter {
     const LiteralType log1p = literal_type(program_.width_of(Op::Log1p).value_or(graph::Width::Binary32));
     root.set("log1p_series", log1p != LiteralType::Double);
     root.set("sixteenth", glsl_literal(0.0625, log1p));
-    for (int k = 2; k <= 8; ++k)
-      root.set(fmt::format("c{}", k), glsl_literal((k % 2 == 0 ? -1.0 : 1.0) / k, log1p));
+    for (int k = 2; k <= 8; ++k) root.set(fmt::format("c{}", k), glsl_literal((k % 2 == 0 ? -1.0 : 1.0) / k, log1p));
     root.set("log", log1p == LiteralType::Double ? "phongc_log64" : "log");
     root.set("r1", glsl_literal(1, log1p));
     root.set("r0", glsl_literal(0, log1p));
@@ -228,8 +227,8 @@ std::string tidy_blank_lines(const std::string& text) {
 Result<std::string> emit_glsl(const Plan& plan, const graph::Program& program, ShaderStage stage,
                               FragmentVariant variant) {
   if (variant == FragmentVariant::Capture && stage != ShaderStage::Fragment)
-    return make<diag::Misuse>(fmt::format("the capture variant is a fragment shader's, not a {} shader's",
-                                          stage_name(stage)));
+    return make<diag::Misuse>(
+        fmt::format("the capture variant is a fragment shader's, not a {} shader's", stage_name(stage)));
   const std::string_view text = stage == ShaderStage::Fragment ? templates::fragment
                                 : stage == ShaderStage::Vertex ? templates::vertex
                                                                : templates::probe;

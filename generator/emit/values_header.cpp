@@ -28,12 +28,12 @@ class StructWriter {
   void member(const std::string& declaration, std::uint32_t offset, std::uint32_t size) {
     pad_to(offset);
     out_ += "  " + declaration + ";\n";
-    asserts_ += fmt::format("static_assert(offsetof({}, {}) == {}, \"std140 offset\");\n", name_,
-                            declaration.substr(declaration.rfind(' ') + 1, declaration.find('[') == std::string::npos
-                                                                                ? std::string::npos
-                                                                                : declaration.find('[') -
-                                                                                      declaration.rfind(' ') - 1),
-                            offset);
+    asserts_ += fmt::format(
+        "static_assert(offsetof({}, {}) == {}, \"std140 offset\");\n", name_,
+        declaration.substr(declaration.rfind(' ') + 1, declaration.find('[') == std::string::npos
+                                                           ? std::string::npos
+                                                           : declaration.find('[') - declaration.rfind(' ') - 1),
+        offset);
     end_ = offset + size;
   }
   void finish(std::uint32_t size) {

@@ -7,9 +7,12 @@ namespace phongc::graph {
 
 const FloatFormat& format_of(Width width) {
   switch (width) {
-    case Width::Binary16: return kBinary16;
-    case Width::Binary32: return kBinary32;
-    case Width::Binary64: return kBinary64;
+    case Width::Binary16:
+      return kBinary16;
+    case Width::Binary32:
+      return kBinary32;
+    case Width::Binary64:
+      return kBinary64;
   }
   return kBinary32;
 }
@@ -24,9 +27,7 @@ void each_statement(const std::vector<Statement>& body, const std::function<void
   }
 }
 
-bool is_leaf(Op op) {
-  return op == Op::Parameter || op == Op::Variable || op == Op::Literal || op == Op::SceneValue;
-}
+bool is_leaf(Op op) { return op == Op::Parameter || op == Op::Variable || op == Op::Literal || op == Op::SceneValue; }
 
 class Counter {
  public:
@@ -62,9 +63,12 @@ std::vector<ExprId> roots(const Statement& s) {
   switch (s.kind) {
     case Statement::Kind::Let:
     case Statement::Kind::Accumulate:
-    case Statement::Kind::Return: return {s.value};
-    case Statement::Kind::ReturnIf: return {s.condition, s.value};
-    default: return {};
+    case Statement::Kind::Return:
+      return {s.value};
+    case Statement::Kind::ReturnIf:
+      return {s.condition, s.value};
+    default:
+      return {};
   }
 }
 
@@ -125,10 +129,9 @@ std::vector<OperationCount> count_operations(const Program& program) {
       // The illumination's own call in phongc_lighting is counted by owner above.
       if (index == program.lighting && s.kind == Statement::Kind::Let) {
         const Expr& e = program.at(s.value);
-        const bool calls_illumination =
-            (e.op == Op::Call && e.index == program.illumination) ||
-            (e.op == Op::Convert && program.at(e.args[0]).op == Op::Call &&
-             program.at(e.args[0]).index == program.illumination);
+        const bool calls_illumination = (e.op == Op::Call && e.index == program.illumination) ||
+                                        (e.op == Op::Convert && program.at(e.args[0]).op == Op::Call &&
+                                         program.at(e.args[0]).index == program.illumination);
         if (calls_illumination) return;
       }
       tally(s);

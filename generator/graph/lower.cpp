@@ -29,7 +29,9 @@ class Builder {
     e.number = number;
     return add(std::move(e));
   }
-  ExprId parameter(const Parameter& parameter) { return named(Op::Parameter, parameter.name, parameter.width, parameter.shape); }
+  ExprId parameter(const Parameter& parameter) {
+    return named(Op::Parameter, parameter.name, parameter.width, parameter.shape);
+  }
   // The value a Let named: its width and shape are the Let's.
   ExprId variable(const std::string& name, ExprId value) {
     return named(Op::Variable, name, p_.at(value).width, p_.at(value).shape);
@@ -239,8 +241,7 @@ class Lowering {
     direction.sensitivity = Sensitivity::Direction;
     const ExprId vv = b_.parameter(v), l2v = b_.parameter(l2);
     direction.body.push_back(return_if(b_.compare(Op::Equal, l2v, b_.literal(0, position_)), zero_vector(), false));
-    direction.body.push_back(
-        give_back(b_.convert(b_.mul(vv, b_.unary(Op::InverseSqrt, l2v)), geometry_, Shape::Vec3)));
+    direction.body.push_back(give_back(b_.convert(b_.mul(vv, b_.unary(Op::InverseSqrt, l2v)), geometry_, Shape::Vec3)));
     direction_ = add_function(std::move(direction));
 
     Function normalize = signature("phongc_normalize", geometry_, Shape::Vec3, {v});
@@ -279,8 +280,8 @@ class Lowering {
   }
 
   Function specular_function() {
-    const Parameter S{"S", geometry_, Shape::Vec3}, N{"N", geometry_, Shape::Vec3},
-        SN{"SN", geometry_, Shape::Scalar}, V{"V", geometry_, Shape::Vec3};
+    const Parameter S{"S", geometry_, Shape::Vec3}, N{"N", geometry_, Shape::Vec3}, SN{"SN", geometry_, Shape::Scalar},
+        V{"V", geometry_, Shape::Vec3};
     Function f = signature("phongc_specular", power_, Shape::Scalar, {S, N, SN, V});
     f.comment = plan_.specular_in_binary32
                     ? "max(R.V, 0)^shininess, R being S mirrored about N: in float from the half\n"
@@ -306,18 +307,24 @@ class Lowering {
   void power(std::vector<Statement>& body, ExprId x, ExprId R, ExprId V) {
     const ExprId zero = b_.literal(0, power_), one = b_.literal(1, power_);
     switch (plan_.specular_power) {
-      case SpecularPower::One: return;
-      case SpecularPower::Linear: body.push_back(give_back(x)); return;
-      case SpecularPower::Pow: body.push_back(give_back(b_.pow(x, shininess(true)))); return;
+      case SpecularPower::One:
+        return;
+      case SpecularPower::Linear:
+        body.push_back(give_back(x));
+        return;
+      case SpecularPower::Pow:
+        body.push_back(give_back(b_.pow(x, shininess(true))));
+        return;
       case SpecularPower::Uniform: {
         // pow(0, 0) is undefined in Vulkan (lavapipe returns 0); the model says 1.
         const ExprId alpha = shininess(false);
         const ExprId is_zero = b_.compare(Op::Equal, alpha, b_.literal(0, Width::Binary32));
-        body.push_back(give_back(
-            b_.select(is_zero, one, b_.pow(x, b_.convert(alpha, geometry_, Shape::Scalar)))));
+        body.push_back(give_back(b_.select(is_zero, one, b_.pow(x, b_.convert(alpha, geometry_, Shape::Scalar)))));
         return;
       }
-      case SpecularPower::Chain: chain(body, x, static_cast<unsigned long>(plan_.shininess)); return;
+      case SpecularPower::Chain:
+        chain(body, x, static_cast<unsigned long>(plan_.shininess));
+        return;
       case SpecularPower::Stable: {
         // 1 - R.V = |R - V|^2 / 2 for unit R and V: exact where R.V is near 1,
         // where 1 - x itself would cancel. x = 0 also covers a zero R (the
@@ -330,7 +337,8 @@ class Lowering {
         const ExprId hv = b_.variable("h", h);
         body.push_back(return_if(
             b_.compare(Op::Or, b_.compare(Op::Equal, x, zero), b_.compare(Op::GreaterEqual, hv, one)), zero, false));
-        body.push_back(give_back(b_.unary(Op::Exp, b_.mul(shininess(true), b_.unary(Op::Log1p, b_.unary(Op::Negate, hv))))));
+        body.push_back(
+            give_back(b_.unary(Op::Exp, b_.mul(shininess(true), b_.unary(Op::Log1p, b_.unary(Op::Negate, hv))))));
         return;
       }
     }
@@ -445,8 +453,7 @@ class Lowering {
     }
     if (t.specular) {
       std::vector<ExprId> factors;
-      if (plan_.specular_power != SpecularPower::One)
-        factors.push_back(b_.call(specular_, {S, n_, SN, v_}));
+      if (plan_.specular_power != SpecularPower::One) factors.push_back(b_.call(specular_, {S, n_, SN, v_}));
       for (ExprId f : term_factors(*t.specular, Field::Specular, light, t.specular_each)) factors.push_back(f);
       body.push_back(guarded(accumulate(target, b_.product(factors), {label, "specular"}, compensated)));
     }
@@ -485,8 +492,8 @@ class Lowering {
     terms(body, t, light, Sv, b_.variable("SN", SN), label, "lit", false);
     const ExprId lit = b_.variable("lit", zero);
     if (!plan_.stable_attenuation) {
-      body.push_back(accumulate("I", b_.div(lit, b_.max(r2v, b_.literal(1, position_))), {label, "attenuation"},
-                                compensated()));
+      body.push_back(
+          accumulate("I", b_.div(lit, b_.max(r2v, b_.literal(1, position_))), {label, "attenuation"}, compensated()));
       return body;
     }
     body.push_back(comment("r^2 overflows beyond ~1.8e19 in fp32; dividing by r twice does not."));
@@ -615,11 +622,11 @@ class Lowering {
                                           ref.light, label));
         },
         [&](const BakedLoop& group, std::size_t number) {
-          return baked_loop(plan_.directional, group, number, Kind::Directional, "directional", Quantity::ToLight,
-                            [&](const SceneValueRef& S, const LightTerms& t, const LightRef& light,
-                                const std::string& label) {
-                              return directional(b_.scene(S, geometry_, Shape::Vec3), false, t, light, label);
-                            });
+          return baked_loop(
+              plan_.directional, group, number, Kind::Directional, "directional", Quantity::ToLight,
+              [&](const SceneValueRef& S, const LightTerms& t, const LightRef& light, const std::string& label) {
+                return directional(b_.scene(S, geometry_, Shape::Vec3), false, t, light, label);
+              });
         });
     if (const auto& r = plan_.runtime_directional)
       runtime_lights(body, *r, Kind::Directional, "directional", [&](const LightRef& light, const std::string& label) {
@@ -634,11 +641,11 @@ class Lowering {
           return block(label, point(b_.scene(ref, position_, Shape::Vec3), {l.diffuse, l.specular}, ref.light, label));
         },
         [&](const BakedLoop& group, std::size_t number) {
-          return baked_loop(plan_.point, group, number, Kind::Point, "point", Quantity::LightPosition,
-                            [&](const SceneValueRef& position, const LightTerms& t, const LightRef& light,
-                                const std::string& label) {
-                              return point(b_.scene(position, position_, Shape::Vec3), t, light, label);
-                            });
+          return baked_loop(
+              plan_.point, group, number, Kind::Point, "point", Quantity::LightPosition,
+              [&](const SceneValueRef& position, const LightTerms& t, const LightRef& light, const std::string& label) {
+                return point(b_.scene(position, position_, Shape::Vec3), t, light, label);
+              });
         });
     if (const auto& r = plan_.runtime_point)
       runtime_lights(body, *r, Kind::Point, "point", [&](const LightRef& light, const std::string& label) {
@@ -698,15 +705,21 @@ class Lowering {
       return s;
     };
     switch (plan_.color_source) {
-      case ColorSource::Texture: f.body.push_back(times_texel()); break;
-      case ColorSource::Uniform: f.body.push_back(times_color()); break;
+      case ColorSource::Texture:
+        f.body.push_back(times_texel());
+        break;
+      case ColorSource::Uniform:
+        f.body.push_back(times_color());
+        break;
       case ColorSource::Flagged:
         f.body.push_back(if_flag(kFlagMultiplyByTexel, times_texel()));
         f.body.push_back(if_flag(kFlagMultiplyByColor, times_color()));
         f.body.push_back(give_back(Iv));
         break;
       case ColorSource::Folded:
-      case ColorSource::Unused: f.body.push_back(give_back(Iv)); break;
+      case ColorSource::Unused:
+        f.body.push_back(give_back(Iv));
+        break;
     }
     return f;
   }

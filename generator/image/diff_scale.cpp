@@ -57,8 +57,11 @@ std::string diff_scales_described() {
   for (std::size_t i = 0; i < kAxes.size(); ++i) {
     const Axis& a = kAxes[i];
     const auto end = [&a](int at) { return a.log ? decade_label(at) : fmt::format("{}", at); };
-    out += fmt::format("{}{} ({} from {} to {})", i == 0 ? "" : i + 1 == kAxes.size() ? " or " : ", ", a.name,
-                       a.plotted, end(a.low), end(a.high));
+    out += fmt::format("{}{} ({} from {} to {})",
+                       i == 0                  ? ""
+                       : i + 1 == kAxes.size() ? " or "
+                                               : ", ",
+                       a.name, a.plotted, end(a.low), end(a.high));
   }
   return out;
 }

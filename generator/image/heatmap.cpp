@@ -51,7 +51,8 @@ std::size_t beyond_bound(const HeatmapRequest& r) {
 }
 
 // The title's second part: what is plotted, the worst pixel, the failures.
-std::vector<std::string> plotted_phrases(const HeatmapRequest& r, const std::optional<Worst>& worst, std::size_t beyond) {
+std::vector<std::string> plotted_phrases(const HeatmapRequest& r, const std::optional<Worst>& worst,
+                                         std::size_t beyond) {
   std::vector<std::string> phrases{std::string(plotted(r.scale))};
   if (worst) {
     phrases.push_back(fmt::format("worst {}", value_text(r.scale, worst->pixel.value)));
@@ -59,8 +60,9 @@ std::vector<std::string> plotted_phrases(const HeatmapRequest& r, const std::opt
   } else {
     phrases.emplace_back("no pixel covered");
   }
-  if (beyond > 0) phrases.push_back(fmt::format("{} pixel{} beyond {} bound", beyond, beyond == 1 ? "" : "s",
-                                                beyond == 1 ? "its" : "their"));
+  if (beyond > 0)
+    phrases.push_back(
+        fmt::format("{} pixel{} beyond {} bound", beyond, beyond == 1 ? "" : "s", beyond == 1 ? "its" : "their"));
   return phrases;
 }
 
@@ -148,8 +150,8 @@ std::array<std::uint8_t, 3> viridis(double t) {
 
 Result<Rgba8> error_heatmap(const HeatmapRequest& r) {
   if (r.width == 0 || r.height == 0 || r.width > kMaxRenderSide || r.height > kMaxRenderSide)
-    return make<diag::Misuse>(fmt::format("a heatmap of {}x{} pixels; allowed: 1 to {} a side", r.width, r.height,
-                                          kMaxRenderSide));
+    return make<diag::Misuse>(
+        fmt::format("a heatmap of {}x{} pixels; allowed: 1 to {} a side", r.width, r.height, kMaxRenderSide));
   if (r.pixels.size() != std::size_t{r.width} * r.height)
     return make<diag::Misuse>(fmt::format("a {}x{} heatmap given {} pixels", r.width, r.height, r.pixels.size()));
   const std::optional<Worst> worst = worst_pixel(r);

@@ -102,13 +102,12 @@ HeatmapLayout heatmap_layout(std::uint32_t width, std::uint32_t height, DiffScal
   const int swatch_bottom = h - 2 * s, swatch_top = swatch_bottom - kGlyphRows * s;
   const int bar_top = half_label + s, bar_bottom = swatch_top - 2 * s - half_label;
   l.labelled = bar_bottom - bar_top >= 16 * s;
-  const int legend_width = l.labelled ? c.gap + c.bar + c.tick + c.label_gap + widest_label(scale, s) + c.margin
-                                      : c.gap + c.bar + 2 * s;
+  const int legend_width =
+      l.labelled ? c.gap + c.bar + c.tick + c.label_gap + widest_label(scale, s) + c.margin : c.gap + c.bar + 2 * s;
   const int total_width = w + legend_width;
 
   const int margin = 3;  // Title margins, in its own font pixels.
-  const std::vector<std::string> lines =
-      title_lines(rendered, plotted, total_width - 2 * margin * s, s, l.title_scale);
+  const std::vector<std::string> lines = title_lines(rendered, plotted, total_width - 2 * margin * s, s, l.title_scale);
   const int ts = l.title_scale, pitch = (kLineRows + 2) * ts;
   const int title_height = lines.empty() ? 0 : 2 * margin * ts + static_cast<int>(lines.size()) * pitch - 2 * ts;
   l.title_left = margin * ts;

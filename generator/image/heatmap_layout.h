@@ -25,8 +25,8 @@ struct PlacedLabel {
 inline constexpr std::string_view kBeyondLabel = ">bound";
 
 struct HeatmapLayout {
-  Box size;     // The whole image, from (0, 0).
-  Box picture;  // The render's pixels, one to one.
+  Box size;       // The whole image, from (0, 0).
+  Box picture;    // The render's pixels, one to one.
   int scale = 1;  // The legend's font pixels (and the ring's size).
   Box bar;        // The colour bar, 0 at its bottom row and 1 at its top.
   // Ticks, labels and the swatch: where the picture is tall enough for them.

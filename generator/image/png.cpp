@@ -77,8 +77,8 @@ Result<std::string> encode_png(std::uint32_t width, std::uint32_t height, PngCol
   std::vector<png_bytep> rows(height);
   for (std::uint32_t y = 0; y < height; ++y)
     rows[y] = const_cast<png_bytep>(pixels.data() + std::size_t{y} * width * channels);  // libpng only reads them.
-  const bool ok = encode(png, info, width, height, color == PngColor::Rgba ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
-                         rows.data());
+  const bool ok =
+      encode(png, info, width, height, color == PngColor::Rgba ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, rows.data());
   png_destroy_write_struct(&png, &info);
   if (!ok) return make<diag::Misuse>(fmt::format("cannot encode the PNG: {}", sink.error));
   return std::move(sink.bytes);
@@ -202,8 +202,8 @@ Result<DecodedImage> decode_png(const std::string& bytes, const std::string& fil
   if (!set_rgba8_transforms(reader.png, reader.info, &header, &row_bytes)) return unreadable(input.error);
   const auto decoded_bytes = checked_mul(row_bytes, header.height);
   if (row_bytes != std::size_t{header.width} * 4 || !decoded_bytes || *decoded_bytes > kMaxTextureDecodedBytes)
-    return make<diag::Misuse>(fmt::format("libpng decodes {}x{} pixels into rows of {} bytes", header.width,
-                                          header.height, row_bytes));
+    return make<diag::Misuse>(
+        fmt::format("libpng decodes {}x{} pixels into rows of {} bytes", header.width, header.height, row_bytes));
   DecodedImage out;
   out.width = header.width;
   out.height = header.height;

@@ -21,7 +21,8 @@ std::uint8_t srgb8(double linear) { return static_cast<std::uint8_t>(std::lround
 
 double display_error_lsb8(const std::array<double, 3>& color, const std::array<double, 3>& reference) {
   double worst = 0;
-  for (int c = 0; c < 3; ++c) worst = std::max(worst, 255 * std::abs(srgb_encode(color[c]) - srgb_encode(reference[c])));
+  for (int c = 0; c < 3; ++c)
+    worst = std::max(worst, 255 * std::abs(srgb_encode(color[c]) - srgb_encode(reference[c])));
   return worst;
 }
 

@@ -66,10 +66,8 @@ std::string elided(std::string_view text, int width, int scale) {
 std::vector<std::string> wrapped(const std::vector<std::string>& phrases, int width, int scale) {
   std::vector<std::string> lines;
   for (const std::string& phrase : phrases) {
-    if (!lines.empty() && text_width(lines.back() + "  " + phrase, scale) <= width)
-      lines.back() += "  " + phrase;
-    else
-      lines.push_back(phrase);
+    if (!lines.empty() && text_width(lines.back() + "  " + phrase, scale) <= width) lines.back() += "  " + phrase;
+    else lines.push_back(phrase);
   }
   return lines;
 }

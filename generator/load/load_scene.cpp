@@ -6,10 +6,10 @@
 
 #include "common/float_format.h"
 #include "common/limits.h"
+#include "common/printable.h"
 #include "common/probe_abi.h"
 #include "load/checker.h"
 #include "load/load.h"
-#include "common/printable.h"
 #include "load/read_file.h"
 
 namespace phongc {
@@ -38,12 +38,9 @@ void read_name(Checker& c, const json& value, Scene& scene) {
     return;
   }
   const auto& name = value.get_ref<const std::string&>();
-  if (name.size() > 64)
-    c.error<diag::NameTooLong>(pointer, name.size(), kNameRule);
-  else if (!valid_name(name))
-    c.error<diag::InvalidName>(pointer, printable(name), kNameRule);
-  else
-    scene.name = name;
+  if (name.size() > 64) c.error<diag::NameTooLong>(pointer, name.size(), kNameRule);
+  else if (!valid_name(name)) c.error<diag::InvalidName>(pointer, printable(name), kNameRule);
+  else scene.name = name;
 }
 
 std::string default_name(const std::string& file_name) {
@@ -89,9 +86,9 @@ void read_color(Checker& c, const json& value, const std::string& pointer, Mater
   } else if (value.is_object()) {
     read_texture(c, value, pointer, material);
   } else {
-    c.error<diag::WrongType>(pointer,
-                             fmt::format("{} or an object {{\"texture\": binding}}", load::triple_expectation("[r, g, b]")),
-                             load::kind(value));
+    c.error<diag::WrongType>(
+        pointer, fmt::format("{} or an object {{\"texture\": binding}}", load::triple_expectation("[r, g, b]")),
+        load::kind(value));
   }
 }
 
@@ -122,8 +119,7 @@ void read_material(Checker& c, const json& value, Material& material) {
     if (auto x = c.number(*v, pointer + "/shininess", Bound::non_negative)) {
       if (*x > kMaxShininess)
         c.error<diag::ShininessTooLarge>(pointer + "/shininess", load::show(*v), "fp32", kMaxShininess);
-      else
-        material.shininess = *x;
+      else material.shininess = *x;
     }
   } else if (value.contains("specular")) {
     c.error<diag::ShininessRequired>(pointer);
@@ -168,10 +164,8 @@ void read_directional_lights(Checker& c, const json& value, const std::string& p
       const std::string direction_pointer = light_pointer + "/direction";
       if (auto direction = c.triple(*v, direction_pointer, Bound::any, "[x, y, z]")) {
         // A zero direction has no normalisation; the shader would divide by zero.
-        if (*direction == Vec3{0, 0, 0})
-          c.error<diag::ZeroDirection>(direction_pointer);
-        else
-          light.direction = *direction;
+        if (*direction == Vec3{0, 0, 0}) c.error<diag::ZeroDirection>(direction_pointer);
+        else light.direction = *direction;
       }
     }
     read_light_terms(c, light_json, light_pointer, light);
@@ -228,8 +222,7 @@ void read_precision(Checker& c, const json& value, const json* tolerance, Scene&
   if (auto precision = parse_precision(text)) {
     scene.precision = precision;
   } else {
-    c.error<diag::InvalidPrecision>("/precision",
-                                    value.is_string() ? "'" + printable(text) + "'" : load::kind(value));
+    c.error<diag::InvalidPrecision>("/precision", value.is_string() ? "'" + printable(text) + "'" : load::kind(value));
   }
 }
 
@@ -302,10 +295,8 @@ Result<Scene> load_scene(std::string_view text, const std::string& file_name) {
     if (const json* v = member(root, "precision")) read_precision(c, *v, member(root, "tolerance"), scene);
     else if (member(root, "tolerance")) c.key_error<diag::ToleranceWithoutAuto>("/tolerance");
     if (const json* v = member(root, "runtime")) {
-      if (v->is_boolean())
-        scene.runtime.scene = v->get<bool>();
-      else
-        c.error<diag::WrongType>("/runtime", "true or false", load::kind(*v));
+      if (v->is_boolean()) scene.runtime.scene = v->get<bool>();
+      else c.error<diag::WrongType>("/runtime", "true or false", load::kind(*v));
     }
     if (const json* v = member(root, "directional_lights"))
       read_light_list(c, *v, "/directional_lights", scene.directional_lights, scene.runtime.directional, scene,

@@ -50,7 +50,9 @@ class CountingIterator {
 
 bool is_whitespace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 bool is_separator(char c) { return is_whitespace(c) || c == ',' || c == ':'; }
-bool is_number_char(char c) { return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E'; }
+bool is_number_char(char c) {
+  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
+}
 
 // nlohmann's explanation without "[json.exception.parse_error.101] parse error
 // at line 1, column 5: ", whose position the diagnostic already gives.
@@ -58,7 +60,8 @@ std::string explanation(const nlohmann::detail::exception& e) {
   std::string_view what = e.what();
   if (auto bracket = what.find("] "); what.starts_with("[json.exception.") && bracket != what.npos)
     what.remove_prefix(bracket + 2);
-  if (auto colon = what.find(": "); what.starts_with("parse error") && colon != what.npos) what.remove_prefix(colon + 2);
+  if (auto colon = what.find(": "); what.starts_with("parse error") && colon != what.npos)
+    what.remove_prefix(colon + 2);
   return printable(what);
 }
 
@@ -106,7 +109,8 @@ class Handler {
     if (e.id == 406) {  // A number beyond double's range, which strtod made infinite.
       std::size_t start = token_start();
       out_.errors.push_back(
-          {start, make<diag::NumberOutOfRange>(printable(token), std::numeric_limits<double>::max()).about(next_pointer())});
+          {start,
+           make<diag::NumberOutOfRange>(printable(token), std::numeric_limits<double>::max()).about(next_pointer())});
       return false;
     }
     // `position` counts the bytes read, the offending one included (an
@@ -165,7 +169,7 @@ class Handler {
       while (i < text_.size() && is_number_char(text_[i])) ++i;
       return i;
     }
-    if (c == 'f') return i + 5;  // false
+    if (c == 'f') return i + 5;              // false
     if (c == 't' || c == 'n') return i + 4;  // true, null
     return i + 1;
   }
@@ -254,7 +258,9 @@ std::string escape_key(std::string_view key) {
 }  // namespace
 
 std::string pointer_child(const std::string& pointer, std::string_view key) { return pointer + "/" + escape_key(key); }
-std::string pointer_child(const std::string& pointer, std::size_t index) { return fmt::format("{}/{}", pointer, index); }
+std::string pointer_child(const std::string& pointer, std::size_t index) {
+  return fmt::format("{}/{}", pointer, index);
+}
 
 LocatedJson parse_located(std::string_view text) {
   LocatedJson out;

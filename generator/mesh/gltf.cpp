@@ -35,10 +35,22 @@ Matrix local_matrix(const tinygltf::Node& node) {
     for (int i = 0; i < 3; ++i) m[i * 5] = node.scale[i];
   if (node.rotation.size() == 4) {
     const double x = node.rotation[0], y = node.rotation[1], z = node.rotation[2], w = node.rotation[3];
-    const Matrix r{1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),     0,
-                   2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),     0,
-                   2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y), 0,
-                   0,                       0,                       0,                       1};
+    const Matrix r{1 - 2 * (y * y + z * z),
+                   2 * (x * y + z * w),
+                   2 * (x * z - y * w),
+                   0,
+                   2 * (x * y - z * w),
+                   1 - 2 * (x * x + z * z),
+                   2 * (y * z + x * w),
+                   0,
+                   2 * (x * z + y * w),
+                   2 * (y * z - x * w),
+                   1 - 2 * (x * x + y * y),
+                   0,
+                   0,
+                   0,
+                   0,
+                   1};
     m = multiply(r, m);
   }
   if (node.translation.size() == 3) {
@@ -105,8 +117,9 @@ class GltfReader {
     return with_pointer(make<diag::MeshUnusable>(std::move(what), std::move(allowed)).in(file_), std::move(pointer));
   }
   Diagnostic too_many(std::size_t limit, const char* what, std::string pointer = {}) const {
-    return with_pointer(over_limit(fmt::format("more than {} {}", limit, what), fmt::format("{} {}", limit, what), file_),
-                        std::move(pointer));
+    return with_pointer(
+        over_limit(fmt::format("more than {} {}", limit, what), fmt::format("{} {}", limit, what), file_),
+        std::move(pointer));
   }
   static Diagnostic with_pointer(Diagnostic d, std::string pointer) {
     if (!pointer.empty()) d.pointer = std::move(pointer);
@@ -320,7 +333,8 @@ class GltfReader {
     }
     auto normals = read_accessor(accessor, TINYGLTF_TYPE_VEC3, 3, count, "NORMAL");
     if (!normals) return normals.errors().front();
-    if (normals->size() != count * 3) return unusable("has a NORMAL count unlike its POSITION count", "one normal per vertex");
+    if (normals->size() != count * 3)
+      return unusable("has a NORMAL count unlike its POSITION count", "one normal per vertex");
     const auto n = normal_matrix(world);
     for (std::size_t i = 0; i < count; ++i) {
       const double* v = &(*normals)[3 * i];
@@ -338,7 +352,8 @@ class GltfReader {
     }
     auto uvs = read_accessor(accessor, TINYGLTF_TYPE_VEC2, 2, count, "TEXCOORD_0");
     if (!uvs) return uvs.errors().front();
-    if (uvs->size() != count * 2) return unusable("has a TEXCOORD_0 count unlike its POSITION count", "one uv per vertex");
+    if (uvs->size() != count * 2)
+      return unusable("has a TEXCOORD_0 count unlike its POSITION count", "one uv per vertex");
     for (std::size_t i = 0; i < count; ++i)
       mesh_.uvs.push_back({static_cast<float>((*uvs)[2 * i]), static_cast<float>((*uvs)[2 * i + 1])});
     return std::nullopt;
@@ -346,14 +361,15 @@ class GltfReader {
 
   static std::array<float, 3> transformed(const Matrix& m, const double* v, double w) {
     std::array<float, 3> out{};
-    for (int r = 0; r < 3; ++r) out[r] = static_cast<float>(m[r] * v[0] + m[4 + r] * v[1] + m[8 + r] * v[2] + m[12 + r] * w);
+    for (int r = 0; r < 3; ++r)
+      out[r] = static_cast<float>(m[r] * v[0] + m[4 + r] * v[1] + m[8 + r] * v[2] + m[12 + r] * w);
     return out;
   }
 
   const tinygltf::Model& model_;
   std::string file_;
   Mesh mesh_;
-  bool missing_uvs_ = false;  // Some primitive has none: the mesh has none.
+  bool missing_uvs_ = false;   // Some primitive has none: the mesh has none.
   std::size_t instances_ = 0;  // Nodes and primitives reached so far.
 };
 
@@ -510,11 +526,11 @@ Result<Mesh> load_gltf(const std::string& bytes, bool binary, const std::filesys
   loader.SetFsCallbacks(folder.callbacks());
   tinygltf::Model model;
   std::string error, warning;
-  const bool ok =
-      binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                           static_cast<unsigned int>(length), folder.base())
-             : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
-                                          static_cast<unsigned int>(bytes.size()), folder.base());
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                                       reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                       static_cast<unsigned int>(length), folder.base())
+                         : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                                      static_cast<unsigned int>(bytes.size()), folder.base());
   // Images are read (and refused) even where their failure is only a warning to tinygltf.
   JsonPlaces places(json);
   if (folder.refusal()) return places.place(*folder.refusal());

@@ -83,7 +83,7 @@ std::optional<fs::path> GltfFolder::refuse(const std::string& uri, std::string w
 // what is left of kMaxGltfReferencedBytes.
 bool GltfFolder::read(const fs::path& file, std::vector<unsigned char>& out, std::string& error) {
   Descriptor d{::open(file.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC)};
-  struct stat status{};
+  struct stat status {};
   if (d.fd < 0 || ::fstat(d.fd, &status) != 0) {
     error = std::strerror(errno);
     return false;
@@ -98,8 +98,9 @@ bool GltfFolder::read(const fs::path& file, std::vector<unsigned char>& out, std
     if (bytes.errors().front().id == diag::InputTooLarge::def.id) {
       // Not one reference's fault: the refusal names no URI.
       if (!refusal_)
-        refusal_ = Refusal{"", over_limit(fmt::format("more than {} bytes in the files it names", kMaxGltfReferencedBytes),
-                                          fmt::format("{} bytes of buffers and images", kMaxGltfReferencedBytes), file_)};
+        refusal_ =
+            Refusal{"", over_limit(fmt::format("more than {} bytes in the files it names", kMaxGltfReferencedBytes),
+                                   fmt::format("{} bytes of buffers and images", kMaxGltfReferencedBytes), file_)};
       error = "over the limit";
     } else {
       error = bytes.errors().front().message;

@@ -48,10 +48,10 @@ class GltfFolder {
                               void* self);
   static bool write_whole_file(std::string* error, const std::string&, const std::vector<unsigned char>&, void*);
 
-  std::string file_;                // The glTF, for diagnostics.
-  std::filesystem::path folder_;    // Absolute, links resolved.
-  std::string base_;                // folder_ ending in '/'.
-  std::size_t bytes_read_ = 0;      // Of every file read so far.
+  std::string file_;              // The glTF, for diagnostics.
+  std::filesystem::path folder_;  // Absolute, links resolved.
+  std::string base_;              // folder_ ending in '/'.
+  std::size_t bytes_read_ = 0;    // Of every file read so far.
   std::optional<Refusal> refusal_;
 };
 

@@ -13,11 +13,14 @@ namespace phongc {
 
 std::string_view computed_normals_note(NormalSource source) {
   switch (source) {
-    case NormalSource::Given: return "";
-    case NormalSource::FaceNormals: return "face normals used (flat shading)";
+    case NormalSource::Given:
+      return "";
+    case NormalSource::FaceNormals:
+      return "face normals used (flat shading)";
     case NormalSource::SmoothingGroups:
       return "face normals used, shared within each smoothing group ('s' lines), flat outside them";
-    case NormalSource::VertexNormals: return "vertex normals computed (area-weighted, smooth shading)";
+    case NormalSource::VertexNormals:
+      return "vertex normals computed (area-weighted, smooth shading)";
   }
   return "";
 }
@@ -81,9 +84,11 @@ std::optional<Diagnostic> check_mesh(const Mesh& mesh, const std::string& file) 
   if (mesh.indices.empty() || mesh.indices.size() % 3 != 0)
     return unusable("has no triangles", "at least one triangle");
   if (mesh.positions.size() > kMaxMeshVertices)
-    return over_limit(fmt::format("{} vertices", mesh.positions.size()), fmt::format("{} vertices", kMaxMeshVertices), file);
+    return over_limit(fmt::format("{} vertices", mesh.positions.size()), fmt::format("{} vertices", kMaxMeshVertices),
+                      file);
   if (mesh.triangles() > kMaxMeshTriangles)
-    return over_limit(fmt::format("{} triangles", mesh.triangles()), fmt::format("{} triangles", kMaxMeshTriangles), file);
+    return over_limit(fmt::format("{} triangles", mesh.triangles()), fmt::format("{} triangles", kMaxMeshTriangles),
+                      file);
   if (mesh.normals.size() != mesh.positions.size() || (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size()))
     return make<diag::Misuse>("a mesh needs one normal (and one uv, if any) per position");
   const auto last = std::max_element(mesh.indices.begin(), mesh.indices.end());
@@ -91,7 +96,9 @@ std::optional<Diagnostic> check_mesh(const Mesh& mesh, const std::string& file) 
     return unusable(fmt::format("has the vertex index {} but {} vertices", *last, mesh.positions.size()),
                     "indices below the vertex count");
   }
-  const auto finite = [](const auto& v) { return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); }); };
+  const auto finite = [](const auto& v) {
+    return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
+  };
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     if (!finite(mesh.positions[i]) || !finite(mesh.normals[i]) || (!mesh.uvs.empty() && !finite(mesh.uvs[i])))
       return unusable(fmt::format("vertex {} has a coordinate that is not a finite fp32 number", i),

@@ -226,11 +226,16 @@ Result<Mesh> load_obj(const std::string& text, const std::string& file) {
       const tinyobj::index_t& index = shape.mesh.indices[corner];
       // A computed normal is part of the vertex: corners of faces that meet
       // at an angle are distinct vertices.
-      const std::array<float, 3> computed = has_normals ? std::array<float, 3>{} : faces.normal(triangle, index.vertex_index);
+      const std::array<float, 3> computed =
+          has_normals ? std::array<float, 3>{} : faces.normal(triangle, index.vertex_index);
       // (+ 0.0f: -0 and +0 are one normal.)
       const auto bits = [&computed](int c) { return std::bit_cast<std::uint32_t>(computed[c] + 0.0f); };
-      const Key key{index.vertex_index, has_normals ? index.normal_index : -1, has_uvs ? index.texcoord_index : -1,
-                    bits(0), bits(1), bits(2)};
+      const Key key{index.vertex_index,
+                    has_normals ? index.normal_index : -1,
+                    has_uvs ? index.texcoord_index : -1,
+                    bits(0),
+                    bits(1),
+                    bits(2)};
       if (corner % 3 == 2) ++triangle;
       const auto [it, added] = vertices.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
       if (added) {

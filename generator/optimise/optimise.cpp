@@ -36,8 +36,8 @@ bool valid(const spvtools::SpirvTools& tools, const std::vector<std::uint32_t>& 
   return false;
 }
 
-Result<bool> validate(const spvtools::SpirvTools& tools, const std::vector<std::uint32_t>& spirv,
-                      std::string& log, const char* what) {
+Result<bool> validate(const spvtools::SpirvTools& tools, const std::vector<std::uint32_t>& spirv, std::string& log,
+                      const char* what) {
   if (valid(tools, spirv, log)) return true;
   return make<diag::InvalidSpirv>(what, log);
 }
@@ -108,8 +108,7 @@ Result<std::vector<std::uint32_t>> optimise_and_validate(const std::vector<std::
   // SPIRV-Tools' own list; larger ones, where it grows quadratically, get the
   // per-block form.
   constexpr std::size_t kGlobalRedundancyEliminationWords = 16384;
-  const PassList list =
-      spirv.size() <= kGlobalRedundancyEliminationWords ? PassList::SpirvTools : PassList::Phongc;
+  const PassList list = spirv.size() <= kGlobalRedundancyEliminationWords ? PassList::SpirvTools : PassList::Phongc;
   auto optimised = run_passes(spirv, optimisation_passes(level, list), env);
   if (!optimised) return optimised.errors();
   if (auto ok = validate(tools, *optimised, log, "the optimised module"); !ok) return ok.errors();
@@ -121,8 +120,7 @@ Result<std::string> disassemble(const std::vector<std::uint32_t>& spirv, TargetE
   spvtools::SpirvTools tools(spirv::tools_env(env));
   tools.SetMessageConsumer(collect_into(log));
   std::string text;
-  if (!tools.Disassemble(spirv, &text,
-                         SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT))
+  if (!tools.Disassemble(spirv, &text, SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT))
     return make<diag::Misuse>("cannot disassemble:\n" + log);
   return text;
 }

@@ -47,8 +47,8 @@ Result<Plan> choose_plan(const Scene& scene, const Scene::AccuracyGoal& goal, An
       rejected.push_back(fmt::format("{} bounds it by {:.3g}", candidate.label, reached));
       continue;
     }
-    std::string reason = fmt::format("{} is the cheapest whose error bound, {:.3g}, meets {}", candidate.label,
-                                     reached, wanted);
+    std::string reason =
+        fmt::format("{} is the cheapest whose error bound, {:.3g}, meets {}", candidate.label, reached, wanted);
     if (!rejected.empty()) reason += fmt::format(" ({})", fmt::join(rejected, "; "));
     plan->decisions.insert(plan->decisions.begin(), Decision{"precision auto", candidate.label, reason});
     return plan;

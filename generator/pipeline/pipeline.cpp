@@ -37,8 +37,7 @@ Result<BuiltShader> build_shader(const Plan& plan, SharedProgram program, Shader
   return BuiltShader{stage, std::move(*glsl), std::move(*optimised), std::move(program)};
 }
 
-Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options,
-                                               FragmentVariant variant) {
+Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, const BuildOptions& options, FragmentVariant variant) {
   return build_graphics_shaders(plan, lowered(plan), options, variant);
 }
 

@@ -158,9 +158,9 @@ Result<RenderJob> render_job(const Scene& scene, const Plan& plan, const Mesh& m
   const bool textured = plan.takes_texel();
   if (textured && mesh.uvs.empty()) {
     // The built-in meshes have uvs: this is a mesh file, and names it.
-    return make<diag::MeshUnusable>(fmt::format("'{}' has no texture coordinates, which the scene's texture needs",
-                                                mesh.name),
-                                    "a mesh with uvs (vt in OBJ, TEXCOORD_0 in glTF)")
+    return make<diag::MeshUnusable>(
+               fmt::format("'{}' has no texture coordinates, which the scene's texture needs", mesh.name),
+               "a mesh with uvs (vt in OBJ, TEXCOORD_0 in glTF)")
         .in(mesh.name);
   }
   RenderJob job;
@@ -212,8 +212,8 @@ Result<RenderVerification> render_and_verify(const Scene& scene, const Plan& pla
   out.textured = textured;
   if (job->texture) out.filter = job->texture->filter;
   std::vector<Sample> samples;
-  auto covered = covered_pixels(*image, job->texture ? &*job->texture : nullptr, renderer.sub_texel_precision_bits(),
-                                samples);
+  auto covered =
+      covered_pixels(*image, job->texture ? &*job->texture : nullptr, renderer.sub_texel_precision_bits(), samples);
   const Scene held = held_by(scene, plan);
   const auto reference = reference::oracle_colors(held, samples);
   // The graph the fragment shader was printed from.

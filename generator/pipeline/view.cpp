@@ -26,8 +26,7 @@ Matrix look_at(const Vec& eye, const Vec& centre, const Vec& up) {
   const Vec f = normalized(sub(centre, eye));
   const Vec s = normalized(cross(f, up));
   const Vec u = cross(s, f);
-  return {s[0], u[0], -f[0], 0, s[1], u[1], -f[1], 0, s[2], u[2], -f[2], 0,
-          -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
+  return {s[0], u[0], -f[0], 0, s[1], u[1], -f[1], 0, s[2], u[2], -f[2], 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
 }
 
 // For Vulkan's clip space: y down (framebuffer row 0 at the top), depth 0

@@ -48,12 +48,11 @@ std::uint32_t instance_version(const vk::raii::Context& context) {
   if (context.getDispatcher()->vkEnumerateInstanceVersion == nullptr) {
     throw std::runtime_error("the Vulkan loader only supports Vulkan 1.0; phongc needs a 1.1 loader");
   }
-  const std::uint32_t loader_version = vk_call("vkEnumerateInstanceVersion", [&] {
-    return context.enumerateInstanceVersion();
-  });
+  const std::uint32_t loader_version =
+      vk_call("vkEnumerateInstanceVersion", [&] { return context.enumerateInstanceVersion(); });
   if (loader_version < VK_API_VERSION_1_1) {
-    throw std::runtime_error(fmt::format("the Vulkan loader supports Vulkan {}; phongc needs 1.1",
-                                         version_text(loader_version)));
+    throw std::runtime_error(
+        fmt::format("the Vulkan loader supports Vulkan {}; phongc needs 1.1", version_text(loader_version)));
   }
   return std::min(VK_MAKE_API_VERSION(0, VK_API_VERSION_MAJOR(loader_version), VK_API_VERSION_MINOR(loader_version), 0),
                   VK_API_VERSION_1_3);
@@ -62,9 +61,8 @@ std::uint32_t instance_version(const vk::raii::Context& context) {
 void create_instance(Device& d, const std::optional<ValidationSetup>& validation_setup) {
   d.api_version = instance_version(d.context);
   // Portability drivers (MoltenVK) are only listed when asked for; nothing else is needed.
-  const auto instance_extensions = vk_call("vkEnumerateInstanceExtensionProperties", [&] {
-    return d.context.enumerateInstanceExtensionProperties();
-  });
+  const auto instance_extensions = vk_call("vkEnumerateInstanceExtensionProperties",
+                                           [&] { return d.context.enumerateInstanceExtensionProperties(); });
   std::vector<const char*> extensions;
   vk::InstanceCreateFlags flags;
   if (has_extension(instance_extensions, VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
@@ -103,7 +101,7 @@ void create_instance(Device& d, const std::optional<ValidationSetup>& validation
 bool is_mesa(const vk::PhysicalDeviceDriverProperties& driver) {
   using Id = vk::DriverId;
   static constexpr std::array kMesa = {Id::eMesaRadv, Id::eIntelOpenSourceMESA, Id::eMesaLlvmpipe, Id::eMesaTurnip,
-                                       Id::eMesaV3Dv, Id::eMesaPanvk,          Id::eMesaVenus,    Id::eMesaDozen,
+                                       Id::eMesaV3Dv, Id::eMesaPanvk,           Id::eMesaVenus,    Id::eMesaDozen,
                                        Id::eMesaNvk};
   return std::find(kMesa.begin(), kMesa.end(), driver.driverID) != kMesa.end() ||
          std::string_view(driver.driverInfo.data()).find("Mesa") != std::string_view::npos;
@@ -164,9 +162,8 @@ DriverShaderCache shader_cache_of(const vk::raii::PhysicalDevice& physical_devic
 
 // The first device whose name contains the filter (any, without one).
 void select_physical_device(Device& d, const std::string& filter) {
-  vk::raii::PhysicalDevices devices = vk_call("vkEnumeratePhysicalDevices", [&] {
-    return vk::raii::PhysicalDevices(d.instance);
-  });
+  vk::raii::PhysicalDevices devices =
+      vk_call("vkEnumeratePhysicalDevices", [&] { return vk::raii::PhysicalDevices(d.instance); });
   if (devices.empty()) throw std::runtime_error(kNoDevice);
   std::vector<std::string> names;
   for (auto& candidate : devices) {
@@ -193,9 +190,8 @@ void select_physical_device(Device& d, const std::string& filter) {
 }
 
 void select_queue_family(Device& d, QueueUse use) {
-  const vk::QueueFlags needed = use == QueueUse::Compute
-                                    ? vk::QueueFlags(vk::QueueFlagBits::eCompute)
-                                    : vk::QueueFlagBits::eGraphics | vk::QueueFlagBits::eCompute;
+  const vk::QueueFlags needed = use == QueueUse::Compute ? vk::QueueFlags(vk::QueueFlagBits::eCompute)
+                                                         : vk::QueueFlagBits::eGraphics | vk::QueueFlagBits::eCompute;
   const auto families = d.physical_device.getQueueFamilyProperties();
   const auto family = std::find_if(families.begin(), families.end(), [needed](const vk::QueueFamilyProperties& f) {
     return f.queueCount > 0 && (f.queueFlags & needed) == needed;
@@ -324,7 +320,8 @@ void request_vulkan11(Device& d, const std::vector<vk::ExtensionProperties>& ext
     r.link(r.float16_int8);
   }
   if (has_extension(extensions, VK_KHR_8BIT_STORAGE_EXTENSION_NAME)) {
-    const auto ext = d.physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDevice8BitStorageFeatures>();
+    const auto ext =
+        d.physical_device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDevice8BitStorageFeatures>();
     const auto& f = ext.get<vk::PhysicalDevice8BitStorageFeatures>();
     note(support, kOffered, k8BitStorage, f);
     copy(k8BitStorage, r.storage8, f);
@@ -337,9 +334,8 @@ void request_vulkan11(Device& d, const std::vector<vk::ExtensionProperties>& ext
 // device offers; what goes to vkCreateDevice is what the shader check calls
 // enabled (the structures that are not in the chain are all-false).
 void request_features(Device& d, QueueUse use, FeatureRequest& r) {
-  const auto extensions = vk_call("vkEnumerateDeviceExtensionProperties", [&] {
-    return d.physical_device.enumerateDeviceExtensionProperties();
-  });
+  const auto extensions = vk_call("vkEnumerateDeviceExtensionProperties",
+                                  [&] { return d.physical_device.enumerateDeviceExtensionProperties(); });
   // Required wherever it is offered (portability implementations).
   constexpr const char* kPortabilitySubset = "VK_KHR_portability_subset";
   if (has_extension(extensions, kPortabilitySubset)) r.extensions.push_back(kPortabilitySubset);
@@ -455,9 +451,8 @@ std::size_t stages_key(const std::vector<PipelineStage>& stages) {
 }
 
 SharedPipelineCache new_pipeline_cache(const Device& d) {
-  return std::make_shared<vk::raii::PipelineCache>(vk_call("vkCreatePipelineCache", [&] {
-    return vk::raii::PipelineCache(d.device, vk::PipelineCacheCreateInfo());
-  }));
+  return std::make_shared<vk::raii::PipelineCache>(vk_call(
+      "vkCreatePipelineCache", [&] { return vk::raii::PipelineCache(d.device, vk::PipelineCacheCreateInfo()); }));
 }
 
 CreatedPipeline create_pipeline_within(const std::shared_ptr<Device>& d, std::chrono::nanoseconds timeout,
@@ -499,9 +494,8 @@ void Device::wait_idle() noexcept {
 
 void Device::begin_commands() {
   vk_call("vkResetCommandBuffer", [&] { command_buffer.reset(); });
-  vk_call("vkBeginCommandBuffer", [&] {
-    command_buffer.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
-  });
+  vk_call("vkBeginCommandBuffer",
+          [&] { command_buffer.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit)); });
 }
 
 Device::Waited Device::submit_and_wait(std::chrono::nanoseconds timeout) {
@@ -571,9 +565,12 @@ namespace phongc {
 
 const char* name(DriverShaderCache::Disk disk) {
   switch (disk) {
-    case DriverShaderCache::Disk::Off: return "off";
-    case DriverShaderCache::Disk::On: return "on";
-    case DriverShaderCache::Disk::Unknown: return "unknown";
+    case DriverShaderCache::Disk::Off:
+      return "off";
+    case DriverShaderCache::Disk::On:
+      return "on";
+    case DriverShaderCache::Disk::Unknown:
+      return "unknown";
   }
   return "unknown";
 }

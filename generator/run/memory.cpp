@@ -11,8 +11,8 @@ namespace phongc::run_detail {
 namespace {
 
 // The first memory type `bits` allows that has every flag of `wanted`.
-std::optional<std::uint32_t> find_memory_type(const vk::PhysicalDeviceMemoryProperties& properties,
-                                              std::uint32_t bits, vk::MemoryPropertyFlags wanted) {
+std::optional<std::uint32_t> find_memory_type(const vk::PhysicalDeviceMemoryProperties& properties, std::uint32_t bits,
+                                              vk::MemoryPropertyFlags wanted) {
   for (std::uint32_t i = 0; i < properties.memoryTypeCount; ++i) {
     if ((bits & (1u << i)) && (properties.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
   }
@@ -33,8 +33,8 @@ HostBuffer create_host_buffer(const vk::raii::Device& device, const vk::Physical
   std::optional<std::uint32_t> type = find_memory_type(properties, requirements.memoryTypeBits, kRequired | prefer);
   if (!type) type = find_memory_type(properties, requirements.memoryTypeBits, kRequired);
   if (!type) {
-    throw std::runtime_error(fmt::format("the device has no HOST_VISIBLE | HOST_COHERENT memory type for {} buffers",
-                                         vk::to_string(usage)));
+    throw std::runtime_error(
+        fmt::format("the device has no HOST_VISIBLE | HOST_COHERENT memory type for {} buffers", vk::to_string(usage)));
   }
   result.memory = vk_call("vkAllocateMemory", [&] {
     return vk::raii::DeviceMemory(device, vk::MemoryAllocateInfo(requirements.size, *type));
@@ -58,7 +58,8 @@ DeviceImage create_device_image(const vk::raii::Device& device, const vk::Physic
   std::optional<std::uint32_t> type =
       find_memory_type(properties, requirements.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal);
   if (!type) type = find_memory_type(properties, requirements.memoryTypeBits, {});
-  if (!type) throw std::runtime_error(fmt::format("the device has no memory type for {} images", vk::to_string(format)));
+  if (!type)
+    throw std::runtime_error(fmt::format("the device has no memory type for {} images", vk::to_string(format)));
   result.memory = vk_call("vkAllocateMemory", [&] {
     return vk::raii::DeviceMemory(device, vk::MemoryAllocateInfo(requirements.size, *type));
   });

@@ -156,7 +156,8 @@ std::optional<Diagnostic> Renderer::Impl::check_device(const RenderJob& job) con
         "{} bytes",
         job.values.size(), si::kValuesBinding, d->name, limits.maxUniformBufferRange));
   if (job.texture && std::max(job.texture->width, job.texture->height) > limits.maxImageDimension2D)
-    return unsupported(fmt::format("a {}x{} texture is larger than its images", job.texture->width, job.texture->height));
+    return unsupported(
+        fmt::format("a {}x{} texture is larger than its images", job.texture->width, job.texture->height));
   return std::nullopt;
 }
 
@@ -227,14 +228,14 @@ void Renderer::Impl::create_texture(Frame& f, const RenderTexture& texture) cons
                                  vk::BufferUsageFlagBits::eTransferSrc);
   upload(f.staging, texture.texels);
   using U = vk::ImageUsageFlagBits;
-  f.texture = create_device_image(d->device, d->memory_properties, kTextureFormat,
-                                  vk::Extent2D(texture.width, texture.height), U::eSampled | U::eTransferDst,
-                                  vk::ImageAspectFlagBits::eColor);
+  f.texture =
+      create_device_image(d->device, d->memory_properties, kTextureFormat, vk::Extent2D(texture.width, texture.height),
+                          U::eSampled | U::eTransferDst, vk::ImageAspectFlagBits::eColor);
   constexpr auto kClamp = vk::SamplerAddressMode::eClampToEdge;
   const vk::Filter filter = texture.filter == TextureFilter::Linear ? vk::Filter::eLinear : vk::Filter::eNearest;
-  const vk::SamplerCreateInfo info({}, filter, filter, vk::SamplerMipmapMode::eNearest,
-                                   kClamp, kClamp, kClamp, 0.0f, VK_FALSE, 1.0f, VK_FALSE, vk::CompareOp::eNever, 0.0f,
-                                   0.0f, vk::BorderColor::eFloatTransparentBlack, VK_FALSE);
+  const vk::SamplerCreateInfo info({}, filter, filter, vk::SamplerMipmapMode::eNearest, kClamp, kClamp, kClamp, 0.0f,
+                                   VK_FALSE, 1.0f, VK_FALSE, vk::CompareOp::eNever, 0.0f, 0.0f,
+                                   vk::BorderColor::eFloatTransparentBlack, VK_FALSE);
   f.sampler = vk_call("vkCreateSampler", [&] { return vk::raii::Sampler(d->device, info); });
 }
 
@@ -259,8 +260,8 @@ void Renderer::Impl::create_descriptors(Frame& f, const RenderJob& job) const {
   f.pipeline_layout = vk_call("vkCreatePipelineLayout", [&] {
     return vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, layouts));
   });
-  const std::array<vk::DescriptorPoolSize, 2> sizes{{{vk::DescriptorType::eUniformBuffer, 2},
-                                                     {vk::DescriptorType::eCombinedImageSampler, 1}}};
+  const std::array<vk::DescriptorPoolSize, 2> sizes{
+      {{vk::DescriptorType::eUniformBuffer, 2}, {vk::DescriptorType::eCombinedImageSampler, 1}}};
   f.pool = vk_call("vkCreateDescriptorPool", [&] {
     return vk::raii::DescriptorPool(
         device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 2, sizes));
@@ -273,10 +274,11 @@ void Renderer::Impl::create_descriptors(Frame& f, const RenderJob& job) const {
   const vk::DescriptorBufferInfo transform_info(*f.transform.buffer, 0, sizeof(si::Transform));
   const vk::DescriptorBufferInfo values_info(*f.values.buffer, 0, (job.values.size() + 15) / 16 * 16);
   const vk::DescriptorImageInfo texture_info(*f.sampler, *f.texture.view, vk::ImageLayout::eShaderReadOnlyOptimal);
-  std::vector<vk::WriteDescriptorSet> writes{{*f.transform_set, si::kTransformBinding, 0,
-                                              vk::DescriptorType::eUniformBuffer, nullptr, transform_info}};
+  std::vector<vk::WriteDescriptorSet> writes{
+      {*f.transform_set, si::kTransformBinding, 0, vk::DescriptorType::eUniformBuffer, nullptr, transform_info}};
   if (!job.values.empty())
-    writes.push_back({*f.material_set, si::kValuesBinding, 0, vk::DescriptorType::eUniformBuffer, nullptr, values_info});
+    writes.push_back(
+        {*f.material_set, si::kValuesBinding, 0, vk::DescriptorType::eUniformBuffer, nullptr, values_info});
   if (job.texture)
     writes.push_back(
         {*f.material_set, job.texture->binding, 0, vk::DescriptorType::eCombinedImageSampler, texture_info, nullptr});
@@ -377,10 +379,11 @@ void Renderer::Impl::record_texture_upload(const Frame& f, const RenderTexture& 
   using A = vk::AccessFlagBits;
   using L = vk::ImageLayout;
   using S = vk::PipelineStageFlagBits;
-  commands.pipelineBarrier(S::eTopOfPipe, S::eTransfer, {}, nullptr, nullptr,
-                           image_barrier(*f.texture.image, {}, A::eTransferWrite, L::eUndefined, L::eTransferDstOptimal));
-  const vk::BufferImageCopy copy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1), {0, 0, 0},
-                                 vk::Extent3D(texture.width, texture.height, 1));
+  commands.pipelineBarrier(
+      S::eTopOfPipe, S::eTransfer, {}, nullptr, nullptr,
+      image_barrier(*f.texture.image, {}, A::eTransferWrite, L::eUndefined, L::eTransferDstOptimal));
+  const vk::BufferImageCopy copy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                                 {0, 0, 0}, vk::Extent3D(texture.width, texture.height, 1));
   commands.copyBufferToImage(*f.staging.buffer, *f.texture.image, L::eTransferDstOptimal, copy);
   commands.pipelineBarrier(S::eTransfer, S::eFragmentShader, {}, nullptr, nullptr,
                            image_barrier(*f.texture.image, A::eTransferWrite, A::eShaderRead, L::eTransferDstOptimal,
@@ -399,11 +402,10 @@ void Renderer::Impl::record_draw(const Frame& f, const RenderJob& job, bool time
     to_attachment.push_back(
         image_barrier(*target.image, {}, A::eColorAttachmentWrite, L::eUndefined, L::eColorAttachmentOptimal));
   commands.pipelineBarrier(S::eTopOfPipe, S::eColorAttachmentOutput, {}, nullptr, nullptr, to_attachment);
-  commands.pipelineBarrier(S::eTopOfPipe, S::eEarlyFragmentTests | S::eLateFragmentTests, {}, nullptr, nullptr,
-                           image_barrier(*f.depth.image, {},
-                                         A::eDepthStencilAttachmentRead | A::eDepthStencilAttachmentWrite,
-                                         L::eUndefined, L::eDepthStencilAttachmentOptimal,
-                                         vk::ImageAspectFlagBits::eDepth));
+  commands.pipelineBarrier(
+      S::eTopOfPipe, S::eEarlyFragmentTests | S::eLateFragmentTests, {}, nullptr, nullptr,
+      image_barrier(*f.depth.image, {}, A::eDepthStencilAttachmentRead | A::eDepthStencilAttachmentWrite, L::eUndefined,
+                    L::eDepthStencilAttachmentOptimal, vk::ImageAspectFlagBits::eDepth));
   std::vector<vk::RenderingAttachmentInfo> colors;
   for (const DeviceImage& target : f.targets)
     colors.emplace_back(*target.view, L::eColorAttachmentOptimal, vk::ResolveModeFlagBits::eNone, nullptr,
@@ -438,8 +440,8 @@ void Renderer::Impl::record_read_back(const Frame& f, const RenderJob& job) cons
     to_transfer.push_back(image_barrier(*target.image, A::eColorAttachmentWrite, A::eTransferRead,
                                         L::eColorAttachmentOptimal, L::eTransferSrcOptimal));
   commands.pipelineBarrier(S::eColorAttachmentOutput, S::eTransfer, {}, nullptr, nullptr, to_transfer);
-  const vk::BufferImageCopy copy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1), {0, 0, 0},
-                                 vk::Extent3D(job.width, job.height, 1));
+  const vk::BufferImageCopy copy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                                 {0, 0, 0}, vk::Extent3D(job.width, job.height, 1));
   for (std::size_t i = 0; i < f.targets.size(); ++i)
     commands.copyImageToBuffer(*f.targets[i].image, L::eTransferSrcOptimal, *f.readbacks[i].buffer, copy);
   // The copies must be visible to the host's reads.
@@ -531,8 +533,9 @@ Result<DeviceTiming> Renderer::Impl::time_draws(const RenderJob& job, int warmup
     const auto start = std::chrono::steady_clock::now();
     submit(*frame, [&](const Frame& f) { record_draw(f, job, timed && gpu_timed); });
     if (!timed) continue;
-    timing.seconds.push_back(gpu_timed ? timestamps->seconds()
-                                       : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    timing.seconds.push_back(gpu_timed
+                                 ? timestamps->seconds()
+                                 : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   return timing;
 }
@@ -582,15 +585,15 @@ std::vector<std::string> Renderer::take_validation_warnings() {
 Result<RenderedImage> Renderer::render(const RenderJob& job) {
   if (auto failed = run_detail::replace_if_broken(impl_)) return *failed;
   Impl& impl = *impl_;
-  return run_detail::guarded<RenderedImage>(impl, "rendering", [&]() -> Result<RenderedImage> { return impl.render(job); });
+  return run_detail::guarded<RenderedImage>(impl, "rendering",
+                                            [&]() -> Result<RenderedImage> { return impl.render(job); });
 }
 
 Result<DeviceTiming> Renderer::time_draws(const RenderJob& job, int warmup, int repetitions) {
   if (auto failed = run_detail::replace_if_broken(impl_)) return *failed;
   Impl& impl = *impl_;
-  return run_detail::guarded<DeviceTiming>(impl, "timing draws", [&]() -> Result<DeviceTiming> {
-    return impl.time_draws(job, warmup, repetitions);
-  });
+  return run_detail::guarded<DeviceTiming>(
+      impl, "timing draws", [&]() -> Result<DeviceTiming> { return impl.time_draws(job, warmup, repetitions); });
 }
 
 Result<std::unique_ptr<ProbeRunner>> Renderer::probe_runner() {

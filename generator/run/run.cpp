@@ -60,11 +60,10 @@ struct PreparedProbe {
 // value: it runs on create_pipeline_within's thread.
 run_detail::CreatePipeline compute_pipeline(std::vector<std::uint32_t> spirv, std::string entry_point,
                                             vk::PipelineLayout layout) {
-  return [spirv = std::move(spirv), entry_point = std::move(entry_point), layout](const vk::raii::Device& device,
-                                                                                  const vk::raii::PipelineCache& cache) {
-    const vk::raii::ShaderModule module = vk_call("vkCreateShaderModule", [&] {
-      return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, spirv));
-    });
+  return [spirv = std::move(spirv), entry_point = std::move(entry_point), layout](
+             const vk::raii::Device& device, const vk::raii::PipelineCache& cache) {
+    const vk::raii::ShaderModule module = vk_call(
+        "vkCreateShaderModule", [&] { return vk::raii::ShaderModule(device, vk::ShaderModuleCreateInfo({}, spirv)); });
     const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *module, entry_point.c_str());
     const vk::ComputePipelineCreateInfo info({}, stage, layout);
     return run_detail::time_creation("vkCreateComputePipelines",
@@ -234,8 +233,7 @@ void ProbeRunner::Impl::upload_values(const std::vector<std::byte>& values) {
   const vk::DeviceSize range = std::min<vk::DeviceSize>((values.size() + 15) / 16 * 16, max_range);
   if (range > values_capacity || !*values_buffer.buffer) {
     const vk::DeviceSize grown = std::max({range, kMinValuesBytes, std::min(values_capacity * 2, max_range)});
-    values_buffer =
-        create_host_buffer(d->device, d->memory_properties, grown, vk::BufferUsageFlagBits::eUniformBuffer);
+    values_buffer = create_host_buffer(d->device, d->memory_properties, grown, vk::BufferUsageFlagBits::eUniformBuffer);
     values_capacity = grown;
   }
   auto* bytes = static_cast<std::byte*>(values_buffer.mapped);
@@ -263,9 +261,9 @@ Result<run_detail::ProbeShader> ProbeRunner::Impl::check(const std::vector<std::
         values.size(), probe_abi::kValuesBinding, d->name, limits.maxUniformBufferRange));
   }
   const std::uint64_t max_groups = limits.maxComputeWorkGroupCount[0];
-  const std::uint64_t max_samples = std::min<std::uint64_t>({max_groups * kWorkgroupSize,
-                                                             limits.maxStorageBufferRange / sizeof(SampleRecord),
-                                                             std::numeric_limits<std::uint32_t>::max()});
+  const std::uint64_t max_samples =
+      std::min<std::uint64_t>({max_groups * kWorkgroupSize, limits.maxStorageBufferRange / sizeof(SampleRecord),
+                               std::numeric_limits<std::uint32_t>::max()});
   if (samples.size() > max_samples) {
     return make<diag::DeviceLimit>(fmt::format(
         "{} samples do not fit one probe dispatch on \"{}\": it takes at most {} (maxComputeWorkGroupCount[0] = {} "
@@ -392,12 +390,14 @@ std::pair<std::uint32_t, std::uint32_t> widen_colors(const void* mapped, Word un
 std::vector<std::array<double, 3>> ProbeRunner::Impl::read_colors(std::uint32_t count, ColorFormat format) const {
   std::vector<std::array<double, 3>> result(count);
   const auto [unwritten, first_unwritten] =
-      format == ColorFormat::Float64 ? widen_colors<std::uint64_t, double>(colors_buffer.mapped, kUnwrittenBits64, result)
-                                     : widen_colors<std::uint32_t, float>(colors_buffer.mapped, kUnwrittenBits, result);
+      format == ColorFormat::Float64
+          ? widen_colors<std::uint64_t, double>(colors_buffer.mapped, kUnwrittenBits64, result)
+          : widen_colors<std::uint32_t, float>(colors_buffer.mapped, kUnwrittenBits, result);
   if (unwritten != 0) {
-    throw std::runtime_error(fmt::format(
-        "the probe wrote no colour for {} of {} samples (first: sample {}); it must write colors[i] for every i < count",
-        unwritten, count, first_unwritten));
+    throw std::runtime_error(
+        fmt::format("the probe wrote no colour for {} of {} samples (first: sample {}); it must write colors[i] for "
+                    "every i < count",
+                    unwritten, count, first_unwritten));
   }
   return result;
 }
@@ -408,7 +408,7 @@ ProbeRunner::~ProbeRunner() { run_detail::retire(impl_); }
 const std::string& ProbeRunner::device_name() const { return impl_->d->name; }
 
 Result<std::unique_ptr<ProbeRunner>> ProbeRunner::open(const std::string& device_filter,
-                                                      std::optional<bool> validation) {
+                                                       std::optional<bool> validation) {
   auto device = run_detail::open_device(device_filter, validation, run_detail::QueueUse::Compute);
   if (!device) return device.errors();
   return open_on(std::move(*device));
@@ -490,7 +490,8 @@ Result<std::vector<PipelineCreation>> ProbeRunner::time_pipeline_creations(const
     Creations creations;
     for (int i = 0; i <= repeats; ++i) {
       const bool reuse = i > 0 && repeat_cache == RepeatCache::Filled;
-      PipelineCreation creation = impl.create_pipeline(spirv, *shader, i == 0 || reuse ? first_cache : nullptr).creation;
+      PipelineCreation creation =
+          impl.create_pipeline(spirv, *shader, i == 0 || reuse ? first_cache : nullptr).creation;
       creation.from_filled_cache = reuse;
       creations.push_back(creation);
     }
@@ -506,7 +507,8 @@ Result<ProbeRunner::DispatchTiming> ProbeRunner::time_dispatches(const std::vect
   Impl& impl = *impl_;
   return run_detail::guarded<DispatchTiming>(impl, "timing the probe", [&]() -> Result<DispatchTiming> {
     if (repetitions <= 0) {
-      return make<diag::Misuse>(fmt::format("time_dispatches needs at least one timed repetition, got {}", repetitions));
+      return make<diag::Misuse>(
+          fmt::format("time_dispatches needs at least one timed repetition, got {}", repetitions));
     }
     if (warmup < 0) return make<diag::Misuse>(fmt::format("time_dispatches needs warmup >= 0, got {}", warmup));
     if (samples.empty()) return make<diag::Misuse>("time_dispatches needs at least one sample to dispatch");

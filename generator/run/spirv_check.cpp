@@ -1,8 +1,8 @@
 #include "run/spirv_check.h"
 
 #include <fmt/format.h>
-#include <spirv-tools/libspirv.hpp>
 #include <vulkan/vulkan_core.h>
+#include <spirv-tools/libspirv.hpp>
 
 #include <algorithm>
 #include <array>
@@ -42,18 +42,18 @@ struct ModuleFacts {
   std::vector<EntryPoint> entry_points;
   std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> local_sizes;     // entry id -> size
   std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> local_size_ids;  // entry id -> ids
-  std::optional<std::uint32_t> workgroup_size_id;  // Decorated BuiltIn WorkgroupSize: overrides the modes.
-  std::map<std::uint32_t, std::uint32_t> scalar_constants;                  // id -> 32-bit value
+  std::optional<std::uint32_t> workgroup_size_id;           // Decorated BuiltIn WorkgroupSize: overrides the modes.
+  std::map<std::uint32_t, std::uint32_t> scalar_constants;  // id -> 32-bit value
   std::map<std::uint32_t, std::vector<std::uint32_t>> composite_constants;  // id -> constituent ids
   std::vector<std::uint32_t> capabilities;
-  std::map<std::uint32_t, std::uint32_t> descriptor_sets, bindings;  // variable id -> decoration value
-  std::map<std::uint32_t, std::vector<spv::Decoration>> decorations;  // id -> decorations without operands
-  std::map<std::uint32_t, std::uint32_t> pointee;                    // pointer type id -> pointee type id
-  std::map<std::uint32_t, std::vector<std::uint32_t>> structs;       // struct type id -> member type ids
-  std::map<std::uint32_t, std::uint32_t> runtime_arrays;             // type id -> element type id
+  std::map<std::uint32_t, std::uint32_t> descriptor_sets, bindings;          // variable id -> decoration value
+  std::map<std::uint32_t, std::vector<spv::Decoration>> decorations;         // id -> decorations without operands
+  std::map<std::uint32_t, std::uint32_t> pointee;                            // pointer type id -> pointee type id
+  std::map<std::uint32_t, std::vector<std::uint32_t>> structs;               // struct type id -> member type ids
+  std::map<std::uint32_t, std::uint32_t> runtime_arrays;                     // type id -> element type id
   std::map<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>> vectors;  // type id -> (component, count)
-  std::map<std::uint32_t, std::uint32_t> float_widths;               // type id -> width in bits
-  std::set<std::uint32_t> sampled_images;                            // OpTypeSampledImage ids
+  std::map<std::uint32_t, std::uint32_t> float_widths;                       // type id -> width in bits
+  std::set<std::uint32_t> sampled_images;                                    // OpTypeSampledImage ids
   std::vector<ResourceVariable> resources;
 
   // The value of a 32-bit integer constant, if `id` is one.
@@ -74,7 +74,9 @@ struct ModuleFacts {
 void record_execution(ModuleFacts& f, const spirv::Instruction& in) {
   const std::size_t n = in.operands.size();
   switch (in.opcode) {
-    case spv::Op::OpCapability: f.capabilities.push_back(in.word(0)); break;
+    case spv::Op::OpCapability:
+      f.capabilities.push_back(in.word(0));
+      break;
     case spv::Op::OpEntryPoint:
       f.entry_points.push_back({static_cast<spv::ExecutionModel>(in.word(0)), in.word(1), in.string(2)});
       break;
@@ -108,19 +110,34 @@ void record_execution(ModuleFacts& f, const spirv::Instruction& in) {
       if (in.operands.at(2).word_count == 1) f.scalar_constants[in.word(1)] = in.word(2);
       break;
     case spv::Op::OpConstantComposite:
-    case spv::Op::OpSpecConstantComposite: f.composite_constants[in.word(1)] = in.words_from(2); break;
-    default: break;
+    case spv::Op::OpSpecConstantComposite:
+      f.composite_constants[in.word(1)] = in.words_from(2);
+      break;
+    default:
+      break;
   }
 }
 
 void record_type(ModuleFacts& f, const spirv::Instruction& in) {
   switch (in.opcode) {
-    case spv::Op::OpTypeStruct: f.structs[in.word(0)] = in.words_from(1); break;
-    case spv::Op::OpTypeRuntimeArray: f.runtime_arrays[in.word(0)] = in.word(1); break;
-    case spv::Op::OpTypeVector: f.vectors[in.word(0)] = {in.word(1), in.word(2)}; break;
-    case spv::Op::OpTypeFloat: f.float_widths[in.word(0)] = in.word(1); break;
-    case spv::Op::OpTypeSampledImage: f.sampled_images.insert(in.word(0)); break;
-    case spv::Op::OpTypePointer: f.pointee[in.word(0)] = in.word(2); break;
+    case spv::Op::OpTypeStruct:
+      f.structs[in.word(0)] = in.words_from(1);
+      break;
+    case spv::Op::OpTypeRuntimeArray:
+      f.runtime_arrays[in.word(0)] = in.word(1);
+      break;
+    case spv::Op::OpTypeVector:
+      f.vectors[in.word(0)] = {in.word(1), in.word(2)};
+      break;
+    case spv::Op::OpTypeFloat:
+      f.float_widths[in.word(0)] = in.word(1);
+      break;
+    case spv::Op::OpTypeSampledImage:
+      f.sampled_images.insert(in.word(0));
+      break;
+    case spv::Op::OpTypePointer:
+      f.pointee[in.word(0)] = in.word(2);
+      break;
     case spv::Op::OpVariable: {
       const auto storage_class = static_cast<spv::StorageClass>(in.word(2));
       if (storage_class == spv::StorageClass::UniformConstant || storage_class == spv::StorageClass::Uniform ||
@@ -129,7 +146,8 @@ void record_type(ModuleFacts& f, const spirv::Instruction& in) {
       }
       break;
     }
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -161,12 +179,12 @@ std::optional<Diagnostic> check_version_and_validate(const std::vector<std::uint
   }
   std::vector<std::string> messages;
   spvtools::SpirvTools tools(spirv::tools_env(env));
-  tools.SetMessageConsumer([&messages](spv_message_level_t level, const char*, const spv_position_t& position,
-                                       const char* message) {
-    if (level <= SPV_MSG_ERROR && messages.size() < 5) {
-      messages.push_back(fmt::format("word {}: {}", position.index, message ? message : "(no message)"));
-    }
-  });
+  tools.SetMessageConsumer(
+      [&messages](spv_message_level_t level, const char*, const spv_position_t& position, const char* message) {
+        if (level <= SPV_MSG_ERROR && messages.size() < 5) {
+          messages.push_back(fmt::format("word {}: {}", position.index, message ? message : "(no message)"));
+        }
+      });
   if (!tools.Validate(spirv)) {
     std::string text = "SPIRV-Tools validation failed";
     for (const auto& m : messages) text += "\n  " + m;
@@ -244,10 +262,14 @@ std::optional<Diagnostic> check_capabilities(const std::vector<std::uint32_t>& c
 
 const char* kind_text(DescriptorKind kind) {
   switch (kind) {
-    case DescriptorKind::StorageBuffer: return "a storage buffer";
-    case DescriptorKind::UniformBuffer: return "a uniform buffer";
-    case DescriptorKind::CombinedImageSampler: return "a combined image sampler";
-    case DescriptorKind::Other: return "an image, sampler or other non-buffer descriptor";
+    case DescriptorKind::StorageBuffer:
+      return "a storage buffer";
+    case DescriptorKind::UniformBuffer:
+      return "a uniform buffer";
+    case DescriptorKind::CombinedImageSampler:
+      return "a combined image sampler";
+    case DescriptorKind::Other:
+      return "an image, sampler or other non-buffer descriptor";
   }
   return "a descriptor";
 }
@@ -256,7 +278,7 @@ const char* kind_text(DescriptorKind kind) {
 struct FoundDescriptor {
   std::uint32_t set = 0, binding = 0;
   DescriptorKind kind = DescriptorKind::Other;
-  bool array = false;  // An array of descriptors (of blocks, or of images).
+  bool array = false;                  // An array of descriptors (of blocks, or of images).
   std::optional<std::uint32_t> block;  // The block's struct type, for a buffer.
 };
 
@@ -279,9 +301,11 @@ std::vector<FoundDescriptor> descriptors_of(const ModuleFacts& facts) {
       const bool sampled = type != facts.pointee.end() && facts.sampled_images.count(type->second) != 0;
       d.kind = sampled ? DescriptorKind::CombinedImageSampler : DescriptorKind::Other;
     } else {
-      const bool buffer_block = type != facts.pointee.end() && facts.has_decoration(type->second, spv::Decoration::BufferBlock);
-      d.kind = variable.storage_class == spv::StorageClass::StorageBuffer || buffer_block ? DescriptorKind::StorageBuffer
-                                                                                   : DescriptorKind::UniformBuffer;
+      const bool buffer_block =
+          type != facts.pointee.end() && facts.has_decoration(type->second, spv::Decoration::BufferBlock);
+      d.kind = variable.storage_class == spv::StorageClass::StorageBuffer || buffer_block
+                   ? DescriptorKind::StorageBuffer
+                   : DescriptorKind::UniformBuffer;
       d.array = !block;
       if (block) d.block = type->second;
     }
@@ -305,14 +329,14 @@ std::optional<Diagnostic> check_descriptors(
     const std::optional<DescriptorKind> wanted = expected(d.set, d.binding);
     if (!wanted) return invalid(fmt::format("{} is not in {}", where, layout));
     if (d.array) {
-      return invalid(fmt::format("{} is an array of descriptors; {} has one {} there", where, layout_name,
-                                 kind_text(*wanted)));
+      return invalid(
+          fmt::format("{} is an array of descriptors; {} has one {} there", where, layout_name, kind_text(*wanted)));
     }
     const DescriptorKind actual =
         !images && d.kind == DescriptorKind::CombinedImageSampler ? DescriptorKind::Other : d.kind;
     if (actual != *wanted) {
-      return invalid(fmt::format("{} is {}; {} has {} there", where, kind_text(actual), layout_name,
-                                 kind_text(*wanted)));
+      return invalid(
+          fmt::format("{} is {}; {} has {} there", where, kind_text(actual), layout_name, kind_text(*wanted)));
     }
   }
   return std::nullopt;
@@ -358,8 +382,6 @@ std::optional<DescriptorKind> probe_descriptor(std::uint32_t set, std::uint32_t 
 
 }  // namespace
 
-
-
 Result<ProbeShader> check_probe_spirv(const std::vector<std::uint32_t>& spirv, const ShaderSupport& support,
                                       probe_abi::ColorFormat format) {
   const Invalid invalid = [](const std::string& message) { return make<diag::ProbeSpirvInvalid>(message); };
@@ -395,13 +417,14 @@ Result<GraphicsShader> check_graphics_spirv(const std::vector<std::uint32_t>& sp
   const spv::ExecutionModel model =
       stage == GraphicsStage::Vertex ? spv::ExecutionModel::Vertex : spv::ExecutionModel::Fragment;
   const EntryPoint* entry = find_entry_point(*facts, model);
-  if (entry == nullptr) return invalid(fmt::format("no {} entry point (is this a {} shader?)",
-                                                   stage == GraphicsStage::Vertex ? "Vertex" : "Fragment", stage_text));
+  if (entry == nullptr)
+    return invalid(fmt::format("no {} entry point (is this a {} shader?)",
+                               stage == GraphicsStage::Vertex ? "Vertex" : "Fragment", stage_text));
   if (auto error = check_capabilities(facts->capabilities, support)) return *error;
   std::string described;
   for (const auto& d : layout)
-    described += fmt::format("{}{} at set {}, binding {}", described.empty() ? "" : "; ", kind_text(d.kind), d.set,
-                             d.binding);
+    described +=
+        fmt::format("{}{} at set {}, binding {}", described.empty() ? "" : "; ", kind_text(d.kind), d.set, d.binding);
   const auto expected = [&layout](std::uint32_t set, std::uint32_t binding) -> std::optional<DescriptorKind> {
     for (const auto& d : layout)
       if (d.set == set && d.binding == binding) return d.kind;

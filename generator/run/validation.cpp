@@ -40,10 +40,8 @@ void ValidationLog::add(vk::DebugUtilsMessageSeverityFlagBitsEXT severity,
   if (id == "UNASSIGNED-BestPractices-vkCreateInstance-specialuse-extension-debugging") return;
   std::string text = fmt::format("{}: {}", id, data.pMessage != nullptr ? data.pMessage : "");
   const std::lock_guard lock(mutex_);
-  if (severity == vk::DebugUtilsMessageSeverityFlagBitsEXT::eError)
-    errors_.push_back(std::move(text));
-  else
-    warnings_.push_back(std::move(text));
+  if (severity == vk::DebugUtilsMessageSeverityFlagBitsEXT::eError) errors_.push_back(std::move(text));
+  else warnings_.push_back(std::move(text));
 }
 
 std::vector<std::string> ValidationLog::take_errors() {
@@ -66,7 +64,8 @@ Result<ValidationSetup> validation_setup(const vk::raii::Context& context) {
   ValidationSetup setup;
   setup.layers = {kValidationLayer};
   for (const char* name : {VK_EXT_DEBUG_UTILS_EXTENSION_NAME, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME}) {
-    if (!has(extensions, name)) return make<diag::ValidationUnavailable>(fmt::format("{} with {}", kValidationLayer, name));
+    if (!has(extensions, name))
+      return make<diag::ValidationUnavailable>(fmt::format("{} with {}", kValidationLayer, name));
     setup.extensions.push_back(name);
   }
   // Synchronisation errors fail like any other; best practices come as warnings.
@@ -78,9 +77,9 @@ Result<ValidationSetup> validation_setup(const vk::raii::Context& context) {
 vk::DebugUtilsMessengerCreateInfoEXT messenger_info(ValidationLog& log) {
   using Severity = vk::DebugUtilsMessageSeverityFlagBitsEXT;
   using Type = vk::DebugUtilsMessageTypeFlagBitsEXT;
-  return vk::DebugUtilsMessengerCreateInfoEXT(
-      {}, Severity::eWarning | Severity::eError, Type::eGeneral | Type::eValidation | Type::ePerformance,
-      &on_message, &log);
+  return vk::DebugUtilsMessengerCreateInfoEXT({}, Severity::eWarning | Severity::eError,
+                                              Type::eGeneral | Type::eValidation | Type::ePerformance, &on_message,
+                                              &log);
 }
 
 std::vector<Diagnostic> validation_errors(ValidationLog& log) {

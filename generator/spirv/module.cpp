@@ -94,8 +94,8 @@ Result<Module> read_module(std::span<const std::uint32_t> words, const Refusal& 
   // spvBinaryParse would read a byte-swapped module; Vulkan's
   // vkCreateShaderModule takes the host's words, so it is refused here.
   if (words[0] != spv::MagicNumber) {
-    return refuse(fmt::format("word 0 is {:#010x}, not the SPIR-V magic number {:#010x}{}", words[0],
-                              spv::MagicNumber, words[0] == kByteSwappedMagic ? " (the module is byte-swapped)" : ""));
+    return refuse(fmt::format("word 0 is {:#010x}, not the SPIR-V magic number {:#010x}{}", words[0], spv::MagicNumber,
+                              words[0] == kByteSwappedMagic ? " (the module is byte-swapped)" : ""));
   }
   // spvBinaryParse refuses a malformed or too new version word with only
   // "unhandled header parse failure"; what is wrong with it is said here.
@@ -111,16 +111,15 @@ Result<Module> read_module(std::span<const std::uint32_t> words, const Refusal& 
                                                                              &spvContextDestroy);
   Reading reading;
   spv_diagnostic diagnostic = nullptr;
-  const spv_result_t status = spvBinaryParse(context.get(), &reading, words.data(), words.size(), &on_header,
-                                             &on_instruction, &diagnostic);
+  const spv_result_t status =
+      spvBinaryParse(context.get(), &reading, words.data(), words.size(), &on_header, &on_instruction, &diagnostic);
   if (status != SPV_SUCCESS) {
     // The parser's message says at which word; its position field counts
     // something else (instructions), so it is left out.
-    const std::string reason =
-        diagnostic != nullptr
-            ? std::string(diagnostic->error)
-            : fmt::format("spvBinaryParse failed (status {}) after {} instructions", static_cast<int>(status),
-                          reading.module.instructions.size());
+    const std::string reason = diagnostic != nullptr
+                                   ? std::string(diagnostic->error)
+                                   : fmt::format("spvBinaryParse failed (status {}) after {} instructions",
+                                                 static_cast<int>(status), reading.module.instructions.size());
     spvDiagnosticDestroy(diagnostic);
     return refuse(reason);
   }

@@ -12,7 +12,6 @@
 namespace phongc {
 namespace {
 
-
 void check_coefficient(const Scene& values, const Coefficient& built, const Coefficient& given, const char* key,
                        std::vector<Diagnostic>& errors) {
   const std::string pointer = std::string("/material/") + key;
@@ -24,11 +23,11 @@ void check_coefficient(const Scene& values, const Coefficient& built, const Coef
 }
 
 template <class Light>
-void check_count(const Scene& values, const std::vector<Light>& built, const std::vector<Light>& given,
-                 const char* key, std::vector<Diagnostic>& errors) {
+void check_count(const Scene& values, const std::vector<Light>& built, const std::vector<Light>& given, const char* key,
+                 std::vector<Diagnostic>& errors) {
   if (built.size() != given.size())
-    errors.push_back(values.located(make<diag::ValuesCountMismatch>(built.size(), key, given.size()),
-                                    std::string("/") + key));
+    errors.push_back(
+        values.located(make<diag::ValuesCountMismatch>(built.size(), key, given.size()), std::string("/") + key));
 }
 
 class Packer {
@@ -40,7 +39,8 @@ class Packer {
   }
   void put_float(std::uint32_t offset, double x, const char* what) {
     if (!(std::abs(x) <= FLT_MAX)) {
-      errors_.push_back(make<diag::ValuesDoNotFit>(fmt::format("{} value {:.9g} does not fit in a 32-bit float", what, x)));
+      errors_.push_back(
+          make<diag::ValuesDoNotFit>(fmt::format("{} value {:.9g} does not fit in a 32-bit float", what, x)));
       return;
     }
     const float f = static_cast<float>(x);
@@ -100,15 +100,13 @@ Result<Scene> apply_values(const Scene& structure, const Scene& values) {
     check_count(values, structure.point_lights, values.point_lights, "point_lights", errors);
     effective.point_lights = values.point_lights;
   }
-  if (!structure.runtime.any())
-    errors.push_back(values.located(make<diag::ValuesForBakedShader>(), ""));
+  if (!structure.runtime.any()) errors.push_back(values.located(make<diag::ValuesForBakedShader>(), ""));
   if (!errors.empty()) return errors;
   return effective;
 }
 
 Result<std::vector<std::byte>> pack_values(const UniformBlock& block, const Scene& scene) {
-  if (!scene.runtime.values_given)
-    return scene.located(make<diag::ValuesNeeded>(), "");
+  if (!scene.runtime.values_given) return scene.located(make<diag::ValuesNeeded>(), "");
   Packer p(block.size);
   const Material& m = scene.material;
   for (const auto& member : block.members) {
@@ -119,21 +117,38 @@ Result<std::vector<std::byte>> pack_values(const UniformBlock& block, const Scen
       case UniformValue::PointCount:
         p.put_uint(member.offset, static_cast<std::uint32_t>(scene.point_lights.size()));
         break;
-      case UniformValue::Shininess: p.put_float(member.offset, m.shininess, "shininess"); break;
-      case UniformValue::Flags: p.put_uint(member.offset, uber_flags(m)); break;
-      case UniformValue::Ambient: p.vec4(member.offset, total_ambient(scene), "ambient"); break;
-      case UniformValue::Camera: p.vec4(member.offset, scene.camera, "camera"); break;
-      case UniformValue::MaterialAmbient: p.vec4(member.offset, m.ambient.value, "material ambient"); break;
-      case UniformValue::MaterialDiffuse: p.vec4(member.offset, m.diffuse.value, "material diffuse"); break;
-      case UniformValue::MaterialSpecular: p.vec4(member.offset, m.specular.value, "material specular"); break;
+      case UniformValue::Shininess:
+        p.put_float(member.offset, m.shininess, "shininess");
+        break;
+      case UniformValue::Flags:
+        p.put_uint(member.offset, uber_flags(m));
+        break;
+      case UniformValue::Ambient:
+        p.vec4(member.offset, total_ambient(scene), "ambient");
+        break;
+      case UniformValue::Camera:
+        p.vec4(member.offset, scene.camera, "camera");
+        break;
+      case UniformValue::MaterialAmbient:
+        p.vec4(member.offset, m.ambient.value, "material ambient");
+        break;
+      case UniformValue::MaterialDiffuse:
+        p.vec4(member.offset, m.diffuse.value, "material diffuse");
+        break;
+      case UniformValue::MaterialSpecular:
+        p.vec4(member.offset, m.specular.value, "material specular");
+        break;
       case UniformValue::MaterialColor:
         p.vec4(member.offset, m.textured() ? Rgb{1, 1, 1} : std::get<Rgb>(m.color), "colour");
         break;
       case UniformValue::DirectionalLights:
         pack_lights(p, member, scene.directional_lights, "directional lights");
         break;
-      case UniformValue::PointLights: pack_lights(p, member, scene.point_lights, "point lights"); break;
-      default: break;  // Fields are packed with their array.
+      case UniformValue::PointLights:
+        pack_lights(p, member, scene.point_lights, "point lights");
+        break;
+      default:
+        break;  // Fields are packed with their array.
     }
   }
   if (!p.errors_.empty()) return p.errors_;

@@ -7,10 +7,10 @@
 // to huge files.
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <phongc/phongc.hpp>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <phongc/phongc.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -29,20 +29,19 @@
 namespace {
 
 namespace fs = std::filesystem;
-using phongc::api_test::example;
 using phongc::CacheNote;
 using phongc::CacheSettings;
 using phongc::CompileOptions;
-using phongc::CompileResult;
 using phongc::Compiler;
+using phongc::CompileResult;
 using phongc::SceneSource;
+using phongc::api_test::example;
 
 class Cache : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("phongc_cache_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("phongc_cache_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -140,8 +139,8 @@ TEST_F(Cache, TheKeyIsTheValuesNotTheirSpelling) {
     s.replace(s.find(from), from.size(), to);
     return s;
   };
-  for (const auto& changed : {replaced("0.7", "0.7000000000000001"), replaced("\"k\"", "\"l\""),
-                              replaced("32}", "33}"), replaced("[2, 2, 2], \"diffuse\"", "[2, 2, -2], \"diffuse\""),
+  for (const auto& changed : {replaced("0.7", "0.7000000000000001"), replaced("\"k\"", "\"l\""), replaced("32}", "33}"),
+                              replaced("[2, 2, 2], \"diffuse\"", "[2, 2, -2], \"diffuse\""),
                               replaced("\"specular\": 0.5", "\"specular\": [0.5, 0.5, 0.5]"),
                               replaced("{\"name\"", "{\"precision\": \"fp16\", \"name\""),
                               replaced("{\"name\"", "{\"runtime\": true, \"name\"")})
@@ -322,12 +321,12 @@ TEST_F(Cache, LengthsReachingTheChecksumAreMisses) {
   for (const std::string& part : {key, std::string(8, 's'), std::string("glsl"), std::string("{}")})
     four_parts += u64(part.size()) + part;
   const std::string planted[] = {
-      sealed(magic + u64(0)),                              // The key's length, then the checksum.
-      sealed(magic + u64(3) + "abc"),                      // A key, then the checksum as the next length.
-      sealed(magic + u64(32) + key),                       // The right key alone.
-      sealed(four_parts),                                  // One output short.
-      sealed(four_parts + "\x01\x02\x03\x04"),             // Half a length before the checksum.
-      sealed(magic + u64(~std::uint64_t{0}) + "abc"),      // A length past any entry.
+      sealed(magic + u64(0)),                             // The key's length, then the checksum.
+      sealed(magic + u64(3) + "abc"),                     // A key, then the checksum as the next length.
+      sealed(magic + u64(32) + key),                      // The right key alone.
+      sealed(four_parts),                                 // One output short.
+      sealed(four_parts + "\x01\x02\x03\x04"),            // Half a length before the checksum.
+      sealed(magic + u64(~std::uint64_t{0}) + "abc"),     // A length past any entry.
       sealed(magic + u64(std::uint64_t{1} << 63) + key),  // One that wraps when added.
   };
   fs::create_directories(dir_);
@@ -361,8 +360,8 @@ TEST_F(Cache, AFifoALinkOrADirectoryInAnEntrysPlaceIsAMiss) {
   // A link to a well-formed entry with the right key and another scene's
   // outputs: followed, it would be a hit with the wrong bytes.
   const fs::path elsewhere = dir_ / "elsewhere";
-  phongc::api::ShaderCache(CacheSettings{elsewhere}).store(entry.stem().string(),
-                                                          uncached(SceneSource::file(example("textured"))));
+  phongc::api::ShaderCache(CacheSettings{elsewhere})
+      .store(entry.stem().string(), uncached(SceneSource::file(example("textured"))));
   const std::string target = read(elsewhere / entry.filename());
   struct Attack {
     std::function<void()> plant;
@@ -474,13 +473,12 @@ TEST_F(Cache, StaleTemporariesAreRemovedAndCounted) {
   using std::chrono::hours;
   const fs::path stale[] = {
       temporary("." + key + ".tmp." + std::to_string(dead) + ".abcdef", hours(0)),  // Its writer has died.
-      temporary("." + key + ".tmp." + self + ".abcdef", hours(2)),                   // Too old for any writer.
+      temporary("." + key + ".tmp." + self + ".abcdef", hours(2)),                  // Too old for any writer.
       temporary("." + key + ".tmp.Xy12Zq", hours(2)),  // phongc 1's name, which says no writer.
   };
   const fs::path kept[] = {
-      temporary("." + key + ".tmp." + self + ".ghijkl", hours(0)),  // A live writer's.
-      temporary("." + key + ".tmp.Ab34Cd", hours(0)),
-      temporary("notes.txt", hours(2)),  // Not the cache's.
+      temporary("." + key + ".tmp." + self + ".ghijkl", hours(0)),                       // A live writer's.
+      temporary("." + key + ".tmp.Ab34Cd", hours(0)), temporary("notes.txt", hours(2)),  // Not the cache's.
   };
   phongc::api::ShaderCache cache(noted(dir_));
   cache.store(key, uncached(SceneSource::file(example("studio"))));
@@ -528,7 +526,7 @@ TEST_F(Cache, ALinkToAHugeFileEvictsNothing) {
   const fs::path huge = dir_.string() + "_huge";
   { std::ofstream(huge) << "x"; }
   fs::resize_file(huge, std::uintmax_t{1} << 40);  // Sparse: a terabyte that takes no room.
-  fs::create_symlink(huge, dir_ / "0000.phongc");   // Named as an entry, and the oldest of all.
+  fs::create_symlink(huge, dir_ / "0000.phongc");  // Named as an entry, and the oldest of all.
   fs::create_symlink(huge, dir_ / "huge");
   fs::create_hard_link(huge, dir_ / "foreign.bin");  // A file of its own that is no entry.
   fs::last_write_time(dir_ / "foreign.bin", fs::file_time_type::clock::now() - std::chrono::hours(24));

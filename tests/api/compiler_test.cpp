@@ -17,11 +17,11 @@
 namespace {
 
 namespace fs = std::filesystem;
-using phongc::api_test::example;
 using phongc::CompileOptions;
-using phongc::CompileResult;
 using phongc::Compiler;
+using phongc::CompileResult;
 using phongc::SceneSource;
+using phongc::api_test::example;
 
 std::string text_of(const std::string& path) { return phongc::load::read_file(path, 1 << 20).value(); }
 
@@ -90,7 +90,8 @@ TEST(Compiler, ATierWhoseBoundPromisesNothingWarnsOrWithWerrorFails) {
     EXPECT_EQ(warned.warnings[0].kind, phongc::DiagnosticMessage::Kind::Warning);
     EXPECT_EQ(warned.warnings[0].code, "P1401");
     EXPECT_NE(warned.warnings[0].text.find("sharp.json:1:1: warning: /precision: the fp16 shader's error bound"),
-              std::string::npos) << warned.warnings[0].text;
+              std::string::npos)
+        << warned.warnings[0].text;
     EXPECT_NE(warned.warnings[0].message.find("; fp32 bounds it by "), std::string::npos) << warned.warnings[0].message;
   }
   EXPECT_FALSE(fs::exists(cache) && !fs::is_empty(cache));

@@ -23,8 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using phongc::CacheSettings;
 using phongc::CompileOptions;
-using phongc::CompileResult;
 using phongc::Compiler;
+using phongc::CompileResult;
 using phongc::SceneSource;
 
 std::size_t count(const std::vector<std::uint32_t>& spirv, spv::Op opcode) {
@@ -52,8 +52,8 @@ CompileResult build(CompileOptions options, const Compiler& compiler = Compiler(
 }
 
 TEST(DebugInfo, DashGPutsSourceLinesAndNamesInTheModuleThroughEveryOptimisation) {
-  for (const auto level :
-       {CompileOptions::Optimisation::None, CompileOptions::Optimisation::Performance, CompileOptions::Optimisation::Size}) {
+  for (const auto level : {CompileOptions::Optimisation::None, CompileOptions::Optimisation::Performance,
+                           CompileOptions::Optimisation::Size}) {
     CompileOptions options;
     options.optimisation = level;
     const CompileResult plain = build(options);
@@ -112,7 +112,8 @@ TEST(Assembly, DashSIsTheModulesAssemblyThatSpirvAsReadsBack) {
                static_cast<std::streamsize>(binary.spirv.size() * sizeof(std::uint32_t)));
     std::ofstream(assembly, std::ios::binary) << text.assembly;
     EXPECT_EQ(text.assembly, run("spirv-dis '" + module.string() + "' -o -")) << where;
-    run("spirv-as --preserve-numeric-ids --target-env vulkan1.1 '" + assembly.string() + "' -o '" + assembled.string() + "'");
+    run("spirv-as --preserve-numeric-ids --target-env vulkan1.1 '" + assembly.string() + "' -o '" + assembled.string() +
+        "'");
     EXPECT_EQ(without_generator_and_bound(run("spirv-dis '" + assembled.string() + "' -o -")),
               without_generator_and_bound(text.assembly))
         << where;

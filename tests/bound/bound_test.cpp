@@ -101,7 +101,8 @@ TEST(Bound, IsTheWalkOfTheGraphTheEmitterPrints) {
   auto plan = analyse(s);
   ASSERT_TRUE(plan.ok());
   const Lowered walked = lowered(s);
-  EXPECT_EQ(error_bounds(*plan, walked.held, walked.samples), error_bounds(walked.program, walked.held, walked.samples));
+  EXPECT_EQ(error_bounds(*plan, walked.held, walked.samples),
+            error_bounds(walked.program, walked.held, walked.samples));
 }
 
 // The bound reads what the shader computes, not a model kept beside it:

@@ -147,13 +147,15 @@ TEST_F(AtomicOutput, UnchangedFileIsLeftUntouchedChangedOneReplaced) {
   const struct timespec long_ago[2] = {{1000000000, 0}, {1000000000, 0}};
   ASSERT_EQ(::utimensat(AT_FDCWD, same.c_str(), long_ago, 0), 0);
   ASSERT_EQ(::utimensat(AT_FDCWD, changed.c_str(), long_ago, 0), 0);
-  struct stat same_before {}, changed_before {};
+  struct stat same_before {
+  }, changed_before{};
   ASSERT_EQ(::stat(same.c_str(), &same_before), 0);
   ASSERT_EQ(::stat(changed.c_str(), &changed_before), 0);
 
   // Same length, other bytes: a size check alone would miss it.
   ASSERT_TRUE(write_outputs({{same, "contents", "-o"}, {changed, "new contents", "--glsl"}}).empty());
-  struct stat same_after {}, changed_after {};
+  struct stat same_after {
+  }, changed_after{};
   ASSERT_EQ(::stat(same.c_str(), &same_after), 0);
   ASSERT_EQ(::stat(changed.c_str(), &changed_after), 0);
   EXPECT_EQ(same_after.st_mtim.tv_sec, 1000000000);

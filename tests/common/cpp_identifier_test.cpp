@@ -15,12 +15,14 @@ namespace {
 TEST(CppIdentifier, RefusesWhatCannotBeDeclaredAtGlobalScope) {
   for (const char* name : {"", "9lives", "a-b", "a b", "é"})
     EXPECT_EQ(identifier_refusal(name), "is not an identifier") << name;
-  for (const char* name : {"int", "class", "and", "xor_eq", "co_await", "char8_t", "requires", "std", "posix", "main", "linux", "unix"})
+  for (const char* name :
+       {"int", "class", "and", "xor_eq", "co_await", "char8_t", "requires", "std", "posix", "main", "linux", "unix"})
     EXPECT_EQ(identifier_refusal(name), "is a C++ keyword or a name taken at global scope") << name;
   for (const char* name : {"a__b", "__x", "_Upper"}) EXPECT_TRUE(identifier_refusal(name)) << name;
   EXPECT_EQ(identifier_refusal("_lower"), "is reserved at global scope: it starts with '_'");
-  for (const char* name : {"uint32_t", "int_least8_t", "uint_fast64_t", "intptr_t", "uintmax_t", "INT8_MAX",
-                           "UINT64_C", "INT_FAST16_MIN", "INTMAX_MAX", "SIZE_MAX", "WCHAR_MIN", "PTRDIFF_MAX", "INT32_WIDTH", "WINT_WIDTH"})
+  for (const char* name :
+       {"uint32_t", "int_least8_t", "uint_fast64_t", "intptr_t", "uintmax_t", "INT8_MAX", "UINT64_C", "INT_FAST16_MIN",
+        "INTMAX_MAX", "SIZE_MAX", "WCHAR_MIN", "PTRDIFF_MAX", "INT32_WIDTH", "WINT_WIDTH"})
     EXPECT_EQ(identifier_refusal(name), "is declared at global scope by <cstdint>") << name;
   for (const char* name : {"kStudio", "studio_frag_spv", "a_b", "x", "Int", "uint32", "override", "final", "size_t"})
     EXPECT_EQ(identifier_refusal(name), std::nullopt) << name;
@@ -47,8 +49,8 @@ bool compiles(const std::string& compiler, const std::string& flags, const std::
   for (const auto& name : names) out << "inline constexpr std::uint32_t " << name << "[] = {1u};\n";
   out.close();
   // GNU mode, the compilers' default, defines the most macros (linux, INT8_WIDTH).
-  const std::string command = compiler + " -std=gnu++17 -fsyntax-only -Werror " + flags + " '" + source.string() +
-                              "' > /dev/null 2>&1";
+  const std::string command =
+      compiler + " -std=gnu++17 -fsyntax-only -Werror " + flags + " '" + source.string() + "' > /dev/null 2>&1";
   return std::system(command.c_str()) == 0;
 }
 
@@ -57,8 +59,8 @@ bool compiles(const std::string& compiler, const std::string& flags, const std::
 // -Wreserved-identifier for the reserved ones), so the refusals are needed.
 TEST(CppIdentifier, AcceptedNamesCompileAndRefusedOnesDoNot) {
   std::vector<std::string> accepted{"kStudio", "studio_frag_spv", "override", "size_t"};
-  for (const char* text : {"3d_hall.frag.spv", "class", "uint32_t", "__Hidden..name--", "main", "INT8_MAX", "linux",
-                           "INT32_WIDTH"})
+  for (const char* text :
+       {"3d_hall.frag.spv", "class", "uint32_t", "__Hidden..name--", "main", "INT8_MAX", "linux", "INT32_WIDTH"})
     accepted.push_back(identifier_from(text, "phongc_"));
   const std::string clang_flags = "-Wreserved-identifier";
   ASSERT_TRUE(compiles(PHONGC_CXX_COMPILER, "", accepted));

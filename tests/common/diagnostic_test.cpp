@@ -33,9 +33,11 @@ TEST(Diagnostic, KindGivesTheExitStatus) {
 }
 
 TEST(Diagnostic, AWarningSaysSoExitsZeroAndBecomesAnInputErrorUnderWerror) {
-  Diagnostic w = make<diag::BoundPromisesNothing>("fp16", 3.5, "fp32 bounds it by 0.001").in("s.json").about("/precision");
-  EXPECT_EQ(format(w), "s.json: warning: /precision: the fp16 shader's error bound over the built-in spread is "
-                       "3.5 relative, above 1: it promises no correct digit; fp32 bounds it by 0.001 [P1401]");
+  Diagnostic w =
+      make<diag::BoundPromisesNothing>("fp16", 3.5, "fp32 bounds it by 0.001").in("s.json").about("/precision");
+  EXPECT_EQ(format(w),
+            "s.json: warning: /precision: the fp16 shader's error bound over the built-in spread is "
+            "3.5 relative, above 1: it promises no correct digit; fp32 bounds it by 0.001 [P1401]");
   EXPECT_EQ(exit_status(std::vector<Diagnostic>{w}), 0);
   EXPECT_NE(format_json(w).find(R"("kind":"warning")"), std::string::npos) << format_json(w);
   const Diagnostic error = Diagnostic(w).as_error();

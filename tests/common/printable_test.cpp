@@ -10,10 +10,12 @@ TEST(Printable, EscapesControlAndInvalidBytes) {
   EXPECT_EQ(printable("a\nb\tc\x1b"), "a\\nb\\tc\\x1B");
   EXPECT_EQ(printable("\xFF\xC3"), "\\xFF\\xC3");
   EXPECT_EQ(printable("\xED\xA0\x80"), "\\xED\\xA0\\x80");  // An encoded surrogate.
-  EXPECT_EQ(printable("\xC0\xAF"), "\\xC0\\xAF");          // Overlong.
+  EXPECT_EQ(printable("\xC0\xAF"), "\\xC0\\xAF");           // Overlong.
   EXPECT_EQ(printable("\r\x7f\x01"), "\\r\\x7F\\x01");
   // C1 controls (CSI, NEL), a line separator, a right-to-left override.
-  EXPECT_EQ(printable("a\xC2\x9B" "2J\xC2\x85\xE2\x80\xA8\xE2\x80\xAE"), "a\\u009B2J\\u0085\\u2028\\u202E");
+  EXPECT_EQ(printable("a\xC2\x9B"
+                      "2J\xC2\x85\xE2\x80\xA8\xE2\x80\xAE"),
+            "a\\u009B2J\\u0085\\u2028\\u202E");
   EXPECT_EQ(printable("\xC2\xA0\xE2\x80\x94"), "\xC2\xA0\xE2\x80\x94");  // No-break space and a dash stay.
 }
 

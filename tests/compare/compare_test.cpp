@@ -57,9 +57,7 @@ TEST(Compare, DoubleOutputIsJudgedAtDoublePrecision) {
   EXPECT_TRUE(compare({{1.0 + 1e-12, 0.5, 0.25}}, {{1.0, 0.5, 0.25}}, t).passed());
 }
 
-TEST(Compare, LengthMismatchFails) {
-  EXPECT_EQ(compare({}, {{0, 0, 0}}, Tolerance{}).failures, 1u);
-}
+TEST(Compare, LengthMismatchFails) { EXPECT_EQ(compare({}, {{0, 0, 0}}, Tolerance{}).failures, 1u); }
 
 TEST(Spread, CoversSurfacesAndEveryDegeneratePoint) {
   Scene s = test::one_directional_light();
@@ -71,10 +69,10 @@ TEST(Spread, CoversSurfacesAndEveryDegeneratePoint) {
       if (x.position == position && x.normal == normal) return true;
     return false;
   };
-  EXPECT_TRUE(has({0.1f, 0.2f, 0.3f}, {0, 1, 0}));  // On the point light.
-  EXPECT_TRUE(has({0, 0, 5}, {0, 0, 1}));           // On the camera.
+  EXPECT_TRUE(has({0.1f, 0.2f, 0.3f}, {0, 1, 0}));    // On the point light.
+  EXPECT_TRUE(has({0, 0, 5}, {0, 0, 1}));             // On the camera.
   EXPECT_TRUE(has({0.25f, 0.5f, 0.75f}, {0, 0, 0}));  // Zero normal.
-  EXPECT_EQ(samples, sample_spread(s));  // Deterministic.
+  EXPECT_EQ(samples, sample_spread(s));               // Deterministic.
 }
 
 TEST(Spread, ReferenceIsFiniteEverywhere) {

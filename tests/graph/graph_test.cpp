@@ -80,8 +80,8 @@ TEST(Graph, CountsEachLightsOperationsByTerm) {
   // the cut-off's comparison, x2 = x * x; then times the constant, I += it.
   EXPECT_EQ(operations_of(p, "directional light 0", "specular"), 9u);
   EXPECT_EQ(operations_of(p, "directional light 0", "direction"), 1u);  // SN = dot(S, N); S is baked.
-  EXPECT_EQ(operations_of(p, "", "ambient"), 0u);                        // A baked constant.
-  EXPECT_GT(operations_of(p, "", "normal"), 10u);                        // The scaled normalisation.
+  EXPECT_EQ(operations_of(p, "", "ambient"), 0u);                       // A baked constant.
+  EXPECT_GT(operations_of(p, "", "normal"), 10u);                       // The scaled normalisation.
 }
 
 TEST(Graph, ThePointLightComputesItsSquaredDistanceOnce) {
@@ -104,7 +104,9 @@ TEST(Graph, AValueNothingReadsIsNotComputed) {
   scene.directional_lights.clear();
   auto plan = analyse(scene);
   ASSERT_TRUE(plan.ok());
-  const auto& illumination = [](const graph::Program& p) { return test::function_named(p, "phongc_illumination").body; };
+  const auto& illumination = [](const graph::Program& p) {
+    return test::function_named(p, "phongc_illumination").body;
+  };
   EXPECT_NE(test::find_statement(illumination(graph::lower(*plan)), "r2"), nullptr);
   plan->stable_attenuation = true;
   const graph::Program stable = graph::lower(*plan);

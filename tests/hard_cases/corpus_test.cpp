@@ -45,7 +45,7 @@ std::vector<Case> corpus() {
     Scene s = base();
     s.material.diffuse = scalar(0);
     s.directional_lights.push_back({{-0.6, 0, 0.8}, {}, {1, 1, 1}, {1, 1, 1}});  // S = (0.6, 0, -0.8).
-    s.camera = {-3, 0, -4};                                                     // V = R = (-0.6, 0, -0.8).
+    s.camera = {-3, 0, -4};                                                      // V = R = (-0.6, 0, -0.8).
     cases.push_back({"behind_light_full_highlight", s, {at_origin()}, [](const Verification& v, Precision) {
                        near(v.reference[0][0], 1, 1e-6, "oracle");
                        near(v.colors[0][0], 1, 2e-2, "shader");
@@ -56,9 +56,8 @@ std::vector<Case> corpus() {
     s.material.diffuse = scalar(0);
     s.directional_lights.push_back({{0, 0, -1}, {}, {1, 1, 1}, {1, 1, 1}});
     s.camera = {0, 0, -5};
-    cases.push_back({"rv_negative", s, {at_origin()}, [](const Verification& v, Precision) {
-                       EXPECT_EQ(v.colors[0][0], 0);
-                     }});
+    cases.push_back(
+        {"rv_negative", s, {at_origin()}, [](const Verification& v, Precision) { EXPECT_EQ(v.colors[0][0], 0); }});
   }
   {  // Shininess 0 where R.V = 0: 0^0 = 1 (lavapipe's pow(0, 0) is 0).
     Scene s = base();
@@ -66,9 +65,8 @@ std::vector<Case> corpus() {
     s.material.shininess = 0;
     s.directional_lights.push_back({{0, 0, -1}, {}, {1, 1, 1}, {1, 1, 1}});
     s.camera = {5, 0, 0};  // V is perpendicular to R = +z.
-    cases.push_back({"shininess0_rv0", s, {at_origin()}, [](const Verification& v, Precision) {
-                       EXPECT_EQ(v.colors[0][0], 1);
-                     }});
+    cases.push_back(
+        {"shininess0_rv0", s, {at_origin()}, [](const Verification& v, Precision) { EXPECT_EQ(v.colors[0][0], 1); }});
   }
   {  // Shininess 1e-3: x^0.001 is near 1 for any x > 0 and 0 at 0.
     Scene s = base();
@@ -90,16 +88,17 @@ std::vector<Case> corpus() {
     s.material.specular = scalar(0);
     s.directional_lights.push_back({{1, 0, -1e-8}, {}, {1, 1, 1}, {}});
     s.directional_lights.push_back({{1, 0, 1e-8}, {}, {1, 1, 1}, {}});
-    cases.push_back({"grazing", s, {at_origin()}, [](const Verification& v, Precision) {
-                       EXPECT_LE(v.colors[0][0], 1e-3);
-                     }});
+    cases.push_back(
+        {"grazing", s, {at_origin()}, [](const Verification& v, Precision) { EXPECT_LE(v.colors[0][0], 1e-3); }});
   }
   {  // A point light on the surface point: S = 0, no diffuse or specular (shininess > 0).
     Scene s = base();
     s.ambient = {0.5, 0.5, 0.5};
     s.material.ambient = scalar(1);
     s.point_lights.push_back({{0.25, 0.5, 0}, {}, {1, 1, 1}, {1, 1, 1}});
-    cases.push_back({"point_light_on_the_point", s, {{{0.25f, 0.5f, 0}, {0, 0, 1}, {1, 1, 1}}},
+    cases.push_back({"point_light_on_the_point",
+                     s,
+                     {{{0.25f, 0.5f, 0}, {0, 0, 1}, {1, 1, 1}}},
                      [](const Verification& v, Precision) { EXPECT_EQ(v.colors[0][0], 0.5); }});
   }
   {  // A point light 1e-20 away (no amplification: max(r^2, 1)) and one 1e20 away.
@@ -131,7 +130,9 @@ std::vector<Case> corpus() {
     Scene s = base();
     s.material.specular = scalar(0);
     s.directional_lights.push_back({{0, 0, -1}, {}, {1, 1, 1}, {}});
-    cases.push_back({"extreme_normal_lengths", s, {at_origin({0, 0, 1e-22f}), at_origin({0, 0, 1e22f})},
+    cases.push_back({"extreme_normal_lengths",
+                     s,
+                     {at_origin({0, 0, 1e-22f}), at_origin({0, 0, 1e22f})},
                      [](const Verification& v, Precision) {
                        for (int i = 0; i < 2; ++i) near(v.colors[i][0], 1, 1e-2, "unit-normal answer");
                      }});
@@ -141,8 +142,10 @@ std::vector<Case> corpus() {
     s.ambient = {0.25, 0.25, 0.25};
     s.material.ambient = scalar(1);
     s.directional_lights.push_back({{0, 0, -1}, {}, {1, 1, 1}, {1, 1, 1}});
-    cases.push_back({"zero_normal_and_camera_on_point", s,
-                     {at_origin({0, 0, 0}), {{0, 0, 5}, {0, 0, 1}, {1, 1, 1}}}, [](const Verification& v, Precision) {
+    cases.push_back({"zero_normal_and_camera_on_point",
+                     s,
+                     {at_origin({0, 0, 0}), {{0, 0, 5}, {0, 0, 1}, {1, 1, 1}}},
+                     [](const Verification& v, Precision) {
                        EXPECT_EQ(v.colors[0][0], 0.25);
                        near(v.colors[1][0], 1.25, 1e-2, "ambient + diffuse, no specular");
                      }});
@@ -167,7 +170,8 @@ TEST_P(HardCase, FiniteInsideItsBoundAndAsDocumented) {
     auto v = verify(c.scene, *plan, c.samples, test::runner(), BuildOptions{});
     ASSERT_TRUE(v.ok()) << c.name << " " << name(tier) << ": " << format(v.errors());
     EXPECT_EQ(v->comparison.non_finite, 0u) << c.name << " " << name(tier);
-    EXPECT_EQ(v->bound.outside_bound, 0u) << c.name << " " << name(tier) << ": " << v->bound.worst_bound_ratio << " of bound";
+    EXPECT_EQ(v->bound.outside_bound, 0u)
+        << c.name << " " << name(tier) << ": " << v->bound.worst_bound_ratio << " of bound";
     SCOPED_TRACE(std::string(c.name) + " " + std::string(name(tier)));
     if (c.expect) c.expect(*v, tier);
   }

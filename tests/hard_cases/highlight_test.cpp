@@ -45,8 +45,8 @@ TEST(Highlight, StableFormHoldsAtEveryShininess) {
   for (double alpha : {128.0, 2048.0, 1e4, 1e6}) {
     for (auto [tier, limit] : {std::pair{Precision::Fp32, 5e-7}, std::pair{Precision::Fp64, 2e-14}}) {
       std::size_t outside = 0;
-      const double error = relative_error(
-          highlight(alpha), {.precision = tier, .power = AnalysisOptions::PowerForm::Stable}, &outside);
+      const double error =
+          relative_error(highlight(alpha), {.precision = tier, .power = AnalysisOptions::PowerForm::Stable}, &outside);
       EXPECT_LT(error, limit) << "alpha " << alpha << " " << name(tier);
       EXPECT_EQ(outside, 0u) << "alpha " << alpha << " " << name(tier);
     }

@@ -22,9 +22,9 @@ TEST(Image, SrgbEncodesLinearValuesClamped) {
   EXPECT_EQ(srgb8(std::numeric_limits<double>::quiet_NaN()), 0);
   EXPECT_EQ(srgb8(1), 255);
   EXPECT_EQ(srgb8(7.5), 255);
-  EXPECT_EQ(srgb8(0.5), 188);         // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354.
-  EXPECT_EQ(srgb8(0.002), 7);         // The linear segment: 12.92 * 0.002 * 255 = 6.6.
-  EXPECT_EQ(srgb8(0.21586), 128);     // Code 128 decodes to 0.21586.
+  EXPECT_EQ(srgb8(0.5), 188);      // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354.
+  EXPECT_EQ(srgb8(0.002), 7);      // The linear segment: 12.92 * 0.002 * 255 = 6.6.
+  EXPECT_EQ(srgb8(0.21586), 128);  // Code 128 decodes to 0.21586.
 }
 
 TEST(Image, ViridisRunsFromPurpleToYellow) {
@@ -136,15 +136,18 @@ TEST(Image, TheHeatmapPutsThePictureBesideItsLegendUnderATitle) {
   for (std::uint32_t y = top; y < map->height; ++y) column.push_back(pixel_of(*map, *bar_x, y));
   // The first row of the column whose colour is `rgb` (within rounding).
   const auto first = [&](std::array<std::uint8_t, 3> rgb) {
-    return std::find_if(column.begin(), column.end(), [rgb](const std::array<std::uint8_t, 4>& p) {
-             return std::abs(p[0] - rgb[0]) + std::abs(p[1] - rgb[1]) + std::abs(p[2] - rgb[2]) <= 6;
-           }) - column.begin();
+    return std::find_if(column.begin(), column.end(),
+                        [rgb](const std::array<std::uint8_t, 4>& p) {
+                          return std::abs(p[0] - rgb[0]) + std::abs(p[1] - rgb[1]) + std::abs(p[2] - rgb[2]) <= 6;
+                        }) -
+           column.begin();
   };
   EXPECT_LT(first(viridis(1)), first(viridis(0.5)));
   EXPECT_LT(first(viridis(0.5)), first(viridis(0)));
   EXPECT_LT(first(viridis(0)), first(kBeyondBound)) << "the swatch under the bar";
   EXPECT_LT(first(kBeyondBound), static_cast<std::ptrdiff_t>(column.size()));
-  for (std::uint32_t y = 0; y < top; ++y) EXPECT_NE(pixel_of(*map, *bar_x, y), opaque(viridis(1))) << "not in the title";
+  for (std::uint32_t y = 0; y < top; ++y)
+    EXPECT_NE(pixel_of(*map, *bar_x, y), opaque(viridis(1))) << "not in the title";
   // Light text in the legend (labels) and in the title.
   const auto text_in = [&](std::uint32_t x0, std::uint32_t x1, std::uint32_t y0, std::uint32_t y1) {
     int n = 0;

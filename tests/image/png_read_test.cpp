@@ -25,7 +25,7 @@ struct PngSpec {
   int color_type = PNG_COLOR_TYPE_RGB;
   int interlace = PNG_INTERLACE_NONE;
   std::vector<png_color> palette{};
-  std::vector<png_byte> palette_alpha{};  // tRNS for a palette image.
+  std::vector<png_byte> palette_alpha{};      // tRNS for a palette image.
   std::optional<png_color_16> transparent{};  // tRNS for grey or RGB.
   // Samples row by row, each channel one value of bit_depth bits (packed
   // by libpng below 8 bits, big-endian at 16).
@@ -39,11 +39,16 @@ void flush(png_structp) {}
 
 int channels(int color_type) {
   switch (color_type) {
-    case PNG_COLOR_TYPE_GRAY: return 1;
-    case PNG_COLOR_TYPE_GRAY_ALPHA: return 2;
-    case PNG_COLOR_TYPE_RGB: return 3;
-    case PNG_COLOR_TYPE_RGB_ALPHA: return 4;
-    default: return 1;  // Palette indices.
+    case PNG_COLOR_TYPE_GRAY:
+      return 1;
+    case PNG_COLOR_TYPE_GRAY_ALPHA:
+      return 2;
+    case PNG_COLOR_TYPE_RGB:
+      return 3;
+    case PNG_COLOR_TYPE_RGB_ALPHA:
+      return 4;
+    default:
+      return 1;  // Palette indices.
   }
 }
 
@@ -73,8 +78,7 @@ bool write_png(png_structp png, png_infop info, const PngSpec* spec, png_bytepp 
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_IHDR(png, info, spec->width, spec->height, spec->bit_depth, spec->color_type, spec->interlace,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  if (!spec->palette.empty())
-    png_set_PLTE(png, info, spec->palette.data(), static_cast<int>(spec->palette.size()));
+  if (!spec->palette.empty()) png_set_PLTE(png, info, spec->palette.data(), static_cast<int>(spec->palette.size()));
   if (!spec->palette_alpha.empty())
     png_set_tRNS(png, info, spec->palette_alpha.data(), static_cast<int>(spec->palette_alpha.size()), nullptr);
   if (spec->transparent) png_set_tRNS(png, info, nullptr, 0, &*spec->transparent);
@@ -104,8 +108,8 @@ std::string word(std::uint32_t v) {
 // A chunk with its length and CRC.
 std::string chunk(const std::string& type, const std::string& data) {
   const std::string body = type + data;
-  const auto crc = static_cast<std::uint32_t>(
-      crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
+  const auto crc =
+      static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
   return word(static_cast<std::uint32_t>(data.size())) + body + word(crc);
 }
 
@@ -158,8 +162,8 @@ TEST(PngKinds, SixteenBitChannelsRoundToTheNearestEightBitCode) {
   }
   EXPECT_EQ(rounded(0x8080), 128);  // Exactly 128/255 stays 128.
   // RGBA and grey + alpha, with a gAMA chunk that changes nothing.
-  const std::string rgba16 = encode(
-      {.bit_depth = 16, .color_type = PNG_COLOR_TYPE_RGB_ALPHA, .samples = {0x8080, 0x0080, 0xff7f, 0x7fff}});
+  const std::string rgba16 =
+      encode({.bit_depth = 16, .color_type = PNG_COLOR_TYPE_RGB_ALPHA, .samples = {0x8080, 0x0080, 0xff7f, 0x7fff}});
   EXPECT_EQ(decoded(with_chunks(rgba16, chunk("gAMA", word(100000)))),
             (Rgba{128, rounded(0x0080), rounded(0xff7f), rounded(0x7fff)}));
   EXPECT_EQ(decoded(encode({.bit_depth = 16, .color_type = PNG_COLOR_TYPE_GRAY_ALPHA, .samples = {0x1234, 0xfedc}})),
@@ -168,8 +172,10 @@ TEST(PngKinds, SixteenBitChannelsRoundToTheNearestEightBitCode) {
 
 TEST(PngKinds, GreyIsScaledToEightBitsAndCopiedToRgb) {
   const auto grey = [](int bits, std::vector<std::uint16_t> samples) {
-    return decoded(encode({.width = static_cast<std::uint32_t>(samples.size()), .bit_depth = bits,
-                           .color_type = PNG_COLOR_TYPE_GRAY, .samples = samples}));
+    return decoded(encode({.width = static_cast<std::uint32_t>(samples.size()),
+                           .bit_depth = bits,
+                           .color_type = PNG_COLOR_TYPE_GRAY,
+                           .samples = samples}));
   };
   const auto repeated = [](std::vector<std::uint8_t> codes) {
     Rgba out;
@@ -187,12 +193,16 @@ TEST(PngKinds, GreyIsScaledToEightBitsAndCopiedToRgb) {
 
 TEST(PngKinds, PalettesAreLookedUpWithTheirTransparency) {
   const std::vector<png_color> palette{{255, 0, 0}, {0, 128, 0}, {1, 2, 3}};
-  EXPECT_EQ(decoded(encode({.width = 3, .color_type = PNG_COLOR_TYPE_PALETTE, .palette = palette,
-                            .samples = {2, 0, 1}})),
-            (Rgba{1, 2, 3, 255, 255, 0, 0, 255, 0, 128, 0, 255}));
+  EXPECT_EQ(
+      decoded(encode({.width = 3, .color_type = PNG_COLOR_TYPE_PALETTE, .palette = palette, .samples = {2, 0, 1}})),
+      (Rgba{1, 2, 3, 255, 255, 0, 0, 255, 0, 128, 0, 255}));
   // tRNS for the first two entries: the third stays opaque. At 2 bits per index.
-  EXPECT_EQ(decoded(encode({.width = 3, .bit_depth = 2, .color_type = PNG_COLOR_TYPE_PALETTE, .palette = palette,
-                            .palette_alpha = {0, 99}, .samples = {0, 1, 2}})),
+  EXPECT_EQ(decoded(encode({.width = 3,
+                            .bit_depth = 2,
+                            .color_type = PNG_COLOR_TYPE_PALETTE,
+                            .palette = palette,
+                            .palette_alpha = {0, 99},
+                            .samples = {0, 1, 2}})),
             (Rgba{255, 0, 0, 0, 0, 128, 0, 99, 1, 2, 3, 255}));
 }
 
@@ -208,7 +218,9 @@ TEST(PngKinds, ATransparentColourKeyBecomesAlphaZero) {
             (Rgba{50, 50, 50, 0, 51, 51, 51, 255}));
   // At 16 bits the key is compared before rounding: 0x0101 and 0x0100 both round to 1.
   key.red = key.green = key.blue = 0x0101;
-  EXPECT_EQ(decoded(encode({.width = 2, .bit_depth = 16, .transparent = key,
+  EXPECT_EQ(decoded(encode({.width = 2,
+                            .bit_depth = 16,
+                            .transparent = key,
                             .samples = {0x0101, 0x0101, 0x0101, 0x0100, 0x0100, 0x0100}})),
             (Rgba{1, 1, 1, 0, 1, 1, 1, 255}));
 }

@@ -51,8 +51,7 @@ CheckResult ran(std::string_view name, Figures figures) {
 }
 
 // Not run to its end, no pipeline: the build, a skipped check, a failed one.
-CheckResult without_pipeline(std::string_view name, double seconds, std::vector<Diagnostic> diagnostics,
-                             bool skipped) {
+CheckResult without_pipeline(std::string_view name, double seconds, std::vector<Diagnostic> diagnostics, bool skipped) {
   return CheckResult{std::string(name), seconds, {}, std::move(diagnostics), skipped, std::nullopt};
 }
 
@@ -74,12 +73,14 @@ CheckRun sample_run() {
                         {without_pipeline(kBuildCheck, 0.125, {}, false), ran(kProbeCheck, probe_figures(3)),
                          ran(kSphereCheck, render_figures(5)), ran(kFloorCheck, render_figures(0))}});
   Diagnostic refused = make<diag::MissingKey>("material").in("bad<\x01>.json").at({1, 1}).about("");
-  run.scenes.push_back({"bad<\x01>.json",
-                        {without_pipeline(kBuildCheck, 0.001, {refused}, false), without_pipeline(kProbeCheck, 0, {}, true),
-                         without_pipeline(kSphereCheck, 0, {}, true), without_pipeline(kFloorCheck, 0, {}, true)}});
+  run.scenes.push_back(
+      {"bad<\x01>.json",
+       {without_pipeline(kBuildCheck, 0.001, {refused}, false), without_pipeline(kProbeCheck, 0, {}, true),
+        without_pipeline(kSphereCheck, 0, {}, true), without_pipeline(kFloorCheck, 0, {}, true)}});
   Diagnostic lost = make<diag::NoDevice>("device lost");
   run.scenes.push_back(
-      {"lost.json", {without_pipeline(kBuildCheck, 0.1, {}, false), without_pipeline(kProbeCheck, 0.2, {lost}, false)}});
+      {"lost.json",
+       {without_pipeline(kBuildCheck, 0.1, {}, false), without_pipeline(kProbeCheck, 0.2, {lost}, false)}});
   return run;
 }
 
@@ -111,15 +112,20 @@ TEST(XmlEscaped, EntitiesForMarkupAndReferencesForLineEndsInAttributes) {
 }
 
 TEST(XmlEscaped, KeepsUtf8AndReplacesWhatIsNotAnXmlCharacter) {
-  EXPECT_EQ(xml_escaped("sc\xC3\xA8ne \xE2\x80\xA6 \xF0\x9F\x92\xA1", false), "sc\xC3\xA8ne \xE2\x80\xA6 \xF0\x9F\x92\xA1");
-  EXPECT_EQ(xml_escaped("a\x01" "b\x1F" "c\x7F", false), "a" + kReplacement + "b" + kReplacement + "c\x7F");
+  EXPECT_EQ(xml_escaped("sc\xC3\xA8ne \xE2\x80\xA6 \xF0\x9F\x92\xA1", false),
+            "sc\xC3\xA8ne \xE2\x80\xA6 \xF0\x9F\x92\xA1");
+  EXPECT_EQ(xml_escaped("a\x01"
+                        "b\x1F"
+                        "c\x7F",
+                        false),
+            "a" + kReplacement + "b" + kReplacement + "c\x7F");
   EXPECT_EQ(xml_escaped(std::string("a\0b", 3), false), "a" + kReplacement + "b");
-  EXPECT_EQ(xml_escaped("\xFF", false), kReplacement);                          // Never in UTF-8.
+  EXPECT_EQ(xml_escaped("\xFF", false), kReplacement);  // Never in UTF-8.
   // One U+FFFD per byte of a sequence that is not a character.
-  EXPECT_EQ(xml_escaped("\xC0\xAF", false), replacements(2));          // Overlong '/'.
-  EXPECT_EQ(xml_escaped("\xED\xA0\x80", false), replacements(3));      // A surrogate.
-  EXPECT_EQ(xml_escaped("\xEF\xBF\xBE", false), replacements(3));      // U+FFFE.
-  EXPECT_EQ(xml_escaped("\xF4\x90\x80\x80", false), replacements(4));  // Beyond U+10FFFF.
+  EXPECT_EQ(xml_escaped("\xC0\xAF", false), replacements(2));           // Overlong '/'.
+  EXPECT_EQ(xml_escaped("\xED\xA0\x80", false), replacements(3));       // A surrogate.
+  EXPECT_EQ(xml_escaped("\xEF\xBF\xBE", false), replacements(3));       // U+FFFE.
+  EXPECT_EQ(xml_escaped("\xF4\x90\x80\x80", false), replacements(4));   // Beyond U+10FFFF.
   EXPECT_EQ(xml_escaped("ab\xE2\x80", false), "ab" + replacements(2));  // Cut short.
 }
 
@@ -152,9 +158,10 @@ TEST(JunitReport, CountsEveryCaseAndStatesEachFailure) {
   EXPECT_NE(xml.find("<property name=\"device\" value=\"llvmpipe &lt;&amp;&gt;\"/>"), std::string::npos) << xml;
   EXPECT_NE(xml.find("<property name=\"precision\" value=\"null\"/>"), std::string::npos) << xml;
   EXPECT_NE(xml.find("<testcase classname=\"phongc.good\" name=\"render-floor\" time=\"0.250\"/>"), std::string::npos);
-  EXPECT_NE(xml.find("<testcase classname=\"phongc.outside\" name=\"probe\" time=\"0.250\">\n        <failure message=\"" +
-                     describe(probe_figures(3)) + "\">"),
-            std::string::npos)
+  EXPECT_NE(
+      xml.find("<testcase classname=\"phongc.outside\" name=\"probe\" time=\"0.250\">\n        <failure message=\"" +
+               describe(probe_figures(3)) + "\">"),
+      std::string::npos)
       << xml;
   EXPECT_NE(xml.find("<failure message=\"" + describe(render_figures(5)) + "\">"), std::string::npos) << xml;
   // The diagnostic, formatted as on stderr (its control character escaped);
@@ -167,14 +174,16 @@ TEST(JunitReport, CountsEveryCaseAndStatesEachFailure) {
   EXPECT_NE(xml.find("name=\"render-floor\" time=\"0.000\">\n        <skipped message=\"not run: the build failed\"/>"),
             std::string::npos)
       << xml;
-  EXPECT_NE(xml.find("<error message=\"phongc: error: device lost [P3002]\" type=\"P3002\">"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<error message=\"phongc: error: device lost [P3002]\" type=\"P3002\">"), std::string::npos)
+      << xml;
 }
 
 TEST(JunitReport, StatesEachPipelineCreationInItsScenesProperties) {
   const std::string xml = junit_report(sample_run());
   EXPECT_NE(xml.find("<property name=\"driver_shader_cache\" value=\"off\"/>"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<property name=\"driver_shader_cache_reason\" value=\"MESA_SHADER_CACHE_DISABLE=&lt;true&gt;\"/>"),
-            std::string::npos)
+  EXPECT_NE(
+      xml.find("<property name=\"driver_shader_cache_reason\" value=\"MESA_SHADER_CACHE_DISABLE=&lt;true&gt;\"/>"),
+      std::string::npos)
       << xml;
   // junit-10.xsd has no <properties> in a <testcase>: the scene's suite holds them, before its cases.
   EXPECT_NE(xml.find("skipped=\"0\" time=\"1.000\">\n      <properties>\n"

@@ -106,8 +106,8 @@ TEST_F(CliBuild, EmbedNamespaceWrapsTheArray) {
   const std::string end = "};\n\n}  // namespace engine::shaders\n";
   EXPECT_EQ(text.substr(text.size() - end.size()), end);
   for (const std::string bad : {"std", "engine::__x", "a::", "::a", "9lives"}) {
-    auto o = phongc("build " + example("studio") + " -o /dev/null --embed " + header.string() +
-                    " --embed-namespace " + bad);
+    auto o =
+        phongc("build " + example("studio") + " -o /dev/null --embed " + header.string() + " --embed-namespace " + bad);
     EXPECT_EQ(o.status, 2) << bad;
     EXPECT_NE(o.err.find(" [P1314]"), std::string::npos) << bad << ": " << o.err;
   }
@@ -148,9 +148,9 @@ TEST_F(CliBuild, ManyScenesGiveTheBytesOfSingleBuildsWhateverTheThreads) {
         EXPECT_EQ(read_file(base + "." + stage + ".spv"), built(example(s), "--stage " + stage + " -o")) << s;
         EXPECT_EQ(read_file(base + "." + stage + ".glsl"),
                   built(example(s), "--stage " + stage + " -o /dev/null --glsl"));
-        EXPECT_EQ(read_file(base + "." + stage + ".spv.h"),
-                  built(example(s), "--stage " + stage + " -o /dev/null --embed-name " + s + "_" + stage +
-                                        "_spv --embed"));
+        EXPECT_EQ(
+            read_file(base + "." + stage + ".spv.h"),
+            built(example(s), "--stage " + stage + " -o /dev/null --embed-name " + s + "_" + stage + "_spv --embed"));
         EXPECT_EQ(read_file(base + "." + stage + ".reflection.json"),
                   built(example(s), "--stage " + stage + " -o /dev/null --reflection"));
         targets += base + "." + stage + ".spv " + base + "." + stage + ".glsl " + base + "." + stage + ".spv.h " +
@@ -260,8 +260,8 @@ TEST_F(CliBuild, TheCacheGivesTheSameBytes) {
   EXPECT_EQ(built(example("studio"), "--cache-dir " + cache.string() + " -o"), expected);
   ASSERT_EQ(std::distance(fs::directory_iterator(cache), {}), 1);
   EXPECT_EQ(built(example("studio"), "--cache-dir " + cache.string() + " -o"), expected);  // A hit.
-  auto env = phongc("build " + example("textured") + " -o " + (dir_ / "t.spv").string(),
-                    "PHONGC_CACHE_DIR=" + cache.string());
+  auto env =
+      phongc("build " + example("textured") + " -o " + (dir_ / "t.spv").string(), "PHONGC_CACHE_DIR=" + cache.string());
   ASSERT_EQ(env.status, 0) << env.err;
   EXPECT_EQ(std::distance(fs::directory_iterator(cache), {}), 2);
   auto off = phongc("build " + example("sun_diffuse") + " --no-cache -o " + (dir_ / "t.spv").string(),

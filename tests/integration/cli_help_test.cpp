@@ -73,8 +73,8 @@ TEST(Help, DescribesEveryOption) {
 
 TEST(Help, NamesValuesAsWhatTheyAre) {
   const std::string build = help_of("build");
-  for (const char* expected : {"-O [s|0]", "--stage frag|vert|comp", "-o,--output FILE", "--out-dir DIR",
-                               "-j,--jobs N", "--target-env vulkan1.0|vulkan1.1|vulkan1.2|vulkan1.3", "(default vulkan1.1)",
+  for (const char* expected : {"-O [s|0]", "--stage frag|vert|comp", "-o,--output FILE", "--out-dir DIR", "-j,--jobs N",
+                               "--target-env vulkan1.0|vulkan1.1|vulkan1.2|vulkan1.3", "(default vulkan1.1)",
                                "(1 to 1024)", "--embed-name NAME", "(with --embed)", "-g ", "-S "})
     EXPECT_NE(build.find(expected), std::string::npos) << expected << " is not in\n" << build;
 }

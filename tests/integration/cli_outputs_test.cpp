@@ -1,8 +1,8 @@
 // Outputs keep their kind and are all or nothing; the exit status follows
 // the diagnostic's kind (README "Exit status", "Outputs").
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/stat.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -183,8 +183,7 @@ TEST_F(CliOutputs, EveryKindGivesItsExitStatus) {
   const fs::path bad = write("bad.json", "{\"camera\": [0, 0, 1], \"material\": {\"diffuse\": -1}}");
   auto input = phongc("build " + bad.string() + " -o " + (dir_ / "x.spv").string());
   EXPECT_EQ(input.status, 2);
-  EXPECT_NE(input.err.find("bad.json:1:47: error: /material/diffuse: -1 is negative"), std::string::npos)
-      << input.err;
+  EXPECT_NE(input.err.find("bad.json:1:47: error: /material/diffuse: -1 is negative"), std::string::npos) << input.err;
   // output: 1.
   auto output = phongc(build("-o " + (dir_ / "missing" / "x.spv").string()));
   EXPECT_EQ(output.status, 1);
@@ -210,8 +209,7 @@ TEST_F(CliOutputs, ValidationWithoutTheLayerIsAnErrorNotASilentRun) {
   // The loader searches only VK_LAYER_PATH for explicit layers when it is set.
   auto missing = phongc("check " + example("studio") + " --validation", "VK_LAYER_PATH=" + dir_.string());
   EXPECT_EQ(missing.status, 1);
-  EXPECT_NE(missing.err.find("error: validation needs VK_LAYER_KHRONOS_validation"), std::string::npos)
-      << missing.err;
+  EXPECT_NE(missing.err.find("error: validation needs VK_LAYER_KHRONOS_validation"), std::string::npos) << missing.err;
   EXPECT_EQ(missing.out.find("PASS"), std::string::npos) << missing.out;
   auto environment = phongc("check " + example("studio"), "PHONGC_VALIDATION=1 VK_LAYER_PATH=" + dir_.string());
   EXPECT_EQ(environment.status, 1) << environment.out;

@@ -1,8 +1,8 @@
 // The phongc executable as a build step and a CI job would use it.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 
 TEST_F(Cli, BuildWritesValidatedSpirvGlslAndDepfile) {
   const fs::path spv = dir_ / "studio.spv";
-  auto o = phongc("build " + example("studio") + " -o " + spv.string() + " --glsl " + (dir_ / "s.frag").string() +
-                  " -MD");
+  auto o =
+      phongc("build " + example("studio") + " -o " + spv.string() + " --glsl " + (dir_ / "s.frag").string() + " -MD");
   ASSERT_EQ(o.status, 0) << o.err;
   const std::string bytes = read_file(spv);
   ASSERT_GE(bytes.size(), 20u);
@@ -125,7 +125,8 @@ TEST_F(Cli, RunFillsTheBlockFromValuesOrRunsTheUberShader) {
   auto bad = phongc("run " + example("runtime_studio") + " --samples " + samples.string() + " --values " +
                     example("sun_diffuse"));
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find(example("sun_diffuse") + ":4:27: error: /material/diffuse: the shader was built for an RGB 'diffuse'"),
+  EXPECT_NE(bad.err.find(example("sun_diffuse") +
+                         ":4:27: error: /material/diffuse: the shader was built for an RGB 'diffuse'"),
             std::string::npos)
       << bad.err;
 }

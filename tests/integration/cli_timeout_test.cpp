@@ -120,7 +120,7 @@ TEST_F(CliTimeout, RenderPastItsTimeoutFailsWithP3005AndWritesNothing) {
 TEST_F(CliTimeout, TheTimeoutIsAPositiveNumberOfSecondsWithinTheMaximum) {
   write("samples.json", kOneSample);
   for (const std::string& command : {"run " + example("studio") + " --samples samples.json",
-                                    "check " + example("studio"), "render " + example("studio") + " -o out.png"}) {
+                                     "check " + example("studio"), "render " + example("studio") + " -o out.png"}) {
     for (const char* bad : {"0", "0.09", "-1", "abc", "86401", "inf", "nan", "1e400", "2s", "''"}) {
       const Outcome o = phongc(command + " --timeout " + bad);
       EXPECT_EQ(o.status, 2) << command << " --timeout " << bad << ": " << o.err;

@@ -88,7 +88,8 @@ TEST_P(Example, EveryPrecisionTierMatchesTheOracle) {
     const Comparison& c = result->comparison;
     EXPECT_TRUE(c.passed()) << name(precision) << ": " << c.failures << " failures, worst " << c.worst_ratio;
     EXPECT_EQ(c.non_finite, 0u) << name(precision);
-    EXPECT_EQ(result->bound.outside_bound, 0u) << name(precision) << ": worst " << result->bound.worst_bound_ratio << " of bound";
+    EXPECT_EQ(result->bound.outside_bound, 0u)
+        << name(precision) << ": worst " << result->bound.worst_bound_ratio << " of bound";
     // The scene-wide bound (summarise_bound) against the worst measured
     // error: 4.5 to 85 on lavapipe (README "The oracle, the metrics and the
     // bound"). The bound takes the specification's precision of each
@@ -130,9 +131,9 @@ TEST_P(Example, EveryVariantInEveryTierMatchesTheOracle) {
   const auto samples = sample_spread(*scene);
   using Power = AnalysisOptions::PowerForm;
   for (auto precision : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
-    for (AnalysisOptions options : {AnalysisOptions{.power = Power::Builtin}, AnalysisOptions{.power = Power::Stable},
-                                    AnalysisOptions{.normalize = NormalizeForm::Plain},
-                                    AnalysisOptions{.sum = SumForm::Compensated}}) {
+    for (AnalysisOptions options :
+         {AnalysisOptions{.power = Power::Builtin}, AnalysisOptions{.power = Power::Stable},
+          AnalysisOptions{.normalize = NormalizeForm::Plain}, AnalysisOptions{.sum = SumForm::Compensated}}) {
       options.precision = precision;
       auto plan = analyse(*scene, options);
       ASSERT_TRUE(plan.ok()) << format(plan.errors());

@@ -36,8 +36,8 @@ TEST(RandomScenes, EveryTierStaysFiniteAndInsideItsBound) {
         {.precision = Precision::Fp64},
         {.precision = Precision::Fp32, .list_form = Form::Loop, .baked_form = Form::Loop}};
     for (const AnalysisOptions& options : variants) {
-      const std::string what = fmt::format("seed {} {}{}", seed, name(options.precision),
-                                           options.baked_form == Form::Loop ? " loop" : "");
+      const std::string what =
+          fmt::format("seed {} {}{}", seed, name(options.precision), options.baked_form == Form::Loop ? " loop" : "");
       auto plan = analyse(scene, options);
       if (!plan) continue;  // Refused with a located diagnostic: allowed.
       if (!plan->directional_loops.empty() || !plan->point_loops.empty()) ++looped;

@@ -57,8 +57,8 @@ std::string spirv_cross() {
 // std140 bytes of a member type as spirv-cross names it; a struct's from its
 // own members (rounded up to 16).
 std::uint32_t std140_size(const json& types, const std::string& type) {
-  static const std::map<std::string, std::uint32_t> sizes{
-      {"uint", 4}, {"int", 4}, {"float", 4}, {"vec2", 8}, {"vec3", 12}, {"vec4", 16}, {"mat4", 64}};
+  static const std::map<std::string, std::uint32_t> sizes{{"uint", 4},  {"int", 4},   {"float", 4}, {"vec2", 8},
+                                                          {"vec3", 12}, {"vec4", 16}, {"mat4", 64}};
   if (auto it = sizes.find(type); it != sizes.end()) return it->second;
   if (!types.contains(type)) return 0;
   const json& last = types[type]["members"].back();
@@ -119,7 +119,8 @@ void expect_block_matches(const json& block, const json& cross, const std::strin
 }
 
 void expect_variables_match(const json& ours, const json& theirs_or_null, const std::string& where) {
-  const json theirs = theirs_or_null.is_null() ? json::array() : theirs_or_null;  // spirv-cross leaves out an empty list.
+  const json theirs =
+      theirs_or_null.is_null() ? json::array() : theirs_or_null;  // spirv-cross leaves out an empty list.
   static const std::map<std::string, std::string> formats{
       {"vec2", "R32G32_SFLOAT"}, {"vec3", "R32G32B32_SFLOAT"}, {"vec4", "R32G32B32A32_SFLOAT"}};
   std::map<int, json> by_location;
@@ -172,7 +173,8 @@ void expect_layout_holds(const json& ours, ShaderStage stage, const std::string&
     const std::string at = where + " layout set " + d["set"].dump() + " binding " + d["binding"].dump();
     ASSERT_LT(d["set"].get<std::size_t>(), sets.size()) << at;
     const json& bindings = sets[d["set"].get<std::size_t>()]["bindings"];
-    const auto it = std::find_if(bindings.begin(), bindings.end(), [&](const json& b) { return b["binding"] == d["binding"]; });
+    const auto it =
+        std::find_if(bindings.begin(), bindings.end(), [&](const json& b) { return b["binding"] == d["binding"]; });
     ASSERT_NE(it, bindings.end()) << at;
     for (const char* key : {"type", "name", "count"}) EXPECT_EQ((*it)[key], d[key]) << at << " " << key;
     EXPECT_NE(std::find((*it)["stages"].begin(), (*it)["stages"].end(), name), (*it)["stages"].end()) << at;

@@ -84,7 +84,8 @@ TEST_F(Cli, RenderWritesThePictureTheRawPixelsAndTheHeatmap) {
 }
 
 TEST_F(Cli, RenderHeatmapsOnEachScaleAreTheSameBytesRunToRun) {
-  const std::string base = "render " + example("studio") + " -o " + (dir_ / "s.png").string() + " --width 40 --height 40";
+  const std::string base =
+      "render " + example("studio") + " -o " + (dir_ / "s.png").string() + " --width 40 --height 40";
   std::set<std::string> different;
   for (const char* scale : {"bound-log", "bound-linear", "lsb8"}) {
     std::string bytes[2];
@@ -104,7 +105,8 @@ TEST_F(Cli, RenderHeatmapsOnEachScaleAreTheSameBytesRunToRun) {
 }
 
 TEST_F(Cli, RenderFovAutoFramesTheMeshAndSaysSo) {
-  const std::string base = "render " + example("studio") + " -o " + (dir_ / "s.png").string() + " --width 32 --height 32";
+  const std::string base =
+      "render " + example("studio") + " -o " + (dir_ / "s.png").string() + " --width 32 --height 32";
   const Outcome framed = phongc(base + " --fov auto");
   ASSERT_EQ(framed.status, 0) << framed.err;
   EXPECT_NE(framed.err.find("phongc: note: --fov auto: "), std::string::npos) << framed.err;
@@ -122,7 +124,8 @@ TEST_F(Cli, RenderFovAutoFramesTheMeshAndSaysSo) {
 
 TEST_F(Cli, RenderSaysWhenAMeshHadNoNormals) {
   const std::string data = (fs::path(PHONGC_SOURCE_DIR) / "tests" / "mesh" / "data").string();
-  const std::string base = "render " + example("studio") + " -o " + (dir_ / "m.png").string() + " --width 32 --height 32";
+  const std::string base =
+      "render " + example("studio") + " -o " + (dir_ / "m.png").string() + " --width 32 --height 32";
   const Outcome flat = phongc(base + " --mesh " + data + "/tetrahedron.obj");
   ASSERT_EQ(flat.status, 0) << flat.err;
   EXPECT_NE(flat.err.find("tetrahedron.obj: note: the mesh has no normals: face normals used (flat shading)"),
@@ -149,14 +152,14 @@ TEST_F(Cli, RenderWithATextureFromAPngAndValuesFromAnotherScene) {
   // phongc's own picture as the texture: each texel c / 255.
   const std::string texture = (dir_ / "texture.png").string();
   ASSERT_EQ(phongc("render " + example("studio") + " -o " + texture + " --width 16 --height 16").status, 0);
-  const Outcome o = phongc("render " + example("textured") + " --texture 1=" + texture + " -o " +
-                           (dir_ / "t.png").string() + " --raw " + (dir_ / "t.json").string() +
-                           " --width 32 --height 32");
+  const Outcome o =
+      phongc("render " + example("textured") + " --texture 1=" + texture + " -o " + (dir_ / "t.png").string() +
+             " --raw " + (dir_ / "t.json").string() + " --width 32 --height 32");
   ASSERT_EQ(o.status, 0) << o.out << o.err;
   EXPECT_EQ(o.out.rfind("PASS ", 0), 0u) << o.out;
   // Only the binding the shader samples.
-  const Outcome wrong = phongc("render " + example("textured") + " --texture 3=" + texture + " -o " +
-                               (dir_ / "u.png").string());
+  const Outcome wrong =
+      phongc("render " + example("textured") + " --texture 3=" + texture + " -o " + (dir_ / "u.png").string());
   EXPECT_EQ(wrong.status, 2);
   EXPECT_NE(wrong.err.find("allowed: binding 1"), std::string::npos) << wrong.err;
   // A scene of light counts renders with --values.

@@ -73,7 +73,8 @@ TEST_P(RenderExample, EveryPixelInsideItsBoundInEveryTierAndAsTheUberShader) {
     EXPECT_EQ(r.precision, tier);
     ++rendered;
     if (!uber_refuses(scene, UberLimits{}))
-      expect_inside(scene, uber_plan(UberLimits{}, tier), sphere, small(), GetParam() + " uber " + std::string(name(tier)));
+      expect_inside(scene, uber_plan(UberLimits{}, tier), sphere, small(),
+                    GetParam() + " uber " + std::string(name(tier)));
   }
   EXPECT_GE(rendered, 2);
 }
@@ -149,7 +150,8 @@ TEST(Render, LinearFilteringEveryPixelInsideTheRangeItsSubTexelPrecisionAllows) 
     EXPECT_EQ(linear.ambiguous_texels, 0u) << "a linear filter has no texel edges to straddle";
     // The filter really blends: most pixels' colours differ from nearest's,
     // and blended texels are no texel of the checkerboard.
-    const auto picked = expect_inside(scene, *plan, uv_sphere(), nearest, "textured nearest " + std::string(name(tier)));
+    const auto picked =
+        expect_inside(scene, *plan, uv_sphere(), nearest, "textured nearest " + std::string(name(tier)));
     ASSERT_EQ(linear.pixels.size(), picked.pixels.size());
     std::size_t differ = 0;
     for (std::size_t i = 0; i < linear.pixels.size(); ++i) differ += linear.pixels[i].color != picked.pixels[i].color;

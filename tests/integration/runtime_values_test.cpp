@@ -48,8 +48,8 @@ Scene studio_values(int k) {
 
 // Runs `spirv` with each value set and compares with the reference of the
 // scene those values make.
-void expect_every_value_set_matches(const Scene& structure, const std::vector<std::uint32_t>& spirv,
-                                    const Plan& plan, const std::vector<Scene>& value_sets) {
+void expect_every_value_set_matches(const Scene& structure, const std::vector<std::uint32_t>& spirv, const Plan& plan,
+                                    const std::vector<Scene>& value_sets) {
   const auto samples = sample_spread(structure);
   for (std::size_t k = 0; k < value_sets.size(); ++k) {
     auto effective = apply_values(structure, value_sets[k]);
@@ -71,7 +71,8 @@ TEST(RuntimeValues, OnePipelineManyValueSets) {
   ASSERT_TRUE(plan.ok());
   auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{});
   ASSERT_TRUE(probe.ok()) << format(probe.errors());
-  expect_every_value_set_matches(structure, probe->spirv, *plan, {studio_values(0), studio_values(1), studio_values(2)});
+  expect_every_value_set_matches(structure, probe->spirv, *plan,
+                                 {studio_values(0), studio_values(1), studio_values(2)});
 }
 
 TEST(RuntimeValues, RunTimeLightListUnrolledOrInALoop) {
@@ -108,8 +109,8 @@ TEST(RuntimeValues, UberShaderTakesAnySceneUpToItsLimits) {
     const auto samples = sample_spread(scene);
     auto colors = test::runner().run(probe->spirv, samples, *bytes);
     ASSERT_TRUE(colors.ok());
-    const auto c = compare(*colors, reference::shade_all<double>(rounded_into(scene, kBinary32), samples),
-                           fp32_tolerance(scene));
+    const auto c =
+        compare(*colors, reference::shade_all<double>(rounded_into(scene, kBinary32), samples), fp32_tolerance(scene));
     EXPECT_TRUE(c.passed()) << name << ": " << c.failures << " failures";
   }
   Scene crowded = example("studio");
@@ -119,7 +120,8 @@ TEST(RuntimeValues, UberShaderTakesAnySceneUpToItsLimits) {
 
 TEST(RuntimeValues, CountOnlyListsNeedValues) {
   auto structure = load_scene(R"({"camera": [0, 0, 5], "material": {"diffuse": 1},
-                                   "point_lights": {"count": 2}})", "count.json");
+                                   "point_lights": {"count": 2}})",
+                              "count.json");
   ASSERT_TRUE(structure.ok()) << format(structure.errors());
   auto plan = analyse(*structure);
   ASSERT_TRUE(plan.ok());
@@ -157,13 +159,15 @@ TEST(RuntimeValues, GeneratedHeaderMatchesThePackedBlock) {
   ASSERT_TRUE(packed.ok());
 
   phongc_runtime_studio::PhongcValues v{};
-  auto put = [](float (&out)[4], const std::array<double, 3>& in) {
+  auto put = [](float(&out)[4], const std::array<double, 3>& in) {
     for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(in[c]);
   };
   v.shininess = static_cast<float>(scene.material.shininess);
   Rgb a = scene.ambient;
-  for (const auto& l : scene.directional_lights) for (int c = 0; c < 3; ++c) a[c] += l.ambient[c];
-  for (const auto& l : scene.point_lights) for (int c = 0; c < 3; ++c) a[c] += l.ambient[c];
+  for (const auto& l : scene.directional_lights)
+    for (int c = 0; c < 3; ++c) a[c] += l.ambient[c];
+  for (const auto& l : scene.point_lights)
+    for (int c = 0; c < 3; ++c) a[c] += l.ambient[c];
   put(v.ambient, a);
   put(v.camera, scene.camera);
   put(v.material_ambient, scene.material.ambient.value);

@@ -41,7 +41,9 @@ void expect_matches_reference(const Scene& scene) {
   EXPECT_EQ(v->comparison.non_finite, 0u);
 }
 
-bool has(const std::string& disassembly, const std::string& text) { return disassembly.find(text) != std::string::npos; }
+bool has(const std::string& disassembly, const std::string& text) {
+  return disassembly.find(text) != std::string::npos;
+}
 
 // GLSL.std.450's power instructions, as the disassembler names them.
 bool has_power(const std::string& d) { return has(d, " Pow ") || has(d, " Exp2 ") || has(d, " Log2 "); }

@@ -13,7 +13,8 @@ namespace phongc::load {
 namespace {
 
 // The text at the offset recorded for `pointer`, as long as `token`.
-std::string value_token(const LocatedJson& d, std::string_view text, const std::string& pointer, std::string_view token) {
+std::string value_token(const LocatedJson& d, std::string_view text, const std::string& pointer,
+                        std::string_view token) {
   auto found = d.value_offsets.find(pointer);
   if (found == d.value_offsets.end()) return "<no value at " + pointer + ">";
   return std::string(text.substr(found->second, token.size()));

@@ -37,9 +37,8 @@ TEST(SamplesValid, EmptyAndWithoutCamera) {
 
 TEST(SamplesValid, LargestFloatFits) {
   // 3.40282347e+38 is above FLT_MAX as a double but rounds to it.
-  Result<SampleSet> set =
-      load_samples(R"({"samples": [{"position": [3.40282347e+38, -3.4028234663852886e38, 0], "normal": [0, 0, 1]}]})",
-                   "p.json");
+  Result<SampleSet> set = load_samples(
+      R"({"samples": [{"position": [3.40282347e+38, -3.4028234663852886e38, 0], "normal": [0, 0, 1]}]})", "p.json");
   ASSERT_TRUE(set.ok()) << format(set.errors());
   EXPECT_EQ(set->samples[0].position[0], FLT_MAX);
   EXPECT_EQ(set->samples[0].position[1], -FLT_MAX);
@@ -48,14 +47,16 @@ TEST(SamplesValid, LargestFloatFits) {
 TEST(SamplesInvalid, Structure) {
   EXPECT_EQ(errors("[]"), "p.json:1:1: error: (root): expected a samples object, got an empty array [P1101]\n");
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1]})"), "p.json:1:1: error: (root): missing required key 'samples' [P1103]\n");
-  EXPECT_EQ(errors(R"({"samples": {}})"), "p.json:1:13: error: /samples: expected an array of samples, got an object [P1101]\n");
+  EXPECT_EQ(errors(R"({"samples": {}})"),
+            "p.json:1:13: error: /samples: expected an array of samples, got an object [P1101]\n");
   EXPECT_EQ(errors(R"({"samples": [[]]})"),
             "p.json:1:14: error: /samples/0: expected a sample object, got an empty array [P1101]\n");
   EXPECT_EQ(errors(R"({"samples": [{"position": [0, 0, 0]}]})"),
             "p.json:1:14: error: /samples/0: missing required key 'normal' [P1103]\n");
   EXPECT_EQ(errors(R"({"sample": []})"),
             "p.json:1:1: error: (root): missing required key 'samples' [P1103]\n"
-            "p.json:1:2: error: /sample: unknown key 'sample'; did you mean 'samples'? allowed keys: $schema, camera, samples [P1102]\n");
+            "p.json:1:2: error: /sample: unknown key 'sample'; did you mean 'samples'? allowed keys: $schema, camera, "
+            "samples [P1102]\n");
   EXPECT_EQ(errors(R"({"samples": [{"position": [0, 0, 0], "normal": [0, 0, 1], "colour": [1, 1, 1]}]})"),
             "p.json:1:59: error: /samples/0/colour: unknown key 'colour'; did you mean 'color'? "
             "allowed keys: color, normal, position [P1102]\n");
@@ -77,8 +78,9 @@ TEST(SamplesInvalid, DoesNotFitInFloat) {
             "allowed: |x| <= 3.40282347e+38 [P1106]\n"
             "p.json:1:61: error: /samples/0/normal/2: 1e+300 does not fit in a 32-bit float; "
             "allowed: |x| <= 3.40282347e+38 [P1106]\n");
-  EXPECT_EQ(errors(R"({"camera": [1e39, 0, 0], "samples": []})"),
-            "p.json:1:13: error: /camera/0: 1e+39 does not fit in a 32-bit float; allowed: |x| <= 3.40282347e+38 [P1106]\n");
+  EXPECT_EQ(
+      errors(R"({"camera": [1e39, 0, 0], "samples": []})"),
+      "p.json:1:13: error: /camera/0: 1e+39 does not fit in a 32-bit float; allowed: |x| <= 3.40282347e+38 [P1106]\n");
 }
 
 TEST(SamplesInvalid, ParseErrorAndUnreadableFile) {
@@ -87,7 +89,8 @@ TEST(SamplesInvalid, ParseErrorAndUnreadableFile) {
             "expected '[', '{', or a literal [P1003]\n");
   Result<SampleSet> missing = load_samples_file("/nonexistent/p.json");
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(format(missing.errors()), "/nonexistent/p.json: error: cannot read the file: No such file or directory [P1001]\n");
+  EXPECT_EQ(format(missing.errors()),
+            "/nonexistent/p.json: error: cannot read the file: No such file or directory [P1001]\n");
 }
 
 }  // namespace

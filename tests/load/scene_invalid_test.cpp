@@ -21,7 +21,8 @@ std::string with_material(std::string_view material) {
 }
 
 TEST(SceneInvalid, RootMustBeAnObject) {
-  EXPECT_EQ(errors(" [1, 2]"), "s.json:1:2: error: (root): expected a scene object, got an array of 2 elements [P1101]\n");
+  EXPECT_EQ(errors(" [1, 2]"),
+            "s.json:1:2: error: (root): expected a scene object, got an array of 2 elements [P1101]\n");
   EXPECT_EQ(errors("null"), "s.json:1:1: error: (root): expected a scene object, got null [P1101]\n");
 }
 
@@ -37,7 +38,8 @@ TEST(SceneInvalid, UnknownKeySuggestsTheClosest) {
             "allowed keys: ambient, color, diffuse, shininess, specular [P1102]\n");
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {}, "pointlights": []})"),
             "s.json:1:39: error: /pointlights: unknown key 'pointlights'; did you mean 'point_lights'? "
-            "allowed keys: $schema, ambient, camera, directional_lights, material, name, point_lights, precision, runtime, tolerance [P1102]\n");
+            "allowed keys: $schema, ambient, camera, directional_lights, material, name, point_lights, precision, "
+            "runtime, tolerance [P1102]\n");
   // A swap of two letters is one edit.
   EXPECT_EQ(errors(with_material(R"({"ambeint": 1})")),
             "s.json:2:16: error: /material/ambeint: unknown key 'ambeint'; did you mean 'ambient'? "
@@ -47,7 +49,8 @@ TEST(SceneInvalid, UnknownKeySuggestsTheClosest) {
 TEST(SceneInvalid, UnknownKeyWithoutSuggestion) {
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {}, "lights": []})"),
             "s.json:1:39: error: /lights: unknown key 'lights'; "
-            "allowed keys: $schema, ambient, camera, directional_lights, material, name, point_lights, precision, runtime, tolerance [P1102]\n");
+            "allowed keys: $schema, ambient, camera, directional_lights, material, name, point_lights, precision, "
+            "runtime, tolerance [P1102]\n");
 }
 
 TEST(SceneInvalid, UnknownKeyPointerIsEscapedAndPrintable) {
@@ -81,12 +84,14 @@ TEST(SceneInvalid, VectorWrongType) {
 }
 
 TEST(SceneInvalid, VectorWrongLength) {
-  EXPECT_EQ(errors(R"({"camera": [0, 1], "material": {}})"),
-            "s.json:1:12: error: /camera: expected an array of 3 numbers [x, y, z], got an array of 2 elements [P1101]\n");
+  EXPECT_EQ(
+      errors(R"({"camera": [0, 1], "material": {}})"),
+      "s.json:1:12: error: /camera: expected an array of 3 numbers [x, y, z], got an array of 2 elements [P1101]\n");
   EXPECT_EQ(errors(R"({"camera": [], "material": {}})"),
             "s.json:1:12: error: /camera: expected an array of 3 numbers [x, y, z], got an empty array [P1101]\n");
-  EXPECT_EQ(errors(R"({"camera": [0, 1, 2, 3], "material": {}})"),
-            "s.json:1:12: error: /camera: expected an array of 3 numbers [x, y, z], got an array of 4 elements [P1101]\n");
+  EXPECT_EQ(
+      errors(R"({"camera": [0, 1, 2, 3], "material": {}})"),
+      "s.json:1:12: error: /camera: expected an array of 3 numbers [x, y, z], got an array of 4 elements [P1101]\n");
 }
 
 TEST(SceneInvalid, VectorElementWrongType) {
@@ -112,7 +117,8 @@ TEST(SceneInvalid, NumberOutOfDoubleRange) {
 }
 
 TEST(SceneInvalid, MaterialWrongType) {
-  EXPECT_EQ(errors(with_material("[]")), "s.json:2:15: error: /material: expected a material object, got an empty array [P1101]\n");
+  EXPECT_EQ(errors(with_material("[]")),
+            "s.json:2:15: error: /material: expected a material object, got an empty array [P1101]\n");
 }
 
 TEST(SceneInvalid, CoefficientWrongType) {
@@ -190,9 +196,9 @@ TEST(SceneInvalid, TooManyLightsInAList) {
   for (int i = 0; i < 257; ++i) lights += std::string(i ? "," : "") + R"({"position": [0, 0, 1]})";
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {"diffuse": 1}, "point_lights": [)" + lights + "]}"),
             "s.json:1:67: error: /point_lights: 257 lights; allowed: at most 256 in one list [P1122]\n");
-  EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {"diffuse": 1}, "point_lights": {"values": [)" + lights +
-                   "]}}"),
-            "s.json:1:78: error: /point_lights/values: 257 lights; allowed: at most 256 in one list [P1122]\n");
+  EXPECT_EQ(
+      errors(R"({"camera": [0, 0, 1], "material": {"diffuse": 1}, "point_lights": {"values": [)" + lights + "]}}"),
+      "s.json:1:78: error: /point_lights/values: 257 lights; allowed: at most 256 in one list [P1122]\n");
   EXPECT_EQ(errors(R"({"camera": [0, 0, 1], "material": {"diffuse": 1}, "point_lights": {"count": 257}})"),
             "s.json:1:77: error: /point_lights/count: 257 is out of range; allowed: an integer 0..256 [P1110]\n");
 }
@@ -214,8 +220,9 @@ TEST(SceneInvalid, DollarSchemaMustBeAString) {
 TEST(SceneInvalid, NulByteIsAnErrorWhereItStands) {
   // nlohmann's lexer would end the input at the NUL and drop what follows.
   const std::string scene = R"({"camera": [0, 0, 1], "material": {}})";
-  EXPECT_EQ(errors(scene + std::string("\0garbage", 8)), "s.json:1:38: error: a NUL byte; allowed: JSON text, "
-                                                          "which never contains one [P1004]\n");
+  EXPECT_EQ(errors(scene + std::string("\0garbage", 8)),
+            "s.json:1:38: error: a NUL byte; allowed: JSON text, "
+            "which never contains one [P1004]\n");
   std::string inside = scene;
   inside.insert(20, std::string("}\0", 2));
   EXPECT_EQ(errors(inside), "s.json:1:22: error: a NUL byte; allowed: JSON text, which never contains one [P1004]\n");
@@ -380,11 +387,13 @@ TEST(SceneInvalid, UnreadableFile) {
   std::filesystem::path missing = std::filesystem::path(PHONGC_SOURCE_DIR) / "tests/load/data/no-such-file.json";
   Result<Scene> scene = load_scene_file(missing);
   ASSERT_FALSE(scene.ok());
-  EXPECT_EQ(format(scene.errors()), missing.string() + ": error: cannot read the file: No such file or directory [P1001]\n");
+  EXPECT_EQ(format(scene.errors()),
+            missing.string() + ": error: cannot read the file: No such file or directory [P1001]\n");
 
   Result<Scene> directory = load_scene_file(PHONGC_SOURCE_DIR);
   ASSERT_FALSE(directory.ok());
-  EXPECT_EQ(format(directory.errors()), std::string(PHONGC_SOURCE_DIR) + ": error: cannot read the file: Is a directory [P1001]\n");
+  EXPECT_EQ(format(directory.errors()),
+            std::string(PHONGC_SOURCE_DIR) + ": error: cannot read the file: Is a directory [P1001]\n");
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ TEST(Suggest, ClosestWithinTwo) {
   EXPECT_EQ(closest("colr", keys), "color");
   EXPECT_EQ(closest("difuse", keys), "diffuse");
   EXPECT_EQ(closest("texture", keys), std::nullopt);
-  EXPECT_EQ(closest("clr", keys), "color");          // Two edits away.
+  EXPECT_EQ(closest("clr", keys), "color");            // Two edits away.
   EXPECT_EQ(closest("colorful", keys), std::nullopt);  // Three edits away.
 }
 

@@ -27,7 +27,8 @@ Seen seen(const Mesh& mesh, double scale, const Vec& offset, const Vec& eye, con
   const double half_y = std::tan(f.vertical_fov_degrees * std::numbers::pi / 360), half_x = half_y * aspect;
   Seen s;
   for (const auto& p : mesh.positions) {
-    const Vec q{scale * (p[0] + offset[0]) - eye[0], scale * (p[1] + offset[1]) - eye[1], scale * (p[2] + offset[2]) - eye[2]};
+    const Vec q{scale * (p[0] + offset[0]) - eye[0], scale * (p[1] + offset[1]) - eye[1],
+                scale * (p[2] + offset[2]) - eye[2]};
     const double depth = q[0] * d[0] + q[1] * d[1] + q[2] * d[2];
     const double x = (q[0] * right[0] + q[1] * right[1] + q[2] * right[2]) / depth / half_x;
     const double y = (q[0] * up[0] + q[1] * up[1] + q[2] * up[2]) / depth / half_y;

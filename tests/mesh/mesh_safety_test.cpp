@@ -6,8 +6,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -58,10 +58,12 @@ json triangle_gltf(const std::string& uri = "data:application/octet-stream;base6
       {"nodes", {{{"mesh", 0}}}},
       {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}, {"mode", 4}}}}}}},
       {"buffers", {{{"uri", uri}, {"byteLength", 44}}}},
-      {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
-                       {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 6}}}},
-      {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
-                     {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
+        {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 6}}}},
+      {"accessors",
+       {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
+        {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}}},
   };
 }
 
@@ -274,9 +276,10 @@ TEST_F(GltfBounds, AViewOutsideItsBufferIsRefused) {
 TEST_F(GltfBounds, StridesFollowTheSchema) {
   // tinygltf refuses strides outside the schema's 4..252 in steps of 4;
   // phongc one shorter than the element (VEC3 floats: 12 bytes).
-  const std::vector<std::pair<int, std::uint16_t>> strides{
-      {2, diag::MeshParseFailed::def.id}, {6, diag::MeshParseFailed::def.id},
-      {256, diag::MeshParseFailed::def.id}, {8, diag::MeshUnusable::def.id}};
+  const std::vector<std::pair<int, std::uint16_t>> strides{{2, diag::MeshParseFailed::def.id},
+                                                           {6, diag::MeshParseFailed::def.id},
+                                                           {256, diag::MeshParseFailed::def.id},
+                                                           {8, diag::MeshUnusable::def.id}};
   for (const auto& [stride, id] : strides) {
     json document = triangle_gltf();
     document["bufferViews"][0]["byteStride"] = stride;
@@ -313,7 +316,10 @@ TEST_F(GltfBounds, TheJsonIsBoundedBeforeTinygltfParsesIt) {
   // tinygltf recurses per level (this overflowed its stack) and keeps each
   // value twice: nesting and values are counted in the text first.
   const std::string deep = std::string(200000, '[') + std::string(200000, ']');
-  const fs::path path = write(temp_.path() / "deep.gltf", R"({"asset": {"version": "2.0"},)" "\n" R"("extras": )" + deep + "}");
+  const fs::path path = write(temp_.path() / "deep.gltf", R"({"asset": {"version": "2.0"},)"
+                                                          "\n"
+                                                          R"("extras": )" +
+                                                              deep + "}");
   auto mesh = load_mesh_file(path);
   expect_refused(mesh, diag::TooDeep::def.id, path, "at most 64 nested");
   EXPECT_EQ(mesh.errors()[0].location.line, 2);

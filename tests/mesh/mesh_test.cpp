@@ -71,7 +71,7 @@ TEST(Mesh, TheFloorLiesUnderTheSphere) {
 TEST(Mesh, ObjWithNormalsAndUvs) {
   auto m = load_mesh_file(kData / "cube.obj");
   ASSERT_TRUE(m.ok()) << format(m.errors());
-  EXPECT_EQ(m->triangles(), 12u);     // Six quads, triangulated.
+  EXPECT_EQ(m->triangles(), 12u);       // Six quads, triangulated.
   EXPECT_EQ(m->positions.size(), 24u);  // Four corners per face: distinct normals.
   ASSERT_EQ(m->uvs.size(), m->positions.size());
   for (std::size_t t = 0; t < m->triangles(); ++t) {
@@ -141,15 +141,15 @@ TEST(Mesh, ObjSmoothingGroupsShareNormalsAtEachPosition) {
 TEST(Mesh, AnObjFaceWithoutAreaGetsTheZeroNormal) {
   const testing_support::TempDir temp;
   // A triangle, then one whose corners lie on a line, and one that repeats a corner.
-  auto m = load_mesh_file(write_file(temp.path(), "degenerate.obj",
-                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 1 3\n"));
+  auto m = load_mesh_file(
+      write_file(temp.path(), "degenerate.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 1 3\n"));
   ASSERT_TRUE(m.ok()) << format(m.errors());
   EXPECT_EQ(m->normals[m->indices[0]], (std::array<float, 3>{0, 0, 1}));
   for (std::size_t corner = 3; corner < 9; ++corner)
     EXPECT_EQ(m->normals[m->indices[corner]], (std::array<float, 3>{0, 0, 0})) << corner;
   // In a smoothing group it adds nothing to its neighbours' normals.
-  auto smooth = load_mesh_file(write_file(temp.path(), "degenerate_smooth.obj",
-                                          "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\ns 1\nf 1 2 3\nf 1 2 4\n"));
+  auto smooth = load_mesh_file(
+      write_file(temp.path(), "degenerate_smooth.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\ns 1\nf 1 2 3\nf 1 2 4\n"));
   ASSERT_TRUE(smooth.ok()) << format(smooth.errors());
   for (std::size_t corner = 0; corner < 3; ++corner)
     EXPECT_EQ(smooth->normals[smooth->indices[corner]], (std::array<float, 3>{0, 0, 1})) << corner;

@@ -27,10 +27,10 @@ TEST(RoundToHalf, RoundsToTheNearestBinary16Number) {
 
 TEST(RoundToHalf, TiesGoToEven) {
   // Spacing 2^-10 in [1, 2).
-  EXPECT_EQ(round_to_half(1 + two_to(-11)), 1.0);                       // 1 is even.
-  EXPECT_EQ(round_to_half(1 + 3 * two_to(-11)), 1 + two_to(-9));        // Between 1+2^-10 (odd) and 1+2^-9.
+  EXPECT_EQ(round_to_half(1 + two_to(-11)), 1.0);                            // 1 is even.
+  EXPECT_EQ(round_to_half(1 + 3 * two_to(-11)), 1 + two_to(-9));             // Between 1+2^-10 (odd) and 1+2^-9.
   EXPECT_EQ(round_to_half(1 + two_to(-11) + two_to(-40)), 1 + two_to(-10));  // Just above a tie.
-  EXPECT_EQ(round_to_half(1 + two_to(-11) - two_to(-40)), 1.0);         // Just below.
+  EXPECT_EQ(round_to_half(1 + two_to(-11) - two_to(-40)), 1.0);              // Just below.
   // Spacing 2 in [2048, 4096).
   EXPECT_EQ(round_to_half(2049.0), 2048.0);
   EXPECT_EQ(round_to_half(2051.0), 2052.0);
@@ -60,8 +60,8 @@ TEST(RoundToHalf, OverflowsToInfinity) {
 }
 
 TEST(RoundToHalf, UnderflowsToAZeroOfTheSameSign) {
-  EXPECT_EQ(round_to_half(1e-8), 0.0);             // The smallest subnormal is 2^-24 ~ 5.96e-8.
-  EXPECT_EQ(round_to_half(two_to(-25)), 0.0);      // Half of it: a tie, to the even 0.
+  EXPECT_EQ(round_to_half(1e-8), 0.0);         // The smallest subnormal is 2^-24 ~ 5.96e-8.
+  EXPECT_EQ(round_to_half(two_to(-25)), 0.0);  // Half of it: a tie, to the even 0.
   EXPECT_EQ(round_to_half(two_to(-25) * (1 + two_to(-30))), two_to(-24));
   EXPECT_EQ(round_to_half(std::numeric_limits<double>::denorm_min()), 0.0);
   EXPECT_TRUE(std::signbit(round_to_half(-1e-8)));
@@ -89,8 +89,8 @@ TEST(RoundToHalf, AgreesWithFloat16) {
     if ((r >> 12) % 2) x = -x;
     const double ours = round_to_half(x);
     const double theirs = static_cast<double>(static_cast<_Float16>(x));
-    ASSERT_TRUE(ours == theirs || (std::isnan(ours) && std::isnan(theirs))) << std::hexfloat << x << " -> " << ours
-                                                                             << " vs " << theirs;
+    ASSERT_TRUE(ours == theirs || (std::isnan(ours) && std::isnan(theirs)))
+        << std::hexfloat << x << " -> " << ours << " vs " << theirs;
     ++checked;
   }
   EXPECT_EQ(checked, 200000);

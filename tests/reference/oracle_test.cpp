@@ -50,8 +50,8 @@ Scene dyadic_scene() {
 }
 
 void expect_exactly(const Vec<OracleReal>& actual, const Vec<double>& expected) {
-  for (int c = 0; c < 3; ++c) EXPECT_TRUE(actual[c] == OracleReal(expected[c])) << "channel " << c << ": "
-                                                                                 << actual[c].str(40);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_TRUE(actual[c] == OracleReal(expected[c])) << "channel " << c << ": " << actual[c].str(40);
 }
 
 // The cases of reference_test.cpp: the oracle, rounded to double, agrees with
@@ -217,8 +217,8 @@ TEST(Oracle, SquareRootIsWithinAnUlpOfBoosts) {
 TEST(Oracle, ConversionToDoubleRoundsToNearestEven) {
   const OracleReal one(1);
   auto to_double = [](const OracleReal& x) { return x.convert_to<double>(); };
-  EXPECT_EQ(to_double(one + ldexp(one, -53)), 1.0);                                     // Tie: to the even 1.
-  EXPECT_EQ(to_double(one + 3 * ldexp(one, -53)), 1 + std::ldexp(1.0, -51));          // Tie: to the even side.
+  EXPECT_EQ(to_double(one + ldexp(one, -53)), 1.0);                                          // Tie: to the even 1.
+  EXPECT_EQ(to_double(one + 3 * ldexp(one, -53)), 1 + std::ldexp(1.0, -51));                 // Tie: to the even side.
   EXPECT_EQ(to_double(one + ldexp(one, -53) + ldexp(one, -100)), 1 + std::ldexp(1.0, -52));  // Above the tie.
   EXPECT_EQ(to_double(one - ldexp(one, -54) - ldexp(one, -100)), 1 - std::ldexp(1.0, -53));  // Below 1.
   EXPECT_EQ(to_double(-(one + ldexp(one, -53) + ldexp(one, -100))), -(1 + std::ldexp(1.0, -52)));
@@ -242,9 +242,9 @@ TEST(Oracle, ColorsAreTheOracleRoundedToDoubleForEverySample) {
   ASSERT_EQ(colors.size(), samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auto& p = samples[i];
-    const Vec<OracleReal> q = reference::shade<OracleReal>(
-        s, {p.position[0], p.position[1], p.position[2]}, {p.normal[0], p.normal[1], p.normal[2]},
-        {p.color[0], p.color[1], p.color[2]});
+    const Vec<OracleReal> q =
+        reference::shade<OracleReal>(s, {p.position[0], p.position[1], p.position[2]},
+                                     {p.normal[0], p.normal[1], p.normal[2]}, {p.color[0], p.color[1], p.color[2]});
     for (int c = 0; c < 3; ++c) {
       EXPECT_EQ(colors[i][c], q[c].convert_to<double>()) << i;
       EXPECT_NEAR(colors[i][c], doubles[i][c], 1e-14 * std::abs(colors[i][c])) << i;

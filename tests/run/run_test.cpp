@@ -8,12 +8,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <optional>
-#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,8 +23,8 @@
 #include "run/render.h"
 #include "run/run.h"
 #include "run/spirv_check.h"
-#include "support/test_probe.h"
 #include "spirv/module.h"
+#include "support/test_probe.h"
 
 namespace phongc {
 namespace {
@@ -73,7 +73,9 @@ Rgb linear(const Sample& s) {
   return widen(c);
 }
 
-std::string errors_of(const auto& result) { return result.ok() ? std::string("(no error)") : phongc::format(result.errors()); }
+std::string errors_of(const auto& result) {
+  return result.ok() ? std::string("(no error)") : phongc::format(result.errors());
+}
 
 // The tests run on whichever Vulkan device comes first (lavapipe in CI).
 // What only lavapipe promises (its limits, the features it lacks, division
@@ -243,7 +245,8 @@ TEST_F(RunTest, RunsSpirvForEveryTargetEnv) {
 TEST_F(RunTest, DoublePrecisionProbe) {
   // Float64 is enabled on the device when it has it (lavapipe does; a device
   // without it refuses the probe by name).
-  const auto spirv = compile(probe("  dvec3 d = dvec3(s.position.xyz) * 0.5lf + 1.0lf; c = vec3((d - 1.0lf) * 2.0lf);"));
+  const auto spirv =
+      compile(probe("  dvec3 d = dvec3(s.position.xyz) * 0.5lf + 1.0lf; c = vec3((d - 1.0lf) * 2.0lf);"));
   const std::vector<Sample> samples{{{1, -2, 1024}, {0, 0, 1}, {1, 1, 1}}};
   auto colors = runner_->run(spirv, samples);
   if (!colors.ok() && !is_lavapipe(runner_->device_name()) && colors.errors()[0].id == diag::MissingFeature::def.id)
@@ -277,8 +280,8 @@ TEST_F(RunTest, InvalidSpirvIsAnErrorAndTheRunnerStaysUsable) {
 
 TEST_F(RunTest, RejectsShadersOutsideTheAbi) {
   const std::vector<Sample> samples(10);
-  for (const std::string layout : {"local_size_x = 32", "local_size_x = 64, local_size_y = 2",
-                                   "local_size_x = 32, local_size_x_id = 0"}) {
+  for (const std::string layout :
+       {"local_size_x = 32", "local_size_x = 64, local_size_y = 2", "local_size_x = 32, local_size_x_id = 0"}) {
     auto wrong_size = runner_->run(compile(probe(kLinearBody, layout)), samples);
     ASSERT_FALSE(wrong_size.ok()) << layout;
     EXPECT_NE(errors_of(wrong_size).find("64x1x1"), std::string::npos) << errors_of(wrong_size);
@@ -340,9 +343,8 @@ TEST_F(RunTest, RunTimeValuesAtBinding2) {
 
 TEST_F(RunTest, ValuesNotAMultipleOf16AreRoundedUp) {
   // A 4-byte block: bound with range 16, as std140 sizes round.
-  const auto spirv = compile(
-      probe("  c = s.position.xyz * k;", "local_size_x = 64",
-            "layout(std140, set = 0, binding = 2) uniform Values { float k; };\n"));
+  const auto spirv = compile(probe("  c = s.position.xyz * k;", "local_size_x = 64",
+                                   "layout(std140, set = 0, binding = 2) uniform Values { float k; };\n"));
   const std::vector<Sample> samples{{{1, -2, 0.5f}, {}, {}}};
   for (const float k : {3.0f, -0.25f}) {
     auto colors = runner_->run(spirv, samples, bytes_of({k}));
@@ -449,8 +451,8 @@ TEST_F(RunTest, RejectsDescriptorsOutsideTheAbi) {
     EXPECT_NE(errors_of(colors).find("invalid probe SPIR-V"), std::string::npos) << errors_of(colors);
   }
   // Old-style storage buffers (Uniform + BufferBlock, SPIR-V 1.0) are still storage buffers.
-  auto spirv_1_0 = compile_glsl(probe(kScaleOffsetBody, "local_size_x = 64", kScaleOffsetBlock),
-                                ShaderStage::Compute, TargetEnv::Vulkan1_0);
+  auto spirv_1_0 = compile_glsl(probe(kScaleOffsetBody, "local_size_x = 64", kScaleOffsetBlock), ShaderStage::Compute,
+                                TargetEnv::Vulkan1_0);
   ASSERT_TRUE(spirv_1_0.ok()) << phongc::format(spirv_1_0.errors());
   auto colors = runner_->run(*spirv_1_0, {{{1, 2, 3}, {}, {}}}, bytes_of({2, 2, 2, 0, 1, 1, 1, 0}));
   ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
@@ -511,14 +513,14 @@ TEST_F(RunTest, TimingArgumentsAreChecked) {
   ASSERT_TRUE(colors.ok()) << phongc::format(colors.errors());
 }
 
-
 // Positions of many magnitudes with long mantissas: about two thirds of their
 // thirds are not exact in fp32 (nor in fp64), so fp32 and fp64 results differ.
 std::vector<Sample> thirds_samples() {
   std::vector<Sample> samples(1000);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auto f = static_cast<float>(i);
-    samples[i].position = {f * 0.37f + 0.1f, -f / 7.0f - 1.0f, std::ldexp(1.0f + f * 0.001f, static_cast<int>(i % 60) - 30)};
+    samples[i].position = {f * 0.37f + 0.1f, -f / 7.0f - 1.0f,
+                           std::ldexp(1.0f + f * 0.001f, static_cast<int>(i % 60) - 30)};
   }
   return samples;
 }
@@ -574,8 +576,8 @@ TEST_F(RunTest, Float32ProbeReturnsTheFloatResultWidened) {
     const Rgb expected = widen({p[0] / 3.0f, p[1] / 3.0f, p[2] / 3.0f});
     bool within = true;
     for (int k = 0; k < 3; ++k)
-      within = within &&
-               std::fabs((*colors)[i][k] - expected[k]) <= division_tolerance(runner_->device_name(), expected[k]);
+      within =
+          within && std::fabs((*colors)[i][k] - expected[k]) <= division_tolerance(runner_->device_name(), expected[k]);
     if (!within && ++wrong <= 5) ADD_FAILURE() << "sample " << i;
     for (int k = 0; k < 3; ++k) unlike_fp64 += (*colors)[i][k] != double{p[k]} / 3.0;
   }
@@ -655,11 +657,13 @@ TEST_F(RunTest, Float16ArithmeticProbeWritesVec4) {
   // fp16 probes compute in float16_t and write vec4 (ColorFormat::Float32).
   // Each result below is the same under either rounding Vulkan allows for fp16
   // (RTE or RTZ), and differs from the fp32 one.
-  const std::string glsl = "#version 450\n"
-                           "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n" +
-                           probe("  f16vec3 h = f16vec3(s.position.xyz);\n"
-                                 "  c = vec3(h * float16_t(0.5) - float16_t(1.0) + f16vec3(s.normal.xyz));")
-                               .substr(std::string("#version 450\n").size());
+  const std::string glsl =
+      "#version 450\n"
+      "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n" +
+      probe(
+          "  f16vec3 h = f16vec3(s.position.xyz);\n"
+          "  c = vec3(h * float16_t(0.5) - float16_t(1.0) + f16vec3(s.normal.xyz));")
+          .substr(std::string("#version 450\n").size());
   const auto spirv = compile(glsl);
   const auto module = spirv::read_module(spirv);
   ASSERT_TRUE(module.ok()) << phongc::format(module.errors());
@@ -667,8 +671,8 @@ TEST_F(RunTest, Float16ArithmeticProbeWritesVec4) {
   EXPECT_NE(std::find(capabilities.begin(), capabilities.end(), spv::Capability::Float16), capabilities.end())
       << "no Float16";
   const std::vector<Sample> samples{
-      {{1, -2.5f, 2049}, {0, 0, 0}, {}},                     // 2049 is 2048 in fp16.
-      {{4, 4, 4}, {0.0004f, 0.0004f, 0.0004f}, {}},          // 1 + 0.0004 is 1 in fp16.
+      {{1, -2.5f, 2049}, {0, 0, 0}, {}},             // 2049 is 2048 in fp16.
+      {{4, 4, 4}, {0.0004f, 0.0004f, 0.0004f}, {}},  // 1 + 0.0004 is 1 in fp16.
       {{-6, 0.125f, 100}, {0.25f, -0.5f, 0}, {}},
   };
   auto colors = runner_->run(spirv, samples);
@@ -712,8 +716,7 @@ TEST(RunValidation, ABrokenPipelineFailsWithItsVuid) {
   ASSERT_FALSE(colors.ok());
   EXPECT_EQ(colors.errors()[0].id, diag::ValidationError::def.id);
   EXPECT_EQ(exit_status(colors.errors()), 1);
-  EXPECT_NE(errors_of(colors).find("VUID-VkComputePipelineCreateInfo-layout-"), std::string::npos)
-      << errors_of(colors);
+  EXPECT_NE(errors_of(colors).find("VUID-VkComputePipelineCreateInfo-layout-"), std::string::npos) << errors_of(colors);
   // The same runner goes on: a valid probe runs clean afterwards.
   auto fine = (*opened)->run(compile(probe(kLinearBody)), samples);
   EXPECT_TRUE(fine.ok()) << errors_of(fine);
@@ -734,8 +737,9 @@ TEST_F(RunTest, CapabilityTheDeviceLacksIsAClearError) {
   auto compiled = compile_glsl(probe(kLinearBody), ShaderStage::Compute, TargetEnv::Vulkan1_1);
   ASSERT_TRUE(compiled.ok()) << phongc::format(compiled.errors());
   const auto spirv = with_capability(*compiled, spv::Capability::StorageInputOutput16);
-  const std::string expected = "the shader needs storageInputOutput16 (SPIR-V capability StorageInputOutput16), which \"" +
-                               runner_->device_name() + "\" does not offer";
+  const std::string expected =
+      "the shader needs storageInputOutput16 (SPIR-V capability StorageInputOutput16), which \"" +
+      runner_->device_name() + "\" does not offer";
   const std::vector<Sample> samples{{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}};
   auto colors = runner_->run(spirv, samples);
   if (colors.ok() && !is_lavapipe(runner_->device_name()))
@@ -764,8 +768,8 @@ TEST_F(RunTest, CapabilityTheDeviceLacksIsAClearError) {
 
 TEST_F(RunTest, ProbesUsingEachOfferedFeatureRun) {
   // One probe per feature the runner enables, each using it for real; lavapipe
-  // offers all of these, another device may refuse some (by name). The storage cases alias the samples buffer (binding 0)
-  // or read the zero-filled values block (binding 2) with narrow types.
+  // offers all of these, another device may refuse some (by name). The storage cases alias the samples buffer (binding
+  // 0) or read the zero-filled values block (binding 2) with narrow types.
   const std::string extensions =
       "#extension GL_EXT_shader_explicit_arithmetic_types : require\n"
       "#extension GL_EXT_shader_16bit_storage : require\n"
@@ -780,19 +784,36 @@ TEST_F(RunTest, ProbesUsingEachOfferedFeatureRun) {
     Rgb expected;
   };
   const std::vector<Case> cases{
-      {spv::Capability::Int64, "", "  i64vec3 v = i64vec3(s.position.xyz) * 4294967296l; c = vec3(v >> 32);", {3, -2, 100}},
-      {spv::Capability::Int16, "", "  i16vec3 v = i16vec3(s.position.xyz) * int16_t(300); c = vec3(v);", {900, -600, 30000}},
+      {spv::Capability::Int64,
+       "",
+       "  i64vec3 v = i64vec3(s.position.xyz) * 4294967296l; c = vec3(v >> 32);",
+       {3, -2, 100}},
+      {spv::Capability::Int16,
+       "",
+       "  i16vec3 v = i16vec3(s.position.xyz) * int16_t(300); c = vec3(v);",
+       {900, -600, 30000}},
       {spv::Capability::Int8, "", "  i8vec3 v = i8vec3(s.position.xyz) + int8_t(20); c = vec3(v);", {23, 18, 120}},
       {spv::Capability::Float64, "", "  dvec3 v = dvec3(s.position.xyz) / 3.0lf; c = vec3(v * 3.0lf);", {3, -2, 100}},
-      {spv::Capability::Float16, "", "  f16vec3 v = f16vec3(s.position.xyz) * float16_t(0.25); c = vec3(v);", {0.75, -0.5, 25}},
-      {spv::Capability::StorageBuffer16BitAccess, "layout(std430, set = 0, binding = 0) readonly buffer S16 { uint16_t halves[]; };\n",
-       "  c = vec3(float(halves[1]), float(halves[0]), 0.0);", {0x4040, 0, 0}},
-      {spv::Capability::StorageBuffer8BitAccess, "layout(std430, set = 0, binding = 0) readonly buffer S8 { uint8_t bytes[]; };\n",
-       "  c = vec3(float(bytes[3]), float(bytes[2]), float(bytes[1]));", {0x40, 0x40, 0}},
-      {spv::Capability::UniformAndStorageBuffer16BitAccess, "layout(std140, set = 0, binding = 2) uniform V16 { f16vec4 h; };\n",
-       "  c = s.position.xyz + vec3(h.xyz);", {3, -2, 100}},
-      {spv::Capability::UniformAndStorageBuffer8BitAccess, "layout(std140, set = 0, binding = 2) uniform V8 { i8vec4 b; };\n",
-       "  c = s.position.xyz + vec3(b.xyz);", {3, -2, 100}},
+      {spv::Capability::Float16,
+       "",
+       "  f16vec3 v = f16vec3(s.position.xyz) * float16_t(0.25); c = vec3(v);",
+       {0.75, -0.5, 25}},
+      {spv::Capability::StorageBuffer16BitAccess,
+       "layout(std430, set = 0, binding = 0) readonly buffer S16 { uint16_t halves[]; };\n",
+       "  c = vec3(float(halves[1]), float(halves[0]), 0.0);",
+       {0x4040, 0, 0}},
+      {spv::Capability::StorageBuffer8BitAccess,
+       "layout(std430, set = 0, binding = 0) readonly buffer S8 { uint8_t bytes[]; };\n",
+       "  c = vec3(float(bytes[3]), float(bytes[2]), float(bytes[1]));",
+       {0x40, 0x40, 0}},
+      {spv::Capability::UniformAndStorageBuffer16BitAccess,
+       "layout(std140, set = 0, binding = 2) uniform V16 { f16vec4 h; };\n",
+       "  c = s.position.xyz + vec3(h.xyz);",
+       {3, -2, 100}},
+      {spv::Capability::UniformAndStorageBuffer8BitAccess,
+       "layout(std140, set = 0, binding = 2) uniform V8 { i8vec4 b; };\n",
+       "  c = s.position.xyz + vec3(b.xyz);",
+       {3, -2, 100}},
   };
   for (const Case& test : cases) {
     const auto spirv = compile(with_extensions(probe(test.body, "local_size_x = 64", test.declarations)));
@@ -823,8 +844,9 @@ TEST(SpirvCheckTest, VersionTheDeviceCannotTakeIsNamed) {
   auto too_new = run_detail::check_probe_spirv(*spirv, support);
   ASSERT_FALSE(too_new.ok());
   EXPECT_EQ(too_new.errors()[0].id, diag::ProbeSpirvInvalid::def.id);
-  EXPECT_NE(errors_of(too_new).find("SPIR-V 1.3 needs a newer Vulkan than the device's 1.0, which takes SPIR-V 1.0 at most"),
-            std::string::npos)
+  EXPECT_NE(
+      errors_of(too_new).find("SPIR-V 1.3 needs a newer Vulkan than the device's 1.0, which takes SPIR-V 1.0 at most"),
+      std::string::npos)
       << errors_of(too_new);
   support.vulkan_version = vulkan_api_version(TargetEnv::Vulkan1_1);
   auto reserved = *spirv;
@@ -836,8 +858,8 @@ TEST(SpirvCheckTest, VersionTheDeviceCannotTakeIsNamed) {
 }
 
 TEST(SpirvCheckTest, FeatureNotOfferedOrNotEnabledIsNamed) {
-  auto spirv = compile_glsl(probe("  c = vec3(dvec3(s.position.xyz) * 2.0lf);"), ShaderStage::Compute,
-                            TargetEnv::Vulkan1_1);
+  auto spirv =
+      compile_glsl(probe("  c = vec3(dvec3(s.position.xyz) * 2.0lf);"), ShaderStage::Compute, TargetEnv::Vulkan1_1);
   ASSERT_TRUE(spirv.ok()) << phongc::format(spirv.errors());
   run_detail::ShaderSupport support;
   support.device_name = "Test Device";

@@ -38,16 +38,15 @@ std::string probe(const std::string& values, const std::string& body) {
 // from the uniform buffer, so no compiler can fold or bound it. llvmpipe
 // stops a loop (nested ones included) after 65535 iterations, so the time
 // comes from the number of samples.
-const std::string kLongProbe =
-    probe("layout(std140, set = 0, binding = 2) uniform Values { uint steps; };\n",
-          "  uint h = uint(s.position.x);\n"
-          "  for (uint k = 0u; k < steps; ++k) {\n"
-          "    h = (h ^ (h >> 13u)) * 0x5bd1e995u + k;\n"
-          "    h = (h ^ (h >> 15u)) * 0x27d4eb2du + k;\n"
-          "    h = (h ^ (h >> 13u)) * 0x5bd1e995u + k;\n"
-          "    h = (h ^ (h >> 15u)) * 0x27d4eb2du + k;\n"
-          "  }\n"
-          "  c = vec3(float(h & 255u));");
+const std::string kLongProbe = probe("layout(std140, set = 0, binding = 2) uniform Values { uint steps; };\n",
+                                     "  uint h = uint(s.position.x);\n"
+                                     "  for (uint k = 0u; k < steps; ++k) {\n"
+                                     "    h = (h ^ (h >> 13u)) * 0x5bd1e995u + k;\n"
+                                     "    h = (h ^ (h >> 15u)) * 0x27d4eb2du + k;\n"
+                                     "    h = (h ^ (h >> 13u)) * 0x5bd1e995u + k;\n"
+                                     "    h = (h ^ (h >> 15u)) * 0x27d4eb2du + k;\n"
+                                     "  }\n"
+                                     "  c = vec3(float(h & 255u));");
 constexpr std::uint32_t kMaxLoop = 65535;
 // Samples enough for many seconds of it (llvmpipe runs them on every core),
 // far longer than the timeout, but bounded: an abandoned dispatch keeps the

@@ -26,10 +26,8 @@ std::string first_line(const std::vector<phongc::Diagnostic>& errors) {
 
 template <class T>
 void print(const char* file, const phongc::Result<T>& result) {
-  if (result.ok())
-    std::printf("%s\tok\n", file);
-  else
-    std::printf("%s\trefused\t%s\n", file, first_line(result.errors()).c_str());
+  if (result.ok()) std::printf("%s\tok\n", file);
+  else std::printf("%s\trefused\t%s\n", file, first_line(result.errors()).c_str());
 }
 
 }  // namespace
@@ -41,10 +39,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   for (int i = 2; i < argc; ++i) {
-    if (kind == "scene")
-      print(argv[i], phongc::load_scene_file(argv[i]));
-    else
-      print(argv[i], phongc::load_samples_file(argv[i]));
+    if (kind == "scene") print(argv[i], phongc::load_scene_file(argv[i]));
+    else print(argv[i], phongc::load_samples_file(argv[i]));
   }
   return 0;
 }

@@ -111,7 +111,8 @@ TEST(SpirvModuleTest, OperandsAsTheGrammarSplitsThem) {
 
 TEST(SpirvModuleTest, ReadsEveryGeneratedModule) {
   std::size_t read = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(PHONGC_SOURCE_DIR) / "generated")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(PHONGC_SOURCE_DIR) / "generated")) {
     if (entry.path().extension() != ".spv") continue;
     std::ifstream in(entry.path(), std::ios::binary);
     std::vector<std::uint32_t> words(std::filesystem::file_size(entry.path()) / 4);
@@ -173,9 +174,8 @@ TEST(SpirvModuleTest, UnreadableModulesAreRefusedWithAReason) {
   EXPECT_FALSE(spirv::read_module(words).ok());
 
   // The caller's refusal, with the reader's reason.
-  const auto refused = spirv::read_module(overlong, [](const std::string& reason) {
-    return make<diag::ProbeSpirvInvalid>(reason);
-  });
+  const auto refused =
+      spirv::read_module(overlong, [](const std::string& reason) { return make<diag::ProbeSpirvInvalid>(reason); });
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.errors()[0].id, diag::ProbeSpirvInvalid::def.id);
   EXPECT_NE(errors_of(refused).find("word 5"), std::string::npos) << errors_of(refused);

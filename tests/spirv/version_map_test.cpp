@@ -39,8 +39,8 @@ TEST(VersionMapTest, NewestEnvironmentOfADevice) {
 
 TEST(VersionMapTest, GlslangWritesTheMappedVersion) {
   for (const TargetEnv env : kEveryEnv) {
-    const auto spirv = compile_glsl("#version 450\nlayout(local_size_x = 1) in;\nvoid main() {}\n",
-                                    ShaderStage::Compute, env);
+    const auto spirv =
+        compile_glsl("#version 450\nlayout(local_size_x = 1) in;\nvoid main() {}\n", ShaderStage::Compute, env);
     ASSERT_TRUE(spirv.ok()) << name(env) << ": " << format(spirv.errors());
     const auto module = spirv::read_module(*spirv);
     ASSERT_TRUE(module.ok()) << format(module.errors());

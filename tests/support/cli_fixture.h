@@ -46,8 +46,9 @@ class Cli : public ::testing::Test {
   Outcome phongc(const std::string& args, const std::string& environment = "") const {
     const fs::path err = dir_ / "stderr.txt";
     // TempDir's name has no quote (it is made of the test's name, sanitised).
-    const std::string command = "cd '" + dir_.string() + "' && " + (environment.empty() ? "" : "env " + environment + " ") +
-                                std::string(PHONGC_BINARY) + " " + args + " 2>" + err.string();
+    const std::string command = "cd '" + dir_.string() + "' && " +
+                                (environment.empty() ? "" : "env " + environment + " ") + std::string(PHONGC_BINARY) +
+                                " " + args + " 2>" + err.string();
     Outcome o;
     FILE* pipe = ::popen(command.c_str(), "r");
     char buffer[4096];
@@ -65,9 +66,7 @@ class Cli : public ::testing::Test {
   static std::string example(const std::string& name) {
     return (fs::path(PHONGC_SOURCE_DIR) / "examples" / (name + ".json")).string();
   }
-  std::size_t files_in_dir() const {
-    return std::distance(fs::directory_iterator(dir_), fs::directory_iterator());
-  }
+  std::size_t files_in_dir() const { return std::distance(fs::directory_iterator(dir_), fs::directory_iterator()); }
   std::optional<TempDir> temp_;
   fs::path dir_;
 };

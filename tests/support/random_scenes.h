@@ -79,7 +79,9 @@ inline Scene random_scene(Random& r, std::uint64_t seed, int max_lights = 64) {
     const Vec3 d = r.direction();
     const double length = std::hypot(d[0], d[1], d[2]);
     s.point_lights.push_back({{d[0] / length * distance, d[1] / length * distance, d[2] / length * distance},
-                              intensity(r), intensity(r), intensity(r)});
+                              intensity(r),
+                              intensity(r),
+                              intensity(r)});
   }
   s.runtime.scene = r.chance(0.25);
   s.runtime.point = !s.runtime.scene && r.chance(0.2);

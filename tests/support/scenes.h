@@ -44,7 +44,8 @@ inline Scene many_lights(std::size_t directional, std::size_t point, std::vector
     const double t = static_cast<double>(k);
     const bool specular = std::find(no_specular.begin(), no_specular.end(), k) == no_specular.end();
     const Rgb specular_intensity = specular ? Rgb{0.2, 0.2, 0.1} : Rgb{0, 0, 0};
-    s.point_lights.push_back({{0.5 * t - 2, 2, 1 + 0.25 * t}, {0, 0, 0}, {0.3, 0.2 + 0.02 * t, 0.1}, specular_intensity});
+    s.point_lights.push_back(
+        {{0.5 * t - 2, 2, 1 + 0.25 * t}, {0, 0, 0}, {0.3, 0.2 + 0.02 * t, 0.1}, specular_intensity});
   }
   return s;
 }

@@ -80,7 +80,7 @@ struct BakedLoop {
 
 // Lights whose values are in the block: all share one form.
 struct RuntimeLights {
-  std::size_t count = 0;       // Lights in the block's array (the maximum, for the uber-shader).
+  std::size_t count = 0;        // Lights in the block's array (the maximum, for the uber-shader).
   bool count_in_block = false;  // Uber-shader: loop to the block's count, not to `count`.
   bool loop = false;            // A loop rather than one block of code per light.
   std::optional<Term> diffuse;
@@ -126,15 +126,15 @@ struct Plan {
   std::string scene_name;
   Precision precision = Precision::Fp32;
   ColorSource color_source = ColorSource::Unused;
-  Rgb color{1, 1, 1};                  // The constant colour when it is folded.
+  Rgb color{1, 1, 1};  // The constant colour when it is folded.
   std::uint32_t texture_binding = 0;
-  std::optional<Term> ambient;         // m_a * a (* C); `times_light` means a from the block.
+  std::optional<Term> ambient;  // m_a * a (* C); `times_light` means a from the block.
   bool camera_in_block = false;
   Vec3 camera{0, 0, 0};
   SpecularPower specular_power = SpecularPower::One;
   double shininess = 0;
-  bool scalar = false;                 // Every term is grey: I is computed as one float.
-  bool specular_flagged = false;       // Uber-shader: specular terms only where the flags say so.
+  bool scalar = false;            // Every term is grey: I is computed as one float.
+  bool specular_flagged = false;  // Uber-shader: specular terms only where the flags say so.
   NormalizeForm normalize = NormalizeForm::Scaled;
   SumForm sum = SumForm::Plain;
   // Point lights attenuated as (lit / r) / r rather than lit / r^2: where
@@ -157,7 +157,7 @@ struct Plan {
   std::vector<BakedLoop> point_loops;
   std::optional<RuntimeLights> runtime_directional;
   std::optional<RuntimeLights> runtime_point;
-  UniformBlock block;                  // Empty when nothing is read at run time.
+  UniformBlock block;  // Empty when nothing is read at run time.
   std::vector<Decision> decisions;
   // Built as asked, but suspect (pipeline/choose.h bound_warning): every
   // command prints these; -Werror refuses the plan instead.

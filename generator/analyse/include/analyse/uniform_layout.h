@@ -19,7 +19,7 @@ enum class UniformValue {
   MaterialAmbient,   // vec4: m_a (a scalar in all three channels).
   MaterialDiffuse,
   MaterialSpecular,
-  MaterialColor,     // vec4: C.
+  MaterialColor,      // vec4: C.
   DirectionalLights,  // array of PhongcDirectionalLight.
   PointLights,        // array of PhongcPointLight.
   LightDirection,     // vec4 field: the direction the light travels.
@@ -35,11 +35,11 @@ inline constexpr std::uint32_t kFlagSpecular = 4;         // m_s is not 0: compu
 
 struct UniformMember {
   UniformValue value = UniformValue::Ambient;
-  std::string name;         // GLSL and C++ member name.
-  std::string type;         // "uint", "float", "vec4", or the struct's name.
+  std::string name;  // GLSL and C++ member name.
+  std::string type;  // "uint", "float", "vec4", or the struct's name.
   std::uint32_t offset = 0;
-  std::uint32_t size = 0;   // Of one element.
-  std::uint32_t array_count = 0;   // 0: not an array.
+  std::uint32_t size = 0;         // Of one element.
+  std::uint32_t array_count = 0;  // 0: not an array.
   std::uint32_t array_stride = 0;
   std::vector<UniformMember> fields;  // Of the struct, offsets relative to it.
 };

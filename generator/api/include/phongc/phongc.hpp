@@ -44,9 +44,7 @@ struct SceneSource {
   std::optional<std::string> json;  // The scene's text; absent: read the file `name`.
 
   static SceneSource file(const std::filesystem::path& path) { return {path.string(), std::nullopt}; }
-  static SceneSource text(std::string json, std::string name = "<scene>") {
-    return {std::move(name), std::move(json)};
-  }
+  static SceneSource text(std::string json, std::string name = "<scene>") { return {std::move(name), std::move(json)}; }
 };
 
 enum class Stage {
@@ -125,8 +123,8 @@ struct DiagnosticMessage {
   // The JSON form (--diagnostics-format json, the check report) names its
   // fields alike: `code` is what is printed, searched for and matched (LSP's
   // code, SARIF's ruleId), `id` its number.
-  int id = 0;                          // 1104 for P1104: stable forever.
-  std::string code;                    // "P1104", as printed at the end of `text`.
+  int id = 0;        // 1104 for P1104: stable forever.
+  std::string code;  // "P1104", as printed at the end of `text`.
   Kind kind = Kind::Internal;
   std::string name;                    // The table's name: "Negative".
   std::string message;                 // What is wrong: "-1 is negative".
@@ -138,10 +136,10 @@ struct DiagnosticMessage {
 };
 
 struct PHONGC_API CompileResult {
-  std::vector<std::uint32_t> spirv;  // The validated module; empty on failure.
-  std::string glsl;                  // The GLSL it was compiled from.
-  std::string reflection;            // Its reflection JSON (`--reflection`).
-  std::string values_header;         // The C++ header of the run-time values block (`--header`).
+  std::vector<std::uint32_t> spirv;            // The validated module; empty on failure.
+  std::string glsl;                            // The GLSL it was compiled from.
+  std::string reflection;                      // Its reflection JSON (`--reflection`).
+  std::string values_header;                   // The C++ header of the run-time values block (`--header`).
   std::vector<DiagnosticMessage> diagnostics;  // Empty exactly when the build succeeded.
   // A successful build's warnings (the tier's error bound promises nothing,
   // say); with warnings_as_errors they are diagnostics and the build fails.
@@ -163,8 +161,8 @@ struct CacheNote {
     Untrusted,  // The directory is not used: someone else could choose its bytes. Always worth saying.
     Unusable,   // The directory cannot be made or opened: no caching.
     Hit,
-    Miss,       // Not found, or found and refused (the text says why): built, and stored afresh.
-    Removed,    // Entries evicted over the limit, or a stale temporary of a writer that is gone.
+    Miss,     // Not found, or found and refused (the text says why): built, and stored afresh.
+    Removed,  // Entries evicted over the limit, or a stale temporary of a writer that is gone.
   };
   Kind kind;
   std::string text;  // One line, no final newline: "cache miss for studio.json (frag): no entry".

@@ -51,8 +51,8 @@ class ShaderCache {
   // What this cache has done since it was made (tests; --verbose says each).
   struct Statistics {
     std::uint64_t hits = 0;
-    std::uint64_t misses = 0;    // Refused entries included.
-    std::uint64_t refused = 0;   // Entries found but not handed out.
+    std::uint64_t misses = 0;   // Refused entries included.
+    std::uint64_t refused = 0;  // Entries found but not handed out.
     std::uint64_t stale_temporaries_removed = 0;
     std::uint64_t evicted = 0;
   };

@@ -14,6 +14,7 @@ std::uint64_t checksum(std::string_view bytes);
 // hash_hex of a file's bytes, read in pieces (the executable is ~11 MB: one
 // string of it cost ~40 ms of copies and page faults a process); none when
 // it cannot be read.
-std::optional<std::string> hash_file_hex(const std::filesystem::path& path);  // 64 bits: an entry's check against truncation and corruption.
+std::optional<std::string> hash_file_hex(
+    const std::filesystem::path& path);  // 64 bits: an entry's check against truncation and corruption.
 
 }  // namespace phongc::api

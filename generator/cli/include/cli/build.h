@@ -27,9 +27,9 @@ struct BuildArguments {
   std::string embed;
   std::string embed_name;
   std::string embed_namespace;  // --embed-namespace: a or a::b; none: the global namespace.
-  std::string depfile_path;    // -MF
-  std::string depfile_target;  // -MT
-  bool assembly = false;       // -S: -o gets SPIR-V assembly text.
+  std::string depfile_path;     // -MF
+  std::string depfile_target;   // -MT
+  bool assembly = false;        // -S: -o gets SPIR-V assembly text.
   // Many scenes.
   std::string out_dir;
   unsigned jobs = 0;  // -j; 0: not given (the hardware's threads).

@@ -103,10 +103,10 @@ struct SceneResult {
 struct CheckRun {
   std::string phongc_version;
   std::string device;
-  bool validation = false;       // Under the Khronos validation layer.
+  bool validation = false;         // Under the Khronos validation layer.
   nlohmann::ordered_json options;  // An object: the command line's settings, by name.
-  std::string started;           // local_iso8601() of the start.
-  double seconds = 0;            // From the first scene to the last.
+  std::string started;             // local_iso8601() of the start.
+  double seconds = 0;              // From the first scene to the last.
   std::vector<SceneResult> scenes;
   DriverCacheFigures driver_shader_cache;  // Whether a pipeline creation may have been looked up.
 };

@@ -43,7 +43,7 @@ Result<api::PlannedBuild> planned_for(const Scene& scene, const BuildFlags& flag
 // --device, --validation and --timeout, shared by the commands that run shaders.
 struct DeviceFlags {
   std::string device;
-  bool validation = false;  // Or PHONGC_VALIDATION=1 in the environment.
+  bool validation = false;                                 // Or PHONGC_VALIDATION=1 in the environment.
   double timeout_seconds = kDefaultDeviceTimeout.count();  // Checked by add_to's validator.
   void add_to(CLI::App& command);
   Result<std::unique_ptr<ProbeRunner>> open() const;

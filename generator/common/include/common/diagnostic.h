@@ -40,9 +40,9 @@ struct DiagnosticDef {
 // diag::Name::def for each entry, and diag::Name::format for fmt's
 // compile-time check.
 namespace diag {
-#define PHONGC_DIAGNOSTIC(ID, KIND, NAME, FORMAT)                                  \
-  struct NAME {                                                                   \
-    static constexpr char format[] = FORMAT;                                      \
+#define PHONGC_DIAGNOSTIC(ID, KIND, NAME, FORMAT)                                \
+  struct NAME {                                                                  \
+    static constexpr char format[] = FORMAT;                                     \
     static constexpr DiagnosticDef def{ID, DiagnosticKind::KIND, #NAME, FORMAT}; \
   };
 #include "common/diagnostic_table.h"
@@ -126,9 +126,9 @@ int exit_status(const std::vector<Diagnostic>& diagnostics);
 template <class T>
 class Result {
  public:
-  Result(T value) : state_(std::move(value)) {}  // NOLINT: implicit on purpose.
+  Result(T value) : state_(std::move(value)) {}                                    // NOLINT: implicit on purpose.
   Result(Diagnostic error) : state_(std::vector<Diagnostic>{std::move(error)}) {}  // NOLINT
-  Result(std::vector<Diagnostic> errors) : state_(std::move(errors)) {}  // NOLINT
+  Result(std::vector<Diagnostic> errors) : state_(std::move(errors)) {}            // NOLINT
 
   bool ok() const { return std::holds_alternative<T>(state_); }
   explicit operator bool() const { return ok(); }

@@ -32,7 +32,8 @@ PHONGC_DIAGNOSTIC(1006, Input, TooDeep, "nesting is too deep; at most {} nested 
 PHONGC_DIAGNOSTIC(1007, Input, NumberOutOfRange, "{} is out of range; allowed: a number with magnitude <= {}")
 PHONGC_DIAGNOSTIC(1008, Input, MeshParseFailed, "cannot load the mesh: {}")
 PHONGC_DIAGNOSTIC(1009, Input, ImageUnreadable, "cannot read the image: {}; allowed: a PNG file")
-PHONGC_DIAGNOSTIC(1010, Input, GltfReferenceRefused, "the glTF names the file '{}', {}; allowed: a data: URI or a "
+PHONGC_DIAGNOSTIC(1010, Input, GltfReferenceRefused,
+                  "the glTF names the file '{}', {}; allowed: a data: URI or a "
                   "relative path to a file inside the glTF's folder, without '..'")
 PHONGC_DIAGNOSTIC(1011, Input, MeshOverLimit, "the mesh has {}; allowed: at most {} (README \"Limits\")")
 PHONGC_DIAGNOSTIC(1012, Input, ImageOverLimit, "the image is {}; allowed: at most {} (README \"Limits\")")
@@ -56,7 +57,8 @@ PHONGC_DIAGNOSTIC(1114, Input, BindingCollides,
                   "binding {} is taken by the run-time values block (set 0, binding {}); allowed: another binding "
                   "0..{}")
 PHONGC_DIAGNOSTIC(1115, Input, InvalidPrecision, "expected \"fp16\", \"fp32\", \"fp64\" or \"auto\", got {}")
-PHONGC_DIAGNOSTIC(1116, Input, AutoNeedsTolerance, "\"auto\" needs a \"tolerance\"; allowed: {{\"lsb8\": x}} or "
+PHONGC_DIAGNOSTIC(1116, Input, AutoNeedsTolerance,
+                  "\"auto\" needs a \"tolerance\"; allowed: {{\"lsb8\": x}} or "
                   "{{\"relative\": x}}, x > 0")
 PHONGC_DIAGNOSTIC(1117, Input, ToleranceKeys, "give exactly one of 'lsb8' and 'relative'")
 PHONGC_DIAGNOSTIC(1118, Input, ToleranceNotPositive, "{} is not allowed; allowed: a number > 0")
@@ -74,18 +76,21 @@ PHONGC_DIAGNOSTIC(1201, Input, ConstantOverflow,
 PHONGC_DIAGNOSTIC(1202, Input, VectorOverflow, "{} does not fit in a 32-bit float; allowed: magnitude <= {:.9g}")
 PHONGC_DIAGNOSTIC(1203, Input, LightingOverflow,
                   "the lighting can reach {} here, beyond fp32's {:.9g}: lower the intensities")
-PHONGC_DIAGNOSTIC(1204, Input, UberTooSmall, "{} {} exceed the uber-shader's {}; allowed: at most {} (or raise --uber-{})")
+PHONGC_DIAGNOSTIC(1204, Input, UberTooSmall,
+                  "{} {} exceed the uber-shader's {}; allowed: at most {} (or raise --uber-{})")
 PHONGC_DIAGNOSTIC(1205, Input, NoTierMeetsTolerance, "no tier meets {}: {}")
 PHONGC_DIAGNOSTIC(1206, Input, ValuesMaterialMismatch, "the shader was built {} a material '{}'")
 PHONGC_DIAGNOSTIC(1207, Input, ValuesKindMismatch, "the shader was built for {} '{}'")
 PHONGC_DIAGNOSTIC(1208, Input, ValuesCountMismatch, "the shader was built for {} {}, these values have {}")
 PHONGC_DIAGNOSTIC(1209, Input, ValuesTextureMismatch, "the shader was built {} a texture colour")
-PHONGC_DIAGNOSTIC(1210, Input, ValuesForBakedShader, "the shader was built with every value baked in; it takes no values")
+PHONGC_DIAGNOSTIC(1210, Input, ValuesForBakedShader,
+                  "the shader was built with every value baked in; it takes no values")
 PHONGC_DIAGNOSTIC(1211, Input, ValuesNeeded, "the scene gives only light counts: running it needs values (--values)")
 
 // The command line.
 PHONGC_DIAGNOSTIC(1301, Input, Usage, "{}")
-PHONGC_DIAGNOSTIC(1302, Input, OutputIsInput, "'{}' is an input of this command; allowed: an output path that is not "
+PHONGC_DIAGNOSTIC(1302, Input, OutputIsInput,
+                  "'{}' is an input of this command; allowed: an output path that is not "
                   "an input")
 PHONGC_DIAGNOSTIC(1303, Input, OutputTwice, "'{}' is given as {} and as {}; allowed: each output its own path")
 PHONGC_DIAGNOSTIC(1304, Input, OutputIsDirectory, "'{}' is a directory; allowed: a file path")
@@ -125,7 +130,8 @@ PHONGC_DIAGNOSTIC(1401, Warning, BoundPromisesNothing,
 PHONGC_DIAGNOSTIC(2001, Output, CannotWrite, "cannot write '{}': {}")
 
 // The Vulkan device.
-PHONGC_DIAGNOSTIC(3001, Device, NoVulkanLoader, "cannot load the Vulkan loader{}; install libvulkan1 and "
+PHONGC_DIAGNOSTIC(3001, Device, NoVulkanLoader,
+                  "cannot load the Vulkan loader{}; install libvulkan1 and "
                   "mesa-vulkan-drivers")
 PHONGC_DIAGNOSTIC(3002, Device, NoDevice, "{}")
 PHONGC_DIAGNOSTIC(3003, Device, MissingFeature, "the shader needs {} (SPIR-V capability {}), which \"{}\" {}")

@@ -15,8 +15,8 @@ enum class Precision {
 
 inline constexpr Precision kPrecisions[] = {Precision::Fp16, Precision::Fp32, Precision::Fp64};
 
-std::string_view name(Precision precision);  // "fp16", "fp32", "fp64"
+std::string_view name(Precision precision);                       // "fp16", "fp32", "fp64"
 std::optional<Precision> parse_precision(std::string_view text);  // name()'s inverse
-std::vector<std::string> precision_names();  // Each name(), in kPrecisions' order.
+std::vector<std::string> precision_names();                       // Each name(), in kPrecisions' order.
 
 }  // namespace phongc

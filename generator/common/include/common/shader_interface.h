@@ -33,7 +33,7 @@ inline constexpr Variable kUvAttribute{2, "a_uv", "vec2", "R32G32_SFLOAT"};
 // fp16 and fp64 fragment shaders take vec3 and convert.
 inline constexpr Variable kPositionVarying{0, "v_position", "vec3", "R32G32B32_SFLOAT"};  // World space.
 inline constexpr Variable kNormalVarying{1, "v_normal", "vec3", "R32G32B32_SFLOAT"};      // World space, not unit.
-inline constexpr Variable kUvVarying{2, "v_uv", "vec2", "R32G32_SFLOAT"};                // With the texture only.
+inline constexpr Variable kUvVarying{2, "v_uv", "vec2", "R32G32_SFLOAT"};                 // With the texture only.
 
 // The fragment shader's colour attachment: vec4(FragColor, 1).
 inline constexpr Variable kFragColor{0, "FragColor", "vec4", "R32G32B32A32_SFLOAT"};

@@ -18,5 +18,4 @@ std::vector<Sample> sample_spread(const Scene& scene);
 // double: the spread's sphere and the benchmarks' timing samples.
 Vec3 fibonacci_point(std::size_t i, std::size_t count);
 
-
 }  // namespace phongc

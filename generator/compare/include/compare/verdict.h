@@ -19,9 +19,9 @@ struct BoundVerdict {
   // that errs with a bound of 0 is counted outside, and would make this
   // +inf, saying nothing of the others).
   double worst_bound_ratio = 0;
-  double largest_bound = 0;   // The largest per-channel bound: the scene's bound over what was checked.
+  double largest_bound = 0;  // The largest per-channel bound: the scene's bound over what was checked.
   double max_abs_error = 0;
-  double max_rel_error = 0;   // Over channels whose reference is not 0.
+  double max_rel_error = 0;  // Over channels whose reference is not 0.
 
   bool passed() const { return outside_bound == 0; }
 };

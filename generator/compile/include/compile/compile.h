@@ -31,7 +31,7 @@ struct StageSource {
 // next one's inputs (type or location of the same name) is a link error
 // (GlslDoesNotLink). One module per source, in order.
 Result<std::vector<std::vector<std::uint32_t>>> compile_linked(const std::vector<StageSource>& sources,
-                                                                TargetEnv env = kDefaultTargetEnv,
-                                                                bool debug_info = false);
+                                                               TargetEnv env = kDefaultTargetEnv,
+                                                               bool debug_info = false);
 
 }  // namespace phongc

@@ -16,12 +16,10 @@ namespace phongc {
 // it depends on the plan only through Plan::takes_texel) or the compute probe
 // for `plan`, whose lighting functions are `program` printed: the plan's own
 // graph (graph::lower(plan)), lowered once by the caller and passed on to
-// whatever else reads it (the bound walks the same object). Stage interfaces come from emit/interface.h. Deterministic: the
-// same plan gives the same bytes.
-// `variant` Capture (fragment only) gives the same fragment shader with the
-// capture outputs of shader_interface.h added: their declarations and the
-// statements writing them are the only lines that differ; every other line,
-// the lighting code among them, is the plain variant's, byte for byte.
+// whatever else reads it (the bound walks the same object). Stage interfaces come from emit/interface.h. Deterministic:
+// the same plan gives the same bytes. `variant` Capture (fragment only) gives the same fragment shader with the capture
+// outputs of shader_interface.h added: their declarations and the statements writing them are the only lines that
+// differ; every other line, the lighting code among them, is the plain variant's, byte for byte.
 Result<std::string> emit_glsl(const Plan& plan, const graph::Program& program, ShaderStage stage,
                               FragmentVariant variant = FragmentVariant::Plain);
 

@@ -23,9 +23,9 @@ struct Descriptor {
   std::uint32_t set = 0;
   std::uint32_t binding = 0;
   DescriptorType type = DescriptorType::UniformBuffer;
-  std::string_view name;   // The block's name, or the sampler's.
-  std::uint32_t size = 0;  // Bytes of a uniform buffer's block; 0 for the others.
-  std::uint32_t count = 1;  // Descriptors at the binding: phongc declares no arrays of them.
+  std::string_view name;             // The block's name, or the sampler's.
+  std::uint32_t size = 0;            // Bytes of a uniform buffer's block; 0 for the others.
+  std::uint32_t count = 1;           // Descriptors at the binding: phongc declares no arrays of them.
   std::string_view image_dimension;  // A sampler's SPIR-V Dim ("2D"); empty for a buffer.
 };
 

@@ -41,14 +41,14 @@ enum class Op {
   Dot,
   Max,
   Abs,
-  Component,    // .x, .y or .z of a Vec3: `index`.
+  Component,  // .x, .y or .z of a Vec3: `index`.
   InverseSqrt,
   Sqrt,
-  Exp,          // binary64: phongc_exp64 (GLSL.std.450 takes no doubles).
-  Pow,          // binary64: phongc_pow64.
-  Log1p,        // phongc_log1p, the library's log(1 + z).
-  Convert,      // Explicitly into `width`: a constructor, vec3(v) or float(x).
-  Call,         // A function of the program, `callee`.
+  Exp,      // binary64: phongc_exp64 (GLSL.std.450 takes no doubles).
+  Pow,      // binary64: phongc_pow64.
+  Log1p,    // phongc_log1p, the library's log(1 + z).
+  Convert,  // Explicitly into `width`: a constructor, vec3(v) or float(x).
+  Call,     // A function of the program, `callee`.
   // Conditions (Shape::Bool).
   Equal,
   Less,
@@ -86,8 +86,8 @@ struct SceneValueRef {
   Quantity quantity = Quantity::Camera;
   Field field = Field::Ambient;
   LightRef light;
-  bool baked = false;              // Printed as a literal (or array[i], below), else read from the block.
-  std::array<double, 3> value{};   // The baked literal (a scalar is value[0]).
+  bool baked = false;             // Printed as a literal (or array[i], below), else read from the block.
+  std::array<double, 3> value{};  // The baked literal (a scalar is value[0]).
   // Folded: which factors the literal holds (the others are read from the
   // block and multiplied in by the shader).
   bool folds_material = false;
@@ -107,10 +107,10 @@ struct Expr {
   Width width = Width::Binary32;
   Shape shape = Shape::Scalar;
   std::vector<ExprId> args;
-  double number = 0;       // Literal.
-  int index = 0;           // Component; Call: the callee's index in Program::functions.
-  std::string name;        // Parameter, Variable.
-  SceneValueRef scene;     // SceneValue.
+  double number = 0;    // Literal.
+  int index = 0;        // Component; Call: the callee's index in Program::functions.
+  std::string name;     // Parameter, Variable.
+  SceneValueRef scene;  // SceneValue.
 };
 
 // What a statement's operations are for: explain counts them per light and term.
@@ -141,15 +141,15 @@ struct Statement {
   // it compute, and the returned value only approximates it. Otherwise the
   // return is one of the model's rules (a zero normal receives ambient only).
   bool shortcut = false;
-  std::string text;          // Comment, Block, Loop: the comment line(s).
-  std::string loop_bound;    // Loop: the bound's GLSL ("4u", "values.point_count").
+  std::string text;                  // Comment, Block, Loop: the comment line(s).
+  std::string loop_bound;            // Loop: the bound's GLSL ("4u", "values.point_count").
   bool loop_bound_in_block = false;  // Loop: to the scene's light count (uber-shader).
   LightRef::Kind loop_over = LightRef::Kind::None;
   std::size_t loop_count = 0;  // Loop: the lights in the block's array, or the baked lights it covers.
   // Loop over baked lights: the scene index of each iteration's light (empty:
   // the block's lights 0, 1, ...). Its constant arrays are printed above its function.
   std::vector<std::size_t> loop_lights;
-  std::uint32_t flag = 0;    // IfFlag.
+  std::uint32_t flag = 0;  // IfFlag.
   std::vector<Statement> body;
   Owner owner;
 };
@@ -189,9 +189,9 @@ struct Function {
 struct Program {
   std::vector<Expr> exprs;
   std::vector<Function> functions;
-  std::size_t utilities = 0;         // functions[0, utilities) print before the library.
-  int illumination = -1;             // phongc_illumination's index.
-  int lighting = -1;                 // phongc_lighting's index: the shaders' entry into the graph.
+  std::size_t utilities = 0;  // functions[0, utilities) print before the library.
+  int illumination = -1;      // phongc_illumination's index.
+  int lighting = -1;          // phongc_lighting's index: the shaders' entry into the graph.
 
   const Expr& at(ExprId id) const { return exprs[id]; }
   // Whether any reachable expression uses `op` at `width` (nullopt: any width);

@@ -20,8 +20,7 @@ enum class OptimisationLevel {
 // Validates the input, optimises it, and validates the result again, so a
 // failure says whether the compiler or the optimiser produced the bad module.
 Result<std::vector<std::uint32_t>> optimise_and_validate(const std::vector<std::uint32_t>& spirv,
-                                                         OptimisationLevel level,
-                                                         TargetEnv env = kDefaultTargetEnv);
+                                                         OptimisationLevel level, TargetEnv env = kDefaultTargetEnv);
 
 // SPIRV-Tools' validator's messages on `spirv` for `env`, none when it is
 // valid: the check optimise_and_validate makes, for modules phongc did not

@@ -4,8 +4,8 @@
 #include <optional>
 
 #include "analyse/plan.h"
-#include "graph/graph.h"
 #include "common/diagnostic.h"
+#include "graph/graph.h"
 #include "scene/scene.h"
 
 namespace phongc {

@@ -15,10 +15,10 @@
 #include "common/shader_stage.h"
 #include "common/target_env.h"
 #include "compare/compare.h"
+#include "compare/verdict.h"
 #include "emit/interface.h"
 #include "graph/graph.h"
 #include "optimise/optimise.h"
-#include "compare/verdict.h"
 #include "run/run.h"
 #include "scene/scene.h"
 #include "values/held.h"
@@ -82,8 +82,8 @@ probe_abi::ColorFormat probe_color_format(const Plan& plan);
 // what was run: a caller that goes on to time the probe (a benchmark) runs
 // the very shader and values that were judged, without building them again.
 struct Verification {
-  BuiltShader probe;               // The compute probe, built with the caller's BuildOptions.
-  std::vector<std::byte> values;   // The packed run-time block (empty when the plan has none).
+  BuiltShader probe;              // The compute probe, built with the caller's BuildOptions.
+  std::vector<std::byte> values;  // The packed run-time block (empty when the plan has none).
   probe_abi::ColorFormat color_format = probe_abi::ColorFormat::Float32;  // How the probe writes colours.
   std::vector<std::array<double, 3>> colors;  // As run() returns them: fp32 widened exactly.
   // The probe's pipeline, as the run created it (none without samples).
@@ -123,8 +123,6 @@ struct BoundSummary {
 };
 BoundSummary summarise_bound(const Scene& scene, const Plan& plan, const graph::Program& program,
                              const std::vector<Sample>& samples);
-
-
 
 // Builds the probe for `plan`, runs it over `samples` and compares it with
 // the 113-bit oracle of `scene` evaluated at the values a shader of the

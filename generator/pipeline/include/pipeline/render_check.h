@@ -35,7 +35,7 @@ struct PixelCheck {
   // the bound is half that range plus the larger of the two ends' bounds.
   std::array<double, 3> reference{};
   std::array<double, 3> bound{};
-  double ratio = 0;                        // The largest error / bound of its channels.
+  double ratio = 0;                                 // The largest error / bound of its channels.
   bool inside_bound() const { return ratio <= 1; }  // NaN is outside.
 };
 
@@ -44,10 +44,10 @@ struct RenderVerification {
   Precision precision = Precision::Fp32;
   std::uint32_t width = 0, height = 0;
   View view;
-  bool textured = false;              // A texture was bound and sampled.
-  std::vector<PixelCheck> pixels;     // Covered pixels only, row by row from the top.
-  BoundVerdict bound;                 // Every covered pixel judged against its bound (compare/verdict.h).
-  std::size_t ambiguous_texels = 0;   // Nearest: pixels whose uv lies on a texel edge (judged by the better neighbour).
+  bool textured = false;             // A texture was bound and sampled.
+  std::vector<PixelCheck> pixels;    // Covered pixels only, row by row from the top.
+  BoundVerdict bound;                // Every covered pixel judged against its bound (compare/verdict.h).
+  std::size_t ambiguous_texels = 0;  // Nearest: pixels whose uv lies on a texel edge (judged by the better neighbour).
   TextureFilter filter = TextureFilter::Nearest;
   PipelineCreation pipeline_creation;  // The draw's graphics pipeline.
 

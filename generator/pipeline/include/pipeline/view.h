@@ -46,10 +46,10 @@ struct View {
   double fit_distance = 0;
   double near = 0, far = 0;
   double vertical_fov_degrees = 0;
-  double model_scale = 1;                 // World = model_scale * (object + model_offset).
+  double model_scale = 1;  // World = model_scale * (object + model_offset).
   std::array<double, 3> model_offset{};
-  bool framed = false;                    // RenderSettings::frame_mesh succeeded.
-  std::array<double, 3> target{};         // Where the eye looks: `centre` unless framed.
+  bool framed = false;             // RenderSettings::frame_mesh succeeded.
+  std::array<double, 3> target{};  // Where the eye looks: `centre` unless framed.
 };
 // With RenderSettings::frame_mesh: `framed`, the eye the camera, `target`
 // where it looks and the framing's field of view, near and far.

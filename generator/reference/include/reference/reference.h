@@ -28,9 +28,13 @@ Vec<T> convert(const std::array<double, 3>& v) {
   return {static_cast<T>(v[0]), static_cast<T>(v[1]), static_cast<T>(v[2])};
 }
 template <class T>
-Vec<T> sub(const Vec<T>& a, const Vec<T>& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec<T> sub(const Vec<T>& a, const Vec<T>& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 template <class T>
-T dot(const Vec<T>& a, const Vec<T>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+T dot(const Vec<T>& a, const Vec<T>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 // sqrt(s) for a T wider than long double, for the s in [0.25, 3] of length():
 // Boost's cpp_bin_float computes its square root bit by bit (some 1.8 us at
@@ -86,7 +90,9 @@ Vec<T> divide_by_length(const Vec<T>& v, const T& l) {
   return {v[0] / l, v[1] / l, v[2] / l};
 }
 template <class T>
-Vec<T> normalize(const Vec<T>& v) { return divide_by_length(v, length(v)); }
+Vec<T> normalize(const Vec<T>& v) {
+  return divide_by_length(v, length(v));
+}
 
 // x^alpha for the x = max(R.V, 0) >= 0 of the model, with 0^0 = 1 and
 // 0^alpha = 0 for alpha > 0 (README). std::pow already does exactly that

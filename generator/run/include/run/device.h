@@ -45,10 +45,10 @@ struct Device {
   vk::raii::DebugUtilsMessengerEXT messenger{nullptr};
   std::uint32_t api_version = 0;  // What the instance asked for.
   vk::raii::PhysicalDevice physical_device{nullptr};
-  std::string name;               // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+  std::string name;  // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   vk::PhysicalDeviceLimits limits;
   vk::PhysicalDeviceMemoryProperties memory_properties;
-  ShaderSupport shader_support;   // What spirv_check checks modules against.
+  ShaderSupport shader_support;    // What spirv_check checks modules against.
   bool dynamic_rendering = false;  // Enabled (QueueUse::GraphicsAndCompute on a device offering it).
   std::uint32_t queue_family = 0;
   std::uint32_t timestamp_bits = 0;  // The family's timestampValidBits; 0: no timestamps.

@@ -32,17 +32,17 @@ struct FeatureState {
 
 // What the chosen device accepts, as far as the check needs to know.
 struct ShaderSupport {
-  std::string device_name;           // For messages, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
-  std::uint32_t vulkan_version = 0;  // VK_MAKE_API_VERSION(0, major, minor, 0) the runner may use.
+  std::string device_name;                             // For messages, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+  std::uint32_t vulkan_version = 0;                    // VK_MAKE_API_VERSION(0, major, minor, 0) the runner may use.
   std::array<FeatureState, kFeatureCount> features{};  // Indexed by Feature.
-  bool maintenance4 = false;         // Needed for the LocalSizeId execution mode.
+  bool maintenance4 = false;                           // Needed for the LocalSizeId execution mode.
 
   FeatureState& operator[](Feature f) { return features[static_cast<std::size_t>(f)]; }
   const FeatureState& operator[](Feature f) const { return features[static_cast<std::size_t>(f)]; }
 };
 
 struct ProbeShader {
-  std::string entry_point;  // Name of the GLCompute entry point to build the pipeline from.
+  std::string entry_point;                  // Name of the GLCompute entry point to build the pipeline from.
   std::vector<std::uint32_t> capabilities;  // Every OpCapability operand, in module order.
 };
 

@@ -43,7 +43,7 @@ inline const char* feature_name(Feature feature) { return feature_info(feature).
 
 struct CapabilityInfo {
   spv::Capability capability;
-  const char* name;  // As the SPIR-V spec spells it: spirv-headers has no names, SPIRV-Tools none public.
+  const char* name;                // As the SPIR-V spec spells it: spirv-headers has no names, SPIRV-Tools none public.
   std::optional<Feature> feature;  // None where every Vulkan device has it (Shader, Matrix).
 };
 

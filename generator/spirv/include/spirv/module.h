@@ -30,8 +30,8 @@ struct Operand {
 
 struct Instruction {
   spv::Op opcode{};
-  std::uint32_t result_type = 0;  // 0 for an instruction without one.
-  std::uint32_t result_id = 0;    // 0 for an instruction without one.
+  std::uint32_t result_type = 0;     // 0 for an instruction without one.
+  std::uint32_t result_id = 0;       // 0 for an instruction without one.
   std::size_t word_index = 0;        // Where it starts in the module, for messages.
   std::vector<std::uint32_t> words;  // The whole instruction, the word holding opcode and count first.
   std::vector<Operand> operands;     // Every operand, the result type and result id included.
