@@ -20,7 +20,7 @@
 // Variants: auto (the analysis's choices), pow (builtin pow), stable
 // (exp/log1p of |R-V|^2/2), plain-normalize (v * inversesqrt(dot(v, v))),
 // compensated (Kahan sums); fp16 also all-half (the specular factor in half
-// too, where auto computes it in fp32: README "Mixed precision").
+// too, where auto computes it in fp32: docs/accuracy.md).
 //
 // bench_accuracy [SCENE.json...] [--samples N] [--repetitions R] [--csv FILE] [--markdown FILE]
 //                [--device NAME] [--passes P]

@@ -64,8 +64,8 @@ struct Options {
   std::string csv;
 };
 
-// The JSON of the scene's fields the ladder and random_scene set (README
-// "The scene format"); fmt's shortest round-trip spelling of each double.
+// The JSON of the scene's fields the ladder and random_scene set (docs/scene-format.md); fmt's shortest round-trip
+// spelling of each double.
 std::string triple(const std::array<double, 3>& v) { return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]); }
 
 std::string light_list(const auto& lights, const char* where_key, bool at_runtime) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the scenes of README's "Building at the light limit" table into DIR.
+"""Writes the scenes of the "Building at the light limit" table (docs/checking.md) into DIR.
 
 Each light has RGB ambient, diffuse and specular; the material RGB constants.
 Time each with: /usr/bin/time -f "%U s %M KB" build/generator/cli/phongc build DIR/NAME.json -o /dev/null

@@ -11,7 +11,7 @@ The Pareto front (lower time and lower error both better) is drawn as a
 step line with its points ringed and named, and printed, with the front of
 each scene, as the lines bench_accuracy's report once ended with.
 
-With --summary FILE it also writes the table README's report shows: per
+With --summary FILE it also writes the table docs/accuracy.md's report shows: per
 tier x variant the medians over the scenes of phongc's build, the driver's
 cold compile and the run, beside the worst errors and the front.
 
@@ -109,7 +109,7 @@ def timed_samples(rows):
 
 
 def summary_table(rows, scenes, pts, front):
-    """README's table: a line per tier x variant, by tier and then run time.
+    """docs/accuracy.md's table: a line per tier x variant, by tier and then run time.
     Times are medians over the scenes; a driver compile counts only where it
     was cold (the first creation of its module in the process: of two
     variants that emit the same module only the first is), saying over how
@@ -213,7 +213,7 @@ def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("csv", help="bench_accuracy --csv output")
     parser.add_argument("png", help="the plot to write")
-    parser.add_argument("--summary", metavar="FILE", help="also write README's summary table (markdown) to FILE")
+    parser.add_argument("--summary", metavar="FILE", help="also write docs/accuracy.md's summary table (markdown) to FILE")
     args = parser.parse_args(argv)
     rows = read_rows(args.csv)
     scenes = scenes_of(rows)

@@ -30,7 +30,7 @@
 # glslang's start-up is paid once and a rerun rebuilds only the scenes that
 # changed; PER_SCENE runs one process per scene. Either way an output whose
 # bytes did not change keeps its time stamp, so what includes it does not
-# recompile. README "In a CMake build" has the measurement behind the default.
+# recompile. docs/library-and-cmake.md has the measurement behind the default.
 #
 # Works with both find_package(phongc) and add_subdirectory(phongc): either
 # defines phongc::phongc, the executable that runs here.

@@ -8,7 +8,7 @@ layout(location = 1) in vec3 v_normal;
 
 layout(location = 0) out vec4 FragColor;
 
-// The Phong model of phongc's README, specialised for one scene: constants
+// The Phong model of phongc's docs/scene-format.md, specialised for one scene: constants
 // are baked in, and terms the scene does not need are not here.
 
 // The unit vector along v, or the zero vector when v is zero. Dividing by the

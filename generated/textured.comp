@@ -24,7 +24,7 @@ layout(push_constant) uniform Probe {
     uint count;
 };
 
-// The Phong model of phongc's README, specialised for one scene: constants
+// The Phong model of phongc's docs/scene-format.md, specialised for one scene: constants
 // are baked in, and terms the scene does not need are not here.
 
 // The unit vector along v, or the zero vector when v is zero. Dividing by the

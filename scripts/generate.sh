@@ -29,11 +29,11 @@ for scene in "$root"/examples/*.json; do
     "$phongc" build "$scene" -o "$out/$name.frag.spv" --header "$out/$name.values.h"
   fi
 done
-# The baseline uber-shader (README "Generate only what a scene calls for").
+# The baseline uber-shader (docs/specialisation.md).
 build_all uber "$root/examples/studio.json" --uber
 "$phongc" build "$root/examples/studio.json" --uber --stage frag -o "$out/uber.frag.spv" --header "$out/uber.values.h"
-# README's diagnostics table (checked by the readme_diagnostics test), only
+# docs/command-line.md's diagnostics table (checked by the docs_diagnostics test), only
 # when generating into the tree itself (the golden test generates elsewhere).
 if [ "$out" = "$root/generated" ]; then
-  cmake -DPHONGC="$phongc" -DREADME="$root/README.md" -DMODE=update -P "$root/tests/integration/readme_diagnostics.cmake"
+  cmake -DPHONGC="$phongc" -DPAGE="$root/docs/command-line.md" -DMODE=update -P "$root/tests/integration/docs_diagnostics.cmake"
 fi

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Renders README's pictures into docs/images/: each scene drawn on the
+# Renders the pictures of README and docs/ into docs/images/: each scene drawn on the
 # default sphere (256x256) with its error heatmap, every pixel checked.
 #   scripts/pictures.sh [PHONGC]   (default build/generator/cli/phongc)
 set -euo pipefail

@@ -14,9 +14,11 @@ function(phongc_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHONGC_VALIDATION=1")
 endfunction()
 
-# Every stage's CMake edges against its #include lines (README "Layout").
+# Every stage's CMake edges against its #include lines (docs/architecture.md).
 add_test(NAME stage_edges COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_stage_edges.py ${PROJECT_SOURCE_DIR})
 add_test(NAME clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh ${PROJECT_SOURCE_DIR})
+# docs/: the tables its pages show from bench/results/, as the benchmarks wrote them.
+add_test(NAME docs_tables COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/docs_tables_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME stage_edges_script
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_stage_edges_test.py ${PROJECT_SOURCE_DIR})
 

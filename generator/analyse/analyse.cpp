@@ -298,7 +298,7 @@ class Analysis {
   // its own. Asked for (--lights loop), the lights of one kind with the same
   // terms loop over constant arrays instead: a module a fraction of the
   // size, built faster, whose code the driver compiles once, if it does not
-  // unroll the loop itself (README "Loops or unrolling": lavapipe unrolls it
+  // unroll the loop itself (docs/specialisation.md: lavapipe unrolls it
   // up to 32 lights and compiles it far slower beyond).
   // The lights' scene indices, runs of consecutive ones as ranges: "0, 2-4".
   template <class Light>
@@ -411,7 +411,7 @@ class Analysis {
     decide("arithmetic", "scalar", "every constant is grey: I is one float, widened to RGB once");
   }
 
-  // fp16 keeps its constants and sums in fp32 (README "Precision tiers"), so
+  // fp16 keeps its constants and sums in fp32 (docs/accuracy.md), so
   // fp32's limit applies to both; fp64 holds any scene value.
   bool constants_in_fp32() const { return plan_.precision != Precision::Fp64; }
 

@@ -1,5 +1,5 @@
 // Program + scene -> CompiledWalk. The compiler follows the statements in
-// the order the walk runs them (README "The bound walks the same graph"),
+// the order the walk runs them (docs/architecture.md),
 // with names resolved to slots as it goes:
 //
 // - A call is inlined: its parameters bound to the argument slots, its

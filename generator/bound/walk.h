@@ -6,7 +6,7 @@
 // values, a baked direction, a run-time light's normalised direction) is
 // computed once, while compiling, into the slots the instructions read.
 //
-// The walk it compiles is the one README describes ("The bound walks the
+// The walk it compiles is the one docs/architecture.md describes ("The bound walks the
 // same graph"): compile_walk.cpp says how each statement becomes
 // instructions, operations.h what each operation does to an interval.
 #include <array>

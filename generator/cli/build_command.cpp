@@ -178,7 +178,7 @@ void add_build_command(CLI::App& app, int& status) {
   command->add_flag("--with-embed", args->with_embed, "With --out-dir: also DIR/<scene>.<stage>.spv.h (as --embed)");
   command
       ->add_option("--cache-dir", args->cache_dir,
-                   "Keep built shaders here and reuse them (also PHONGC_CACHE_DIR): README \"The C++ library\"")
+                   "Keep built shaders here and reuse them (also PHONGC_CACHE_DIR): docs/library-and-cmake.md")
       ->type_name("DIR");
   command->add_flag("--no-cache", args->no_cache, "Use no cache, whatever --cache-dir or PHONGC_CACHE_DIR say");
   command->add_flag("-v,--verbose", args->verbose,

@@ -151,7 +151,7 @@ std::string junit_pipeline_properties(const SceneResult& scene) {
 }
 
 // A scene's own <testsuite>, which carries its `file`: junit-10.xsd has no
-// `file` on a <testcase> (README "Reports for CI").
+// `file` on a <testcase> (docs/command-line.md).
 std::string junit_scene_suite(const SceneResult& scene, const std::string& classname) {
   std::string out = fmt::format("    <testsuite name=\"{0}\" file=\"{0}\" {1} time=\"{2}\">\n", attribute(scene.path),
                                 counted_in_suite(count(scene)), seconds(seconds_of(scene)));

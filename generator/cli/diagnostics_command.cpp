@@ -1,5 +1,5 @@
 // phongc diagnostics [--markdown | --json]: the table of every diagnostic
-// phongc can emit (common/diagnostic_table.h), for README and for tools.
+// phongc can emit (common/diagnostic_table.h), for docs/command-line.md and for tools.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -70,7 +70,7 @@ int list(const DiagnosticsArguments& args) {
 void add_diagnostics_command(CLI::App& app, int& status) {
   auto args = std::make_shared<DiagnosticsArguments>();
   CLI::App* command = app.add_subcommand("diagnostics", "List every diagnostic phongc can emit: code, kind, message");
-  auto* markdown = command->add_flag("--markdown", args->markdown, "As a Markdown table (README's)");
+  auto* markdown = command->add_flag("--markdown", args->markdown, "As a Markdown table (docs/command-line.md's)");
   command->add_flag("--json", args->json, "One JSON object a line")->excludes(markdown);
   command->callback([args, &status] { status = list(*args); });
 }

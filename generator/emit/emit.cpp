@@ -36,8 +36,7 @@ class Emitter {
     // float16 built-ins (glslang has them from 4.50 on), else 4.30, the
     // first with compute shaders; the vertex shader is fp32 in every tier.
     // glslang's start-up builds the built-in symbol tables of every stage
-    // its version has, so the lower version also builds faster (README
-    // "Many shaders in one process").
+    // its version has, so the lower version also builds faster (docs/command-line.md).
     root.set("glsl_version", fp16 && stage_ != ShaderStage::Vertex ? "450" : "430");
     // The library functions the graph's operations call.
     using graph::Op;

@@ -136,7 +136,7 @@ bool read_header(png_structp png, png_infop info, PngHeader* header) {
   return true;
 }
 
-// Every kind as 8-bit RGBA (README "Textures"): palette indices looked up,
+// Every kind as 8-bit RGBA (docs/rendering.md, textures): palette indices looked up,
 // grey under 8 bits scaled to 8 (c * 255 / (2^bits - 1)), grey copied to
 // red, green and blue, 16-bit channels rounded to 8 ((c * 255 + 32895) >>
 // 16), tRNS made alpha, and 255 alpha where there is none. No gamma call is
@@ -169,7 +169,7 @@ struct PngReader {
   ~PngReader() { png_destroy_read_struct(&png, &info, nullptr); }
 };
 
-// The header's size against the limits (README "Limits"), before a pixel is decoded.
+// The header's size against the limits (docs/checking.md), before a pixel is decoded.
 std::optional<Diagnostic> size_error(const PngHeader& header, const std::string& file) {
   const std::size_t texels = std::size_t{header.width} * header.height;
   const auto over = [&](std::string limit) {

@@ -60,7 +60,7 @@ Result<GraphicsShaders> build_graphics_shaders(const Plan& plan, SharedProgram p
 
 namespace {
 
-// README's rules fix the output exactly at these samples (a zero normal:
+// The model's rules (docs/scene-format.md) fix the output exactly at these samples (a zero normal:
 // ambient only; the camera on the point: no specular; a point light on it:
 // no diffuse or specular from it), and check enforces each one's own bound
 // there; a scene-wide figure taken over them would describe the rules'

@@ -432,7 +432,7 @@ std::size_t broken_devices_with(const Device& d) {
 Diagnostic too_many_abandoned(const Device& broken) {
   return make<diag::RunnerBroken>(
       fmt::format("{}; no new device takes its place: this process has abandoned {} devices, the most it abandons "
-                  "(README \"Limits\")",
+                  "(docs/checking.md \"Limits\")",
                   *broken.broken, kMaxAbandonedDevices));
 }
 

@@ -1,4 +1,4 @@
-# bench/plot_accuracy.py on the committed CSV (the README's plot, and the
+# bench/plot_accuracy.py on the committed CSV (docs/accuracy.md's plot, and the
 # Pareto front the report printed) and on rows made by hand. Debian's
 # interpreter: setup.sh installs python3-matplotlib for it, which a python3
 # earlier on PATH (pyenv, a virtual environment) may lack.
@@ -7,11 +7,11 @@ add_test(NAME plot_accuracy
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plot_accuracy_test.py ${PROJECT_SOURCE_DIR})
 
 # bench/campaign.py's recovery (a crash, a hang, --resume) against a stand-in
-# for fuzz_scenes; the real campaign is README's "Randomised differential testing".
+# for fuzz_scenes; the real campaign is docs/accuracy.md's "Randomised differential testing".
 add_test(NAME campaign_recovery
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.py ${PROJECT_SOURCE_DIR})
 
-# A fixed-seed chunk of the campaign on lavapipe, every tier: README reports
+# A fixed-seed chunk of the campaign on lavapipe, every tier: docs/accuracy.md reports
 # the 10,000-scene run; this one is what CI's time allows.
 if(PHONGC_BENCHMARKS)
   add_test(NAME campaign_fixed_seeds

@@ -3,7 +3,7 @@
 // written in pinned_bounds.txt, byte for byte. A change to the walk that
 // moves any bound by one bit in any sample fails here, by case and line.
 // An intended change regenerates the file (pin_bounds.cpp says how) and says
-// why in its commit, with README's figures updated to match.
+// why in its commit, with the figures in docs/ updated to match.
 #include <gtest/gtest.h>
 
 #include <filesystem>

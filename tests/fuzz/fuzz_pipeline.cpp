@@ -1,7 +1,7 @@
 // load -> analyse -> emit -> compile -> optimise and validate (every stage), as the CLI's
 // plan_for chains them (without flags), no Vulkan device. A scene the
 // loader and the analysis accept must give every shader: build_shader failing
-// is an internal error (README: exit status 3), hence a finding.
+// is an internal error (docs/command-line.md: exit status 3), hence a finding.
 #include "analyse/plan.h"
 #include "fuzz.h"
 #include "load/load.h"

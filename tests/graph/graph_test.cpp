@@ -38,7 +38,7 @@ TEST(Graph, AnFp16PlanComputesItsGeometryInHalfAndPositionsAndSumsInFloat) {
   // R = 2 SN N - S: directions and their dot products in binary16.
   EXPECT_EQ(p.at(test::let_value(p, "phongc_specular", "R")).width, Width::Binary16);
   EXPECT_EQ(p.at(test::let_value(p, "phongc_illumination", "SN")).width, Width::Binary16);
-  // d = light - position: positions in binary32 (README "Precision tiers").
+  // d = light - position: positions in binary32 (docs/accuracy.md).
   EXPECT_EQ(p.at(test::let_value(p, "phongc_illumination", "d")).width, Width::Binary32);
   // I and its terms in binary32.
   EXPECT_EQ(test::function_named(p, "phongc_illumination").width, Width::Binary32);

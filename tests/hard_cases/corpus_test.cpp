@@ -1,6 +1,6 @@
 // The hard cases, each on every tier that accepts it: the output is finite,
 // lies inside its propagated bound around the 113-bit oracle, and does what
-// README "Hard cases" says it does.
+// docs/accuracy.md says it does.
 #include <gtest/gtest.h>
 
 #include <algorithm>

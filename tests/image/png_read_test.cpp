@@ -1,5 +1,5 @@
 // Every kind of PNG a texture may be, written here with libpng's writer,
-// decoded to exactly the 8-bit RGBA codes README "Textures" states: no
+// decoded to exactly the 8-bit RGBA codes docs/rendering.md states: no
 // gamma or colour-space conversion whatever chunks the file carries; and
 // headers over the limits refused before a pixel is decoded.
 #include <png.h>

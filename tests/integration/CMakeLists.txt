@@ -39,10 +39,10 @@ find_program(SPIRV_VAL spirv-val REQUIRED)
 add_test(NAME spirv_val_generated
   COMMAND sh -c "set -e; n=0; for f in '${PROJECT_SOURCE_DIR}'/generated/*.spv; do '${SPIRV_VAL}' --target-env vulkan1.1 \"$f\"; n=$((n+1)); done; echo \"spirv-val accepted $n modules\"; [ $n -gt 0 ]")
 
-# README's diagnostics table is the table in the code.
-add_test(NAME readme_diagnostics
-  COMMAND ${CMAKE_COMMAND} -DPHONGC=$<TARGET_FILE:phongc> -DREADME=${PROJECT_SOURCE_DIR}/README.md -DMODE=check
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_diagnostics.cmake)
+# docs/command-line.md's diagnostics table is the table in the code.
+add_test(NAME docs_diagnostics
+  COMMAND ${CMAKE_COMMAND} -DPHONGC=$<TARGET_FILE:phongc> -DPAGE=${PROJECT_SOURCE_DIR}/docs/command-line.md -DMODE=check
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_diagnostics.cmake)
 
 # check's JUnit and JSON reports: the writers from results made by hand
 # (failures the command line cannot cause), then the command end to end

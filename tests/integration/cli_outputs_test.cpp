@@ -1,5 +1,5 @@
 // Outputs keep their kind and are all or nothing; the exit status follows
-// the diagnostic's kind (README "Exit status", "Outputs").
+// the diagnostic's kind (docs/command-line.md, "Outputs").
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <nlohmann/json.hpp>

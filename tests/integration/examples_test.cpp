@@ -28,8 +28,8 @@ using test::runner;
 
 class Example : public ::testing::TestWithParam<std::string> {};
 
-// The tolerance is fp32_tolerance (compare/tolerance.cpp, README
-// "Tolerances"): derived from the fp32 operation errors, not fitted to the data.
+// The tolerance is fp32_tolerance (compare/tolerance.cpp, docs/accuracy.md): derived from the fp32 operation errors,
+// not fitted to the data.
 TEST_P(Example, ProbeMatchesReferenceOnTheSpread) {
   auto scene = load_scene_file(fs::path(PHONGC_SOURCE_DIR) / "examples" / (GetParam() + ".json"));
   ASSERT_TRUE(scene.ok()) << format(scene.errors());
@@ -91,8 +91,7 @@ TEST_P(Example, EveryPrecisionTierMatchesTheOracle) {
     EXPECT_EQ(result->bound.outside_bound, 0u)
         << name(precision) << ": worst " << result->bound.worst_bound_ratio << " of bound";
     // The scene-wide bound (summarise_bound) against the worst measured
-    // error: 4.5 to 85 on lavapipe (README "The oracle, the metrics and the
-    // bound"). The bound takes the specification's precision of each
+    // error: 4.5 to 85 on lavapipe (docs/accuracy.md). The bound takes the specification's precision of each
     // operation (inversesqrt 2 ULP, division 2.5) where lavapipe rounds
     // nearly correctly, and aligns every rounding the worst way; 100 keeps
     // it from loosening unnoticed.

@@ -1,7 +1,7 @@
 // Hostile mesh files: glTF references outside the glTF's folder, offsets
 // chosen to wrap, accessors outside their views and views outside their
 // buffers, a .glb whose chunks overrun it, and OBJ and glTF files over the
-// limits of README "Limits". Each is refused as an input error naming the
+// limits of docs/checking.md. Each is refused as an input error naming the
 // file, before anything outside the folder is read.
 #include <sys/stat.h>
 #include <unistd.h>

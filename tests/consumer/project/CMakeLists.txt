@@ -1,4 +1,4 @@
-# A project using phongc as the README shows (tests/consumer drives it):
+# A project using phongc as docs/library-and-cmake.md shows (tests/consumer drives it):
 # with PHONGC_SOURCE_DIR, phongc's source tree as a subproject; without, the
 # installed package found through CMAKE_PREFIX_PATH.
 cmake_minimum_required(VERSION 3.25)

@@ -72,8 +72,7 @@ struct BakedPoint {
 
 // Baked lights of one kind with the same terms (diffuse, specular or both),
 // where a loop was asked for: one loop over constant arrays of their values,
-// so that the module holds their code once rather than once a light (README
-// "Loops or unrolling").
+// so that the module holds their code once rather than once a light (docs/specialisation.md).
 struct BakedLoop {
   std::vector<std::size_t> lights;  // Indices into Plan::directional or Plan::point, ascending.
 };
@@ -149,7 +148,7 @@ struct Plan {
   // fp16 only: the specular factor (R, x = R.V, h and the power) computed
   // in binary32 from the binary16 vectors: mixed precision by operation, for
   // the cancellation near the highlight that half precision loses most to
-  // (README "Mixed precision"). The exponent stays the half the tier holds.
+  // (docs/accuracy.md). The exponent stays the half the tier holds.
   bool specular_in_binary32 = false;
   std::vector<BakedDirectional> directional;
   std::vector<BakedPoint> point;
@@ -198,7 +197,7 @@ struct AnalysisOptions {
 inline constexpr double kStableRoundoffs = 128;
 
 // Run-time light lists up to this many lights are unrolled by default; longer
-// ones loop (README "Loops or unrolling" has the measurements).
+// ones loop (docs/specialisation.md has the measurements).
 inline constexpr std::size_t kLargestUnrolledList = 32;
 
 // Fails when a constant the fp32 shader needs is not representable, or when

@@ -53,7 +53,7 @@ enum class Stage {
   Compute,   // The probe: the fragment shader's lighting over a buffer of samples.
 };
 
-// The build options of `phongc build`, one member per flag (README "Command line").
+// The build options of `phongc build`, one member per flag (docs/command-line.md).
 struct PHONGC_API CompileOptions {
   Stage stage = Stage::Fragment;  // --stage frag|vert|comp
 
@@ -107,7 +107,7 @@ struct PHONGC_API CompileOptions {
   bool operator!=(const CompileOptions& other) const { return !(*this == other); }
 };
 
-// One diagnostic, as `phongc build` prints it (README "Errors and exit status").
+// One diagnostic, as `phongc build` prints it (docs/command-line.md).
 struct DiagnosticMessage {
   enum class Kind {
     Input,     // The scene or the options are refused (the CLI exits 2).

@@ -2,8 +2,8 @@
 // What `phongc check` found, scene by scene and check by check, and the two
 // reports CI tools read: a JUnit XML file (--junit) and a JSON document
 // (--report-json). Plain data: check_command.cpp fills it from the stages'
-// results, so the writers are tested without a device. README "Reports for
-// CI" describes both and the schemas in schemas/ that validate them.
+// results, so the writers are tested without a device. docs/command-line.md describes both and the schemas in schemas/
+// that validate them.
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
@@ -29,7 +29,7 @@ inline constexpr std::string_view kFloorCheck = "render-floor";
 // judged it, and for the probe the stated tolerance.
 struct Figures {
   BoundVerdict bound;
-  // The probe's stated tolerance (README "Tolerances"); a render is judged
+  // The probe's stated tolerance (docs/accuracy.md); a render is judged
   // by its bound alone, a non-finite pixel being outside it.
   struct AgainstTolerance {
     double worst_ratio = 0;

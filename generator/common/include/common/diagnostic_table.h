@@ -19,7 +19,7 @@
 //   state; the JSON form splits `allowed` off there.
 //
 // This file is included with PHONGC_DIAGNOSTIC defined by its reader
-// (diagnostic.h); README's table is generated from it (`phongc diagnostics
+// (diagnostic.h); docs/command-line.md's table is generated from it (`phongc diagnostics
 // --markdown`) and a test keeps it current.
 
 // The text of an input file.
@@ -35,8 +35,8 @@ PHONGC_DIAGNOSTIC(1009, Input, ImageUnreadable, "cannot read the image: {}; allo
 PHONGC_DIAGNOSTIC(1010, Input, GltfReferenceRefused,
                   "the glTF names the file '{}', {}; allowed: a data: URI or a "
                   "relative path to a file inside the glTF's folder, without '..'")
-PHONGC_DIAGNOSTIC(1011, Input, MeshOverLimit, "the mesh has {}; allowed: at most {} (README \"Limits\")")
-PHONGC_DIAGNOSTIC(1012, Input, ImageOverLimit, "the image is {}; allowed: at most {} (README \"Limits\")")
+PHONGC_DIAGNOSTIC(1011, Input, MeshOverLimit, "the mesh has {}; allowed: at most {} (docs/checking.md \"Limits\")")
+PHONGC_DIAGNOSTIC(1012, Input, ImageOverLimit, "the image is {}; allowed: at most {} (docs/checking.md \"Limits\")")
 
 // Values in a scene or samples file.
 PHONGC_DIAGNOSTIC(1101, Input, WrongType, "expected {}, got {}")
@@ -96,7 +96,7 @@ PHONGC_DIAGNOSTIC(1303, Input, OutputTwice, "'{}' is given as {} and as {}; allo
 PHONGC_DIAGNOSTIC(1304, Input, OutputIsDirectory, "'{}' is a directory; allowed: a file path")
 PHONGC_DIAGNOSTIC(1305, Input, UnwritableDepfilePath,
                   "'{}' cannot be written in a depfile: {}; allowed: a path that GNU Make and Ninja both read as "
-                  "written (README \"Outputs\" lists the characters)")
+                  "written (docs/command-line.md \"Outputs\" lists the characters)")
 PHONGC_DIAGNOSTIC(1306, Input, UberLimitTooLarge,
                   "--uber-{} {} needs a {}-byte values block; allowed: at most {} lights ({} bytes, Vulkan's minimum "
                   "maxUniformBufferRange)")

@@ -76,7 +76,7 @@ constexpr const FloatFormat& format_of(Precision precision) {
 }
 
 // The format a tier holds its constants, positions and sums in: fp16 keeps
-// them in binary32 (README "Precision tiers"), the others in their own.
+// them in binary32 (docs/accuracy.md), the others in their own.
 constexpr const FloatFormat& constants_format_of(Precision precision) {
   return precision == Precision::Fp64 ? kBinary64 : kBinary32;
 }

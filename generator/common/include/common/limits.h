@@ -2,7 +2,7 @@
 // Every limit phongc enforces on its inputs, in one place, each with the
 // reason for its value. Beyond a limit the input is refused with a located
 // error (diagnostic_table.h), never an allocation failure, a hang or exit 3.
-// README "Limits" states them with the cost measured at each.
+// docs/checking.md states them with the cost measured at each.
 #include <cstddef>
 #include <cstdint>
 
@@ -18,7 +18,7 @@ inline constexpr std::size_t kMaxSamplesFileBytes = std::size_t{8} << 20;
 
 // Lights in one list, literal or {"count"} or {"values"}: every light is
 // unrolled into the specialised shader, and SPIRV-Tools' optimisation grows
-// faster than linearly in their number (README "Limits" has the build time
+// faster than linearly in their number (docs/checking.md has the build time
 // and memory at the limit).
 inline constexpr std::size_t kMaxLightsPerList = 256;
 

@@ -21,8 +21,8 @@ struct Variable {
   std::string_view format;
 };
 
-// Vertex attributes, object space. fp32 in every precision tier (README
-// "Precision tiers": positions stay fp32; stage interfaces stay 32-bit).
+// Vertex attributes, object space. fp32 in every precision tier (docs/accuracy.md: positions stay fp32; stage
+// interfaces stay 32-bit).
 inline constexpr Variable kPositionAttribute{0, "a_position", "vec3", "R32G32B32_SFLOAT"};
 inline constexpr Variable kNormalAttribute{1, "a_normal", "vec3", "R32G32B32_SFLOAT"};
 // Only when the fragment shader samples the colour texture (Plan::takes_texel).

@@ -1,6 +1,6 @@
 #pragma once
 // The built-in samples `phongc check` shades: ordinary surfaces plus the
-// degenerate points whose behaviour README fixes.
+// degenerate points whose behaviour docs/scene-format.md fixes.
 #include <vector>
 
 #include "scene/scene.h"

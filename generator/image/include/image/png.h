@@ -21,7 +21,7 @@ Result<std::string> encode_png(std::uint32_t width, std::uint32_t height, PngCol
 
 // A PNG read whole (libpng's low-level API), any colour type, depth and
 // interlace, as 8-bit RGBA rows from the top, the file's codes unconverted
-// (README "Textures": palette and grey expanded, 16-bit channels rounded to
+// (docs/rendering.md, textures: palette and grey expanded, 16-bit channels rounded to
 // 8, tRNS as alpha, no alpha: 255; gAMA, cHRM, sRGB and iCCP ignored). The
 // header is checked against limits.h's texture limits before a pixel is
 // decoded. A refusal is ImageUnreadable or ImageOverLimit (input errors)

@@ -22,7 +22,7 @@ enum class NormalSource {
   // An OBJ without normals: each face's corners get its geometric normal
   // (flat shading, as an OBJ without smoothing groups means); a face without
   // area gets the zero normal, which the shader lights with ambient only
-  // (README "Where the model says nothing").
+  // (docs/scene-format.md).
   FaceNormals,
   // The same, but the faces in a smoothing group (an 's 1' line, say) share
   // at each position the area-weighted sum of the group's face normals there.
@@ -63,7 +63,7 @@ Mesh floor_quad();
 // NORMAL, TEXCOORD_0; images are not decoded). Normals a file lacks are
 // computed, as NormalSource says and records. UVs are kept only when every
 // vertex has them. Every limit is
-// limits.h's (README "Limits"). Refusals are input diagnostics naming the
+// limits.h's (docs/checking.md). Refusals are input diagnostics naming the
 // file: CannotReadInput, InputTooLarge (kMaxMeshFileBytes), MeshParseFailed
 // (the loader's message), GltfReferenceRefused (a buffer or image outside
 // the glTF's folder), MeshOverLimit, MeshUnusable (no triangles, an index

@@ -11,7 +11,7 @@
 namespace phongc {
 
 // Candidates are tried from the cheapest on lavapipe, as bench_accuracy
-// measured it (README "What accuracy costs"): fp32, then fp32 with the stable
+// measured it (docs/accuracy.md): fp32, then fp32 with the stable
 // power, then fp64, then fp16 (software half on lavapipe, ~7x fp32). The
 // plan's decisions say which was chosen and why the cheaper ones were not.
 // `lights` lays every candidate's lights out (--lights): the code's layout,

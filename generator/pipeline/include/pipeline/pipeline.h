@@ -105,7 +105,7 @@ struct Verification {
 };
 
 // The propagated error bound of `plan` over the samples that matter,
-// without running anything: the samples whose output README's rules define
+// without running anything: the samples whose output the model's rules (docs/scene-format.md) define
 // exactly (zero normal, camera or a point light on the point) are left
 // out, and relative error is stated only for outputs above
 // kRelativeFloor of the largest: a display resolves 1/255 of its brightest

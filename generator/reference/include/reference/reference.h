@@ -1,5 +1,5 @@
 #pragma once
-// The reference evaluator: the model of README "Lighting model", written
+// The reference evaluator: the model of docs/scene-format.md, written
 // straight from the formula and independently of the plan and the emitter
 // (it reads the Scene, never a Plan), in a scalar type of the caller's choice.
 //
@@ -83,7 +83,7 @@ T length(const Vec<T>& v) {
 }
 
 // v / l for l = |v|; the zero vector has no direction and stays zero
-// (README: degenerate inputs).
+// (docs/scene-format.md: degenerate inputs).
 template <class T>
 Vec<T> divide_by_length(const Vec<T>& v, const T& l) {
   if (l == T(0)) return {T(0), T(0), T(0)};
@@ -95,7 +95,7 @@ Vec<T> normalize(const Vec<T>& v) {
 }
 
 // x^alpha for the x = max(R.V, 0) >= 0 of the model, with 0^0 = 1 and
-// 0^alpha = 0 for alpha > 0 (README). std::pow already does exactly that
+// 0^alpha = 0 for alpha > 0 (docs/scene-format.md). std::pow already does exactly that
 // (C Annex F: pow(x, +-0) = 1 for every x, pow(+-0, y > 0) = +-0 or +0), so the
 // builtin types keep it; any other T states the cases rather than trusting its
 // library's pow with them.

@@ -11,7 +11,7 @@ namespace phongc {
 // each timed with the host's steady clock. A driver may compile in either:
 // lavapipe's vkCreate*Pipelines only translates SPIR-V to NIR and optimises
 // it, and LLVM generates the machine code at the pipeline's first dispatch
-// or draw, every time (README "The driver's compile").
+// or draw, every time (docs/performance.md).
 struct PipelineCreation {
   // The one vkCreateComputePipelines or vkCreateGraphicsPipelines call (the
   // shader modules are made before the clock starts).

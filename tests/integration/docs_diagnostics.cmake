@@ -1,30 +1,30 @@
-# README's diagnostics table is `phongc diagnostics --markdown`, between the
-# markers. MODE=check (the readme_diagnostics test) fails when it is not
-# current; MODE=update (scripts/generate.sh) rewrites it.
-#   cmake -DPHONGC=... -DREADME=... -DMODE=check|update -P readme_diagnostics.cmake
+# The diagnostics table of docs/command-line.md is `phongc diagnostics
+# --markdown`, between the markers. MODE=check (the docs_diagnostics test)
+# fails when it is not current; MODE=update (scripts/generate.sh) rewrites it.
+#   cmake -DPHONGC=... -DPAGE=docs/command-line.md -DMODE=check|update -P docs_diagnostics.cmake
 execute_process(COMMAND ${PHONGC} diagnostics --markdown OUTPUT_VARIABLE table RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "phongc diagnostics --markdown failed: ${status}")
 endif()
-file(READ ${README} text)
+file(READ ${PAGE} text)
 set(begin "<!-- diagnostics:begin -->\n")
 set(end "<!-- diagnostics:end -->")
 string(FIND "${text}" "${begin}" at_begin)
 string(FIND "${text}" "${end}" at_end)
 if(at_begin EQUAL -1 OR at_end EQUAL -1)
-  message(FATAL_ERROR "${README} has no ${begin} ... ${end} markers")
+  message(FATAL_ERROR "${PAGE} has no ${begin} ... ${end} markers")
 endif()
 string(LENGTH "${begin}" begin_length)
 math(EXPR body_start "${at_begin} + ${begin_length}")
 math(EXPR body_length "${at_end} - ${body_start}")
 string(SUBSTRING "${text}" ${body_start} ${body_length} current)
 if(current STREQUAL table)
-  message(STATUS "README's diagnostics table is current")
+  message(STATUS "${PAGE}'s diagnostics table is current")
 elseif(MODE STREQUAL "update")
   string(SUBSTRING "${text}" 0 ${body_start} head)
   string(SUBSTRING "${text}" ${at_end} -1 tail)
-  file(WRITE ${README} "${head}${table}${tail}")
-  message(STATUS "README's diagnostics table rewritten")
+  file(WRITE ${PAGE} "${head}${table}${tail}")
+  message(STATUS "${PAGE}'s diagnostics table rewritten")
 else()
-  message(FATAL_ERROR "README's diagnostics table is not `phongc diagnostics --markdown`: run scripts/generate.sh")
+  message(FATAL_ERROR "${PAGE}'s diagnostics table is not `phongc diagnostics --markdown`: run scripts/generate.sh")
 endif()
