@@ -11,8 +11,9 @@ generator/*/CMakeLists.txt, against the #include lines of generator/NAME/:
 - one that only its sources and private headers include must be an edge,
   and is PRIVATE unless a public header includes it;
 - every declared edge must be included somewhere: an edge says what is used.
-The CLI (generator/cli, an executable: every edge of it private) must link
-every stage it includes directly, not reach it through another's PUBLIC edge.
+The CLI library (phongc_cli: generator/cli but main.cpp) is held to the same
+rules, its target_link_libraries(phongc_cli PUBLIC ... PRIVATE ...) against
+its includes, include/cli/ its public headers.
 Since a stage exports only its own include folder and PRIVATE edges do not
 propagate, the build then fails wherever code includes a stage it does not
 link. Prints each mismatch as FILE:LINE: error: ... (the CMakeLists line of
@@ -51,6 +52,8 @@ def group_of_target(target):
 
 def group_of_include(path, stages):
     first = path.split("/")[0]
+    if first == "phongc" and "api" in stages:
+        return "stage:api"  # The library's public header.
     if "/" in path and first in stages:
         return "stage:" + first
     for prefix, (group, _) in LIBRARIES.items():
@@ -84,14 +87,14 @@ def declared_stages(root):
     return out
 
 
-def used(root, stage, stages):
+def used(root, stage, stages, skip=()):
     """group -> (public, first place) for everything the stage's files include."""
     base = os.path.join(root, "generator", stage)
     public_dir = os.path.join(base, "include") + os.sep
     out = {}
     for folder, _, files in os.walk(base):
         for name in sorted(files):
-            if not name.endswith((".h", ".hpp", ".cpp")):
+            if not name.endswith((".h", ".hpp", ".cpp")) or name in skip:
                 continue
             path = os.path.join(folder, name)
             text = open(path, encoding="utf-8").read()
@@ -107,23 +110,49 @@ def used(root, stage, stages):
     return out
 
 
+def edge_errors(root, stage, edges, uses):
+    """The three rules, for one stage's (or the CLI library's) edges and includes."""
+    errors = []
+    for group, (public, (path, line)) in sorted(uses.items()):
+        rel = os.path.relpath(path, root)
+        what = group.split(":", 1)[1]
+        edge = edges.get(group)
+        if edge is None:
+            errors.append(f"{rel}:{line}: error: {stage} includes {what} but declares no edge to it")
+        elif public and edge[0] != "PUBLIC":
+            errors.append(f"{os.path.relpath(edge[1], root)}:{edge[2]}: error: {stage}'s edge to {what} must be "
+                          f"PUBLIC: its public header {rel}:{line} includes it")
+        elif not public and edge[0] == "PUBLIC":
+            errors.append(f"{os.path.relpath(edge[1], root)}:{edge[2]}: error: {stage}'s edge to {what} must be "
+                          f"PRIVATE: no public header of it includes {what} (first use {rel}:{line})")
+    for group, (_, cmake, line) in sorted(edges.items()):
+        if group not in uses:
+            errors.append(f"{os.path.relpath(cmake, root)}:{line}: error: {stage} declares an edge to "
+                          f"{group.split(':', 1)[1]} but includes nothing of it")
+    return errors
+
+
 def cli_errors(root, stages):
-    """The CLI's stage includes against its target_link_libraries(phongc PRIVATE ...)."""
+    """The CLI library (phongc_cli: every command but main.cpp) against its
+    target_link_libraries(phongc_cli PUBLIC ... PRIVATE ...), as a stage."""
     cmake = os.path.join(root, "generator", "cli", "CMakeLists.txt")
     if not os.path.isfile(cmake):
         return []
     text = open(cmake, encoding="utf-8").read()
-    m = re.search(r"target_link_libraries\(\s*phongc\s+PRIVATE(.*?)\)", text, re.S)
-    linked = {group_of_target(t) for t in m.group(1).split()} if m else set()
-    # The library brings the public API and api/bridge (its own headers).
-    linked.add("stage:api")
-    line = line_of(text, m.start()) if m else 1
-    errors = []
-    for group, (_, (path, at)) in sorted(used(root, "cli", stages | {"api"}).items()):
-        if group.startswith("stage:") and group not in linked:
-            errors.append(f"{os.path.relpath(path, root)}:{at}: error: the CLI includes {group.split(':', 1)[1]} but "
-                          f"{os.path.relpath(cmake, root)}:{line} does not link it")
-    return errors
+    m = re.search(r"target_link_libraries\(\s*phongc_cli\b(.*?)\)", text, re.S)
+    if not m:
+        return [f"{os.path.relpath(cmake, root)}:1: error: no target_link_libraries(phongc_cli ...)"]
+    edges, keyword = {}, None
+    for token in re.finditer(r"[^\s]+", m.group(1)):
+        word = token.group(0)
+        if word in KEYWORDS:
+            keyword = word
+        elif keyword in ("PUBLIC", "PRIVATE"):
+            group = "stage:api" if word == "phongc_library" else group_of_target(word)
+            if group:
+                edges[group] = (keyword, cmake, line_of(text, m.start(1) + token.start()))
+    uses = used(root, "cli", stages | {"api"}, skip={"main.cpp"})
+    return edge_errors(root, "cli", edges, uses)
 
 
 def main(argv):
@@ -132,23 +161,7 @@ def main(argv):
     stages = set(declared)
     errors = []
     for stage, edges in sorted(declared.items()):
-        uses = used(root, stage, stages)
-        for group, (public, (path, line)) in sorted(uses.items()):
-            rel = os.path.relpath(path, root)
-            what = group.split(":", 1)[1]
-            edge = edges.get(group)
-            if edge is None:
-                errors.append(f"{rel}:{line}: error: {stage} includes {what} but declares no edge to it")
-            elif public and edge[0] != "PUBLIC":
-                errors.append(f"{os.path.relpath(edge[1], root)}:{edge[2]}: error: {stage}'s edge to {what} must be "
-                              f"PUBLIC: its public header {rel}:{line} includes it")
-            elif not public and edge[0] == "PUBLIC":
-                errors.append(f"{os.path.relpath(edge[1], root)}:{edge[2]}: error: {stage}'s edge to {what} must be "
-                              f"PRIVATE: no public header of it includes {what} (first use {rel}:{line})")
-        for group, (_, cmake, line) in sorted(edges.items()):
-            if group not in uses:
-                errors.append(f"{os.path.relpath(cmake, root)}:{line}: error: {stage} declares an edge to "
-                              f"{group.split(':', 1)[1]} but includes nothing of it")
+        errors += edge_errors(root, stage, edges, used(root, stage, stages))
     errors += cli_errors(root, stages)
     for e in errors:
         print(e)

@@ -1,3 +1,8 @@
+# generator/cli, the commands' library (phongc_cli), without a device or a
+# process: check's reports written from results made by hand.
+phongc_test(test_cli SOURCES check_report_test.cpp LIBS phongc_cli)
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
 # Depfiles round-trip through GNU Make and Ninja: every printable ASCII
 # character and a tab in a scene's name and in -MT's target, each read back
 # unchanged as one rule with one prerequisite, or refused (P1305) where no

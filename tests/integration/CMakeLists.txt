@@ -44,15 +44,12 @@ add_test(NAME docs_diagnostics
   COMMAND ${CMAKE_COMMAND} -DPHONGC=$<TARGET_FILE:phongc> -DPAGE=${PROJECT_SOURCE_DIR}/docs/command-line.md -DMODE=check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_diagnostics.cmake)
 
-# check's JUnit and JSON reports: the writers from results made by hand
-# (failures the command line cannot cause), then the command end to end
-# (Python's XML parser, line-buffered stdout, progress on a terminal only).
+# check's JUnit and JSON reports end to end (Python's XML parser,
+# line-buffered stdout, progress on a terminal only); tests/cli writes them
+# from results made by hand (failures the command line cannot cause).
 # Both validate each report (report_schemas.py): the JUnit against Jenkins
 # xunit's schemas/junit-10.xsd by xmllint (libxml2-utils), the JSON against
 # schemas/check-report.schema.json by python3-jsonschema.
-phongc_test(test_check_report SOURCES check_report_test.cpp ${PROJECT_SOURCE_DIR}/generator/cli/check_report.cpp
-  LIBS phongc_common phongc_compare nlohmann_json::nlohmann_json)
-target_include_directories(test_check_report PRIVATE ${PROJECT_SOURCE_DIR}/generator/cli/include)
 add_test(NAME check_reports
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_report_test.py $<TARGET_FILE:phongc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(check_reports PROPERTIES ENVIRONMENT "PHONGC_VALIDATION=1")

@@ -3,7 +3,7 @@ against Jenkins xunit's junit-10.xsd (by xmllint, libxml2-utils), a JSON
 report against schemas/check-report.schema.json (by python3-jsonschema; the
 schema itself held to the published schemas' conventions,
 tests/schema/check_schema.py). One place for both, used by
-check_report_test.py on real runs and by check_report_test.cpp on the
+check_report_test.py on real runs and by tests/cli/check_report_test.cpp on the
 hand-made results.
 
 Usage: report_schemas.py junit|json REPORT

@@ -4,7 +4,8 @@
 // name carries. Both reports are read by tools independent of the writer:
 // Python's XML parser, xmllint against Jenkins xunit's junit-10.xsd and
 // python3-jsonschema against schemas/check-report.schema.json
-// (report_schemas.py); check_report_test.py runs the command end to end.
+// (tests/integration/report_schemas.py); tests/integration/check_report_test.py
+// runs the command end to end.
 #include "cli/check_report.h"
 
 #include <fmt/format.h>
