@@ -42,6 +42,8 @@ STAGE_CALL = re.compile(r"phongc_stage\(\s*(\w+)(.*?)\)", re.S)
 
 
 def group_of_target(target):
+    if target == "phongc_library":
+        return "stage:api"  # The library (generator/api), whose headers are phongc/ and api/.
     if target.startswith("phongc_"):
         return "stage:" + target[len("phongc_"):]
     for _, (group, targets) in LIBRARIES.items():
@@ -74,17 +76,23 @@ def declared_stages(root):
             continue
         text = open(cmake, encoding="utf-8").read()
         for m in STAGE_CALL.finditer(text):
-            edges, keyword = {}, None
-            for token in re.finditer(r"[^\s]+", m.group(2)):
-                word = token.group(0)
-                if word in KEYWORDS:
-                    keyword = word
-                elif keyword in ("PUBLIC", "PRIVATE"):
-                    group = group_of_target(word)
-                    if group:
-                        edges[group] = (keyword, cmake, line_of(text, m.start(2) + token.start()))
-            out[m.group(1)] = edges
+            out[m.group(1)] = edges_of(text, m, 2, cmake)
     return out
+
+
+def edges_of(text, match, group_index, cmake):
+    """group -> (PUBLIC or PRIVATE, cmake, line) of the targets after those
+    keywords in `match`'s group `group_index` (a CMake call's arguments)."""
+    edges, keyword = {}, None
+    for token in re.finditer(r"[^\s]+", match.group(group_index)):
+        word = token.group(0)
+        if word in KEYWORDS:
+            keyword = word
+        elif keyword in ("PUBLIC", "PRIVATE"):
+            group = group_of_target(word)
+            if group:
+                edges[group] = (keyword, cmake, line_of(text, match.start(group_index) + token.start()))
+    return edges
 
 
 def used(root, stage, stages, skip=()):
@@ -142,15 +150,7 @@ def cli_errors(root, stages):
     m = re.search(r"target_link_libraries\(\s*phongc_cli\b(.*?)\)", text, re.S)
     if not m:
         return [f"{os.path.relpath(cmake, root)}:1: error: no target_link_libraries(phongc_cli ...)"]
-    edges, keyword = {}, None
-    for token in re.finditer(r"[^\s]+", m.group(1)):
-        word = token.group(0)
-        if word in KEYWORDS:
-            keyword = word
-        elif keyword in ("PUBLIC", "PRIVATE"):
-            group = "stage:api" if word == "phongc_library" else group_of_target(word)
-            if group:
-                edges[group] = (keyword, cmake, line_of(text, m.start(1) + token.start()))
+    edges = edges_of(text, m, 1, cmake)
     uses = used(root, "cli", stages | {"api"}, skip={"main.cpp"})
     return edge_errors(root, "cli", edges, uses)
 
