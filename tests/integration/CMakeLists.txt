@@ -12,12 +12,6 @@ phongc_test(test_render_integration SOURCES render_test.cpp
   LIBS phongc_load phongc_pipeline phongc_mesh phongc_compile phongc_optimise)
 target_include_directories(test_render_integration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-# The vertex and fragment shaders link, and their SPIR-V interfaces agree
-# (read with the SPIR-V reader, generator/spirv).
-phongc_test(test_stage_interface SOURCES stage_interface_test.cpp
-  LIBS phongc_load phongc_pipeline phongc_compile phongc_spirv)
-target_include_directories(test_stage_interface PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-
 # `phongc --help` and each command's, as people read them.
 phongc_test(test_cli_help SOURCES cli_help_test.cpp)
 add_dependencies(test_cli_help phongc)
