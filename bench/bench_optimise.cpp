@@ -327,8 +327,8 @@ int run_probes(const Options& options, OptimisationLevel level) {
     const auto plan = analyse(scene, AnalysisOptions{.precision = Precision::Fp32});
     std::vector<std::string> verdicts;
     for (const auto* module : {&*stock, &*phongc}) {
-      auto v =
-          verify_probe(scene, *plan, BuiltShader{ShaderStage::Compute, {}, *module}, sample_spread(scene), **runner);
+      auto v = verify_probe(scene, *plan, BuiltShader{ShaderStage::Compute, {}, *module, nullptr}, sample_spread(scene),
+                            **runner);
       if (!v) {
         fmt::print(stderr, "bench_optimise: check: {}\n", first_line(v.errors()));
         return 1;

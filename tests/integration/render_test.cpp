@@ -198,7 +198,8 @@ GraphicsShaders edited_shaders(const Plan& plan, const std::string& from, const 
   auto v = optimise_and_validate((*compiled)[0], OptimisationLevel::Performance);
   auto f = optimise_and_validate((*compiled)[1], OptimisationLevel::Performance);
   EXPECT_TRUE(v.ok() && f.ok());
-  return {{ShaderStage::Vertex, *vertex, *v}, {ShaderStage::Fragment, glsl, *f}};
+  // No graph: the check walks the plan's, as it should for a shader edited by hand.
+  return {{ShaderStage::Vertex, *vertex, *v, nullptr}, {ShaderStage::Fragment, glsl, *f, nullptr}};
 }
 
 TEST(Render, AWrongTermIsCaught) {
