@@ -48,7 +48,9 @@ TEST(RandomScenes, EveryTierStaysFiniteAndInsideItsBound) {
     }
   }
   // The fixed seed's scenes give 4; another seed's may give none.
-  if (first == kFixedSeed) EXPECT_GT(looped, 0) << "no scene had two baked lights of one kind with the same terms";
+  if (first == kFixedSeed) {
+    EXPECT_GT(looped, 0) << "no scene had two baked lights of one kind with the same terms";
+  }
   std::printf("%d plans looped over baked lights\n", looped);
 }
 
