@@ -114,8 +114,8 @@ class Analysis {
 
   // x = R.V near 1 carries about one rounding u of absolute error, and x^alpha
   // multiplies its relative error by alpha: the chain or pow loses about
-  // alpha u near the highlight (measured: 3% at alpha = 1e6 in fp32, 1e-10 in
-  // fp64), where h = |R - V|^2 / 2 = 1 - R.V has no such cancellation. The
+  // alpha u near the highlight (docs/accuracy.md, "Sharp highlights", has the
+  // measurement), where h = |R - V|^2 / 2 = 1 - R.V has no such cancellation. The
   // loss is large once it is kStableRoundoffs of the tier's own roundings
   // (alpha >= 128 in every tier: the rest of the shader costs tens of u), or
   // once it reaches 2^-17 absolute (fp16: any alpha from 2^-6 = 0.0156, where the

@@ -105,16 +105,15 @@ struct Verification {
 };
 
 // The propagated error bound of `plan` over the samples that matter,
-// without running anything: the samples whose output the model's rules (docs/scene-format.md) define
-// exactly (zero normal, camera or a point light on the point) are left
-// out, and relative error is stated only for outputs above
-// kRelativeFloor of the largest: a display resolves 1/255 of its brightest
-// value, and relative to nearly nothing a figure says nothing (measured: at
-// 2^-24 of the largest, a grazing diffuse term's few roundings of S.N make
-// sun_diffuse's fp32 figure 3.5e-2 instead of 6.8e-4, with every absolute
-// bound the same). Fields: the largest absolute bound, the largest relative
-// one, and the 8-bit display error it allows. check still enforces each
-// sample's own bound, these included.
+// without running anything: the samples whose output the model's rules
+// (docs/scene-format.md) define exactly (zero normal, camera or a point
+// light on the point) are left out, and relative error is stated only for
+// outputs above kRelativeFloor of the largest: a display resolves 1/255 of
+// its brightest value, and relative to nearly nothing a figure says nothing
+// (docs/accuracy.md has the measurement behind the floor). Fields: the
+// largest absolute bound, the largest relative one, and the 8-bit display
+// error it allows. check still enforces each sample's own bound, these
+// included.
 inline constexpr double kRelativeFloor = 1e-3;
 struct BoundSummary {
   double max_absolute = 0;
