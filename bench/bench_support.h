@@ -151,18 +151,12 @@ inline std::size_t instruction_count(const std::vector<std::uint32_t>& words) {
 // The plan's specular power form, as the benchmarks' tables name it.
 inline const char* power_name(SpecularPower p) {
   switch (p) {
-    case SpecularPower::One:
-      return "one";
-    case SpecularPower::Linear:
-      return "linear";
-    case SpecularPower::Chain:
-      return "chain";
-    case SpecularPower::Pow:
-      return "pow";
-    case SpecularPower::Stable:
-      return "stable";
-    case SpecularPower::Uniform:
-      return "uniform";
+    case SpecularPower::One: return "one";
+    case SpecularPower::Linear: return "linear";
+    case SpecularPower::Chain: return "chain";
+    case SpecularPower::Pow: return "pow";
+    case SpecularPower::Stable: return "stable";
+    case SpecularPower::Uniform: return "uniform";
   }
   return "?";
 }

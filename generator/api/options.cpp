@@ -45,14 +45,10 @@ std::optional<Diagnostic> uber_limits_refuse(const UberLimits& limits) {
 
 std::optional<Precision> precision_of(CompileOptions::Precision precision) {
   switch (precision) {
-    case CompileOptions::Precision::Scene:
-      return std::nullopt;
-    case CompileOptions::Precision::Fp16:
-      return Precision::Fp16;
-    case CompileOptions::Precision::Fp32:
-      return Precision::Fp32;
-    case CompileOptions::Precision::Fp64:
-      return Precision::Fp64;
+    case CompileOptions::Precision::Scene: return std::nullopt;
+    case CompileOptions::Precision::Fp16: return Precision::Fp16;
+    case CompileOptions::Precision::Fp32: return Precision::Fp32;
+    case CompileOptions::Precision::Fp64: return Precision::Fp64;
   }
   return std::nullopt;
 }
@@ -60,72 +56,51 @@ std::optional<Precision> precision_of(CompileOptions::Precision precision) {
 AnalysisOptions::PowerForm power_of(CompileOptions::Power power) {
   using Power = AnalysisOptions::PowerForm;
   switch (power) {
-    case CompileOptions::Power::Automatic:
-      return Power::Automatic;
-    case CompileOptions::Power::Builtin:
-      return Power::Builtin;
-    case CompileOptions::Power::Chain:
-      return Power::Chain;
-    case CompileOptions::Power::Stable:
-      return Power::Stable;
+    case CompileOptions::Power::Automatic: return Power::Automatic;
+    case CompileOptions::Power::Builtin: return Power::Builtin;
+    case CompileOptions::Power::Chain: return Power::Chain;
+    case CompileOptions::Power::Stable: return Power::Stable;
   }
   return Power::Automatic;
 }
 
 TargetEnv target_env_of(CompileOptions::TargetEnv env) {
   switch (env) {
-    case CompileOptions::TargetEnv::Vulkan1_0:
-      return TargetEnv::Vulkan1_0;
-    case CompileOptions::TargetEnv::Vulkan1_1:
-      return TargetEnv::Vulkan1_1;
-    case CompileOptions::TargetEnv::Vulkan1_2:
-      return TargetEnv::Vulkan1_2;
-    case CompileOptions::TargetEnv::Vulkan1_3:
-      return TargetEnv::Vulkan1_3;
+    case CompileOptions::TargetEnv::Vulkan1_0: return TargetEnv::Vulkan1_0;
+    case CompileOptions::TargetEnv::Vulkan1_1: return TargetEnv::Vulkan1_1;
+    case CompileOptions::TargetEnv::Vulkan1_2: return TargetEnv::Vulkan1_2;
+    case CompileOptions::TargetEnv::Vulkan1_3: return TargetEnv::Vulkan1_3;
   }
   return kDefaultTargetEnv;
 }
 
 OptimisationLevel optimisation_of(CompileOptions::Optimisation optimisation) {
   switch (optimisation) {
-    case CompileOptions::Optimisation::Performance:
-      return OptimisationLevel::Performance;
-    case CompileOptions::Optimisation::Size:
-      return OptimisationLevel::Size;
-    case CompileOptions::Optimisation::None:
-      return OptimisationLevel::None;
+    case CompileOptions::Optimisation::Performance: return OptimisationLevel::Performance;
+    case CompileOptions::Optimisation::Size: return OptimisationLevel::Size;
+    case CompileOptions::Optimisation::None: return OptimisationLevel::None;
   }
   return OptimisationLevel::Performance;
 }
 
 DiagnosticMessage::Kind kind_of(DiagnosticKind kind) {
   switch (kind) {
-    case DiagnosticKind::Input:
-      return DiagnosticMessage::Kind::Input;
-    case DiagnosticKind::Output:
-      return DiagnosticMessage::Kind::Output;
-    case DiagnosticKind::Device:
-      return DiagnosticMessage::Kind::Device;
-    case DiagnosticKind::Internal:
-      return DiagnosticMessage::Kind::Internal;
-    case DiagnosticKind::Warning:
-      return DiagnosticMessage::Kind::Warning;
+    case DiagnosticKind::Input: return DiagnosticMessage::Kind::Input;
+    case DiagnosticKind::Output: return DiagnosticMessage::Kind::Output;
+    case DiagnosticKind::Device: return DiagnosticMessage::Kind::Device;
+    case DiagnosticKind::Internal: return DiagnosticMessage::Kind::Internal;
+    case DiagnosticKind::Warning: return DiagnosticMessage::Kind::Warning;
   }
   return DiagnosticMessage::Kind::Internal;
 }
 
 DiagnosticKind kind_of(DiagnosticMessage::Kind kind) {
   switch (kind) {
-    case DiagnosticMessage::Kind::Input:
-      return DiagnosticKind::Input;
-    case DiagnosticMessage::Kind::Output:
-      return DiagnosticKind::Output;
-    case DiagnosticMessage::Kind::Device:
-      return DiagnosticKind::Device;
-    case DiagnosticMessage::Kind::Internal:
-      return DiagnosticKind::Internal;
-    case DiagnosticMessage::Kind::Warning:
-      return DiagnosticKind::Warning;
+    case DiagnosticMessage::Kind::Input: return DiagnosticKind::Input;
+    case DiagnosticMessage::Kind::Output: return DiagnosticKind::Output;
+    case DiagnosticMessage::Kind::Device: return DiagnosticKind::Device;
+    case DiagnosticMessage::Kind::Internal: return DiagnosticKind::Internal;
+    case DiagnosticMessage::Kind::Warning: return DiagnosticKind::Warning;
   }
   return DiagnosticKind::Internal;
 }
@@ -140,12 +115,9 @@ std::string_view name_of(std::uint16_t id) {
 
 ShaderStage shader_stage(Stage stage) {
   switch (stage) {
-    case Stage::Fragment:
-      return ShaderStage::Fragment;
-    case Stage::Vertex:
-      return ShaderStage::Vertex;
-    case Stage::Compute:
-      return ShaderStage::Compute;
+    case Stage::Fragment: return ShaderStage::Fragment;
+    case Stage::Vertex: return ShaderStage::Vertex;
+    case Stage::Compute: return ShaderStage::Compute;
   }
   return ShaderStage::Fragment;
 }

@@ -141,17 +141,14 @@ class Compiler {
         const Slot s = lookup(env, e.name);
         return s == kNoSlot ? none_ : s;
       }
-      case Op::Literal:
-        return constant(literal_value(e));
-      case Op::SceneValue:
-        return constant(scene_value(e, scene_, loop_));
+      case Op::Literal: return constant(literal_value(e));
+      case Op::SceneValue: return constant(scene_value(e, scene_, loop_));
       case Op::Call: {
         std::vector<Slot> args;
         for (graph::ExprId a : e.args) args.push_back(expression(a, env));
         return call(e.index, args);
       }
-      default:
-        break;
+      default: break;
     }
     Instruction in;
     in.op = e.op;
@@ -330,8 +327,7 @@ class Compiler {
         case Statement::Kind::IfFlag:
           if ((uber_flags(scene_.material) & s.flag) != 0 && statements(s.body, env, call)) return true;
           break;
-        case Statement::Kind::Comment:
-          break;
+        case Statement::Kind::Comment: break;
       }
     }
     if (may_pend) {

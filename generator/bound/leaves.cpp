@@ -58,27 +58,13 @@ Value scene_value(const graph::Expr& e, const Scene& scene, LoopLight loop) {
   std::array<double, 3> x{};
   const FloatFormat& f = graph::format_of(e.width);
   switch (ref.quantity) {
-    case Quantity::Camera:
-      x = scene.camera;
-      break;
-    case Quantity::LightPosition:
-      x = scene.point_lights.at(light).position;
-      break;
-    case Quantity::LightDirection:
-      x = scene.directional_lights.at(light).direction;
-      break;
-    case Quantity::Material:
-      x = field_of(m.ambient, m.diffuse, m.specular, ref.field);
-      break;
-    case Quantity::Intensity:
-      x = intensity();
-      break;
-    case Quantity::Shininess:
-      x = {m.shininess, m.shininess, m.shininess};
-      break;
-    case Quantity::Color:
-      x = m.textured() ? Rgb{1, 1, 1} : std::get<Rgb>(m.color);
-      break;
+    case Quantity::Camera: x = scene.camera; break;
+    case Quantity::LightPosition: x = scene.point_lights.at(light).position; break;
+    case Quantity::LightDirection: x = scene.directional_lights.at(light).direction; break;
+    case Quantity::Material: x = field_of(m.ambient, m.diffuse, m.specular, ref.field); break;
+    case Quantity::Intensity: x = intensity(); break;
+    case Quantity::Shininess: x = {m.shininess, m.shininess, m.shininess}; break;
+    case Quantity::Color: x = m.textured() ? Rgb{1, 1, 1} : std::get<Rgb>(m.color); break;
     case Quantity::ToLight: {
       // The literal the analysis normalised in double, as the shader holds
       // it, beside the exact unit vector of the held direction.

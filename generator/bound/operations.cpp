@@ -61,14 +61,10 @@ void compare(Op op, const Value& a, const Value& b, Value& out) {
   }
   const Interval &x = a[0], &y = b[0];
   switch (op) {
-    case Op::Less:
-      return truth(out, {x.v < y.v, x.lo < y.hi, x.hi >= y.lo});
-    case Op::Greater:
-      return truth(out, {x.v > y.v, x.hi > y.lo, x.lo <= y.hi});
-    case Op::GreaterEqual:
-      return truth(out, {x.v >= y.v, x.hi >= y.lo, x.lo < y.hi});
-    default:
-      return truth(out, {});
+    case Op::Less: return truth(out, {x.v < y.v, x.lo < y.hi, x.hi >= y.lo});
+    case Op::Greater: return truth(out, {x.v > y.v, x.hi > y.lo, x.lo <= y.hi});
+    case Op::GreaterEqual: return truth(out, {x.v >= y.v, x.hi >= y.lo, x.lo < y.hi});
+    default: return truth(out, {});
   }
 }
 
@@ -243,51 +239,32 @@ void nothing(const Instruction& in, const Value& a, const Value&, const Value&, 
 
 void operate(const Instruction& in, const Value& a, const Value& b, const Value& c, Value& out) {
   switch (in.op) {
-    case Op::Add:
-      return sum(in, a, b, c, out);
-    case Op::Sub:
-      return difference(in, a, b, c, out);
-    case Op::Mul:
-      return product_of(in, a, b, c, out);
-    case Op::Div:
-      return quotient_of(in, a, b, c, out);
-    case Op::Negate:
-      return negated(in, a, b, c, out);
-    case Op::Abs:
-      return absolute(in, a, b, c, out);
-    case Op::Max:
-      return larger(in, a, b, c, out);
-    case Op::Component:
-      return component(in, a, b, c, out);
-    case Op::Dot:
-      return dot_product(in, a, b, c, out);
-    case Op::InverseSqrt:
-      return inverse_square_root(in, a, b, c, out);
-    case Op::Sqrt:
-      return square_root(in, a, b, c, out);
-    case Op::Exp:
-      return exponential(in, a, b, c, out);
-    case Op::Log1p:
-      return log_one_plus(in, a, b, c, out);
-    case Op::Pow:
-      return power_of(in, a, b, c, out);
-    case Op::Convert:
-      return converted(in, a, b, c, out);
+    case Op::Add: return sum(in, a, b, c, out);
+    case Op::Sub: return difference(in, a, b, c, out);
+    case Op::Mul: return product_of(in, a, b, c, out);
+    case Op::Div: return quotient_of(in, a, b, c, out);
+    case Op::Negate: return negated(in, a, b, c, out);
+    case Op::Abs: return absolute(in, a, b, c, out);
+    case Op::Max: return larger(in, a, b, c, out);
+    case Op::Component: return component(in, a, b, c, out);
+    case Op::Dot: return dot_product(in, a, b, c, out);
+    case Op::InverseSqrt: return inverse_square_root(in, a, b, c, out);
+    case Op::Sqrt: return square_root(in, a, b, c, out);
+    case Op::Exp: return exponential(in, a, b, c, out);
+    case Op::Log1p: return log_one_plus(in, a, b, c, out);
+    case Op::Pow: return power_of(in, a, b, c, out);
+    case Op::Convert: return converted(in, a, b, c, out);
     case Op::Equal:
     case Op::Less:
     case Op::Greater:
-    case Op::GreaterEqual:
-      return comparison(in, a, b, c, out);
-    case Op::Or:
-      return either(in, a, b, c, out);
-    case Op::Select:
-      return select(in, a, b, c, out);
+    case Op::GreaterEqual: return comparison(in, a, b, c, out);
+    case Op::Or: return either(in, a, b, c, out);
+    case Op::Select: return select(in, a, b, c, out);
     case Op::Parameter:
     case Op::Variable:
     case Op::Literal:
     case Op::SceneValue:
-    case Op::Call:
-      break;
+    case Op::Call: break;
   }
   nothing(in, a, b, c, out);
 }
@@ -295,14 +272,10 @@ void operate(const Instruction& in, const Value& a, const Value& b, const Value&
 double allowance_of(graph::Op op, graph::Width width) {
   const Precisions precision(width);
   switch (op) {
-    case Op::Div:
-      return precision.division();
-    case Op::InverseSqrt:
-      return precision.inverse_sqrt();
-    case Op::Sqrt:
-      return precision.sqrt();
-    default:
-      return 0;
+    case Op::Div: return precision.division();
+    case Op::InverseSqrt: return precision.inverse_sqrt();
+    case Op::Sqrt: return precision.sqrt();
+    default: return 0;
   }
 }
 

@@ -51,21 +51,13 @@ void run_code(const std::vector<Instruction>& code, std::size_t begin, std::size
   for (std::size_t pc = begin; pc < end;) {
     const Instruction& in = code[pc];
     switch (in.code) {
-      case Code::Operation:
-        operate(in, slots[in.a], slots[in.b], slots[in.c], slots[in.out]);
-        break;
-      case Code::Copy:
-        slots[in.out] = slots[in.a];
-        break;
-      case Code::Centre:
-        centred(slots[in.a], slots[in.out]);
-        break;
+      case Code::Operation: operate(in, slots[in.a], slots[in.b], slots[in.c], slots[in.out]); break;
+      case Code::Copy: slots[in.out] = slots[in.a]; break;
+      case Code::Centre: centred(slots[in.a], slots[in.out]); break;
       case Code::Direction:
         direction(in.width, slots[in.c], slots[in.a], in.b == kNoSlot ? nullptr : &slots[in.b], slots[in.out]);
         break;
-      case Code::Length:
-        length(slots[in.c], slots[in.a], slots[in.out]);
-        break;
+      case Code::Length: length(slots[in.c], slots[in.a], slots[in.out]); break;
       case Code::Accumulate:
         if (in.a == in.out) {  // A sum into itself: its term as it was.
           const Value term = slots[in.a];
@@ -101,9 +93,7 @@ void run_code(const std::vector<Instruction>& code, std::size_t begin, std::size
           continue;
         }
         break;
-      case Code::NoReturn:
-        slots[in.out] = value_of(in.shape, in.width, anything(0));
-        break;
+      case Code::NoReturn: slots[in.out] = value_of(in.shape, in.width, anything(0)); break;
     }
     ++pc;
   }

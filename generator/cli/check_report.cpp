@@ -231,32 +231,15 @@ std::string xml_escaped(std::string_view text, bool in_attribute) {
       continue;
     }
     switch (text[i]) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;  // Also keeps "]]>" out of character data.
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += in_attribute ? "&quot;" : "\"";
-        break;
-      case '\'':
-        out += in_attribute ? "&apos;" : "'";
-        break;
-      case '\r':
-        out += "&#13;";
-        break;  // A parser turns a literal one into a newline.
-      case '\t':
-        out += in_attribute ? "&#9;" : "\t";
-        break;
-      case '\n':
-        out += in_attribute ? "&#10;" : "\n";
-        break;
-      default:
-        out.append(text.substr(i, length));
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;  // Also keeps "]]>" out of character data.
+      case '&': out += "&amp;"; break;
+      case '"': out += in_attribute ? "&quot;" : "\""; break;
+      case '\'': out += in_attribute ? "&apos;" : "'"; break;
+      case '\r': out += "&#13;"; break;  // A parser turns a literal one into a newline.
+      case '\t': out += in_attribute ? "&#9;" : "\t"; break;
+      case '\n': out += in_attribute ? "&#10;" : "\n"; break;
+      default: out.append(text.substr(i, length));
     }
     i += length;
   }

@@ -56,17 +56,12 @@ std::optional<std::string> obstacle(std::string_view path, Side side) {
       case '&':
       case '<':
       case '>':
-      case '^':
-        return at(path, i, "ends the name for Ninja");
-      case ';':
-        return at(path, i, "starts a recipe for Make and ends the name for Ninja");
-      case '|':
-        return at(path, i, "starts order-only prerequisites for Make, and Ninja reads no escape of it");
-      case '=':
-        return at(path, i, "makes the line a variable assignment for Make");
+      case '^': return at(path, i, "ends the name for Ninja");
+      case ';': return at(path, i, "starts a recipe for Make and ends the name for Ninja");
+      case '|': return at(path, i, "starts order-only prerequisites for Make, and Ninja reads no escape of it");
+      case '=': return at(path, i, "makes the line a variable assignment for Make");
       case '*':
-      case '?':
-        return at(path, i, "is a wildcard to Make, and Ninja reads no escape of it");
+      case '?': return at(path, i, "is a wildcard to Make, and Ninja reads no escape of it");
       case '[':
         if (path.find(']', i) != std::string_view::npos)
           return at(path, i, "opens a wildcard bracket to Make, and Ninja reads no escape of it");
@@ -81,8 +76,7 @@ std::optional<std::string> obstacle(std::string_view path, Side side) {
         if (const char next = path[i + 1]; next == '#' || next == ':' || next == '$')
           return at(path, i, fmt::format("before '{}' is read differently by Make and Ninja", next));
         break;
-      default:
-        break;
+      default: break;
     }
   }
   return std::nullopt;

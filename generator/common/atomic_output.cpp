@@ -265,17 +265,10 @@ std::optional<int> put_in_place(Staged& s) {
 void restore(const Staged& s) {
   const char* target = s.destination->target.c_str();
   switch (s.done) {
-    case Staged::Done::Exchanged:
-      ::renameat2(AT_FDCWD, s.temporary.c_str(), AT_FDCWD, target, RENAME_EXCHANGE);
-      break;
-    case Staged::Done::Created:
-      ::unlink(target);
-      break;
-    case Staged::Done::Replaced:
-      ::rename(s.backup.c_str(), target);
-      break;
-    case Staged::Done::Nothing:
-      break;
+    case Staged::Done::Exchanged: ::renameat2(AT_FDCWD, s.temporary.c_str(), AT_FDCWD, target, RENAME_EXCHANGE); break;
+    case Staged::Done::Created: ::unlink(target); break;
+    case Staged::Done::Replaced: ::rename(s.backup.c_str(), target); break;
+    case Staged::Done::Nothing: break;
   }
 }
 

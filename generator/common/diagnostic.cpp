@@ -54,31 +54,22 @@ std::string origin(const Diagnostic& d) {
 
 int exit_status(DiagnosticKind kind) {
   switch (kind) {
-    case DiagnosticKind::Input:
-      return 2;
+    case DiagnosticKind::Input: return 2;
     case DiagnosticKind::Output:
-    case DiagnosticKind::Device:
-      return 1;
-    case DiagnosticKind::Internal:
-      return 3;
-    case DiagnosticKind::Warning:
-      return 0;
+    case DiagnosticKind::Device: return 1;
+    case DiagnosticKind::Internal: return 3;
+    case DiagnosticKind::Warning: return 0;
   }
   return 3;
 }
 
 std::string_view name(DiagnosticKind kind) {
   switch (kind) {
-    case DiagnosticKind::Input:
-      return "input";
-    case DiagnosticKind::Output:
-      return "output";
-    case DiagnosticKind::Device:
-      return "device";
-    case DiagnosticKind::Internal:
-      return "internal";
-    case DiagnosticKind::Warning:
-      return "warning";
+    case DiagnosticKind::Input: return "input";
+    case DiagnosticKind::Output: return "output";
+    case DiagnosticKind::Device: return "device";
+    case DiagnosticKind::Internal: return "internal";
+    case DiagnosticKind::Warning: return "warning";
   }
   return "internal";
 }

@@ -4,12 +4,9 @@ namespace phongc {
 
 std::string_view name(Precision precision) {
   switch (precision) {
-    case Precision::Fp16:
-      return "fp16";
-    case Precision::Fp32:
-      return "fp32";
-    case Precision::Fp64:
-      return "fp64";
+    case Precision::Fp16: return "fp16";
+    case Precision::Fp32: return "fp32";
+    case Precision::Fp64: return "fp64";
   }
   return "fp32";
 }

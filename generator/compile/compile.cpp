@@ -31,12 +31,9 @@ static_assert(glslang::EShTargetSpv_1_6 == ((1 << 16) | (6 << 8)), "glslang's SP
 
 EShLanguage language_of(ShaderStage stage) {
   switch (stage) {
-    case ShaderStage::Fragment:
-      return EShLangFragment;
-    case ShaderStage::Vertex:
-      return EShLangVertex;
-    case ShaderStage::Compute:
-      return EShLangCompute;
+    case ShaderStage::Fragment: return EShLangFragment;
+    case ShaderStage::Vertex: return EShLangVertex;
+    case ShaderStage::Compute: return EShLangCompute;
   }
   return EShLangFragment;
 }

@@ -20,12 +20,9 @@ std::string shortest(T value) {
 
 std::string glsl_literal(double value, LiteralType type) {
   switch (type) {
-    case LiteralType::Half:
-      return shortest(static_cast<float>(value)) + "HF";
-    case LiteralType::Float:
-      return shortest(static_cast<float>(value));
-    case LiteralType::Double:
-      return shortest(value) + "LF";
+    case LiteralType::Half: return shortest(static_cast<float>(value)) + "HF";
+    case LiteralType::Float: return shortest(static_cast<float>(value));
+    case LiteralType::Double: return shortest(value) + "LF";
   }
   return shortest(static_cast<float>(value));
 }
@@ -40,24 +37,18 @@ std::string glsl_vector(const std::array<double, 3>& value, LiteralType type) {
 
 std::string_view scalar_type(LiteralType type) {
   switch (type) {
-    case LiteralType::Half:
-      return "float16_t";
-    case LiteralType::Float:
-      return "float";
-    case LiteralType::Double:
-      return "double";
+    case LiteralType::Half: return "float16_t";
+    case LiteralType::Float: return "float";
+    case LiteralType::Double: return "double";
   }
   return "float";
 }
 
 std::string_view vector_type(LiteralType type) {
   switch (type) {
-    case LiteralType::Half:
-      return "f16vec3";
-    case LiteralType::Float:
-      return "vec3";
-    case LiteralType::Double:
-      return "dvec3";
+    case LiteralType::Half: return "f16vec3";
+    case LiteralType::Float: return "vec3";
+    case LiteralType::Double: return "dvec3";
   }
   return "vec3";
 }

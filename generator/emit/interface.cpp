@@ -11,12 +11,9 @@ namespace si = shader_interface;
 
 std::string_view descriptor_type_name(DescriptorType type) {
   switch (type) {
-    case DescriptorType::UniformBuffer:
-      return "uniform_buffer";
-    case DescriptorType::CombinedImageSampler:
-      return "combined_image_sampler";
-    case DescriptorType::StorageBuffer:
-      return "storage_buffer";
+    case DescriptorType::UniformBuffer: return "uniform_buffer";
+    case DescriptorType::CombinedImageSampler: return "combined_image_sampler";
+    case DescriptorType::StorageBuffer: return "storage_buffer";
   }
   return "uniform_buffer";
 }

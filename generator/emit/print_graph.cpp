@@ -42,24 +42,17 @@ std::string scene_value(const Expr& e) {
   if (v.baked && !v.array.empty()) return v.array + "[i]";
   if (v.baked) return baked_literal(v.value, e);
   switch (v.quantity) {
-    case Quantity::Camera:
-      return "values.camera.xyz";
-    case Quantity::LightPosition:
-      return light_member(v.light) + ".position.xyz";
-    case Quantity::LightDirection:
-      return light_member(v.light) + ".direction.xyz";
-    case Quantity::Material:
-      return "values.material_" + field_name(v.field) + ".rgb";
+    case Quantity::Camera: return "values.camera.xyz";
+    case Quantity::LightPosition: return light_member(v.light) + ".position.xyz";
+    case Quantity::LightDirection: return light_member(v.light) + ".direction.xyz";
+    case Quantity::Material: return "values.material_" + field_name(v.field) + ".rgb";
     case Quantity::Intensity:
       return v.light.kind == graph::LightRef::Kind::None ? "values.ambient.rgb"
                                                          : light_member(v.light) + "." + field_name(v.field) + ".rgb";
-    case Quantity::Shininess:
-      return "values.shininess";
-    case Quantity::Color:
-      return "values.material_color.rgb";
+    case Quantity::Shininess: return "values.shininess";
+    case Quantity::Color: return "values.material_color.rgb";
     case Quantity::ToLight:
-    case Quantity::Folded:
-      break;  // Always baked.
+    case Quantity::Folded: break;  // Always baked.
   }
   return {};
 }
@@ -67,51 +60,33 @@ std::string scene_value(const Expr& e) {
 // C's precedence, higher binds tighter.
 int precedence(Op op) {
   switch (op) {
-    case Op::Select:
-      return 1;
-    case Op::Or:
-      return 2;
-    case Op::Equal:
-      return 3;
+    case Op::Select: return 1;
+    case Op::Or: return 2;
+    case Op::Equal: return 3;
     case Op::Less:
     case Op::Greater:
-    case Op::GreaterEqual:
-      return 4;
+    case Op::GreaterEqual: return 4;
     case Op::Add:
-    case Op::Sub:
-      return 5;
+    case Op::Sub: return 5;
     case Op::Mul:
-    case Op::Div:
-      return 6;
-    case Op::Negate:
-      return 7;
-    default:
-      return 8;
+    case Op::Div: return 6;
+    case Op::Negate: return 7;
+    default: return 8;
   }
 }
 
 const char* infix(Op op) {
   switch (op) {
-    case Op::Add:
-      return "+";
-    case Op::Sub:
-      return "-";
-    case Op::Mul:
-      return "*";
-    case Op::Div:
-      return "/";
-    case Op::Equal:
-      return "==";
-    case Op::Less:
-      return "<";
-    case Op::Greater:
-      return ">";
-    case Op::GreaterEqual:
-      return ">=";
-    case Op::Or:
-      return "||";
-    default:
-      return nullptr;
+    case Op::Add: return "+";
+    case Op::Sub: return "-";
+    case Op::Mul: return "*";
+    case Op::Div: return "/";
+    case Op::Equal: return "==";
+    case Op::Less: return "<";
+    case Op::Greater: return ">";
+    case Op::GreaterEqual: return ">=";
+    case Op::Or: return "||";
+    default: return nullptr;
   }
 }
 
@@ -120,24 +95,15 @@ const char* infix(Op op) {
 std::string function_name(const Expr& e) {
   const bool fp64 = e.width == Width::Binary64;
   switch (e.op) {
-    case Op::Dot:
-      return "dot";
-    case Op::Max:
-      return "max";
-    case Op::Abs:
-      return "abs";
-    case Op::InverseSqrt:
-      return "inversesqrt";
-    case Op::Sqrt:
-      return "sqrt";
-    case Op::Exp:
-      return fp64 ? "phongc_exp64" : "exp";
-    case Op::Pow:
-      return fp64 ? "phongc_pow64" : "pow";
-    case Op::Log1p:
-      return "phongc_log1p";
-    default:
-      return {};
+    case Op::Dot: return "dot";
+    case Op::Max: return "max";
+    case Op::Abs: return "abs";
+    case Op::InverseSqrt: return "inversesqrt";
+    case Op::Sqrt: return "sqrt";
+    case Op::Exp: return fp64 ? "phongc_exp64" : "exp";
+    case Op::Pow: return fp64 ? "phongc_pow64" : "pow";
+    case Op::Log1p: return "phongc_log1p";
+    default: return {};
   }
 }
 
@@ -149,29 +115,23 @@ class Printer {
     const Expr& e = p_.at(id);
     switch (e.op) {
       case Op::Parameter:
-      case Op::Variable:
-        return e.name;
+      case Op::Variable: return e.name;
       case Op::Literal:
         return e.shape == Shape::Vec3 ? glsl_vector({e.number, e.number, e.number}, literal_type(e.width))
                                       : glsl_literal(e.number, literal_type(e.width));
-      case Op::SceneValue:
-        return scene_value(e);
+      case Op::SceneValue: return scene_value(e);
       case Op::Negate: {
         // -(-x) or -(-1.0), never --x, which GLSL reads as a decrement.
         const std::string inner = operand(e.args[0], precedence(Op::Negate), false);
         return inner.front() == '-' ? fmt::format("-({})", inner) : fmt::format("-{}", inner);
       }
-      case Op::Component:
-        return operand(e.args[0], 8, false) + "." + "xyz"[e.index];
-      case Op::Convert:
-        return type_name(e.width, e.shape) + "(" + expression(e.args[0]) + ")";
-      case Op::Call:
-        return p_.functions[static_cast<std::size_t>(e.index)].name + "(" + arguments(e) + ")";
+      case Op::Component: return operand(e.args[0], 8, false) + "." + "xyz"[e.index];
+      case Op::Convert: return type_name(e.width, e.shape) + "(" + expression(e.args[0]) + ")";
+      case Op::Call: return p_.functions[static_cast<std::size_t>(e.index)].name + "(" + arguments(e) + ")";
       case Op::Select:
         return fmt::format("{} ? {} : {}", operand(e.args[0], 2, false), operand(e.args[1], 2, false),
                            operand(e.args[2], 1, false));
-      default:
-        break;
+      default: break;
     }
     if (const char* symbol = infix(e.op)) {
       const int mine = precedence(e.op);
@@ -234,10 +194,8 @@ class Printer {
       case Statement::Kind::Accumulate:
         return s.compensated ? fmt::format("phongc_add({}, {}c, {});", s.name, s.name, expression(s.value))
                              : fmt::format("{} += {};", s.name, expression(s.value));
-      case Statement::Kind::Return:
-        return fmt::format("return {};", expression(s.value));
-      default:
-        return {};
+      case Statement::Kind::Return: return fmt::format("return {};", expression(s.value));
+      default: return {};
     }
   }
 
@@ -246,12 +204,8 @@ class Printer {
     switch (s.kind) {
       case Statement::Kind::Let:
       case Statement::Kind::Accumulate:
-      case Statement::Kind::Return:
-        out += pad + simple(s) + "\n";
-        return;
-      case Statement::Kind::Comment:
-        out += pad + "// " + s.text + "\n";
-        return;
+      case Statement::Kind::Return: out += pad + simple(s) + "\n"; return;
+      case Statement::Kind::Comment: out += pad + "// " + s.text + "\n"; return;
       case Statement::Kind::ReturnIf:
         out += fmt::format("{}if ({}) {{\n{}    return {};\n{}}}\n", pad, expression(s.condition), pad,
                            expression(s.value), pad);

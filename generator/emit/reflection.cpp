@@ -69,12 +69,9 @@ struct ModuleFacts {
 
 std::string_view interpolation_of(spv::Decoration decoration) {
   switch (decoration) {
-    case spv::Decoration::Flat:
-      return "flat";
-    case spv::Decoration::NoPerspective:
-      return "noperspective";
-    default:
-      return {};
+    case spv::Decoration::Flat: return "flat";
+    case spv::Decoration::NoPerspective: return "noperspective";
+    default: return {};
   }
 }
 

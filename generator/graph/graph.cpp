@@ -7,12 +7,9 @@ namespace phongc::graph {
 
 const FloatFormat& format_of(Width width) {
   switch (width) {
-    case Width::Binary16:
-      return kBinary16;
-    case Width::Binary32:
-      return kBinary32;
-    case Width::Binary64:
-      return kBinary64;
+    case Width::Binary16: return kBinary16;
+    case Width::Binary32: return kBinary32;
+    case Width::Binary64: return kBinary64;
   }
   return kBinary32;
 }
@@ -63,12 +60,9 @@ std::vector<ExprId> roots(const Statement& s) {
   switch (s.kind) {
     case Statement::Kind::Let:
     case Statement::Kind::Accumulate:
-    case Statement::Kind::Return:
-      return {s.value};
-    case Statement::Kind::ReturnIf:
-      return {s.condition, s.value};
-    default:
-      return {};
+    case Statement::Kind::Return: return {s.value};
+    case Statement::Kind::ReturnIf: return {s.condition, s.value};
+    default: return {};
   }
 }
 

@@ -307,14 +307,9 @@ class Lowering {
   void power(std::vector<Statement>& body, ExprId x, ExprId R, ExprId V) {
     const ExprId zero = b_.literal(0, power_), one = b_.literal(1, power_);
     switch (plan_.specular_power) {
-      case SpecularPower::One:
-        return;
-      case SpecularPower::Linear:
-        body.push_back(give_back(x));
-        return;
-      case SpecularPower::Pow:
-        body.push_back(give_back(b_.pow(x, shininess(true))));
-        return;
+      case SpecularPower::One: return;
+      case SpecularPower::Linear: body.push_back(give_back(x)); return;
+      case SpecularPower::Pow: body.push_back(give_back(b_.pow(x, shininess(true)))); return;
       case SpecularPower::Uniform: {
         // pow(0, 0) is undefined in Vulkan (lavapipe returns 0); the model says 1.
         const ExprId alpha = shininess(false);
@@ -322,9 +317,7 @@ class Lowering {
         body.push_back(give_back(b_.select(is_zero, one, b_.pow(x, b_.convert(alpha, geometry_, Shape::Scalar)))));
         return;
       }
-      case SpecularPower::Chain:
-        chain(body, x, static_cast<unsigned long>(plan_.shininess));
-        return;
+      case SpecularPower::Chain: chain(body, x, static_cast<unsigned long>(plan_.shininess)); return;
       case SpecularPower::Stable: {
         // 1 - R.V = |R - V|^2 / 2 for unit R and V: exact where R.V is near 1,
         // where 1 - x itself would cancel. x = 0 also covers a zero R (the
@@ -705,21 +698,15 @@ class Lowering {
       return s;
     };
     switch (plan_.color_source) {
-      case ColorSource::Texture:
-        f.body.push_back(times_texel());
-        break;
-      case ColorSource::Uniform:
-        f.body.push_back(times_color());
-        break;
+      case ColorSource::Texture: f.body.push_back(times_texel()); break;
+      case ColorSource::Uniform: f.body.push_back(times_color()); break;
       case ColorSource::Flagged:
         f.body.push_back(if_flag(kFlagMultiplyByTexel, times_texel()));
         f.body.push_back(if_flag(kFlagMultiplyByColor, times_color()));
         f.body.push_back(give_back(Iv));
         break;
       case ColorSource::Folded:
-      case ColorSource::Unused:
-        f.body.push_back(give_back(Iv));
-        break;
+      case ColorSource::Unused: f.body.push_back(give_back(Iv)); break;
     }
     return f;
   }

@@ -113,19 +113,14 @@ std::optional<std::array<double, 3>> Checker::triple(const json& value, const st
 
 std::string kind(const json& value) {
   switch (value.type()) {
-    case json::value_t::object:
-      return "an object";
+    case json::value_t::object: return "an object";
     case json::value_t::array:
       if (value.empty()) return "an empty array";
       return value.size() == 1 ? "an array of 1 element" : fmt::format("an array of {} elements", value.size());
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::boolean:
-      return "a boolean";
-    case json::value_t::null:
-      return "null";
-    default:
-      return "a number";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::null: return "null";
+    default: return "a number";
   }
 }
 

@@ -13,14 +13,11 @@ namespace phongc {
 
 std::string_view computed_normals_note(NormalSource source) {
   switch (source) {
-    case NormalSource::Given:
-      return "";
-    case NormalSource::FaceNormals:
-      return "face normals used (flat shading)";
+    case NormalSource::Given: return "";
+    case NormalSource::FaceNormals: return "face normals used (flat shading)";
     case NormalSource::SmoothingGroups:
       return "face normals used, shared within each smoothing group ('s' lines), flat outside them";
-    case NormalSource::VertexNormals:
-      return "vertex normals computed (area-weighted, smooth shading)";
+    case NormalSource::VertexNormals: return "vertex normals computed (area-weighted, smooth shading)";
   }
   return "";
 }

@@ -565,12 +565,9 @@ namespace phongc {
 
 const char* name(DriverShaderCache::Disk disk) {
   switch (disk) {
-    case DriverShaderCache::Disk::Off:
-      return "off";
-    case DriverShaderCache::Disk::On:
-      return "on";
-    case DriverShaderCache::Disk::Unknown:
-      return "unknown";
+    case DriverShaderCache::Disk::Off: return "off";
+    case DriverShaderCache::Disk::On: return "on";
+    case DriverShaderCache::Disk::Unknown: return "unknown";
   }
   return "unknown";
 }

@@ -74,9 +74,7 @@ struct ModuleFacts {
 void record_execution(ModuleFacts& f, const spirv::Instruction& in) {
   const std::size_t n = in.operands.size();
   switch (in.opcode) {
-    case spv::Op::OpCapability:
-      f.capabilities.push_back(in.word(0));
-      break;
+    case spv::Op::OpCapability: f.capabilities.push_back(in.word(0)); break;
     case spv::Op::OpEntryPoint:
       f.entry_points.push_back({static_cast<spv::ExecutionModel>(in.word(0)), in.word(1), in.string(2)});
       break;
@@ -110,34 +108,19 @@ void record_execution(ModuleFacts& f, const spirv::Instruction& in) {
       if (in.operands.at(2).word_count == 1) f.scalar_constants[in.word(1)] = in.word(2);
       break;
     case spv::Op::OpConstantComposite:
-    case spv::Op::OpSpecConstantComposite:
-      f.composite_constants[in.word(1)] = in.words_from(2);
-      break;
-    default:
-      break;
+    case spv::Op::OpSpecConstantComposite: f.composite_constants[in.word(1)] = in.words_from(2); break;
+    default: break;
   }
 }
 
 void record_type(ModuleFacts& f, const spirv::Instruction& in) {
   switch (in.opcode) {
-    case spv::Op::OpTypeStruct:
-      f.structs[in.word(0)] = in.words_from(1);
-      break;
-    case spv::Op::OpTypeRuntimeArray:
-      f.runtime_arrays[in.word(0)] = in.word(1);
-      break;
-    case spv::Op::OpTypeVector:
-      f.vectors[in.word(0)] = {in.word(1), in.word(2)};
-      break;
-    case spv::Op::OpTypeFloat:
-      f.float_widths[in.word(0)] = in.word(1);
-      break;
-    case spv::Op::OpTypeSampledImage:
-      f.sampled_images.insert(in.word(0));
-      break;
-    case spv::Op::OpTypePointer:
-      f.pointee[in.word(0)] = in.word(2);
-      break;
+    case spv::Op::OpTypeStruct: f.structs[in.word(0)] = in.words_from(1); break;
+    case spv::Op::OpTypeRuntimeArray: f.runtime_arrays[in.word(0)] = in.word(1); break;
+    case spv::Op::OpTypeVector: f.vectors[in.word(0)] = {in.word(1), in.word(2)}; break;
+    case spv::Op::OpTypeFloat: f.float_widths[in.word(0)] = in.word(1); break;
+    case spv::Op::OpTypeSampledImage: f.sampled_images.insert(in.word(0)); break;
+    case spv::Op::OpTypePointer: f.pointee[in.word(0)] = in.word(2); break;
     case spv::Op::OpVariable: {
       const auto storage_class = static_cast<spv::StorageClass>(in.word(2));
       if (storage_class == spv::StorageClass::UniformConstant || storage_class == spv::StorageClass::Uniform ||
@@ -146,8 +129,7 @@ void record_type(ModuleFacts& f, const spirv::Instruction& in) {
       }
       break;
     }
-    default:
-      break;
+    default: break;
   }
 }
 
@@ -262,14 +244,10 @@ std::optional<Diagnostic> check_capabilities(const std::vector<std::uint32_t>& c
 
 const char* kind_text(DescriptorKind kind) {
   switch (kind) {
-    case DescriptorKind::StorageBuffer:
-      return "a storage buffer";
-    case DescriptorKind::UniformBuffer:
-      return "a uniform buffer";
-    case DescriptorKind::CombinedImageSampler:
-      return "a combined image sampler";
-    case DescriptorKind::Other:
-      return "an image, sampler or other non-buffer descriptor";
+    case DescriptorKind::StorageBuffer: return "a storage buffer";
+    case DescriptorKind::UniformBuffer: return "a uniform buffer";
+    case DescriptorKind::CombinedImageSampler: return "a combined image sampler";
+    case DescriptorKind::Other: return "an image, sampler or other non-buffer descriptor";
   }
   return "a descriptor";
 }

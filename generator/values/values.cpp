@@ -117,38 +117,21 @@ Result<std::vector<std::byte>> pack_values(const UniformBlock& block, const Scen
       case UniformValue::PointCount:
         p.put_uint(member.offset, static_cast<std::uint32_t>(scene.point_lights.size()));
         break;
-      case UniformValue::Shininess:
-        p.put_float(member.offset, m.shininess, "shininess");
-        break;
-      case UniformValue::Flags:
-        p.put_uint(member.offset, uber_flags(m));
-        break;
-      case UniformValue::Ambient:
-        p.vec4(member.offset, total_ambient(scene), "ambient");
-        break;
-      case UniformValue::Camera:
-        p.vec4(member.offset, scene.camera, "camera");
-        break;
-      case UniformValue::MaterialAmbient:
-        p.vec4(member.offset, m.ambient.value, "material ambient");
-        break;
-      case UniformValue::MaterialDiffuse:
-        p.vec4(member.offset, m.diffuse.value, "material diffuse");
-        break;
-      case UniformValue::MaterialSpecular:
-        p.vec4(member.offset, m.specular.value, "material specular");
-        break;
+      case UniformValue::Shininess: p.put_float(member.offset, m.shininess, "shininess"); break;
+      case UniformValue::Flags: p.put_uint(member.offset, uber_flags(m)); break;
+      case UniformValue::Ambient: p.vec4(member.offset, total_ambient(scene), "ambient"); break;
+      case UniformValue::Camera: p.vec4(member.offset, scene.camera, "camera"); break;
+      case UniformValue::MaterialAmbient: p.vec4(member.offset, m.ambient.value, "material ambient"); break;
+      case UniformValue::MaterialDiffuse: p.vec4(member.offset, m.diffuse.value, "material diffuse"); break;
+      case UniformValue::MaterialSpecular: p.vec4(member.offset, m.specular.value, "material specular"); break;
       case UniformValue::MaterialColor:
         p.vec4(member.offset, m.textured() ? Rgb{1, 1, 1} : std::get<Rgb>(m.color), "colour");
         break;
       case UniformValue::DirectionalLights:
         pack_lights(p, member, scene.directional_lights, "directional lights");
         break;
-      case UniformValue::PointLights:
-        pack_lights(p, member, scene.point_lights, "point lights");
-        break;
-      default:
-        break;  // Fields are packed with their array.
+      case UniformValue::PointLights: pack_lights(p, member, scene.point_lights, "point lights"); break;
+      default: break;  // Fields are packed with their array.
     }
   }
   if (!p.errors_.empty()) return p.errors_;

@@ -45,15 +45,9 @@ TEST(Robustness, RandomByteChanges) {
       std::size_t at = random() % damaged.size();
       char c = interesting[random() % interesting.size()];
       switch (random() % 3) {
-        case 0:
-          damaged[at] = c;
-          break;
-        case 1:
-          damaged.insert(damaged.begin() + static_cast<std::ptrdiff_t>(at), c);
-          break;
-        default:
-          damaged.erase(at, 1);
-          break;
+        case 0: damaged[at] = c; break;
+        case 1: damaged.insert(damaged.begin() + static_cast<std::ptrdiff_t>(at), c); break;
+        default: damaged.erase(at, 1); break;
       }
     }
     expect_located(damaged);

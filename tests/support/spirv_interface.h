@@ -62,32 +62,24 @@ struct Reader {
     if (it == types.end() || depth > 16) return "?" + std::to_string(id);
     const auto& [op, w] = it->second;
     switch (op) {
-      case spv::Op::OpTypeBool:
-        return "bool";
-      case spv::Op::OpTypeFloat:
-        return "f" + std::to_string(w.at(0));
-      case spv::Op::OpTypeInt:
-        return (w.at(1) ? "i" : "u") + std::to_string(w.at(0));
-      case spv::Op::OpTypeVector:
-        return "vec" + std::to_string(w.at(1)) + "<" + describe(w.at(0), depth + 1) + ">";
-      case spv::Op::OpTypeMatrix:
-        return "mat" + std::to_string(w.at(1)) + "<" + describe(w.at(0), depth + 1) + ">";
+      case spv::Op::OpTypeBool: return "bool";
+      case spv::Op::OpTypeFloat: return "f" + std::to_string(w.at(0));
+      case spv::Op::OpTypeInt: return (w.at(1) ? "i" : "u") + std::to_string(w.at(0));
+      case spv::Op::OpTypeVector: return "vec" + std::to_string(w.at(1)) + "<" + describe(w.at(0), depth + 1) + ">";
+      case spv::Op::OpTypeMatrix: return "mat" + std::to_string(w.at(1)) + "<" + describe(w.at(0), depth + 1) + ">";
       case spv::Op::OpTypeArray: {
         const auto length = constants.find(w.at(1));
         return describe(w.at(0), depth + 1) + "[" + (length == constants.end() ? "?" : std::to_string(length->second)) +
                "]";
       }
-      case spv::Op::OpTypeRuntimeArray:
-        return describe(w.at(0), depth + 1) + "[]";
+      case spv::Op::OpTypeRuntimeArray: return describe(w.at(0), depth + 1) + "[]";
       case spv::Op::OpTypeStruct: {
         std::string out = "struct{";
         for (std::size_t i = 0; i < w.size(); ++i) out += (i ? "," : "") + describe(w[i], depth + 1);
         return out + "}";
       }
-      case spv::Op::OpTypePointer:
-        return describe(w.at(1), depth + 1);
-      default:
-        return "op" + std::to_string(static_cast<std::uint32_t>(op));
+      case spv::Op::OpTypePointer: return describe(w.at(1), depth + 1);
+      default: return "op" + std::to_string(static_cast<std::uint32_t>(op));
     }
   }
 
@@ -108,9 +100,7 @@ struct Reader {
 // Records one instruction; the operand numbers count the result type and id.
 inline void record(Reader& r, const spirv::Instruction& in) {
   switch (in.opcode) {
-    case spv::Op::OpName:
-      r.names[in.word(0)] = in.string(1);
-      break;
+    case spv::Op::OpName: r.names[in.word(0)] = in.string(1); break;
     case spv::Op::OpDecorate:
       r.decorations[in.word(0)].push_back({static_cast<spv::Decoration>(in.word(1)), in.words_from(2)});
       break;
@@ -126,9 +116,7 @@ inline void record(Reader& r, const spirv::Instruction& in) {
     case spv::Op::OpTypeArray:
     case spv::Op::OpTypeRuntimeArray:
     case spv::Op::OpTypeStruct:
-    case spv::Op::OpTypePointer:
-      r.types[in.word(0)] = {in.opcode, in.words_from(1)};
-      break;
+    case spv::Op::OpTypePointer: r.types[in.word(0)] = {in.opcode, in.words_from(1)}; break;
     case spv::Op::OpConstant:
       if (in.operands.at(2).word_count == 1) r.constants[in.word(1)] = in.word(2);
       break;
@@ -138,8 +126,7 @@ inline void record(Reader& r, const spirv::Instruction& in) {
         r.variables.push_back({in.word(1), {in.word(0), storage}});
       break;
     }
-    default:
-      break;
+    default: break;
   }
 }
 
@@ -165,32 +152,15 @@ inline ModuleInterface read_interface(const std::vector<std::uint32_t>& spirv) {
     if (const auto d = reader.decorations.find(id); d != reader.decorations.end()) {
       for (const auto& [decoration, literals] : d->second) {
         switch (decoration) {
-          case spv::Decoration::Location:
-            location = literals.at(0);
-            break;
-          case spv::Decoration::Component:
-            v.component = literals.at(0);
-            break;
-          case spv::Decoration::Flat:
-            v.flat = true;
-            break;
-          case spv::Decoration::NoPerspective:
-            v.no_perspective = true;
-            break;
-          case spv::Decoration::Centroid:
-            v.centroid = true;
-            break;
-          case spv::Decoration::Sample:
-            v.sample = true;
-            break;
-          case spv::Decoration::Patch:
-            v.patch = true;
-            break;
-          case spv::Decoration::BuiltIn:
-            builtin = true;
-            break;
-          default:
-            break;
+          case spv::Decoration::Location: location = literals.at(0); break;
+          case spv::Decoration::Component: v.component = literals.at(0); break;
+          case spv::Decoration::Flat: v.flat = true; break;
+          case spv::Decoration::NoPerspective: v.no_perspective = true; break;
+          case spv::Decoration::Centroid: v.centroid = true; break;
+          case spv::Decoration::Sample: v.sample = true; break;
+          case spv::Decoration::Patch: v.patch = true; break;
+          case spv::Decoration::BuiltIn: builtin = true; break;
+          default: break;
         }
       }
     }

@@ -65,12 +65,9 @@ static_assert(kBinary16.max == 65504 && kBinary16.min_normal == 0x1p-14 && kBina
 // specular power): binary16 for fp16, binary32 for fp32, binary64 for fp64.
 constexpr const FloatFormat& format_of(Precision precision) {
   switch (precision) {
-    case Precision::Fp16:
-      return kBinary16;
-    case Precision::Fp32:
-      return kBinary32;
-    case Precision::Fp64:
-      return kBinary64;
+    case Precision::Fp16: return kBinary16;
+    case Precision::Fp32: return kBinary32;
+    case Precision::Fp64: return kBinary64;
   }
   return kBinary32;
 }

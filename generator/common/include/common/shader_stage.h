@@ -11,12 +11,9 @@ enum class ShaderStage { Fragment, Compute, Vertex };
 // "frag", "comp", "vert": glslc's and spirv-cross's names, as --stage takes them.
 constexpr std::string_view stage_name(ShaderStage stage) {
   switch (stage) {
-    case ShaderStage::Fragment:
-      return "frag";
-    case ShaderStage::Compute:
-      return "comp";
-    case ShaderStage::Vertex:
-      return "vert";
+    case ShaderStage::Fragment: return "frag";
+    case ShaderStage::Compute: return "comp";
+    case ShaderStage::Vertex: return "vert";
   }
   return "frag";
 }
