@@ -182,12 +182,6 @@ Result<PlannedBuild> planned_build(const Scene& scene, const CompileOptions& opt
   return out;
 }
 
-Result<Plan> plan_for(const Scene& scene, const CompileOptions& options) {
-  auto planned = planned_build(scene, options);
-  if (!planned) return planned.errors();
-  return std::move(planned->plan);
-}
-
 DiagnosticMessage message_of(const Diagnostic& d) {
   MessageParts parts = split_allowed(d.message);
   return DiagnosticMessage{.file = d.file,

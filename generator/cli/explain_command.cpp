@@ -40,11 +40,11 @@ std::string operations_text(const std::vector<graph::OperationCount>& counts) {
 int explain(const ExplainArguments& args) {
   auto scene = load_scene_file(args.scene);
   if (!scene) return fail(scene.errors());
-  auto plan = plan_for(*scene, args.flags);
-  if (!plan) return fail(plan.errors());
-  const SharedProgram program = lowered(*plan);
-  const BoundSummary bound = summarise_bound(*scene, *plan, *program, sample_spread(*scene));
-  const auto operations = graph::count_operations(*program);
+  auto planned = planned_for(*scene, args.flags);
+  if (!planned) return fail(planned.errors());
+  const Plan* plan = &planned->plan;
+  const BoundSummary bound = summarise_bound(*scene, *plan, *planned->program, sample_spread(*scene));
+  const auto operations = graph::count_operations(*planned->program);
   if (args.json) {
     nlohmann::json decisions = nlohmann::json::array();
     for (const auto& d : plan->decisions)

@@ -173,8 +173,9 @@ void print_notes(const Mesh& mesh, const RenderArguments& args, const View& view
 int render(const RenderArguments& args) {
   auto scene = scene_with_values(args.scene, args.values, args.flags.uber);
   if (!scene) return fail(scene.errors());
-  auto plan = plan_for(*scene, args.flags);
-  if (!plan) return fail(plan.errors());
+  auto planned = planned_for(*scene, args.flags);
+  if (!planned) return fail(planned.errors());
+  const Plan* plan = &planned->plan;
   RenderSettings settings;
   settings.width = args.width;
   settings.height = args.height;
@@ -192,7 +193,9 @@ int render(const RenderArguments& args) {
 
   auto renderer = args.device.open_renderer();
   if (!renderer) return fail(renderer.errors());
-  auto result = render_and_verify(*scene, *plan, *mesh, settings, **renderer, args.flags.options());
+  auto shaders = build_graphics_shaders(*plan, planned->program, args.flags.options(), FragmentVariant::Capture);
+  if (!shaders) return fail(shaders.errors());
+  auto result = render_and_verify(*scene, *plan, *mesh, settings, **renderer, *shaders);
   report_validation_warnings(**renderer);
   if (!result) return fail(result.errors());
 

@@ -35,12 +35,13 @@ int run(const RunArguments& args) {
   auto samples = load_samples_file(args.samples);
   if (!samples) return fail(samples.errors());
   if (samples->camera) scene->camera = *samples->camera;
-  auto plan = plan_for(*scene, args.flags);
-  if (!plan) return fail(plan.errors());
+  auto planned = planned_for(*scene, args.flags);
+  if (!planned) return fail(planned.errors());
+  const Plan* plan = &planned->plan;
 
   auto runner = args.device.open();
   if (!runner) return fail(runner.errors());
-  auto result = verify(*scene, *plan, samples->samples, **runner, args.flags.options());
+  auto result = verify(*scene, *plan, planned->program, samples->samples, **runner, args.flags.options());
   report_validation_warnings(**runner);
   if (!result) return fail(result.errors());
   nlohmann::json out;

@@ -44,12 +44,6 @@ Result<api::PlannedBuild> planned_for(const Scene& scene, const BuildFlags& flag
   return planned;
 }
 
-Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags) {
-  auto planned = planned_for(scene, flags);
-  if (!planned) return planned.errors();
-  return std::move(planned->plan);
-}
-
 namespace {
 
 // Why --timeout's value is refused: it must be seconds, at least

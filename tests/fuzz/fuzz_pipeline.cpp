@@ -1,5 +1,5 @@
 // load -> analyse -> emit -> compile -> optimise and validate (every stage), as the CLI's
-// plan_for chains them (without flags), no Vulkan device. A scene the
+// planned_for chains them (without flags), no Vulkan device. A scene the
 // loader and the analysis accept must give every shader: build_shader failing
 // is an internal error (docs/command-line.md: exit status 3), hence a finding.
 #include "analyse/plan.h"

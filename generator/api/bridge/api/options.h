@@ -17,10 +17,9 @@ BuildOptions build_options(const CompileOptions& options);
 
 // The plan to build for `scene`: its own analysis (or, for "precision":
 // "auto" and no overriding option, the one its tolerance chooses), or with
-// `uber` the uber-shader's, if the scene and the limits fit it.
-Result<Plan> plan_for(const Scene& scene, const CompileOptions& options);
-// The same plan with its graph, lowered once: the bound warning walked it,
-// and the build prints it (build_shader's second form).
+// `uber` the uber-shader's, if the scene and the limits fit it; with its
+// graph, lowered once: the bound warning walked it, and the build prints it
+// (build_shader's second form).
 struct PlannedBuild {
   Plan plan;
   SharedProgram program;

@@ -33,11 +33,10 @@ void report(const std::vector<Diagnostic>& diagnostics);
 int fail(const std::vector<Diagnostic>& diagnostics);
 
 struct BuildFlags;
-// The plan to build for `scene`: its own (the analysis), or with --uber the
-// uber-shader's, if the scene fits it.
-Result<Plan> plan_for(const Scene& scene, const BuildFlags& flags);
-// The same plan with its graph lowered once, for a command that builds and
-// checks several shaders of it (api::planned_build).
+// The plan to build for `scene` (its own analysis, or with --uber the
+// uber-shader's, if the scene fits it) with its graph, lowered once for
+// every shader and bound the command makes of it (api::planned_build); its
+// warnings said.
 Result<api::PlannedBuild> planned_for(const Scene& scene, const BuildFlags& flags);
 
 // --device, --validation and --timeout, shared by the commands that run shaders.
