@@ -187,10 +187,10 @@ void warm_up(const std::vector<Precision>& tiers, const std::vector<Form>& forms
       AnalysisOptions analysis;
       analysis.precision = tier;
       analysis.power = form.power;
-      auto plan = warm_up_probe(analysis, {devices.runner.get(), devices.disk_runner.get()});
-      if (!plan || !devices.renderer) continue;
-      if (auto shaders = build_graphics_shaders(*plan, BuildOptions{}))
-        (void)draw_small(warm_up_scene(), *plan, *shaders, *devices.renderer);
+      auto warmed = warm_up_probe(analysis, {devices.runner.get(), devices.disk_runner.get()});
+      if (!warmed || !devices.renderer) continue;
+      if (auto shaders = build_graphics_shaders(warmed->plan, warmed->probe.program, BuildOptions{}))
+        (void)draw_small(warm_up_scene(), warmed->plan, *shaders, *devices.renderer);
     }
   }
 }

@@ -93,9 +93,13 @@ inline Scene warm_up_scene() { return lit("warm_up", 2, 0, 7); }
 // What a process does once, at its first build and its first pipeline, is no
 // row's cost: glslang builds its built-in symbol tables, and the driver
 // (lavapipe: LLVM) initialises. This builds warm_up_scene()'s probe as
-// `analysis` asks and creates its pipeline on each runner; the plan, for a
-// caller with more to warm, or none where it did not build.
-inline std::optional<Plan> warm_up_probe(const AnalysisOptions& analysis, const std::vector<ProbeRunner*>& runners) {
+// `analysis` asks and creates its pipeline on each runner; the plan and the
+// probe, for a caller with more to warm, or none where it did not build.
+struct WarmUp {
+  Plan plan;
+  BuiltShader probe;
+};
+inline std::optional<WarmUp> warm_up_probe(const AnalysisOptions& analysis, const std::vector<ProbeRunner*>& runners) {
   auto plan = analyse(warm_up_scene(), analysis);
   if (!plan) return std::nullopt;
   auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{});
@@ -105,7 +109,7 @@ inline std::optional<Plan> warm_up_probe(const AnalysisOptions& analysis, const 
       (void)runner->time_pipeline_creations(probe->spirv, 0, ProbeRunner::RepeatCache::Empty,
                                             probe_color_format(*plan));
   }
-  return std::move(*plan);
+  return WarmUp{std::move(*plan), std::move(*probe)};
 }
 
 // The ladder of bench_variants and bench_frames, sparse to dense.

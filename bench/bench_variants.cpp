@@ -241,11 +241,9 @@ int run(const Options& options) {
   // Before anything is measured: the process's first build and pipeline
   // (warm_up_probe), then half a second of untimed dispatches, of a probe no
   // row has.
-  if (auto plan = warm_up_probe(AnalysisOptions{}, {runners->compile.get()})) {
-    if (auto probe = build_shader(*plan, ShaderStage::Compute, BuildOptions{}))
-      warm_up(std::chrono::milliseconds(500),
-              [&] { return bool(runners->timed->time_dispatches(probe->spirv, samples, {}, 0, 1)); });
-  }
+  if (auto warmed = warm_up_probe(AnalysisOptions{}, {runners->compile.get()}))
+    warm_up(std::chrono::milliseconds(500),
+            [&] { return bool(runners->timed->time_dispatches(warmed->probe.spirv, samples, {}, 0, 1)); });
 
   std::vector<Row> rows;
   Clocks clocks;

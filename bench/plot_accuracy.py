@@ -53,12 +53,17 @@ def scenes_of(rows):
     return list(dict.fromkeys(r["scene"] for r in rows))
 
 
+def rows_of(rows, tier, variant, scenes):
+    """The rows of one tier x variant among `scenes`."""
+    return [r for r in rows if r["tier"] == tier and r["variant"] == variant and r["scene"] in scenes]
+
+
 def points(rows, scenes):
     """One point per tier x variant: the median time and the worst error over `scenes`."""
     out = []
     for tier in TIERS:
         for variant in VARIANTS:
-            of = [r for r in rows if r["tier"] == tier and r["variant"] == variant and r["scene"] in scenes]
+            of = rows_of(rows, tier, variant, scenes)
             if not of:
                 continue
             label = f"{tier} {variant}"
@@ -120,7 +125,7 @@ def summary_table(rows, scenes, pts, front):
              "| max 8-bit error (codes) | Pareto |",
              "| --- | --- | --: | --: | --: | --: | --: | --: | :-: |"]
     for p in sorted(pts, key=lambda p: (TIERS.index(p.tier), p.x)):
-        of = [r for r in rows if r["tier"] == p.tier and r["variant"] == p.variant and r["scene"] in scenes]
+        of = rows_of(rows, p.tier, p.variant, scenes)
         cold = [r["compile_ms"] for r in of if r.get("compile_cold") == "true" and math.isfinite(r["compile_ms"])]
         compile_text = f"{statistics.median(cold):.1f}" if cold else "not cold"
         if cold and len(cold) < len(of):
